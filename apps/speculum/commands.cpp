@@ -1,0 +1,121 @@
+// speculum render and speculum bench.
+#include "commands.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <regex>
+
+#include <nlohmann/json.hpp>
+
+#include "speculum/speculum.hpp"
+
+namespace speculum::cli {
+
+namespace {
+
+constexpr int kMaxSide = 16384;
+
+Scene loadFromArgs(const SceneArgs& args) {
+    return args.scene_file.empty() ? loadDefaultScene(args.overrides) : loadScene(args.scene_file, args.overrides);
+}
+
+double percentile(std::vector<double> v, double p) {
+    std::sort(v.begin(), v.end());
+    const double pos = p * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(pos);
+    const std::size_t hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (v[hi] - v[lo]) * (pos - static_cast<double>(lo));
+}
+
+}  // namespace
+
+std::pair<int, int> parseSize(const std::string& text) {
+    static const std::regex pattern("^([0-9]{1,9})x([0-9]{1,9})$");
+    std::smatch m;
+    if (!std::regex_match(text, m, pattern))
+        throw Error("--size", "", "expected WIDTHxHEIGHT such as 1280x720, got '" + text + "'");
+    const long w = std::stol(m[1]), h = std::stol(m[2]);
+    if (w < 1 || h < 1) throw Error("--size", "", "width and height must be at least 1, got " + text);
+    if (w > kMaxSide || h > kMaxSide)
+        throw Error("--size", "", text + " is too large: at most " + std::to_string(kMaxSide) + " pixels a side");
+    return {static_cast<int>(w), static_cast<int>(h)};
+}
+
+int runRender(const RenderArgs& args) {
+    const auto [width, height] = parseSize(args.size);
+    const Scene scene = loadFromArgs(args);  // all input checked before any GL work
+    HeadlessContext context;
+    Renderer renderer;
+    renderer.upload(scene);
+    const Image image = renderer.renderImage(scene, width, height);
+    writePng(image, args.output);
+    std::fprintf(stderr, "speculum: wrote %s (%dx%d, %s)\n", args.output.c_str(), width, height,
+                 context.renderer().c_str());
+    return 0;
+}
+
+int runBench(const BenchArgs& args) {
+    const auto [width, height] = parseSize(args.size);
+    if (args.frames < 1) throw Error("--frames", "", "must be at least 1");
+    const Scene scene = loadFromArgs(args);
+    HeadlessContext context;
+    Renderer renderer;
+    renderer.upload(scene);
+    const bool software = currentRendererIsSoftware();
+
+    // Frame time: whole frames, each finished before the next begins, no per-pass timing.
+    renderer.setTimer(TimerKind::None);
+    for (int i = 0; i < args.warmup; ++i) {
+        renderer.render(scene, width, height);
+        renderer.finish();
+    }
+    std::vector<double> frame_ms;
+    FrameStats stats;
+    for (int i = 0; i < args.frames; ++i) {
+        const auto start = std::chrono::steady_clock::now();
+        stats = renderer.render(scene, width, height);
+        renderer.finish();
+        frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    }
+
+    // Pass times in frames of their own: on a software rasteriser the glFinish around each pass
+    // serialises the frame, which must not count in frame_ms.
+    const TimerKind timer = software ? TimerKind::Wall : TimerKind::Gpu;
+    renderer.setTimer(timer);
+    std::vector<std::string> names;
+    std::vector<std::vector<double>> samples;
+    for (int i = 0; i < args.frames; ++i) {
+        const FrameStats timed = renderer.render(scene, width, height);
+        for (const PassTime& p : timed.pass_times) {
+            auto it = std::find(names.begin(), names.end(), p.name);
+            if (it == names.end()) {
+                names.push_back(p.name);
+                samples.emplace_back();
+                it = names.end() - 1;
+            }
+            samples[static_cast<std::size_t>(it - names.begin())].push_back(p.ms);
+        }
+    }
+
+    nlohmann::ordered_json out;
+    out["frames"] = args.frames;
+    out["width"] = width;
+    out["height"] = height;
+    out["timer"] = timer == TimerKind::Gpu ? "gpu" : "wall";
+    out["frame_ms"] = {{"median", percentile(frame_ms, 0.5)}, {"p95", percentile(frame_ms, 0.95)}};
+    nlohmann::ordered_json passes = nlohmann::ordered_json::object();
+    for (std::size_t i = 0; i < names.size(); ++i) passes[names[i]] = percentile(samples[i], 0.5);
+    out["passes"] = passes;
+    out["counts"] = {{"passes", stats.passes},
+                     {"draw_calls", stats.draw_calls},
+                     {"triangles", stats.triangles},
+                     {"culled_objects", stats.culled_objects},
+                     {"mirrors_drawn", stats.mirrors_drawn}};
+    out["renderer"] = context.renderer();
+    std::cout << out.dump(2) << std::endl;
+    return 0;
+}
+
+}  // namespace speculum::cli

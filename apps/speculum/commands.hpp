@@ -1,0 +1,32 @@
+// The speculum command line: each subcommand parses its arguments, calls libspeculum and
+// reports. Errors reach main() as exceptions; main() alone decides the exit code.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace speculum::cli {
+
+struct SceneArgs {
+    std::string scene_file;  // empty: the built-in default scene
+    std::string size = "1280x720";
+    std::vector<std::string> overrides;
+};
+
+struct RenderArgs : SceneArgs {
+    std::string output = "speculum.png";
+};
+
+struct BenchArgs : SceneArgs {
+    int frames = 60;
+    int warmup = 3;
+};
+
+int runRender(const RenderArgs& args);
+int runBench(const BenchArgs& args);
+
+// "1280x720" → {1280, 720}; throws speculum::Error("--size", ...) for anything else or for an
+// absurd size.
+std::pair<int, int> parseSize(const std::string& text);
+
+}  // namespace speculum::cli

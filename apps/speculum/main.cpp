@@ -1,0 +1,50 @@
+// speculum: render scenes with real-time reflections headless to PNG, benchmark them, view them.
+// A thin front end over libspeculum: parse, call the library, report.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "commands.hpp"
+#include "speculum/error.hpp"
+
+int main(int argc, char** argv) {
+    using namespace speculum::cli;
+    CLI::App app{"Speculum: real-time reflections (planar mirrors) rendered with OpenGL 4.5"};
+    app.require_subcommand(1);
+
+    RenderArgs render;
+    CLI::App* render_cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
+    render_cmd->add_option("scene", render.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    render_cmd->add_option("-o,--output", render.output, "Output PNG file")->capture_default_str();
+    render_cmd->add_option("--size", render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    render_cmd->add_option("--set", render.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
+        ->allow_extra_args(false);
+
+    BenchArgs bench;
+    CLI::App* bench_cmd = app.add_subcommand("bench", "Time frames and passes; prints JSON");
+    bench_cmd->add_option("scene", bench.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    bench_cmd->add_option("--size", bench.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    bench_cmd->add_option("--frames", bench.frames, "Frames to time")->capture_default_str();
+    bench_cmd->add_option("--warmup", bench.warmup, "Frames rendered before timing")->capture_default_str();
+    bench_cmd->add_option("--set", bench.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
+        ->allow_extra_args(false);
+
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+
+    try {
+        if (*render_cmd) return runRender(render);
+        if (*bench_cmd) return runBench(bench);
+    } catch (const speculum::Error& e) {
+        std::fprintf(stderr, "speculum: error: %s\n", e.what());
+        return 1;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "speculum: internal error: %s\n", e.what());
+        return 3;
+    }
+    return 2;
+}

@@ -1,0 +1,5 @@
+find_package(benchmark CONFIG REQUIRED)
+add_executable(speculum_benchmarks render_benchmark.cpp)
+target_link_libraries(speculum_benchmarks PRIVATE speculum::speculum benchmark::benchmark)
+target_include_directories(speculum_benchmarks PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_options(speculum_benchmarks PRIVATE ${SPECULUM_WARNINGS})

@@ -1,0 +1,26 @@
+// The one set of render switches: the scene file's `render` section, `--set render.*` on the
+// command line and the viewer's panel all edit this struct.
+#pragma once
+
+namespace speculum {
+
+enum class ClipMode {
+    ClipDistance,  // gl_ClipDistance against the mirror plane
+    Oblique,       // Lengyel's oblique near plane
+};
+
+struct RenderOptions {
+    bool reflections = true;     // master switch for every reflection
+    bool stencil = true;         // keep each reflection inside its mirror
+    bool clip_plane = true;      // drop what lies behind the mirror
+    bool flip_winding = true;    // reflection reverses handedness: flip the front face
+    bool blend = true;           // draw the mirror surface over its reflection
+    bool reflect_lights = true;  // light the mirror world with mirrored lights
+    ClipMode clip_mode = ClipMode::ClipDistance;
+    int max_depth = 2;           // mirrors seen in mirrors, levels of reflection
+    int msaa = 4;                // samples per pixel; 1 is off
+    bool cull = true;            // frustum-cull each reflection through its mirror's screen bounds
+    bool scissor = true;         // scissor each reflection pass to its mirror's screen rectangle
+};
+
+}  // namespace speculum

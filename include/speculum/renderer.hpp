@@ -1,0 +1,69 @@
+// The renderer: draws a Scene with its camera and `render` options, planar mirrors included,
+// into an image or into a framebuffer of the caller's GL context.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "speculum/image.hpp"
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+enum class TimerKind {
+    None,  // no per-pass timing (fastest)
+    Gpu,   // GL timer queries around each pass
+    Wall,  // wall clock with glFinish before and after each pass (software rasterisers)
+};
+
+struct PassTime {
+    std::string name;
+    double ms = 0.0;
+};
+
+struct FrameStats {
+    int passes = 0;          // passes run (scene, stencil marks, reflected scenes, surfaces, ...)
+    int draw_calls = 0;
+    long long triangles = 0;
+    int culled_objects = 0;  // objects skipped by frustum culling, all views together
+    int mirrors_drawn = 0;   // reflections rendered, all levels together
+    std::vector<PassTime> pass_times;  // summed by name, in first-use order; empty for None
+};
+
+class Renderer {
+public:
+    // Needs a current OpenGL 4.5 core context (a HeadlessContext or the caller's window).
+    Renderer();
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Uploads the scene's meshes and textures. Call again when they change; transforms,
+    // materials, camera and options are read at every frame and need no upload.
+    void upload(const Scene& scene);
+
+    // Renders a frame into the renderer's own target (multisampled, then resolved).
+    FrameStats render(const Scene& scene, int width, int height);
+    // The last frame rendered by render(), read back.
+    Image readImage();
+    // render() then readImage().
+    Image renderImage(const Scene& scene, int width, int height);
+
+    // Renders a frame and blits it into `framebuffer` (0: the default framebuffer) at
+    // [0, width) × [0, height).
+    FrameStats renderToFramebuffer(const Scene& scene, unsigned framebuffer, int width, int height);
+
+    // Waits until the GL has finished every frame rendered so far.
+    void finish();
+
+    // How the next frames time their passes.
+    void setTimer(TimerKind kind);
+    const FrameStats& lastFrameStats() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace speculum

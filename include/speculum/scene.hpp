@@ -1,0 +1,139 @@
+// The scene model: what a scene file describes, with its meshes and textures loaded.
+// Plain data with no GL, so that programs can build or edit a scene before rendering it.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "speculum/options.hpp"
+
+namespace speculum {
+
+// Right-handed, y up; a glm::lookAt view and a glm::perspective projection.
+struct Camera {
+    glm::vec3 position{0.0f, 1.5f, 5.0f};
+    glm::vec3 target{0.0f, 0.5f, 0.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};
+    float fov_y_deg = 50.0f;  // vertical field of view
+    float near = 0.1f;
+    float far = 100.0f;
+};
+
+struct Environment {
+    glm::vec3 color{0.05f, 0.05f, 0.07f};  // background, written exactly as given
+};
+
+enum class LightType { Point, Directional };
+
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 position{0.0f};                   // point lights
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};     // directional lights: where the light travels
+    glm::vec3 color{1.0f};
+    float intensity = 1.0f;
+};
+
+// glTF 2.0 metallic-roughness.
+struct Material {
+    glm::vec3 color{0.8f};
+    float metallic = 0.0f;
+    float roughness = 0.5f;
+    glm::vec3 emissive{0.0f};
+    bool unlit = false;          // write `color` exactly: no lighting, no tone mapping
+    bool double_sided = false;   // draw back faces too
+    int base_color_texture = -1;          // index into Scene::textures (sRGB)
+    int metallic_roughness_texture = -1;  // glTF: roughness in G, metallic in B (linear)
+};
+
+struct Vertex {
+    glm::vec3 position;
+    glm::vec3 normal;
+    glm::vec2 uv;
+};
+
+struct Aabb {
+    glm::vec3 min{1e30f};
+    glm::vec3 max{-1e30f};
+    bool empty() const { return min.x > max.x; }
+    void extend(glm::vec3 p) {
+        min = glm::min(min, p);
+        max = glm::max(max, p);
+    }
+};
+
+struct Mesh {
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;  // triangles, counter-clockwise front faces
+    Aabb bounds;
+};
+
+struct ImageData {
+    int width = 0;
+    int height = 0;
+    std::vector<std::uint8_t> rgba;  // row 0 is the top row
+};
+
+// A plane through `point` with unit `normal`; the normal side is the front.
+struct Plane {
+    glm::vec3 point{0.0f};
+    glm::vec3 normal{0.0f, 1.0f, 0.0f};
+    float signedDistance(glm::vec3 x) const { return glm::dot(normal, x - point); }
+    // (N, -N·P): dot with (x, 1) gives the signed distance.
+    glm::vec4 equation() const { return {normal, -glm::dot(normal, point)}; }
+};
+
+struct Mirror {
+    float reflectivity = 0.85f;  // share of the reflection in the blend
+    glm::vec3 tint{1.0f};
+    bool two_sided = false;      // reflect on the back too
+    bool fresnel = false;        // Schlick: reflectivity grows towards grazing angles
+    Plane local_plane;           // the geometry's plane in object space, found at load
+};
+
+// Euler angles about X then Y then Z: M = T · Rz · Ry · Rx · S.
+struct Transform {
+    glm::vec3 translate{0.0f};
+    glm::vec3 rotate_deg{0.0f};
+    glm::vec3 scale{1.0f};
+    glm::mat4 matrix() const;
+};
+
+// One drawable piece of an object: a mesh placed inside the object with its material.
+struct MeshPart {
+    int mesh = -1;            // index into Scene::meshes
+    glm::mat4 local{1.0f};    // part to object space (glTF node transforms)
+    Material material;
+};
+
+struct Object {
+    std::string name;
+    std::string shape;        // quad, box, sphere, mesh
+    Transform transform;
+    std::vector<MeshPart> parts;
+    std::optional<Mirror> mirror;
+
+    glm::mat4 modelMatrix() const { return transform.matrix(); }
+    // The mirror plane in world space; requires `mirror`.
+    Plane worldMirrorPlane() const;
+};
+
+struct Scene {
+    Camera camera;
+    Environment environment;
+    std::vector<Light> lights;
+    std::vector<Object> objects;
+    std::vector<Mesh> meshes;
+    std::vector<ImageData> textures;
+    RenderOptions render;
+    std::string source;  // the file it came from, for messages
+
+    // Object-space bounds of an object's parts (all parts, their local transforms applied).
+    Aabb objectBounds(const Object& object) const;
+    const Object* find(const std::string& name) const;
+};
+
+}  // namespace speculum

@@ -1,0 +1,10 @@
+// libspeculum: real-time reflections. Everything an embedding program needs.
+#pragma once
+
+#include "speculum/context.hpp"
+#include "speculum/error.hpp"
+#include "speculum/image.hpp"
+#include "speculum/options.hpp"
+#include "speculum/renderer.hpp"
+#include "speculum/scene.hpp"
+#include "speculum/scene_loader.hpp"

@@ -1,0 +1,43 @@
+// Shader programs built from embedded sources, with variants made by prepending #defines.
+#pragma once
+
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "gl/objects.hpp"
+
+namespace speculum::gl {
+
+struct ShaderSource {
+    GLenum stage;
+    std::string name;  // the embedded file, e.g. "shaders/mesh.vert", named in compile errors
+};
+
+class Program {
+public:
+    Program() = default;
+    // Compiles and links; throws speculum::Error naming the shader file and the driver's log.
+    Program(const std::vector<ShaderSource>& sources, const std::vector<std::string>& defines = {});
+
+    GLuint id() const { return handle_.id(); }
+    void use() const { glUseProgram(handle_.id()); }
+
+    // -1 for names the linker optimised away; setting those is a no-op, as in GL.
+    GLint location(const char* name) const;
+    void set(const char* name, int v) const { glProgramUniform1i(id(), location(name), v); }
+    void set(const char* name, float v) const { glProgramUniform1f(id(), location(name), v); }
+    void set(const char* name, const glm::vec3& v) const;
+    void set(const char* name, const glm::vec4& v) const;
+    void set(const char* name, const glm::mat4& v) const;
+    void set(const char* name, const glm::mat3& v) const;
+
+private:
+    ProgramHandle handle_;
+    mutable std::unordered_map<std::string, GLint> locations_;
+};
+
+}  // namespace speculum::gl

@@ -1,0 +1,105 @@
+// Per-view uniforms and the one draw routine that every pass uses.
+#include "render/draw_context.hpp"
+
+#include <algorithm>
+
+#include "shaders/common.glsl"
+#include "gl/state.hpp"
+
+namespace speculum {
+
+void ViewUniforms::beginFrame() {
+    if (!buffer_) glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment_);
+    next_ = 0;
+}
+
+void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOptions& options) {
+    const GLint stride = (static_cast<GLint>(sizeof(gpu::ViewBlock)) + alignment_ - 1) / alignment_ * alignment_;
+    if (next_ >= capacity_) {
+        // Grow (rare): a new buffer, so that slots already bound to queued draws stay intact.
+        capacity_ = std::max(64, capacity_ * 2);
+        buffer_ = gl::Buffer::create();
+        glNamedBufferData(buffer_.id(), static_cast<GLsizeiptr>(stride) * capacity_, nullptr, GL_DYNAMIC_DRAW);
+        next_ = 0;
+    } else if (next_ == 0) {
+        // A new frame: orphan the storage instead of waiting for last frame's draws.
+        glNamedBufferData(buffer_.id(), static_cast<GLsizeiptr>(stride) * capacity_, nullptr, GL_DYNAMIC_DRAW);
+    }
+
+    gpu::ViewBlock block{};
+    block.view_projection = view.projection * view.view;
+    block.reflection = view.reflection;
+    block.eye_position = glm::vec4(view.eye, 1.0f);
+    block.ambient = glm::vec4(scene.environment.color, 0.0f);
+    const std::vector<glm::vec4> planes = view.clipDistancePlanes();
+    const int plane_count = std::min<int>(static_cast<int>(planes.size()), gpu::kMaxClipPlanes);
+    for (int i = 0; i < plane_count; ++i) block.clip_planes[i] = planes[i];
+    // The mirror world is lit by the mirrored lights (R·L); without them it is lit from the
+    // wrong side, the textbook's mistake.
+    const glm::mat4 light_transform = options.reflect_lights ? view.reflection : glm::mat4(1.0f);
+    const int light_count = std::min<int>(static_cast<int>(scene.lights.size()), gpu::kMaxLights);
+    for (int i = 0; i < light_count; ++i) {
+        const Light& l = scene.lights[i];
+        block.light_position[i] = l.type == LightType::Point
+                                      ? light_transform * glm::vec4(l.position, 1.0f)
+                                      : glm::vec4(glm::mat3(light_transform) * -l.direction, 0.0f);
+        block.light_color[i] = glm::vec4(l.color * l.intensity, 0.0f);
+    }
+    block.counts = {light_count, plane_count, 0, 0};
+
+    const GLintptr offset = static_cast<GLintptr>(stride) * next_++;
+    glNamedBufferSubData(buffer_.id(), offset, sizeof block, &block);
+    glBindBufferRange(GL_UNIFORM_BUFFER, gpu::kViewBlockBinding, buffer_.id(), offset, sizeof block);
+}
+
+void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+                bool set_material) {
+    const glm::mat4 model = object.modelMatrix();
+    for (const MeshPart& part : object.parts) {
+        const glm::mat4 m = model * part.local;
+        program.set("u_model", m);
+        program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
+        // Winding follows the sign of the whole transform's determinant, so a negative scale
+        // inside a reflection comes out right too.
+        const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
+        gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
+        if (set_material) {
+            const Material& mat = part.material;
+            program.set("u_color", mat.color);
+            program.set("u_metallic", mat.metallic);
+            program.set("u_roughness", mat.roughness);
+            program.set("u_emissive", mat.emissive);
+            program.set("u_unlit", mat.unlit ? 1 : 0);
+            program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
+            program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
+            if (mat.base_color_texture >= 0)
+                glBindTextureUnit(gpu::kBaseColorUnit, ctx.gpu.texture(mat.base_color_texture));
+            if (mat.metallic_roughness_texture >= 0)
+                glBindTextureUnit(gpu::kMetallicRoughnessUnit, ctx.gpu.texture(mat.metallic_roughness_texture));
+        }
+        const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
+        glBindVertexArray(mesh.vertex_array.id());
+        glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        ctx.stats.draw_calls += 1;
+        ctx.stats.triangles += mesh.index_count / 3;
+    }
+}
+
+std::vector<glm::vec3> worldTriangles(const Scene& scene, const Object& object) {
+    std::vector<glm::vec3> out;
+    const glm::mat4 model = object.modelMatrix();
+    for (const MeshPart& part : object.parts) {
+        const Mesh& mesh = scene.meshes.at(part.mesh);
+        const glm::mat4 m = model * part.local;
+        for (std::uint32_t i : mesh.indices) out.push_back(glm::vec3(m * glm::vec4(mesh.vertices[i].position, 1.0f)));
+    }
+    return out;
+}
+
+gl::ScissorState scissorFor(const View& view, const RenderOptions& options) {
+    // Without the stencil the reflection is not confined at all: the textbook's artifact.
+    if (!options.scissor || !options.stencil || view.level == 0) return {};
+    return {true, view.scissor.x0, view.scissor.y0, view.scissor.width(), view.scissor.height()};
+}
+
+}  // namespace speculum

@@ -1,0 +1,31 @@
+// The scene's meshes and textures on the GPU.
+#pragma once
+
+#include <vector>
+
+#include "gl/objects.hpp"
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+struct GpuMesh {
+    gl::VertexArray vertex_array;
+    gl::Buffer vertices;
+    gl::Buffer indices;
+    GLsizei index_count = 0;
+};
+
+class GpuScene {
+public:
+    void upload(const Scene& scene);
+    const GpuMesh& mesh(int index) const { return meshes_.at(index); }
+    GLuint texture(int index) const { return textures_.at(index).id(); }
+    std::size_t meshCount() const { return meshes_.size(); }
+    std::size_t textureCount() const { return textures_.size(); }
+
+private:
+    std::vector<GpuMesh> meshes_;
+    std::vector<gl::Texture> textures_;
+};
+
+}  // namespace speculum

@@ -1,0 +1,77 @@
+// Mirror stencil mark, depth reset and surface passes.
+#include "render/mirror_pass.hpp"
+
+#include "gl/state.hpp"
+
+namespace speculum {
+
+namespace {
+
+gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
+    gl::PipelineState s;
+    s.cull_back_faces = false;  // the mirror's front is decided by the eye's side, not the winding
+    s.clip_distances = static_cast<int>(in.view.clipDistancePlanes().size());
+    if (ctx.options.scissor && ctx.options.stencil)
+        s.scissor = {true, in.rect.x0, in.rect.y0, in.rect.width(), in.rect.height()};
+    return s;
+}
+
+}  // namespace
+
+void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
+    if (!ctx.options.stencil) return;  // nothing confines the reflection
+    gl::PipelineState s = baseState(ctx, in);
+    s.depth_func = GL_LESS;
+    s.depth_write = false;
+    s.color_write = false;
+    s.stencil = {true, GL_EQUAL, in.stencil_level, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_INCR};
+    gl::apply(s);
+    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.programs.depth_only.use();
+    drawObject(ctx, ctx.programs.depth_only, in.view, in.mirror, /*set_material=*/false);
+}
+
+void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
+    if (!ctx.options.stencil) {
+        // The textbook without a stencil: the reflection is drawn over a cleared depth buffer.
+        glDisable(GL_SCISSOR_TEST);
+        glDepthMask(GL_TRUE);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        return;
+    }
+    gl::PipelineState s = baseState(ctx, in);
+    s.depth_func = GL_ALWAYS;
+    s.color_write = false;
+    s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0x00, GL_KEEP, GL_KEEP, GL_KEEP};
+    gl::apply(s);
+    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.programs.depth_far.use();
+    drawObject(ctx, ctx.programs.depth_far, in.view, in.mirror, /*set_material=*/false);
+}
+
+void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
+    gl::PipelineState s = baseState(ctx, in);
+    s.color_write = ctx.options.blend;  // without blending the mirror shows no surface of its own
+    s.blend = gl::BlendMode::DualSourceOver;
+    if (ctx.options.stencil) {
+        // Write the mirror's depth over the reflection's and return the stencil to level L.
+        s.depth_func = GL_ALWAYS;
+        s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_DECR};
+    } else {
+        // The reflection's depth is everywhere: clear it, then draw the mirror as any surface.
+        glDisable(GL_SCISSOR_TEST);
+        glDepthMask(GL_TRUE);
+        glClear(GL_DEPTH_BUFFER_BIT);
+    }
+    gl::apply(s);
+    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    const gl::Program& program = ctx.programs.mirror_surface;
+    program.use();
+    const Mirror& mirror = *in.mirror.mirror;
+    program.set("u_reflectivity", mirror.reflectivity);
+    program.set("u_tint", mirror.tint);
+    program.set("u_fresnel", mirror.fresnel ? 1 : 0);
+    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/true);
+}
+
+}  // namespace speculum

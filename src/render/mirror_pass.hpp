@@ -1,0 +1,23 @@
+// The three passes around one mirror's reflection (Kilgard, "Improving Shadows and Reflections
+// via the Stencil Buffer"; nested levels counted in the stencil value):
+//   mark:    where the mirror is visible at level L, stencil L → L+1
+//   reset:   depth to the far plane where stencil == L+1, so the reflection can be drawn there
+//   surface: the mirror's own surface over its reflection, its depth written, stencil L+1 → L
+#pragma once
+
+#include "render/draw_context.hpp"
+
+namespace speculum {
+
+struct MirrorPassInput {
+    const View& view;      // the view that sees the mirror (the parent of its reflection)
+    const Object& mirror;
+    int stencil_level;     // L: the level of `view`
+    const ScreenRect& rect;  // the mirror's screen rectangle in `view`
+};
+
+void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in);
+void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in);
+void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in);
+
+}  // namespace speculum

@@ -1,0 +1,55 @@
+// Pass timing by timer queries or by wall clock.
+#include "render/profiler.hpp"
+
+#include <algorithm>
+#include <cassert>
+
+namespace speculum {
+
+void Profiler::beginFrame() { samples_.clear(); }
+
+void Profiler::begin(const char* name) {
+    if (kind_ == TimerKind::None) return;
+    assert(!open_ && "profiler scopes do not nest");
+    open_ = true;
+    Sample s{name, {}, 0.0};
+    if (kind_ == TimerKind::Gpu) {
+        s.query = gl::Query(GL_TIME_ELAPSED);
+        glBeginQuery(GL_TIME_ELAPSED, s.query.id());
+    } else {
+        glFinish();  // the work queued before this pass is not its cost
+        started_ = std::chrono::steady_clock::now();
+    }
+    samples_.push_back(std::move(s));
+}
+
+void Profiler::end() {
+    if (kind_ == TimerKind::None) return;
+    open_ = false;
+    if (kind_ == TimerKind::Gpu) {
+        glEndQuery(GL_TIME_ELAPSED);
+    } else {
+        glFinish();
+        samples_.back().wall_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
+    }
+}
+
+std::vector<PassTime> Profiler::endFrame() {
+    std::vector<PassTime> out;
+    for (Sample& s : samples_) {
+        double ms = s.wall_ms;
+        if (kind_ == TimerKind::Gpu) {
+            GLuint64 ns = 0;
+            glGetQueryObjectui64v(s.query.id(), GL_QUERY_RESULT, &ns);
+            ms = static_cast<double>(ns) * 1e-6;
+        }
+        auto it = std::find_if(out.begin(), out.end(), [&](const PassTime& p) { return p.name == s.name; });
+        if (it == out.end()) out.push_back({s.name, ms});
+        else it->ms += ms;
+    }
+    samples_.clear();
+    return out;
+}
+
+}  // namespace speculum

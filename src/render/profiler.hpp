@@ -1,0 +1,48 @@
+// Per-pass timing: GL timer queries on a GPU, wall clock around glFinish on software
+// rasterisers (whose timer queries measure only command submission).
+#pragma once
+
+#include <chrono>
+#include <string>
+#include <vector>
+
+#include "gl/objects.hpp"
+#include "speculum/renderer.hpp"
+
+namespace speculum {
+
+class Profiler {
+public:
+    void setKind(TimerKind kind) { kind_ = kind; }
+    TimerKind kind() const { return kind_; }
+    void beginFrame();
+    // Times are summed by name over the frame. Scopes do not nest.
+    void begin(const char* name);
+    void end();
+    std::vector<PassTime> endFrame();
+
+private:
+    struct Sample {
+        std::string name;
+        gl::Query query;
+        double wall_ms = 0.0;
+    };
+    TimerKind kind_ = TimerKind::None;
+    std::vector<Sample> samples_;
+    std::chrono::steady_clock::time_point started_;
+    bool open_ = false;
+};
+
+// Times the enclosing block as one pass.
+class ScopedPass {
+public:
+    ScopedPass(Profiler& p, const char* name) : p_(p) { p_.begin(name); }
+    ~ScopedPass() { p_.end(); }
+    ScopedPass(const ScopedPass&) = delete;
+    ScopedPass& operator=(const ScopedPass&) = delete;
+
+private:
+    Profiler& p_;
+};
+
+}  // namespace speculum

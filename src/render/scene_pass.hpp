@@ -1,0 +1,18 @@
+// The scene pass: every visible object of one view, inside that view's stencil level.
+#pragma once
+
+#include <vector>
+
+#include "render/draw_context.hpp"
+
+namespace speculum {
+
+struct ScenePassInput {
+    const View& view;
+    int stencil_level;                       // draw where stencil == level (with the stencil on)
+    const std::vector<bool>& drawn_elsewhere;  // mirrors whose surface their own pass drew
+};
+
+void runScenePass(const DrawContext& ctx, const ScenePassInput& in);
+
+}  // namespace speculum

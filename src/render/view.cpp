@@ -1,0 +1,93 @@
+// Views through chains of mirrors: reflection matrices concatenated (SIGGRAPH '99 Advanced OpenGL
+// course notes, interreflections), clip planes pulled back through the chain, oblique near planes.
+#include "render/view.hpp"
+
+#include <algorithm>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "math/plane.hpp"
+#include "math/reflection.hpp"
+
+namespace speculum {
+
+std::vector<glm::vec4> View::clipDistancePlanes() const {
+    std::vector<glm::vec4> planes = mirror_planes;
+    if (oblique && !planes.empty()) planes.pop_back();  // the projection clips the innermost one
+    return planes;
+}
+
+View cameraView(const Camera& camera, int width, int height) {
+    View v;
+    v.width = width;
+    v.height = height;
+    v.view = glm::lookAt(camera.position, camera.target, camera.up);
+    v.projection = glm::perspective(glm::radians(camera.fov_y_deg),
+                                    static_cast<float>(width) / static_cast<float>(height), camera.near,
+                                    camera.far);
+    v.camera_projection = v.projection;
+    v.eye = v.virtual_eye = camera.position;
+    v.scissor = {0, 0, width, height};
+    const Frustum f = frustumPlanes(v.worldToClip());
+    v.cull_planes.assign(f.begin(), f.end());
+    return v;
+}
+
+std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane, bool two_sided,
+                                   int mirror_object, const ScreenRect& rect,
+                                   const RenderOptions& options) {
+    // Which side the eye is on, as this level sees it; the plane's front becomes that side.
+    const float side = mirror_plane.signedDistance(parent.virtual_eye);
+    if (std::abs(side) < 1e-6f) return std::nullopt;
+    Plane plane = mirror_plane;
+    if (side < 0.0f) {
+        if (!two_sided) return std::nullopt;
+        plane.normal = -plane.normal;  // a two-sided mirror reflects towards whichever side the eye is
+    }
+
+    const glm::mat4 r = reflectionMatrix(plane);
+    View child = parent;
+    child.level = parent.level + 1;
+    child.mirror_object = mirror_object;
+    child.reflection = parent.reflection * r;
+    child.virtual_eye = glm::vec3(r * glm::vec4(parent.virtual_eye, 1.0f));
+    child.scissor = rect;
+    child.oblique = false;
+    child.projection = parent.camera_projection;
+
+    child.mirror_planes.clear();
+    if (options.clip_plane) {
+        // A point x is seen through the chain if R(x) lies in front of every outer mirror:
+        // pull each outer plane back through this mirror (plane · R), then add this mirror's.
+        for (const glm::vec4& p : parent.mirror_planes) child.mirror_planes.push_back(pullBackPlane(p, r));
+        child.mirror_planes.push_back(plane.equation());
+        if (options.clip_mode == ClipMode::Oblique) {
+            // The mirror plane in the reflected view's eye space: e = V·R·x, so C = p · (V·R)⁻¹.
+            const glm::vec4 c = pullBackPlane(plane.equation(), glm::inverse(child.view * child.reflection));
+            child.projection = obliqueProjection(parent.camera_projection, c);
+            child.oblique = true;
+        }
+    }
+
+    // Cull against the frustum through the mirror's screen rectangle, and behind the mirror.
+    const Frustum f = frustumPlanes(subRectProjection(rect, parent.width, parent.height) * child.worldToClip());
+    child.cull_planes.assign(f.begin(), f.end());
+    if (options.clip_plane) child.cull_planes.push_back(plane.equation());
+    return child;
+}
+
+ScreenRect mirrorScreenRect(const std::vector<glm::vec3>& tris, const View& view) {
+    const glm::mat4 to_clip = view.worldToClip();
+    ScreenRect bounds{view.width, view.height, 0, 0};
+    bool any = false;
+    for (std::size_t i = 0; i + 2 < tris.size(); i += 3) {
+        const ScreenRect r = projectedBounds(&tris[i], 3, to_clip, view.width, view.height);
+        if (r.empty()) continue;
+        any = true;
+        bounds = {std::min(bounds.x0, r.x0), std::min(bounds.y0, r.y0), std::max(bounds.x1, r.x1),
+                  std::max(bounds.y1, r.y1)};
+    }
+    return any ? bounds : ScreenRect{};
+}
+
+}  // namespace speculum

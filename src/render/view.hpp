@@ -1,0 +1,50 @@
+// A view of the scene: the camera's, or the camera reflected through a chain of mirrors.
+// Pure math (no GL), so it is unit-tested directly.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "math/projection.hpp"
+#include "speculum/options.hpp"
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+struct View {
+    int level = 0;                 // 0: the camera; k: seen through k mirrors
+    int mirror_object = -1;        // the object this view looks through (left out of it)
+    int width = 0, height = 0;     // viewport
+    glm::mat4 view{1.0f};          // the camera's V
+    glm::mat4 projection{1.0f};    // P, oblique when the innermost mirror clips through it
+    glm::mat4 camera_projection{1.0f};  // the camera's own P
+    glm::mat4 reflection{1.0f};    // R1 · R2 ··· Rk, world into the mirror world
+    glm::vec3 eye{0.0f};           // the real eye
+    glm::vec3 virtual_eye{0.0f};   // the eye as the world sees it here: Rk ··· R1 · eye
+    // Planes of the mirrors of the chain, pulled back to world space, kept side positive,
+    // innermost last. Which of them become gl_ClipDistance depends on the clip mode.
+    std::vector<glm::vec4> mirror_planes;
+    bool oblique = false;          // the innermost plane is the projection's near plane
+    ScreenRect scissor;            // the pixels this view may touch
+    std::vector<glm::vec4> cull_planes;  // world-space frustum (through `scissor`)
+
+    glm::mat4 worldToClip() const { return projection * view * reflection; }
+    // The planes that the vertex shader clips against.
+    std::vector<glm::vec4> clipDistancePlanes() const;
+};
+
+View cameraView(const Camera& camera, int width, int height);
+
+// The view through a mirror seen from `parent`, or nullopt when the mirror cannot reflect
+// towards the eye: the eye is behind a one-sided mirror, or in its plane.
+// `rect` is the mirror's screen rectangle (already within parent.scissor).
+std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane, bool two_sided,
+                                   int mirror_object, const ScreenRect& rect,
+                                   const RenderOptions& options);
+
+// The screen rectangle covered by a mirror's triangles (world space) in `view`.
+ScreenRect mirrorScreenRect(const std::vector<glm::vec3>& world_triangles, const View& view);
+
+}  // namespace speculum

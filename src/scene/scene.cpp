@@ -1,0 +1,43 @@
+// The scene model's derived quantities: transforms, mirror planes, bounds.
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "math/plane.hpp"
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+glm::mat4 Transform::matrix() const {
+    // M = T · Rz · Ry · Rx · S (rotation about X first).
+    const glm::vec3 r = glm::radians(rotate_deg);
+    glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
+    m = glm::rotate(m, r.z, {0, 0, 1});
+    m = glm::rotate(m, r.y, {0, 1, 0});
+    m = glm::rotate(m, r.x, {1, 0, 0});
+    return glm::scale(m, scale);
+}
+
+Plane Object::worldMirrorPlane() const {
+    return transformPlane(mirror.value().local_plane, modelMatrix());
+}
+
+Aabb Scene::objectBounds(const Object& object) const {
+    Aabb box;
+    for (const MeshPart& part : object.parts) {
+        const Aabb& b = meshes.at(part.mesh).bounds;
+        if (b.empty()) continue;
+        for (int corner = 0; corner < 8; ++corner) {
+            glm::vec3 p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
+                        corner & 4 ? b.max.z : b.min.z};
+            box.extend(glm::vec3(part.local * glm::vec4(p, 1.0f)));
+        }
+    }
+    return box;
+}
+
+const Object* Scene::find(const std::string& name) const {
+    for (const Object& o : objects)
+        if (o.name == name) return &o;
+    return nullptr;
+}
+
+}  // namespace speculum

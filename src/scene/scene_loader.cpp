@@ -1,0 +1,739 @@
+// Scene files: JSON text to a validated Scene (format in docs/scene-format.md), with `--set`
+// overrides applied to the JSON first so that they pass through the same validation.
+#include "speculum/scene_loader.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <initializer_list>
+#include <limits>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <set>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "resources/resources.hpp"
+#include "scene/files.hpp"
+#include "scene/model_import.hpp"
+#include "scene/shapes.hpp"
+#include "speculum/error.hpp"
+
+namespace speculum {
+namespace {
+
+using nlohmann::json;
+
+constexpr const char* kDefaultSceneResource = "default_scene.json";
+constexpr const char* kOverrideSource = "--set";
+
+std::string defaultSceneSource() { return std::string(kBuiltinPrefix) + kDefaultSceneResource; }
+
+std::string childKey(const std::string& parent, std::string_view key) {
+    return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string indexKey(const std::string& parent, std::size_t index) {
+    return parent + "[" + std::to_string(index) + "]";
+}
+
+std::string inQuotes(std::string_view text) { return "\"" + std::string(text) + "\""; }
+
+std::string typeName(const json& value) {
+    if (value.is_number_integer() || value.is_number_unsigned()) return "an integer";
+    if (value.is_number()) return "a number";
+    if (value.is_string()) return "a string";
+    if (value.is_boolean()) return "a boolean";
+    if (value.is_array()) return "an array";
+    if (value.is_object()) return "an object";
+    return "null";
+}
+
+// Levenshtein distance, to suggest the key a typo meant.
+std::size_t editDistance(std::string_view a, std::string_view b) {
+    std::vector<std::size_t> row(b.size() + 1);
+    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= a.size(); ++i) {
+        std::size_t diagonal = row[0];
+        row[0] = i;
+        for (std::size_t j = 1; j <= b.size(); ++j) {
+            const std::size_t above = row[j];
+            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
+            diagonal = above;
+        }
+    }
+    return row[b.size()];
+}
+
+bool isAllDigits(std::string_view text) {
+    return !text.empty() && std::all_of(text.begin(), text.end(),
+                                        [](unsigned char c) { return c >= '0' && c <= '9'; });
+}
+
+// ---------------------------------------------------------------------------------------------
+// JSON text to a document. nlohmann keeps the last of duplicate keys silently and reports
+// overflowing numbers without a position, so a parse callback tracks where the parser is.
+
+class ParseTracker {
+  public:
+    explicit ParseTracker(const std::string& source) : source_(source) {}
+
+    bool onEvent(json::parse_event_t event, const json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start:
+            case json::parse_event_t::array_start:
+                frames_.push_back(
+                    {event == json::parse_event_t::array_start, currentPath(), {}, {}, 0});
+                break;
+            case json::parse_event_t::object_end:
+            case json::parse_event_t::array_end:
+                frames_.pop_back();
+                countElement();
+                break;
+            case json::parse_event_t::key: {
+                Frame& frame = frames_.back();
+                const std::string key = parsed.get<std::string>();
+                if (!frame.keys.insert(key).second)
+                    throw Error(source_, childKey(frame.path, key), "duplicate key");
+                frame.last_key = key;
+                break;
+            }
+            case json::parse_event_t::value:
+                countElement();
+                break;
+        }
+        return true;
+    }
+
+    // The key path of the value being read now.
+    std::string currentPath() const {
+        if (frames_.empty()) return "";
+        const Frame& frame = frames_.back();
+        return frame.is_array ? indexKey(frame.path, frame.next_index)
+                              : childKey(frame.path, frame.last_key);
+    }
+
+  private:
+    struct Frame {
+        bool is_array;
+        std::string path;
+        std::set<std::string> keys;
+        std::string last_key;
+        std::size_t next_index;
+    };
+
+    void countElement() {
+        if (!frames_.empty() && frames_.back().is_array) ++frames_.back().next_index;
+    }
+
+    const std::string& source_;
+    std::vector<Frame> frames_;
+};
+
+json parseDocument(const std::string& text, const std::string& source) {
+    ParseTracker tracker(source);
+    try {
+        return json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
+            return tracker.onEvent(event, parsed);
+        });
+    } catch (const json::parse_error& e) {
+        // nlohmann's byte offset counts the character it failed on (one past the end at EOF).
+        const std::size_t failed_at = static_cast<std::size_t>(e.byte);
+        const std::string_view read =
+            std::string_view(text).substr(0, std::min(failed_at, text.size()));
+        const std::size_t line =
+            1 + static_cast<std::size_t>(std::count(read.begin(), read.end(), '\n'));
+        const std::size_t line_start =
+            read.rfind('\n') == std::string_view::npos ? 0 : read.rfind('\n') + 1;
+        const std::size_t column = failed_at - line_start;
+        // e.what() is "[json.exception.parse_error.101] parse error at ...: <what went wrong>".
+        std::string what = e.what();
+        const std::size_t tag_end = what.find("] ");
+        const std::size_t colon = what.find(": ", tag_end == std::string::npos ? 0 : tag_end);
+        if (colon != std::string::npos) what = what.substr(colon + 2);
+        throw Error(source, "",
+                    "invalid JSON at line " + std::to_string(line) + ", column " +
+                        std::to_string(column) + ": " + what);
+    } catch (const json::out_of_range&) {
+        // The one case: a number too large for a double (1e999).
+        throw Error(source, tracker.currentPath(), "number out of range (not finite)");
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// `--set key.path=value`, applied to the document before validation.
+
+void applyOverride(json& root, const std::string& assignment) {
+    const std::size_t equals = assignment.find('=');
+    if (equals == std::string::npos)
+        throw Error(kOverrideSource, assignment, "expected key.path=value (no '=' found)");
+    const std::string path = assignment.substr(0, equals);
+    const std::string value_text = assignment.substr(equals + 1);
+    if (path.empty()) throw Error(kOverrideSource, "", "empty key path in " + inQuotes(assignment));
+
+    std::vector<std::string> segments;
+    for (std::size_t start = 0;;) {
+        const std::size_t dot = path.find('.', start);
+        segments.push_back(
+            path.substr(start, dot == std::string::npos ? std::string::npos : dot - start));
+        if (segments.back().empty())
+            throw Error(kOverrideSource, path, "empty segment in the key path");
+        if (dot == std::string::npos) break;
+        start = dot + 1;
+    }
+
+    json value;
+    try {
+        value = json::parse(value_text);
+    } catch (const json::parse_error&) {
+        // Plain words need no quotes on a command line: `render.clip_mode=oblique`.
+        value = value_text;
+    } catch (const json::out_of_range&) {
+        throw Error(kOverrideSource, path,
+                    "number out of range (not finite) in " + inQuotes(value_text));
+    }
+
+    json* node = &root;
+    std::string walked;  // the segments so far, for messages
+    for (std::size_t i = 0; i < segments.size(); ++i) {
+        const std::string& segment = segments[i];
+        const bool last = i + 1 == segments.size();
+        const std::string where = walked.empty() ? std::string("the document") : walked;
+        json* next = nullptr;
+        if (node->is_object()) {
+            // Missing keys are created: `camera.fov_y=40` works on a file without a camera.
+            if (!node->contains(segment)) (*node)[segment] = last ? json() : json::object();
+            next = &(*node)[segment];
+        } else if (node->is_array()) {
+            if (isAllDigits(segment)) {
+                const std::size_t index = segment.size() > 9 ? node->size() : std::stoul(segment);
+                if (index >= node->size())
+                    throw Error(kOverrideSource, path,
+                                "index " + segment + " is out of range (" + where + " has " +
+                                    std::to_string(node->size()) +
+                                    (node->size() == 1 ? " element)" : " elements)"));
+                next = &(*node)[index];
+            } else {
+                for (json& element : *node) {
+                    const auto name = element.is_object() ? element.find("name") : element.end();
+                    if (element.is_object() && name != element.end() && *name == segment) {
+                        next = &element;
+                        break;
+                    }
+                }
+                if (!next)
+                    throw Error(kOverrideSource, path,
+                                "no element named " + inQuotes(segment) + " in " + where);
+            }
+        } else {
+            throw Error(kOverrideSource, path,
+                        where + " is " + typeName(*node) +
+                            ", not an object or an array, so it has no " + inQuotes(segment));
+        }
+        if (last) {
+            *next = value;
+            return;
+        }
+        walked = childKey(walked, segment);
+        node = next;
+    }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Validation: each reader checks types, ranges and unknown keys, and names the key path.
+
+// What the scene gives for a material; only the keys it sets replace a model's values.
+struct MaterialSettings {
+    std::optional<glm::vec3> color;
+    std::optional<float> metallic;
+    std::optional<float> roughness;
+    std::optional<glm::vec3> emissive;
+    std::optional<bool> unlit;
+    std::optional<bool> double_sided;
+
+    void applyTo(Material& m) const {
+        if (color) m.color = *color;
+        if (metallic) m.metallic = *metallic;
+        if (roughness) m.roughness = *roughness;
+        if (emissive) m.emissive = *emissive;
+        if (unlit) m.unlit = *unlit;
+        if (double_sided) m.double_sided = *double_sided;
+    }
+};
+
+class SceneReader {
+  public:
+    SceneReader(std::string source, std::string base_dir)
+        : source_(std::move(source)), base_dir_(std::move(base_dir)) {}
+
+    Scene read(const json& root) {
+        Scene scene;
+        scene.source = source_;
+        if (!root.is_object())
+            fail("", "expected a JSON object at the top level, found " + typeName(root));
+        checkKeys(root, "", {"camera", "environment", "lights", "objects", "render"});
+        if (const json* v = find(root, "camera")) scene.camera = readCamera(*v, "camera");
+        if (const json* v = find(root, "environment"))
+            scene.environment = readEnvironment(*v, "environment");
+        if (const json* v = find(root, "lights")) {
+            expectArray(*v, "lights");
+            for (std::size_t i = 0; i < v->size(); ++i)
+                scene.lights.push_back(readLight((*v)[i], indexKey("lights", i)));
+        }
+        const json* objects = find(root, "objects");
+        if (!objects) fail("objects", "missing required key (an array of objects, may be empty)");
+        expectArray(*objects, "objects");
+        std::map<std::string, std::size_t> index_of_name;
+        for (std::size_t i = 0; i < objects->size(); ++i) {
+            const std::string key = indexKey("objects", i);
+            Object object = readObject((*objects)[i], key, scene);
+            const auto [it, inserted] = index_of_name.emplace(object.name, i);
+            if (!inserted)
+                fail(childKey(key, "name"), "duplicate name " + inQuotes(object.name) + " (also " +
+                                                indexKey("objects", it->second) + ")");
+            scene.objects.push_back(std::move(object));
+        }
+        if (const json* v = find(root, "render")) scene.render = readRender(*v, "render");
+        return scene;
+    }
+
+  private:
+    [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+        throw Error(source_, key, reason);
+    }
+
+    static const json* find(const json& object, const char* key) {
+        const auto it = object.find(key);
+        return it == object.end() ? nullptr : &*it;
+    }
+
+    void expectObject(const json& value, const std::string& key) const {
+        if (!value.is_object()) fail(key, "expected an object, found " + typeName(value));
+    }
+
+    void expectArray(const json& value, const std::string& key) const {
+        if (!value.is_array()) fail(key, "expected an array, found " + typeName(value));
+    }
+
+    // Unknown keys are errors, so that a typo is not silently ignored.
+    void checkKeys(const json& object, const std::string& path,
+                   std::initializer_list<std::string_view> known) const {
+        for (const auto& [key, value] : object.items()) {
+            if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+            std::string known_list;
+            std::string_view closest;
+            std::size_t closest_distance = 3;  // suggest only near misses
+            for (std::string_view k : known) {
+                known_list += (known_list.empty() ? "" : ", ") + std::string(k);
+                const std::size_t d = editDistance(key, k);
+                if (d < closest_distance) {
+                    closest_distance = d;
+                    closest = k;
+                }
+            }
+            std::string reason = "unknown key";
+            if (!closest.empty()) reason += " (did you mean " + inQuotes(closest) + "?)";
+            fail(childKey(path, key), reason + "; known keys here: " + known_list);
+        }
+    }
+
+    float number(const json& value, const std::string& key) const {
+        if (!value.is_number()) fail(key, "expected a number, found " + typeName(value));
+        const double d = value.get<double>();
+        if (!std::isfinite(d) || std::abs(d) > std::numeric_limits<float>::max())
+            fail(key, "number out of range (not finite as a float)");
+        return static_cast<float>(d);
+    }
+
+    float numberInRange(const json& value, const std::string& key, float lo, float hi) const {
+        const float x = number(value, key);
+        if (x < lo || x > hi)
+            fail(key, "expected a number from " + format(lo) + " to " + format(hi));
+        return x;
+    }
+
+    float positiveNumber(const json& value, const std::string& key) const {
+        const float x = number(value, key);
+        if (!(x > 0.0f)) fail(key, "must be greater than 0");
+        return x;
+    }
+
+    float nonNegativeNumber(const json& value, const std::string& key) const {
+        const float x = number(value, key);
+        if (x < 0.0f) fail(key, "must be 0 or greater");
+        return x;
+    }
+
+    // Integral values only: 4 and 4.0 are integers, 2.5 is not.
+    int integer(const json& value, const std::string& key) const {
+        if (!value.is_number()) fail(key, "expected an integer, found " + typeName(value));
+        const double d = value.get<double>();
+        if (!std::isfinite(d) || d != std::floor(d))
+            fail(key, "expected an integer, found " + value.dump());
+        if (std::abs(d) > 1e9) fail(key, "integer out of range");
+        return static_cast<int>(d);
+    }
+
+    bool boolean(const json& value, const std::string& key) const {
+        if (!value.is_boolean()) fail(key, "expected true or false, found " + typeName(value));
+        return value.get<bool>();
+    }
+
+    std::string string(const json& value, const std::string& key) const {
+        if (!value.is_string()) fail(key, "expected a string, found " + typeName(value));
+        return value.get<std::string>();
+    }
+
+    template <int N>
+    glm::vec<N, float> vector(const json& value, const std::string& key) const {
+        const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
+        if (!value.is_array() || value.size() != N)
+            fail(key, expected + ", found " + describe(value));
+        glm::vec<N, float> v;
+        for (int i = 0; i < N; ++i) {
+            if (!value[i].is_number())
+                fail(key,
+                     expected + ", element " + std::to_string(i) + " is " + typeName(value[i]));
+            v[i] = number(value[i], key);
+        }
+        return v;
+    }
+
+    glm::vec3 vec3(const json& value, const std::string& key) const {
+        return vector<3>(value, key);
+    }
+
+    // Colours are linear RGB; above 1 is allowed (bright lights), negative is not.
+    glm::vec3 color(const json& value, const std::string& key) const {
+        const glm::vec3 c = vec3(value, key);
+        if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f)
+            fail(key, "color components must be 0 or greater");
+        return c;
+    }
+
+    static std::string describe(const json& value) {
+        return value.is_array() ? "an array of " + std::to_string(value.size()) : typeName(value);
+    }
+
+    static std::string format(float x) {
+        std::string s = std::to_string(x);
+        s.erase(s.find_last_not_of('0') + 1);
+        if (s.back() == '.') s.pop_back();
+        return s;
+    }
+
+    Camera readCamera(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"position", "target", "up", "fov_y", "near", "far"});
+        Camera camera;
+        if (const json* v = find(j, "position"))
+            camera.position = vec3(*v, childKey(key, "position"));
+        if (const json* v = find(j, "target")) camera.target = vec3(*v, childKey(key, "target"));
+        if (const json* v = find(j, "up")) camera.up = vec3(*v, childKey(key, "up"));
+        if (const json* v = find(j, "fov_y")) {
+            camera.fov_y_deg = number(*v, childKey(key, "fov_y"));
+            if (!(camera.fov_y_deg > 0.0f && camera.fov_y_deg < 180.0f))
+                fail(childKey(key, "fov_y"), "expected degrees between 0 and 180 (exclusive)");
+        }
+        if (const json* v = find(j, "near"))
+            camera.near = positiveNumber(*v, childKey(key, "near"));
+        if (const json* v = find(j, "far")) camera.far = number(*v, childKey(key, "far"));
+        if (!(camera.far > camera.near))
+            fail(childKey(key, "far"), "must be greater than near (" + format(camera.near) + ")");
+
+        // glm::lookAt needs a view direction and an up vector that is not along it.
+        const glm::vec3 view = camera.target - camera.position;
+        const float scale =
+            std::max({1.0f, glm::length(camera.position), glm::length(camera.target)});
+        if (glm::length(view) <= 1e-6f * scale)
+            fail(childKey(key, "target"), "equals the camera position: there is no view direction");
+        if (glm::length(camera.up) <= 1e-12f) fail(childKey(key, "up"), "is a zero vector");
+        const float sine = glm::length(glm::cross(glm::normalize(view), glm::normalize(camera.up)));
+        if (sine < 1e-4f)
+            fail(childKey(key, "up"), "is parallel to the view direction (target - position)");
+        return camera;
+    }
+
+    Environment readEnvironment(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        for (const char* later : {"cubemap", "equirect"})
+            if (find(j, later))
+                fail(childKey(key, later),
+                     "environment maps are not supported yet; use \"color\" for a uniform "
+                     "background");
+        checkKeys(j, key, {"color"});
+        Environment environment;
+        if (const json* v = find(j, "color")) environment.color = color(*v, childKey(key, "color"));
+        return environment;
+    }
+
+    Light readLight(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"type", "position", "direction", "color", "intensity"});
+        Light light;
+        const json* type = find(j, "type");
+        if (!type)
+            fail(childKey(key, "type"), "missing required key (\"point\" or \"directional\")");
+        const std::string type_name = string(*type, childKey(key, "type"));
+        if (type_name == "point") {
+            light.type = LightType::Point;
+            if (find(j, "direction"))
+                fail(childKey(key, "direction"), "a point light has a position, not a direction");
+            const json* position = find(j, "position");
+            if (!position)
+                fail(childKey(key, "position"), "missing required key for a point light");
+            light.position = vec3(*position, childKey(key, "position"));
+        } else if (type_name == "directional") {
+            light.type = LightType::Directional;
+            if (find(j, "position"))
+                fail(childKey(key, "position"),
+                     "a directional light has a direction, not a position");
+            const json* direction = find(j, "direction");
+            if (!direction)
+                fail(childKey(key, "direction"), "missing required key for a directional light");
+            const glm::vec3 d = vec3(*direction, childKey(key, "direction"));
+            if (glm::length(d) <= 1e-12f) fail(childKey(key, "direction"), "is a zero vector");
+            light.direction = glm::normalize(d);
+        } else {
+            fail(childKey(key, "type"), "unknown light type " + inQuotes(type_name) +
+                                            "; expected \"point\" or \"directional\"");
+        }
+        if (const json* v = find(j, "color")) light.color = color(*v, childKey(key, "color"));
+        if (const json* v = find(j, "intensity"))
+            light.intensity = nonNegativeNumber(*v, childKey(key, "intensity"));
+        return light;
+    }
+
+    Object readObject(const json& j, const std::string& key, Scene& scene) const {
+        expectObject(j, key);
+        checkKeys(j, key,
+                  {"name", "shape", "size", "radius", "model", "transform", "material", "mirror"});
+        Object object;
+        const json* name = find(j, "name");
+        if (!name) fail(childKey(key, "name"), "missing required key (a unique, non-empty name)");
+        object.name = string(*name, childKey(key, "name"));
+        if (object.name.empty()) fail(childKey(key, "name"), "must not be empty");
+
+        const json* shape = find(j, "shape");
+        if (!shape)
+            fail(childKey(key, "shape"), "missing required key (quad, box, sphere or mesh)");
+        object.shape = string(*shape, childKey(key, "shape"));
+        // Each shape's own parameter; the others' are errors (a radius on a box is a mistake).
+        const std::map<std::string, std::string> parameter_of_shape = {
+            {"quad", "size"}, {"box", "size"}, {"sphere", "radius"}, {"mesh", "model"}};
+        const auto own = parameter_of_shape.find(object.shape);
+        if (own == parameter_of_shape.end())
+            fail(childKey(key, "shape"), "unknown shape " + inQuotes(object.shape) +
+                                             "; expected quad, box, sphere or mesh");
+        for (const char* parameter : {"size", "radius", "model"})
+            if (find(j, parameter) && own->second != parameter)
+                fail(childKey(key, parameter), inQuotes(parameter) + " is not a parameter of a " +
+                                                   object.shape + "; " + object.shape + " " +
+                                                   inQuotes(object.name) + " takes " +
+                                                   inQuotes(own->second));
+
+        if (const json* v = find(j, "transform"))
+            object.transform = readTransform(*v, childKey(key, "transform"));
+        MaterialSettings material;
+        if (const json* v = find(j, "material"))
+            material = readMaterial(*v, childKey(key, "material"));
+
+        if (object.shape == "mesh") {
+            object.parts = importMeshParts(j, childKey(key, "model"), scene);
+            // The model brings its own materials; the scene's keys replace factors, textures stay.
+            for (MeshPart& part : object.parts) material.applyTo(part.material);
+        } else {
+            Mesh mesh;
+            if (object.shape == "quad") {
+                glm::vec2 size{1.0f};
+                if (const json* v = find(j, "size")) size = vector<2>(*v, childKey(key, "size"));
+                if (!(size.x > 0.0f && size.y > 0.0f))
+                    fail(childKey(key, "size"), "sizes must be greater than 0");
+                mesh = makeQuad(size);
+            } else if (object.shape == "box") {
+                glm::vec3 size{1.0f};
+                if (const json* v = find(j, "size")) size = vec3(*v, childKey(key, "size"));
+                if (!(size.x > 0.0f && size.y > 0.0f && size.z > 0.0f))
+                    fail(childKey(key, "size"), "sizes must be greater than 0");
+                mesh = makeBox(size);
+            } else {
+                float radius = 0.5f;
+                if (const json* v = find(j, "radius"))
+                    radius = positiveNumber(*v, childKey(key, "radius"));
+                mesh = makeSphere(radius);
+            }
+            scene.meshes.push_back(std::move(mesh));
+            MeshPart part;
+            part.mesh = static_cast<int>(scene.meshes.size() - 1);
+            material.applyTo(part.material);
+            object.parts.push_back(part);
+        }
+
+        if (const json* v = find(j, "mirror")) {
+            const std::string mirror_key = childKey(key, "mirror");
+            object.mirror = readMirror(*v, mirror_key);
+            const std::optional<Plane> plane = fitPlane(scene, object);
+            if (!plane)
+                fail(mirror_key, object.name + " is not planar (it is a " + object.shape +
+                                     "): a mirror needs flat geometry, a quad or a mesh whose "
+                                     "triangles all lie in one plane");
+            object.mirror->local_plane = *plane;
+        }
+        return object;
+    }
+
+    std::vector<MeshPart> importMeshParts(const json& j, const std::string& key,
+                                          Scene& scene) const {
+        const json* model = find(j, "model");
+        if (!model) fail(key, "missing required key for a mesh (a .gltf, .glb or .obj file)");
+        const std::string relative = string(*model, key);
+        if (relative.empty()) fail(key, "must not be empty");
+        const std::size_t dot = relative.rfind('.');
+        std::string extension = dot == std::string::npos ? "" : relative.substr(dot);
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (extension != ".gltf" && extension != ".glb" && extension != ".obj")
+            fail(key,
+                 "unsupported model format " + inQuotes(relative) + "; use .gltf, .glb or .obj");
+        const std::string path = resolvePath(base_dir_, relative);
+        if (!fileExists(path)) fail(key, "model file not found: " + path);
+        std::vector<MeshPart> parts;
+        try {
+            parts = importModel(path, scene);
+        } catch (const Error& e) {
+            fail(key, std::string("cannot load the model: ") + e.what());
+        }
+        if (parts.empty()) fail(key, "the model " + path + " holds no triangles");
+        return parts;
+    }
+
+    Transform readTransform(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"translate", "rotate", "scale"});
+        Transform transform;
+        if (const json* v = find(j, "translate"))
+            transform.translate = vec3(*v, childKey(key, "translate"));
+        if (const json* v = find(j, "rotate"))
+            transform.rotate_deg = vec3(*v, childKey(key, "rotate"));
+        if (const json* v = find(j, "scale")) {
+            const std::string scale_key = childKey(key, "scale");
+            if (v->is_number()) {
+                transform.scale = glm::vec3(number(*v, scale_key));
+            } else if (v->is_array()) {
+                transform.scale = vec3(*v, scale_key);
+            } else {
+                fail(scale_key,
+                     "expected a number or an array of 3 numbers, found " + typeName(*v));
+            }
+            // Negative scales mirror the object and are allowed; zero flattens it away.
+            if (transform.scale.x == 0.0f || transform.scale.y == 0.0f || transform.scale.z == 0.0f)
+                fail(scale_key, "a zero scale component makes a zero-size object");
+        }
+        return transform;
+    }
+
+    MaterialSettings readMaterial(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"color", "metallic", "roughness", "emissive", "unlit", "double_sided"});
+        MaterialSettings m;
+        if (const json* v = find(j, "color")) m.color = color(*v, childKey(key, "color"));
+        if (const json* v = find(j, "metallic"))
+            m.metallic = numberInRange(*v, childKey(key, "metallic"), 0, 1);
+        if (const json* v = find(j, "roughness"))
+            m.roughness = numberInRange(*v, childKey(key, "roughness"), 0, 1);
+        if (const json* v = find(j, "emissive")) m.emissive = color(*v, childKey(key, "emissive"));
+        if (const json* v = find(j, "unlit")) m.unlit = boolean(*v, childKey(key, "unlit"));
+        if (const json* v = find(j, "double_sided"))
+            m.double_sided = boolean(*v, childKey(key, "double_sided"));
+        return m;
+    }
+
+    Mirror readMirror(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"reflectivity", "tint", "two_sided", "fresnel"});
+        Mirror mirror;
+        if (const json* v = find(j, "reflectivity"))
+            mirror.reflectivity = numberInRange(*v, childKey(key, "reflectivity"), 0, 1);
+        if (const json* v = find(j, "tint")) mirror.tint = color(*v, childKey(key, "tint"));
+        if (const json* v = find(j, "two_sided"))
+            mirror.two_sided = boolean(*v, childKey(key, "two_sided"));
+        if (const json* v = find(j, "fresnel"))
+            mirror.fresnel = boolean(*v, childKey(key, "fresnel"));
+        return mirror;
+    }
+
+    RenderOptions readRender(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key,
+                  {"reflections", "stencil", "clip_plane", "flip_winding", "blend",
+                   "reflect_lights", "cull", "scissor", "clip_mode", "max_depth", "msaa"});
+        RenderOptions r;
+        const std::pair<const char*, bool*> switches[] = {{"reflections", &r.reflections},
+                                                          {"stencil", &r.stencil},
+                                                          {"clip_plane", &r.clip_plane},
+                                                          {"flip_winding", &r.flip_winding},
+                                                          {"blend", &r.blend},
+                                                          {"reflect_lights", &r.reflect_lights},
+                                                          {"cull", &r.cull},
+                                                          {"scissor", &r.scissor}};
+        for (const auto& [name, field] : switches)
+            if (const json* v = find(j, name)) *field = boolean(*v, childKey(key, name));
+        if (const json* v = find(j, "clip_mode")) {
+            const std::string mode = string(*v, childKey(key, "clip_mode"));
+            if (mode == "clip_distance") {
+                r.clip_mode = ClipMode::ClipDistance;
+            } else if (mode == "oblique") {
+                r.clip_mode = ClipMode::Oblique;
+            } else {
+                fail(childKey(key, "clip_mode"), "unknown clip mode " + inQuotes(mode) +
+                                                     "; expected \"clip_distance\" or \"oblique\"");
+            }
+        }
+        if (const json* v = find(j, "max_depth")) {
+            r.max_depth = integer(*v, childKey(key, "max_depth"));
+            if (r.max_depth < 0 || r.max_depth > 8)
+                fail(childKey(key, "max_depth"), "expected an integer from 0 to 8");
+        }
+        if (const json* v = find(j, "msaa")) {
+            r.msaa = integer(*v, childKey(key, "msaa"));
+            if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4 && r.msaa != 8)
+                fail(childKey(key, "msaa"), "expected 1, 2, 4 or 8 samples per pixel");
+        }
+        return r;
+    }
+
+    std::string source_;
+    std::string base_dir_;
+};
+
+Resource defaultSceneResource() {
+    const std::optional<Resource> resource = findResource(kDefaultSceneResource);
+    if (!resource)
+        throw Error(defaultSceneSource(), "", "the default scene is not embedded in this build");
+    return *resource;
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& json_text, const std::string& source_name,
+                 const std::string& base_dir, const std::vector<std::string>& overrides) {
+    json document = parseDocument(json_text, source_name);
+    for (const std::string& assignment : overrides) applyOverride(document, assignment);
+    return SceneReader(source_name, base_dir).read(document);
+}
+
+Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
+    return parseScene(readFileText(path), path, parentDirectory(path), overrides);
+}
+
+Scene loadDefaultScene(const std::vector<std::string>& overrides) {
+    return parseScene(defaultSceneJson(), defaultSceneSource(), kBuiltinPrefix, overrides);
+}
+
+std::string defaultSceneJson() { return std::string(defaultSceneResource().text()); }
+
+}  // namespace speculum

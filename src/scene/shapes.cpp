@@ -1,0 +1,115 @@
+// Built-in shapes and the plane fit that decides whether an object can be a mirror.
+#include "scene/shapes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtc/constants.hpp>
+
+namespace speculum {
+
+namespace {
+
+void finish(Mesh& mesh) {
+    mesh.bounds = {};
+    for (const Vertex& v : mesh.vertices) mesh.bounds.extend(v.position);
+}
+
+// A face spanned by `u` and `v` around `centre`, front face along u × v.
+void addFace(Mesh& mesh, glm::vec3 centre, glm::vec3 u, glm::vec3 v) {
+    const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+    const glm::vec3 n = glm::normalize(glm::cross(u, v));
+    mesh.vertices.push_back({centre - u - v, n, {0, 0}});
+    mesh.vertices.push_back({centre + u - v, n, {1, 0}});
+    mesh.vertices.push_back({centre + u + v, n, {1, 1}});
+    mesh.vertices.push_back({centre - u + v, n, {0, 1}});
+    for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(base + i);
+}
+
+}  // namespace
+
+Mesh makeQuad(glm::vec2 size) {
+    Mesh mesh;
+    addFace(mesh, {0, 0, 0}, {size.x / 2, 0, 0}, {0, size.y / 2, 0});
+    finish(mesh);
+    return mesh;
+}
+
+Mesh makeBox(glm::vec3 size) {
+    const glm::vec3 h = size / 2.0f;
+    Mesh mesh;
+    addFace(mesh, {h.x, 0, 0}, {0, 0, -h.z}, {0, h.y, 0});
+    addFace(mesh, {-h.x, 0, 0}, {0, 0, h.z}, {0, h.y, 0});
+    addFace(mesh, {0, h.y, 0}, {h.x, 0, 0}, {0, 0, -h.z});
+    addFace(mesh, {0, -h.y, 0}, {h.x, 0, 0}, {0, 0, h.z});
+    addFace(mesh, {0, 0, h.z}, {h.x, 0, 0}, {0, h.y, 0});
+    addFace(mesh, {0, 0, -h.z}, {-h.x, 0, 0}, {0, h.y, 0});
+    finish(mesh);
+    return mesh;
+}
+
+Mesh makeSphere(float radius, int segments, int rings) {
+    Mesh mesh;
+    const float pi = glm::pi<float>();
+    for (int r = 0; r <= rings; ++r) {
+        const float theta = pi * static_cast<float>(r) / static_cast<float>(rings);  // from +y down
+        for (int s = 0; s <= segments; ++s) {
+            const float phi = 2.0f * pi * static_cast<float>(s) / static_cast<float>(segments);
+            const glm::vec3 n{std::sin(theta) * std::cos(phi), std::cos(theta),
+                              -std::sin(theta) * std::sin(phi)};
+            mesh.vertices.push_back({radius * n, n,
+                                     {static_cast<float>(s) / static_cast<float>(segments),
+                                      1.0f - static_cast<float>(r) / static_cast<float>(rings)}});
+        }
+    }
+    const auto stride = static_cast<std::uint32_t>(segments + 1);
+    for (std::uint32_t r = 0; r < static_cast<std::uint32_t>(rings); ++r) {
+        for (std::uint32_t s = 0; s < static_cast<std::uint32_t>(segments); ++s) {
+            const std::uint32_t a = r * stride + s, b = a + stride;
+            // Counter-clockwise seen from outside; the triangle that would collapse onto a pole
+            // is left out.
+            if (r != 0) for (std::uint32_t i : {a, b, a + 1}) mesh.indices.push_back(i);
+            if (r + 1 != static_cast<std::uint32_t>(rings)) for (std::uint32_t i : {a + 1, b, b + 1}) mesh.indices.push_back(i);
+        }
+    }
+    finish(mesh);
+    return mesh;
+}
+
+std::optional<Plane> fitPlane(const Scene& scene, const Object& object) {
+    // The normal: the area-weighted sum of the front-face normals (robust for any triangulation);
+    // the point: the centroid of the vertices. Then every vertex must lie on that plane.
+    glm::vec3 normal_sum{0.0f};
+    glm::vec3 centroid{0.0f};
+    std::size_t vertex_count = 0;
+    Aabb box;
+    for (const MeshPart& part : object.parts) {
+        const Mesh& mesh = scene.meshes.at(part.mesh);
+        for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+            glm::vec3 p[3];
+            for (int k = 0; k < 3; ++k)
+                p[k] = glm::vec3(part.local * glm::vec4(mesh.vertices[mesh.indices[i + k]].position, 1.0f));
+            const glm::vec3 area = glm::cross(p[1] - p[0], p[2] - p[0]);
+            // Part transforms with negative determinant flip the winding and so the front face.
+            normal_sum += glm::determinant(glm::mat3(part.local)) < 0 ? -area : area;
+        }
+        for (const Vertex& v : mesh.vertices) {
+            const glm::vec3 p = glm::vec3(part.local * glm::vec4(v.position, 1.0f));
+            centroid += p;
+            box.extend(p);
+            ++vertex_count;
+        }
+    }
+    const float extent = box.empty() ? 0.0f : glm::length(box.max - box.min);
+    if (vertex_count == 0 || glm::length(normal_sum) <= 1e-12f * std::max(extent * extent, 1e-30f))
+        return std::nullopt;
+    Plane plane{centroid / static_cast<float>(vertex_count), glm::normalize(normal_sum)};
+    const float tolerance = 1e-4f * extent;
+    for (const MeshPart& part : object.parts)
+        for (const Vertex& v : scene.meshes.at(part.mesh).vertices)
+            if (std::abs(plane.signedDistance(glm::vec3(part.local * glm::vec4(v.position, 1.0f)))) > tolerance)
+                return std::nullopt;
+    return plane;
+}
+
+}  // namespace speculum

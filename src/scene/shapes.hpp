@@ -1,0 +1,24 @@
+// Built-in shapes, generated in object space with counter-clockwise front faces.
+#pragma once
+
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+// In the local XY plane, centred, front face +Z.
+Mesh makeQuad(glm::vec2 size);
+// Centred, axis-aligned, faces pointing out.
+Mesh makeBox(glm::vec3 size);
+// Centred UV sphere.
+Mesh makeSphere(float radius, int segments = 48, int rings = 24);
+
+// The plane of a mirror's geometry in object space, its normal the front-face normal.
+// Returns nullopt when the parts are not all coplanar (within a tolerance relative to their size)
+// or have no area.
+std::optional<Plane> fitPlane(const Scene& scene, const Object& object);
+
+}  // namespace speculum

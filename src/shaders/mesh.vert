@@ -1,0 +1,29 @@
+// Every mesh draw: world position through the model matrix, clip distances against the mirror
+// planes of this view, then into the mirror world (R) and the camera (P · V).
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+
+uniform mat4 u_model;
+uniform mat3 u_normal_matrix;
+
+out vec3 v_position;  // mirror-world space
+out vec3 v_normal;
+out vec2 v_uv;
+out float gl_ClipDistance[kMaxClipPlanes];
+
+void main() {
+    vec4 world = u_model * vec4(a_position, 1.0);
+    for (int i = 0; i < kMaxClipPlanes; ++i)
+        gl_ClipDistance[i] = i < view_block.counts.y ? dot(view_block.clip_planes[i], world) : 1.0;
+    vec4 mirrored = view_block.reflection * world;
+    v_position = mirrored.xyz;
+    // R is orthogonal in its 3x3 part, so it also carries normals.
+    v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
+    v_uv = a_uv;
+    gl_Position = view_block.view_projection * mirrored;
+#ifdef FAR_DEPTH
+    // On the far plane (z = w): resets depth inside a mirror before its reflection is drawn.
+    gl_Position.z = gl_Position.w;
+#endif
+}

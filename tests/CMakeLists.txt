@@ -1,0 +1,30 @@
+find_package(GTest CONFIG REQUIRED)
+include(GoogleTest)
+
+# No GL: math, views, scene parsing. Always run.
+add_executable(speculum_unit_tests
+    unit/reflection_test.cpp
+    unit/projection_test.cpp
+    unit/view_test.cpp
+    unit/shapes_test.cpp
+    unit/scene_loader_test.cpp)
+target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)
+target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+gtest_discover_tests(speculum_unit_tests DISCOVERY_TIMEOUT 60)
+
+# Real renders through one headless EGL context (llvmpipe in CI).
+add_executable(speculum_render_tests
+    render/render_fixture.cpp
+    render/planar_mirror_test.cpp
+    render/model_test.cpp)
+target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
+target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+gtest_discover_tests(speculum_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# The command line, end to end: exit codes, messages, no half-written output.
+add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
+         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-errors
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
+add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
+         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)

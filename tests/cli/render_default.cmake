@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.25)
+# speculum render with no scene: the built-in default scene, from a directory with nothing in
+# it, to a valid PNG of the requested size.
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${SPECULUM}" render --size 320x180 -o out.png
+                WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "render failed (${rc}): ${err}")
+endif()
+file(READ "${WORK_DIR}/out.png" header LIMIT 24 HEX)
+# PNG signature, then the IHDR chunk: width 320 (0x140) and height 180 (0xb4).
+if(NOT header MATCHES "^89504e470d0a1a0a0000000d4948445200000140000000b4")
+    message(FATAL_ERROR "not a 320x180 PNG: ${header}")
+endif()
+execute_process(COMMAND "${SPECULUM}" bench --size 64x36 --frames 2 --warmup 0
+                WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err TIMEOUT 120)
+if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "bench failed (${rc}): ${err}")
+endif()
+string(JSON frames GET "${json}" frames)
+string(JSON timer GET "${json}" timer)
+string(JSON median GET "${json}" frame_ms median)
+string(JSON scene_ms GET "${json}" passes scene)
+if(NOT frames EQUAL 2 OR NOT timer MATCHES "^(gpu|wall)$" OR median LESS_EQUAL 0)
+    message(FATAL_ERROR "unexpected bench output: ${json}")
+endif()
+message(STATUS "bench: ${json}")

@@ -1,0 +1,363 @@
+// Planar mirrors, checked against the geometry: where reflected objects land, which pixels the
+// stencil lets the reflection touch, what the clip plane removes, and how deep mirrors nest.
+#include <nlohmann/json.hpp>
+
+#include "render_fixture.hpp"
+
+namespace speculum::test {
+namespace {
+
+using nlohmann::json;
+
+constexpr int kW = 200, kH = 150;
+
+json unlit(glm::vec3 c) { return {{"color", {c.r, c.g, c.b}}, {"unlit", true}}; }
+json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+// Camera at `eye` looking at `target`; black background; pixel-exact switches (no MSAA).
+json baseScene(glm::vec3 eye, glm::vec3 target) {
+    return {{"camera", {{"position", vec(eye)}, {"target", vec(target)}, {"fov_y", 50}, {"near", 0.1}, {"far", 100}}},
+            {"environment", {{"color", {0, 0, 0}}}},
+            {"lights", json::array()},
+            {"objects", json::array()},
+            {"render", {{"msaa", 1}}}};
+}
+
+json sphere(const std::string& name, glm::vec3 at, float radius, glm::vec3 color) {
+    return {{"name", name}, {"shape", "sphere"}, {"radius", radius},
+            {"transform", {{"translate", vec(at)}}}, {"material", unlit(color)}};
+}
+
+// A 2×2 mirror quad: unlit blue surface, half reflective, rotated by `rotate` (degrees).
+json mirrorQuad(const std::string& name, glm::vec3 at, glm::vec3 rotate, glm::vec2 size = {2, 2},
+                float reflectivity = 0.5f, bool two_sided = false) {
+    return {{"name", name}, {"shape", "quad"}, {"size", {size.x, size.y}},
+            {"transform", {{"translate", vec(at)}, {"rotate", vec(rotate)}}},
+            {"material", unlit({0, 0, 1})},
+            {"mirror", {{"reflectivity", reflectivity}, {"two_sided", two_sided}}}};
+}
+
+// The mirror's corners and normal in world space, from the loaded scene.
+struct MirrorGeometry {
+    std::vector<glm::vec3> corners;
+    glm::vec3 point, normal;
+};
+MirrorGeometry mirrorGeometry(const Scene& scene, const std::string& name) {
+    const Object& o = *scene.find(name);
+    const Mesh& mesh = scene.meshes.at(o.parts.at(0).mesh);
+    MirrorGeometry g;
+    for (int i = 0; i < 4; ++i) g.corners.push_back(glm::vec3(o.modelMatrix() * glm::vec4(mesh.vertices[i].position, 1.0f)));
+    g.point = glm::vec3(o.modelMatrix() * glm::vec4(0, 0, 0, 1));
+    g.normal = glm::normalize(glm::mat3(o.modelMatrix()) * glm::vec3(0, 0, 1));
+    return g;
+}
+
+std::vector<glm::vec2> projectAll(const Scene& s, const std::vector<glm::vec3>& pts) {
+    std::vector<glm::vec2> out;
+    for (glm::vec3 p : pts) out.push_back(project(s.camera, kW, kH, p));
+    return out;
+}
+
+// The red sphere's colour through a half-reflective blue mirror: 0.5·blue + 0.5·red.
+const glm::u8vec3 kRed{255, 0, 0};
+const glm::u8vec3 kRedInMirror{128, 0, 128};
+const glm::u8vec3 kMirrorOverBlack{0, 0, 128};
+
+json tiltedMirrorScene() {
+    json s = baseScene({0, 0, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {10, 30, 0}));
+    s["objects"].push_back(sphere("ball", {0.6f, 0.3f, 0.8f}, 0.12f, {1, 0, 0}));
+    return s;
+}
+
+TEST(PlanarMirror, SphereAppearsAtItsCentreAndAtItsMirroredCentre) {
+    const Scene scene = parse(tiltedMirrorScene().dump());
+    const Image image = render(scene, kW, kH);
+    const MirrorGeometry m = mirrorGeometry(scene, "mirror");
+    const glm::vec3 centre{0.6f, 0.3f, 0.8f};
+    const glm::vec2 direct = project(scene.camera, kW, kH, centre);
+    const glm::vec2 mirrored = project(scene.camera, kW, kH, mirrorPoint(centre, m.point, m.normal));
+    ASSERT_GT(glm::distance(direct, mirrored), 20.0f) << "the test needs the two images apart";
+
+    const Blob real = findColor(image, kRed, 40);
+    const Blob image_in_mirror = findColor(image, kRedInMirror, 40);
+    ASSERT_GT(real.count, 20);
+    ASSERT_GT(image_in_mirror.count, 20);
+    EXPECT_LT(glm::distance(real.centroid, direct), 2.0f) << "direct image at " << real.centroid.x << "," << real.centroid.y;
+    EXPECT_LT(glm::distance(image_in_mirror.centroid, mirrored), 2.0f)
+        << "reflection at " << image_in_mirror.centroid.x << "," << image_in_mirror.centroid.y << ", expected "
+        << mirrored.x << "," << mirrored.y;
+    // The reflection is inside the mirror's outline.
+    EXPECT_GT(insideDistance(projectAll(scene, m.corners), image_in_mirror.centroid), 5.0f);
+}
+
+TEST(PlanarMirror, ObliqueClippingPutsTheReflectionInTheSamePlace) {
+    const Scene scene = parse(tiltedMirrorScene().dump(), {"render.clip_mode=\"oblique\""});
+    const Image image = render(scene, kW, kH);
+    const MirrorGeometry m = mirrorGeometry(scene, "mirror");
+    const glm::vec2 mirrored = project(scene.camera, kW, kH, mirrorPoint({0.6f, 0.3f, 0.8f}, m.point, m.normal));
+    const Blob b = findColor(image, kRedInMirror, 40);
+    ASSERT_GT(b.count, 20);
+    EXPECT_LT(glm::distance(b.centroid, mirrored), 2.0f);
+}
+
+// A small mirror with objects around it, so that reflected objects would land outside it.
+json stencilScene() {
+    json s = baseScene({0, 0.5f, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {0, 25, 0}, {1.2f, 1.0f}));
+    s["objects"].push_back(sphere("ball", {0.9f, 0.6f, 0.9f}, 0.35f, {1, 0, 0}));
+    s["objects"].push_back(sphere("ball2", {-0.8f, -0.4f, 1.2f}, 0.3f, {0, 1, 0}));
+    return s;
+}
+
+TEST(PlanarMirror, StencilKeepsTheReflectionInsideTheMirror) {
+    const json s = stencilScene();
+    const Scene scene = parse(s.dump());
+    const std::vector<glm::vec2> outline = projectAll(scene, mirrorGeometry(scene, "mirror").corners);
+    const Image with = render(scene, kW, kH);
+    const Image without_reflection = render(s.dump(), kW, kH, {"objects.mirror.mirror.reflectivity=0"});
+    int outside_differences = 0, inside_differences = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const float d = insideDistance(outline, {x + 0.5f, y + 0.5f});
+            const bool differs = with.at(x, y) != without_reflection.at(x, y);
+            if (d < -1.5f && differs) ++outside_differences;
+            if (d > 1.5f && differs) ++inside_differences;
+        }
+    EXPECT_EQ(outside_differences, 0);
+    EXPECT_GT(inside_differences, 100) << "the mirror should show a reflection";
+}
+
+TEST(PlanarMirror, WithoutStencilTheReflectionSpillsOutOfTheMirror) {
+    const json s = stencilScene();
+    const Scene scene = parse(s.dump());
+    const std::vector<glm::vec2> outline = projectAll(scene, mirrorGeometry(scene, "mirror").corners);
+    const Image spilled = render(s.dump(), kW, kH, {"render.stencil=false"});
+    const Image plain = render(s.dump(), kW, kH, {"render.reflections=false"});
+    int outside_differences = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x)
+            if (insideDistance(outline, {x + 0.5f, y + 0.5f}) < -1.5f && spilled.at(x, y) != plain.at(x, y))
+                ++outside_differences;
+    EXPECT_GT(outside_differences, 100);
+}
+
+// A green box behind the mirror, hidden from the camera by the mirror itself.
+json behindMirrorScene() {
+    json s = baseScene({0, 0, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {0, 0, 0}, {3, 3}));
+    s["objects"].push_back({{"name", "hidden"}, {"shape", "box"}, {"size", {0.6, 0.6, 0.6}},
+                            {"transform", {{"translate", {0.3, 0.2, -1.5}}}}, {"material", unlit({0, 1, 0})}});
+    return s;
+}
+
+void expectBehindMirrorClipped(const std::string& clip_mode) {
+    const json s = behindMirrorScene();
+    const Scene scene = parse(s.dump());
+    // Where the box's mirror image would be seen: its centre reflected in z = 0.
+    const glm::vec2 at = project(scene.camera, kW, kH, {0.3f, 0.2f, 1.5f});
+    const std::string mode = "render.clip_mode=\"" + clip_mode + "\"";
+    const Image clipped = render(s.dump(), kW, kH, {mode});
+    const Image unclipped = render(s.dump(), kW, kH, {mode, "render.clip_plane=false"});
+    EXPECT_LE(maxChannelDifference(pixelAt(clipped, at), kMirrorOverBlack), 3) << clip_mode;
+    EXPECT_LE(maxChannelDifference(pixelAt(unclipped, at), {0, 128, 128}), 3) << clip_mode;
+    // Either way the box itself stays hidden behind the mirror: no pure green anywhere.
+    EXPECT_EQ(findColor(clipped, {0, 255, 0}, 10).count, 0);
+}
+
+TEST(PlanarMirror, ClipPlaneRemovesWhatIsBehindTheMirror) { expectBehindMirrorClipped("clip_distance"); }
+TEST(PlanarMirror, ObliqueNearPlaneRemovesWhatIsBehindTheMirror) { expectBehindMirrorClipped("oblique"); }
+
+TEST(PlanarMirror, PartlyOccludedMirrorShowsItsReflectionOnlyWhereItIsVisible) {
+    json s = tiltedMirrorScene();
+    const Scene plain = parse(s.dump());
+    const MirrorGeometry m = mirrorGeometry(plain, "mirror");
+    const glm::vec3 image = mirrorPoint({0.6f, 0.3f, 0.8f}, m.point, m.normal);
+    // An unlit white card between the eye and the ball's reflection, covering it on screen.
+    const glm::vec3 eye{0, 0, 4};
+    const glm::vec3 card = eye + 0.5f * (image - eye);
+    s["objects"].push_back({{"name", "card"}, {"shape", "quad"}, {"size", {0.25, 0.25}},
+                            {"transform", {{"translate", vec(card)}}}, {"material", unlit({1, 1, 1})}});
+    const Scene scene = parse(s.dump());
+    const Image img = render(scene, kW, kH);
+    const glm::vec2 at = project(scene.camera, kW, kH, image);
+    EXPECT_EQ(maxChannelDifference(pixelAt(img, at), {255, 255, 255}), 0) << "the card covers the reflection";
+    EXPECT_EQ(findColor(img, kRedInMirror, 40).count, 0) << "no reflected ball shows through the card";
+    // The rest of the mirror still reflects: its own blend over black is there.
+    EXPECT_GT(findColor(img, kMirrorOverBlack, 3).count, 200);
+}
+
+// Camera behind a mirror (it faces +z; the eye at z < 0).
+json backViewScene(bool two_sided) {
+    json s = baseScene({0.2f, 0.1f, -4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {0, 0, 0}, {3, 3}, 0.5f, two_sided));
+    s["objects"].push_back(sphere("front_ball", {0.3f, 0.3f, 1.0f}, 0.2f, {1, 0, 0}));   // the reflecting side
+    s["objects"].push_back(sphere("back_ball", {-0.4f, -0.2f, -1.2f}, 0.2f, {0, 1, 0}));  // the eye's side
+    return s;
+}
+
+TEST(PlanarMirror, OneSidedMirrorFromBehindShowsItsBaseMaterial) {
+    const Scene scene = parse(backViewScene(false).dump());
+    const Image img = render(scene, kW, kH);
+    // The mirror's centre shows its base colour exactly, and neither ball is reflected.
+    EXPECT_EQ(maxChannelDifference(pixelAt(img, project(scene.camera, kW, kH, {0, 0, 0})), {0, 0, 255}), 0);
+    const glm::vec2 back_image = project(scene.camera, kW, kH, {-0.4f, -0.2f, 1.2f});
+    EXPECT_EQ(maxChannelDifference(pixelAt(img, back_image), {0, 0, 255}), 0);
+    EXPECT_EQ(findColor(img, {0, 128, 128}, 40).count, 0);
+}
+
+TEST(PlanarMirror, TwoSidedMirrorReflectsOnBothSides) {
+    // From the back: the back ball is reflected (at its mirrored centre) and the front ball,
+    // which lies behind the mirror as the eye now sees it, is clipped away.
+    const Scene back = parse(backViewScene(true).dump());
+    const Image from_back = render(back, kW, kH);
+    const glm::vec2 back_image = project(back.camera, kW, kH, {-0.4f, -0.2f, 1.2f});
+    const Blob green = findColor(from_back, {0, 128, 128}, 40);
+    ASSERT_GT(green.count, 20);
+    EXPECT_LT(glm::distance(green.centroid, back_image), 2.0f);
+    EXPECT_EQ(findColor(from_back, kRedInMirror, 40).count, 0) << "the front ball must not show from the back";
+    EXPECT_EQ(findColor(from_back, kRed, 40).count, 0);
+
+    // From the front: the front ball's reflection, and not the back ball's.
+    json s = backViewScene(true);
+    s["camera"]["position"] = {1.5, 0.8, 4};
+    const Scene front = parse(s.dump());
+    const Image from_front = render(front, kW, kH);
+    const Blob red = findColor(from_front, kRedInMirror, 40);
+    ASSERT_GT(red.count, 20);
+    EXPECT_LT(glm::distance(red.centroid, project(front.camera, kW, kH, {0.3f, 0.3f, -1.0f})), 2.0f);
+    EXPECT_EQ(findColor(from_front, {0, 128, 128}, 40).count, 0);
+}
+
+TEST(PlanarMirror, WithoutClipPlaneTheBackViewShowsTheSlicedFrontObject) {
+    // osgreflect's unresolved case, made visible: a two-sided mirror seen from behind with the
+    // clip plane off shows the object on the far side in the reflection.
+    const Scene back = parse(backViewScene(true).dump(), {"render.clip_plane=false"});
+    const Image img = render(back, kW, kH);
+    EXPECT_GT(findColor(img, kRedInMirror, 40).count, 20);
+}
+
+// Two mirrors facing each other across x, a red ball between them, the camera looking at the
+// left one: image k of the ball lies at a known x and is dimmed by reflectivity^k.
+json facingMirrorsScene() {
+    json s = baseScene({1.8f, 0.3f, 2.5f}, {-2, 0, 0});
+    json left = mirrorQuad("left", {-2, 0, 0}, {0, 90, 0}, {6, 3}, 0.8f);
+    json right = mirrorQuad("right", {2, 0, 0}, {0, -90, 0}, {6, 3}, 0.8f);
+    left["material"] = unlit({0, 0, 0});
+    right["material"] = unlit({0, 0, 0});
+    s["objects"].push_back(left);
+    s["objects"].push_back(right);
+    s["objects"].push_back(sphere("ball", {0.5f, 0, 0}, 0.25f, {1, 0, 0}));
+    return s;
+}
+
+TEST(PlanarMirror, FacingMirrorsNestExactlyMaxDepthLevels) {
+    // Images of x = 0.5 in x = -2, then in x = 2 seen in x = -2, and so on.
+    const float image_x[] = {-4.5f, -7.5f, -12.5f, -15.5f};
+    for (int depth = 1; depth <= 3; ++depth) {
+        const Scene scene = parse(facingMirrorsScene().dump(), {"render.max_depth=" + std::to_string(depth)});
+        const Image img = render(scene, kW, kH);
+        float expected = 255.0f;
+        for (int level = 1; level <= 4; ++level) {
+            expected *= 0.8f;
+            const glm::vec4 px = glm::vec4(pixelAt(img, project(scene.camera, kW, kH, {image_x[level - 1], 0, 0})));
+            if (level <= depth) {
+                EXPECT_NEAR(px.r, expected, 4.0f) << "max_depth " << depth << ", image " << level;
+                EXPECT_LE(px.g + px.b, 2.0f);
+            } else {
+                EXPECT_LE(px.r, 2.0f) << "max_depth " << depth << " must not show image " << level;
+            }
+        }
+    }
+}
+
+TEST(PlanarMirror, FlipWindingKeepsOneSidedSurfacesVisibleInTheReflection) {
+    // A one-sided card facing the mirror (its back to the camera): seen only in the reflection.
+    json s = baseScene({0, 0, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {0, 0, 0}, {3, 3}));
+    s["objects"].push_back({{"name", "card"}, {"shape", "quad"}, {"size", {0.5, 0.5}},
+                            {"transform", {{"translate", {0.4, 0.3, 1.5}}, {"rotate", {0, 180, 0}}}},
+                            {"material", unlit({1, 1, 0})}});
+    const Scene scene = parse(s.dump());
+    const glm::vec2 at = project(scene.camera, kW, kH, {0.4f, 0.3f, -1.5f});
+    const Image flipped = render(scene, kW, kH);
+    EXPECT_LE(maxChannelDifference(pixelAt(flipped, at), {128, 128, 128}), 3);
+    const Image inside_out = render(s.dump(), kW, kH, {"render.flip_winding=false"});
+    EXPECT_LE(maxChannelDifference(pixelAt(inside_out, at), kMirrorOverBlack), 3);
+    // Directly, the card shows its back, which is culled either way.
+    EXPECT_EQ(findColor(flipped, {255, 255, 0}, 10).count, 0);
+}
+
+TEST(PlanarMirror, NegativeScaleObjectsKeepTheirFacesInTheReflection) {
+    // Winding follows det(R · M): a mirrored (scale −1) one-sided card standing on a floor mirror,
+    // facing the camera, is visible directly and in the floor (which sees it from the front too).
+    json s = baseScene({0, 1.5f, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("floor", {0, 0, 0}, {-90, 0, 0}, {4, 4}));
+    s["objects"].push_back({{"name", "card"}, {"shape", "quad"}, {"size", {0.6, 0.6}},
+                            {"transform", {{"translate", {0.3, 0.5, 0.5}}, {"scale", {-1, 1, 1}}}},
+                            {"material", unlit({1, 1, 0})}});
+    const Scene scene = parse(s.dump());
+    const Image img = render(scene, kW, kH);
+    const Blob direct = findColor(img, {255, 255, 0}, 3);
+    const Blob reflected = findColor(img, {128, 128, 128}, 3);
+    EXPECT_GT(direct.count, 100) << "seen directly";
+    EXPECT_GT(reflected.count, 50) << "seen in the mirror";
+    EXPECT_LT(glm::distance(reflected.centroid, project(scene.camera, kW, kH, {0.3f, -0.5f, 0.5f})), 3.0f);
+}
+
+TEST(PlanarMirror, ReflectedLightsLightTheMirrorWorldFromTheRightSide) {
+    // A white ball lit from straight above, over a floor mirror. In the mirror world the light is
+    // below the image ball, so of two points on the image ball facing the camera the lower one
+    // is brighter; without reflected lights it is the other way round.
+    json s = baseScene({0, 1, 5}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("floor", {0, 0, 0}, {-90, 0, 0}, {6, 8}, 1.0f));
+    s["objects"].push_back({{"name", "ball"}, {"shape", "sphere"}, {"radius", 0.5},
+                            {"transform", {{"translate", {0, 1, 0}}}},
+                            {"material", {{"color", {1, 1, 1}}, {"roughness", 1.0}}}});
+    s["lights"].push_back({{"type", "point"}, {"position", {0, 3, 0}}, {"intensity", 8}});
+    const Scene scene = parse(s.dump());
+    const glm::vec3 image_centre{0, -1, 0};
+    const glm::vec2 low = project(scene.camera, kW, kH, image_centre + 0.5f * glm::normalize(glm::vec3(0, -1, 1)));
+    const glm::vec2 high = project(scene.camera, kW, kH, image_centre + 0.5f * glm::normalize(glm::vec3(0, 1, 1)));
+    const Image right = render(scene, kW, kH);
+    const Image wrong = render(s.dump(), kW, kH, {"render.reflect_lights=false"});
+    EXPECT_GT(int(pixelAt(right, low).r), int(pixelAt(right, high).r) + 20);
+    EXPECT_GT(int(pixelAt(wrong, high).r), int(pixelAt(wrong, low).r) + 20);
+}
+
+TEST(PlanarMirror, BlendOffShowsThePureReflection) {
+    const Scene scene = parse(tiltedMirrorScene().dump(), {"render.blend=false"});
+    const Image img = render(scene, kW, kH);
+    EXPECT_GT(findColor(img, kRed, 40).count, 40) << "direct and reflected ball both pure red";
+    EXPECT_EQ(findColor(img, kMirrorOverBlack, 3).count, 0) << "no mirror surface";
+}
+
+TEST(PlanarMirror, ReflectionsOffShowsOpaqueMirrors) {
+    const Scene scene = parse(tiltedMirrorScene().dump(), {"render.reflections=false"});
+    const Image img = render(scene, kW, kH);
+    EXPECT_EQ(findColor(img, kRedInMirror, 40).count, 0);
+    EXPECT_GT(findColor(img, {0, 0, 255}, 0).count, 1000);
+}
+
+TEST(PlanarMirror, FresnelReflectsMoreAtGrazingAngles) {
+    // The same mirror seen head-on and at a grazing angle: with Fresnel, the grazing view is
+    // closer to the reflected colour (white wall) than the head-on view.
+    auto scene_at = [](glm::vec3 eye, bool fresnel) {
+        json s = baseScene(eye, {0, 0, 0});
+        json m = mirrorQuad("mirror", {0, 0, 0}, {-90, 0, 0}, {20, 20}, 0.2f);
+        m["mirror"]["fresnel"] = fresnel;
+        m["material"] = unlit({0, 0, 0});
+        s["objects"].push_back(m);
+        s["environment"]["color"] = {1, 1, 1};
+        return s.dump();
+    };
+    const float grazing = render(scene_at({0, 0.3f, 6}, true), kW, kH).at(kW / 2, kH / 2).r;
+    const float head_on = render(scene_at({0, 6, 1.5f}, true), kW, kH).at(kW / 2, kH / 2).r;
+    const float constant = render(scene_at({0, 0.3f, 6}, false), kW, kH).at(kW / 2, kH / 2).r;
+    EXPECT_NEAR(head_on, 0.2f * 255.0f, 6.0f);
+    EXPECT_NEAR(constant, 0.2f * 255.0f, 2.0f);
+    EXPECT_GT(grazing, head_on + 40.0f);
+}
+
+}  // namespace
+}  // namespace speculum::test
