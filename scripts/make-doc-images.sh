@@ -29,8 +29,10 @@ done
 # A free-standing mirror seen from its back: one-sided (base material), two-sided (reflects the
 # back side), and two-sided without the clip plane (the front teapot leaks in: osgreflect's case).
 render fresnel --set objects.floor_mirror.mirror.fresnel=true --set objects.floor_mirror.mirror.reflectivity=0.3
-back=(--set 'camera.position=[-2.8, 1.5, -4.0]')
+back=(--set 'camera.position=[-0.5, 0.6, -4.5]' --set 'camera.target=[0.3, 0.9, 0]')
 render two-sided-front scenes/two_sided_mirror.json
+render small-mirror scenes/small_mirror.json
+render stencil-off-open scenes/small_mirror.json --set render.stencil=false
 render one-sided-back scenes/two_sided_mirror.json "${back[@]}" --set objects.mirror.mirror.two_sided=false
 render two-sided-back scenes/two_sided_mirror.json "${back[@]}"
 render two-sided-back-no-clip scenes/two_sided_mirror.json "${back[@]}" --set render.clip_plane=false

@@ -8,9 +8,7 @@ cd "$(dirname "$0")/.."
 
 cmake --workflow --preset ci
 
-# Mesa's own allocations outlive the process on purpose; see tests/lsan.supp.
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0}
-export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/lsan.supp:print_suppressions=0}
+# Tests that load the GL driver turn leak checking off themselves (tests/CMakeLists.txt).
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cmake --workflow --preset ci-sanitize
 

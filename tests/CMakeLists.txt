@@ -20,11 +20,17 @@ add_executable(speculum_render_tests
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-gtest_discover_tests(speculum_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+# Mesa unloads its driver at exit, so LeakSanitizer cannot attribute (or suppress) the driver's
+# own allocations: leak checking stays on for the tests that do not load a GL driver.
+set(GL_TEST_ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0")
+gtest_discover_tests(speculum_render_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS render ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 
 # The command line, end to end: exit codes, messages, no half-written output.
 add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-errors
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
+set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
+set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")

@@ -32,13 +32,9 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
 }
 
 void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
-    if (!ctx.options.stencil) {
-        // The textbook without a stencil: the reflection is drawn over a cleared depth buffer.
-        glDisable(GL_SCISSOR_TEST);
-        glDepthMask(GL_TRUE);
-        glClear(GL_DEPTH_BUFFER_BIT);
-        return;
-    }
+    // Without a stencil there is no region to reset: the reflection is drawn over the whole view
+    // against the depth already there, as the textbook's first attempt does.
+    if (!ctx.options.stencil) return;
     gl::PipelineState s = baseState(ctx, in);
     s.depth_func = GL_ALWAYS;
     s.color_write = false;
@@ -57,12 +53,7 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
         // Write the mirror's depth over the reflection's and return the stencil to level L.
         s.depth_func = GL_ALWAYS;
         s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_DECR};
-    } else {
-        // The reflection's depth is everywhere: clear it, then draw the mirror as any surface.
-        glDisable(GL_SCISSOR_TEST);
-        glDepthMask(GL_TRUE);
-        glClear(GL_DEPTH_BUFFER_BIT);
-    }
+    }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
     const gl::Program& program = ctx.programs.mirror_surface;
