@@ -4,7 +4,13 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/common.glsl
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/depth.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/depth.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/mesh_layered.geom
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox_layered.geom
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_convert.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
 # The default scene and the model it shows travel inside the library.
@@ -44,6 +50,9 @@ add_library(speculum
     gl/state.cpp
     platform/egl_context.cpp
     render/gpu_scene.cpp
+    render/programs.cpp
+    render/cube_maps.cpp
+    render/probe_pass.cpp
     render/view.cpp
     render/render_target.cpp
     render/profiler.cpp

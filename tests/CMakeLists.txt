@@ -7,7 +7,9 @@ add_executable(speculum_unit_tests
     unit/projection_test.cpp
     unit/view_test.cpp
     unit/shapes_test.cpp
-    unit/scene_loader_test.cpp)
+    unit/scene_loader_test.cpp
+    unit/environment_loader_test.cpp)
+target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(speculum_unit_tests DISCOVERY_TIMEOUT 60)
@@ -34,3 +36,34 @@ set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
 set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
+
+# ---- viewer (speculum view): begin ----------------------------------------------------------
+# The viewer's GL-free half (camera math, controls, settings, scripts) as unit tests, and the
+# viewer itself end to end under a virtual X display (xvfb-run, llvmpipe). Where xvfb-run is
+# missing the end-to-end tests report "SKIPPED:" and ctest counts them as skipped.
+if(SPECULUM_BUILD_VIEWER AND TARGET speculum_viewer_core)
+    add_executable(speculum_viewer_unit_tests viewer/camera_controller_test.cpp)
+    target_link_libraries(speculum_viewer_unit_tests PRIVATE speculum_viewer_core GTest::gtest_main)
+    gtest_discover_tests(speculum_viewer_unit_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer.unit.)
+
+    add_executable(speculum_image_diff viewer/image_diff.cpp)
+    target_link_libraries(speculum_image_diff PRIVATE speculum::speculum)
+
+    set(VIEWER_TEST_ENVIRONMENT "${GL_TEST_ENVIRONMENT};LIBGL_ALWAYS_SOFTWARE=1")
+    foreach(name IN ITEMS screenshot_matches_render behind_mirror)
+        add_test(NAME viewer.${name} COMMAND ${CMAKE_COMMAND}
+                 -DSPECULUM=$<TARGET_FILE:speculum_cli> -DIMAGE_DIFF=$<TARGET_FILE:speculum_image_diff>
+                 -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-${name}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/${name}.cmake)
+    endforeach()
+    add_test(NAME viewer.reload COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/reload_test.sh
+             $<TARGET_FILE:speculum_cli> $<TARGET_FILE:speculum_image_diff> ${PROJECT_SOURCE_DIR}
+             ${CMAKE_CURRENT_BINARY_DIR}/viewer-reload)
+    set_tests_properties(viewer.screenshot_matches_render viewer.behind_mirror viewer.reload PROPERTIES
+                         ENVIRONMENT "${VIEWER_TEST_ENVIRONMENT}" SKIP_REGULAR_EXPRESSION "SKIPPED:"
+                         LABELS "viewer;render" TIMEOUT 600)
+    add_test(NAME viewer.no_display COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/no_display.cmake)
+    set_tests_properties(viewer.no_display PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}" LABELS viewer)
+endif()
+# ---- viewer (speculum view): end ------------------------------------------------------------

@@ -27,4 +27,18 @@ void writePng(const Image& image, const std::string& path);
 // Reads a PNG (or any format stb_image decodes) as RGBA8. Throws speculum::Error on failure.
 Image readImage(const std::string& path);
 
+// Six cube faces (+X, −X, +Y, −Y, +Z, −Z, square, one size) laid out as a horizontal cross:
+// +Y above +Z, then −X +Z +X −Z in a row, −Y below, the edges meeting as on the cube.
+Image cubeCross(const Image faces[6]);
+
+// An HDR image, linear RGB floats, row 0 at the top.
+struct HdrImage {
+    int width = 0;
+    int height = 0;
+    std::vector<float> rgb;
+};
+
+// Reads a Radiance HDR (.hdr) image; anything else is an error.
+HdrImage readHdrImage(const std::string& path);
+
 }  // namespace speculum

@@ -4,6 +4,11 @@
 
 namespace speculum {
 
+enum class ProbeMode {
+    SixPass,  // one pass per cube face
+    Layered,  // one pass for all six faces, gl_Layer chosen in a geometry shader
+};
+
 enum class ClipMode {
     ClipDistance,  // gl_ClipDistance against the mirror plane
     Oblique,       // Lengyel's oblique near plane
@@ -21,6 +26,9 @@ struct RenderOptions {
     int msaa = 4;                // samples per pixel; 1 is off
     bool cull = true;            // frustum-cull each reflection through its mirror's screen bounds
     bool scissor = true;         // scissor each reflection pass to its mirror's screen rectangle
+    bool probes = true;          // render dynamic probes (off: objects reflect the environment)
+    ProbeMode probe_mode = ProbeMode::SixPass;
+    bool fresnel = true;         // Schlick Fresnel on environment reflections (off: F0 alone)
 };
 
 }  // namespace speculum

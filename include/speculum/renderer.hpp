@@ -2,6 +2,7 @@
 // into an image or into a framebuffer of the caller's GL context.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -31,6 +32,13 @@ struct FrameStats {
     std::vector<PassTime> pass_times;  // summed by name, in first-use order; empty for None
 };
 
+// What a probe sees: its cube map's six faces (+X, −X, +Y, −Y, +Z, −Z) as display images, each
+// with row 0 at texel row t = 0 (the orientation cube map face images are loaded in).
+struct ProbeImages {
+    std::string object;
+    std::array<Image, 6> faces;
+};
+
 class Renderer {
 public:
     // Needs a current OpenGL 4.5 core context (a HeadlessContext or the caller's window).
@@ -53,6 +61,9 @@ public:
     // Renders a frame and blits it into `framebuffer` (0: the default framebuffer) at
     // [0, width) × [0, height).
     FrameStats renderToFramebuffer(const Scene& scene, unsigned framebuffer, int width, int height);
+
+    // Each probe's current cube map (after render()).
+    std::vector<ProbeImages> probeImages();
 
     // Waits until the GL has finished every frame rendered so far.
     void finish();

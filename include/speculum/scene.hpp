@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "speculum/image.hpp"
 #include "speculum/options.hpp"
 
 namespace speculum {
@@ -21,10 +22,6 @@ struct Camera {
     float fov_y_deg = 50.0f;  // vertical field of view
     float near = 0.1f;
     float far = 100.0f;
-};
-
-struct Environment {
-    glm::vec3 color{0.05f, 0.05f, 0.07f};  // background, written exactly as given
 };
 
 enum class LightType { Point, Directional };
@@ -77,6 +74,20 @@ struct ImageData {
     std::vector<std::uint8_t> rgba;  // row 0 is the top row
 };
 
+enum class EnvironmentKind {
+    Color,     // a uniform colour
+    Cubemap,   // six LDR images, +X −X +Y −Y +Z −Z, display-referred (shown exactly as stored)
+    Equirect,  // an equirectangular HDR panorama, linear radiance
+};
+
+// What surrounds the scene: drawn as the background and reflected by every surface.
+struct Environment {
+    EnvironmentKind kind = EnvironmentKind::Color;
+    glm::vec3 color{0.05f, 0.05f, 0.07f};  // Color: background, written exactly as given
+    std::vector<ImageData> faces;          // Cubemap: the six faces, square, of one size
+    HdrImage equirect;                     // Equirect
+};
+
 // A plane through `point` with unit `normal`; the normal side is the front.
 struct Plane {
     glm::vec3 point{0.0f};
@@ -92,6 +103,33 @@ struct Mirror {
     bool two_sided = false;      // reflect on the back too
     bool fresnel = false;        // Schlick: reflectivity grows towards grazing angles
     Plane local_plane;           // the geometry's plane in object space, found at load
+};
+
+enum class ProbeUpdate {
+    EveryFrame,  // all six faces every frame
+    Once,        // at the first frame only
+    RoundRobin,  // one face a frame (time slicing), all six at the first
+};
+
+// A dynamic reflection probe: the scene rendered from the object's centre into a cube map,
+// which then shades the object.
+struct Probe {
+    int resolution = 128;  // pixels a face side
+    ProbeUpdate update = ProbeUpdate::EveryFrame;
+    float near = 0.05f;
+    float far = 100.0f;
+    // Lagarde's parallax-corrected cube map: lookups corrected against this world-space box.
+    bool box_projection = false;
+    Aabb box;
+};
+
+// Simple motion: a spin, and an orbit of the object's translation about a centre.
+struct Animation {
+    glm::vec3 rotate_deg_per_s{0.0f};
+    bool orbit = false;
+    glm::vec3 orbit_center{0.0f};
+    glm::vec3 orbit_axis{0.0f, 1.0f, 0.0f};
+    float orbit_deg_per_s = 0.0f;
 };
 
 // Euler angles about X then Y then Z: M = T · Rz · Ry · Rx · S.
@@ -115,6 +153,9 @@ struct Object {
     Transform transform;
     std::vector<MeshPart> parts;
     std::optional<Mirror> mirror;
+    std::optional<Probe> probe;
+    std::optional<Animation> animation;
+    Transform rest_transform;  // the transform at time 0, which animations start from
 
     glm::mat4 modelMatrix() const { return transform.matrix(); }
     // The mirror plane in world space; requires `mirror`.
@@ -133,7 +174,13 @@ struct Scene {
 
     // Object-space bounds of an object's parts (all parts, their local transforms applied).
     Aabb objectBounds(const Object& object) const;
+    // The centre of an object's bounds in world space (where its probe sits).
+    glm::vec3 worldCentre(const Object& object) const;
     const Object* find(const std::string& name) const;
+    Object* find(const std::string& name);
+
+    // Sets every animated object's transform to its pose at `seconds` after time 0.
+    void animate(double seconds);
 };
 
 }  // namespace speculum

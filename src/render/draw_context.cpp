@@ -29,6 +29,11 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
     gpu::ViewBlock block{};
     block.view_projection = view.projection * view.view;
     block.reflection = view.reflection;
+    block.inverse_reflection = glm::inverse(view.reflection);
+    // A pixel's view ray: through the camera's own projection (an oblique one changes depth
+    // only) and rotation, then from the mirror world back to the world (R⁻¹ = Rᵀ on directions).
+    block.sky_from_clip = glm::mat4(glm::transpose(glm::mat3(view.reflection))) *
+                          glm::inverse(view.camera_projection * glm::mat4(glm::mat3(view.view)));
     block.eye_position = glm::vec4(view.eye, 1.0f);
     block.ambient = glm::vec4(scene.environment.color, 0.0f);
     const std::vector<glm::vec4> planes = view.clipDistancePlanes();
@@ -52,8 +57,23 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
     glBindBufferRange(GL_UNIFORM_BUFFER, gpu::kViewBlockBinding, buffer_.id(), offset, sizeof block);
 }
 
-void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env) {
+    program.set("u_env_mode", env.cube ? 1 : 0);
+    program.set("u_env_radiance", env.uniform_radiance);
+    program.set("u_env_max_lod", env.max_lod);
+    program.set("u_env_specular", ctx.options.reflections ? 1 : 0);
+    program.set("u_env_fresnel", ctx.options.fresnel ? 1 : 0);
+    program.set("u_box_projection", env.box_projection ? 1 : 0);
+    program.set("u_box_min", env.box.min);
+    program.set("u_box_max", env.box.max);
+    program.set("u_probe_position", env.probe_position);
+    if (env.cube) glBindTextureUnit(gpu::kEnvironmentUnit, env.cube);
+}
+
+void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
                 bool set_material) {
+    const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
+    if (set_material) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(object_index)));
     const glm::mat4 model = object.modelMatrix();
     for (const MeshPart& part : object.parts) {
         const glm::mat4 m = model * part.local;

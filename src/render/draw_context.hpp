@@ -8,6 +8,7 @@
 #include "gl/program.hpp"
 #include "gl/state.hpp"
 #include "render/gpu_scene.hpp"
+#include "render/programs.hpp"
 #include "render/profiler.hpp"
 #include "render/view.hpp"
 #include "speculum/renderer.hpp"
@@ -15,11 +16,15 @@
 
 namespace speculum {
 
-struct Programs {
-    gl::Program surface;         // lit or unlit meshes
-    gl::Program mirror_surface;  // a mirror over its reflection (dual-source blend)
-    gl::Program depth_only;      // stencil marks
-    gl::Program depth_far;       // depth reset to the far plane
+// How an object reflects its surroundings this frame: its own probe's prefiltered cube map,
+// the scene's environment cube map, or a uniform radiance.
+struct EnvironmentSource {
+    GLuint cube = 0;  // prefiltered radiance cube map; 0: `uniform_radiance`
+    float max_lod = 0.0f;
+    glm::vec3 uniform_radiance{0.0f};
+    bool box_projection = false;
+    Aabb box;
+    glm::vec3 probe_position{0.0f};
 };
 
 // The per-view uniform block, one slot per view and frame so that no write waits for a draw.
@@ -40,16 +45,23 @@ struct DrawContext {
     const Scene& scene;
     const GpuScene& gpu;
     const RenderOptions& options;
-    const Programs& programs;
+    Programs& programs;
     ViewUniforms& uniforms;
     Profiler& profiler;
     FrameStats& stats;
+    Output output;                                       // display (the image) or radiance (probes)
+    const std::vector<EnvironmentSource>& environments;  // per object
+    GLuint sky_cube = 0;                                 // the environment's radiance cube; 0: a colour
+    GLuint empty_vertex_array = 0;                       // for full-screen triangles
 };
 
 // Draws every part of an object with `program` (uniforms for the material set by the caller for
 // each part through `set_material`), with the winding flipped where the transform mirrors.
-void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
                 bool set_material);
+
+// The environment uniforms of `program` for an object.
+void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);
 
 // The scissor box of a reflected view: its mirror's screen rectangle (none for the camera).
 gl::ScissorState scissorFor(const View& view, const RenderOptions& options);

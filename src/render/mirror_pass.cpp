@@ -27,8 +27,9 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     s.stencil = {true, GL_EQUAL, in.stencil_level, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_INCR};
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
-    ctx.programs.depth_only.use();
-    drawObject(ctx, ctx.programs.depth_only, in.view, in.mirror, /*set_material=*/false);
+    const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
+    program.use();
+    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
 }
 
 void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
@@ -41,8 +42,9 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0x00, GL_KEEP, GL_KEEP, GL_KEEP};
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
-    ctx.programs.depth_far.use();
-    drawObject(ctx, ctx.programs.depth_far, in.view, in.mirror, /*set_material=*/false);
+    const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
+    program.use();
+    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
 }
 
 void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
@@ -56,9 +58,9 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
-    const gl::Program& program = ctx.programs.mirror_surface;
+    const gl::Program& program = ctx.programs.mirrorSurface(ctx.output);
     program.use();
-    const Mirror& mirror = *in.mirror.mirror;
+    const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;
     program.set("u_reflectivity", mirror.reflectivity);
     program.set("u_tint", mirror.tint);
     program.set("u_fresnel", mirror.fresnel ? 1 : 0);

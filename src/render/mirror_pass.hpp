@@ -11,7 +11,7 @@ namespace speculum {
 
 struct MirrorPassInput {
     const View& view;      // the view that sees the mirror (the parent of its reflection)
-    const Object& mirror;
+    int mirror;            // the mirror's object index
     int stencil_level;     // L: the level of `view`
     const ScreenRect& rect;  // the mirror's screen rectangle in `view`
 };

@@ -3,7 +3,10 @@
 
 #include <cassert>
 
+#include "render/cube_maps.hpp"
+#include "render/display.hpp"
 #include "render/draw_context.hpp"
+#include "render/probe_pass.hpp"
 #include "render/mirror_pass.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_pass.hpp"
@@ -19,31 +22,39 @@ struct Renderer::Impl {
     ViewUniforms uniforms;
     Profiler profiler;
     FrameStats stats;
+    CubePasses cube_passes;
+    std::optional<RadianceCube> environment_cube;  // cube map and equirect environments
+    glm::vec3 environment_radiance{0.0f};          // a colour environment as radiance
+    std::vector<ProbeState> probes;
+    std::vector<EnvironmentSource> environments;   // per object, this frame
+    std::vector<std::string> probe_names;          // object names of the last frame's scene
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
-    Impl() {
-        using gl::ShaderSource;
-        const ShaderSource vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
-        const ShaderSource frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
-        const ShaderSource depth{GL_FRAGMENT_SHADER, "shaders/depth.frag"};
-        programs.surface = gl::Program({vert, frag});
-        programs.mirror_surface = gl::Program({vert, frag}, {"MIRROR_SURFACE"});
-        programs.depth_only = gl::Program({vert, depth});
-        programs.depth_far = gl::Program({vert, depth}, {"FAR_DEPTH"});
-    }
+    Impl() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }
 
     void frame(const Scene& scene, int width, int height) {
         if (width <= 0 || height <= 0) throw Error("", "", "the image size must be positive");
         if (!uploaded || uploaded_meshes != scene.meshes.size() || uploaded_textures != scene.textures.size())
             upload(scene);
         const RenderOptions& options = scene.render;
-        target.ensure(width, height, options.msaa);
         stats = {};
         profiler.beginFrame();
         uniforms.beginFrame();
-        DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats};
+        cube_passes.bindEmptyVertexArray();
+        GLint empty_vao = 0;
+        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &empty_vao);
 
+        chooseEnvironments(scene);
+        const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
+        if (options.reflections && options.probes) {
+            ScopedPass pass(profiler, "probes");
+            DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
+                                  Output::Linear, environments, sky, static_cast<GLuint>(empty_vao)};
+            updateProbes(probe_ctx);
+        }
+
+        target.ensure(width, height, options.msaa);
         target.bind();
         {
             ScopedPass pass(profiler, "clear");
@@ -54,13 +65,60 @@ struct Renderer::Impl {
             glClearStencil(0);
             glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
         }
+        DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
+                        Output::Display, environments, sky, static_cast<GLuint>(empty_vao)};
         drawView(ctx, cameraView(scene.camera, width, height));
     }
 
     void finishFrame() { stats.pass_times = profiler.endFrame(); }
 
+    // Every object reflects the scene's environment, or its own probe once that has a picture.
+    void chooseEnvironments(const Scene& scene) {
+        EnvironmentSource scene_env;
+        scene_env.uniform_radiance = environment_radiance;
+        if (environment_cube) {
+            scene_env.cube = environment_cube->prefiltered.id();
+            scene_env.max_lod = environment_cube->maxLod();
+        }
+        environments.assign(scene.objects.size(), scene_env);
+        probe_names.clear();
+        for (const Object& o : scene.objects) probe_names.push_back(o.name);
+        syncProbeStates(probes, scene);
+        if (!scene.render.reflections || !scene.render.probes) return;
+        for (const ProbeState& p : probes)
+            if (p.valid) environments[static_cast<std::size_t>(p.object)] = probeSource(scene, p);
+    }
+
+    EnvironmentSource probeSource(const Scene& scene, const ProbeState& p) const {
+        const Object& o = scene.objects.at(static_cast<std::size_t>(p.object));
+        EnvironmentSource e;
+        e.cube = p.cube.prefiltered.id();
+        e.max_lod = p.cube.maxLod();
+        e.box_projection = o.probe->box_projection;
+        e.box = o.probe->box;
+        e.probe_position = scene.worldCentre(o);
+        return e;
+    }
+
+    // Probes update in scene order; each sees the others' latest maps (this frame's for those
+    // before it, the previous update's for those after it) and never its own object.
+    void updateProbes(const DrawContext& ctx) {
+        const Scene& scene = ctx.scene;
+        for (ProbeState& p : probes) {
+            const Object& o = scene.objects.at(static_cast<std::size_t>(p.object));
+            const unsigned faces = facesToUpdate(p, o.probe->update);
+            if (!faces) continue;
+            runProbeCapture({ctx, p, *o.probe, scene.worldCentre(o), faces,
+                             environment_cube ? glm::vec3(0.0f) : environment_radiance,
+                             [&](const View& v) { drawView(ctx, v); }});
+            cube_passes.prefilter(p.cube, programs, /*samples=*/16);
+            environments[static_cast<std::size_t>(p.object)] = probeSource(scene, p);
+        }
+    }
+
     // Everything seen in `view`: first each mirror's reflection, recursively (deepest level
-    // first), then the view's own objects, which cover the mirrors where they stand in front.
+    // first), then the view's own objects, which cover the mirrors where they stand in front,
+    // then the sky where nothing was drawn.
     void drawView(const DrawContext& ctx, const View& view) {
         const Scene& scene = ctx.scene;
         const RenderOptions& options = ctx.options;
@@ -69,7 +127,7 @@ struct Renderer::Impl {
         if (options.reflections && view.level < options.max_depth) {
             for (std::size_t i = 0; i < scene.objects.size(); ++i) {
                 const Object& object = scene.objects[i];
-                if (!object.mirror || static_cast<int>(i) == view.mirror_object) continue;
+                if (!object.mirror || static_cast<int>(i) == view.hidden_object) continue;
                 if (options.cull &&
                     !boxMayBeVisible(scene.objectBounds(object), object.modelMatrix(), view.cull_planes.data(),
                                      static_cast<int>(view.cull_planes.size())))
@@ -82,7 +140,7 @@ struct Renderer::Impl {
                     view, object.worldMirrorPlane(), object.mirror->two_sided, static_cast<int>(i), rect, options);
                 if (!reflected) continue;  // seen from behind: drawn as its base material below
 
-                const MirrorPassInput in{view, object, view.level, rect};
+                const MirrorPassInput in{view, static_cast<int>(i), view.level, rect};
                 {
                     ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorMark(ctx, in);
@@ -99,7 +157,9 @@ struct Renderer::Impl {
             }
         }
         ScopedPass pass(profiler, view.level == 0 ? "scene" : "reflected_scene");
-        runScenePass(ctx, {view, view.level, surface_drawn});
+        const ScenePassInput in{view, view.level, surface_drawn};
+        runScenePass(ctx, in);
+        runSkyboxPass(ctx, in);
         stats.passes += 1;
     }
 
@@ -108,6 +168,15 @@ struct Renderer::Impl {
         uploaded_meshes = scene.meshes.size();
         uploaded_textures = scene.textures.size();
         uploaded = true;
+        // The environment: a uniform radiance, or a radiance cube map prefiltered once.
+        environment_radiance = fromDisplay(scene.environment.color);
+        environment_cube.reset();
+        probes.clear();
+        if (scene.environment.kind != EnvironmentKind::Color) {
+            environment_cube = makeRadianceCube(environmentCubeSize(scene.environment));
+            cube_passes.convert(scene.environment, *environment_cube, programs);
+            cube_passes.prefilter(*environment_cube, programs, /*samples=*/64);
+        }
     }
 };
 
@@ -152,6 +221,17 @@ FrameStats Renderer::renderToFramebuffer(const Scene& scene, unsigned framebuffe
 }
 
 void Renderer::finish() { glFinish(); }
+
+std::vector<ProbeImages> Renderer::probeImages() {
+    std::vector<ProbeImages> out;
+    for (const ProbeState& p : impl_->probes) {
+        if (!p.valid) continue;
+        // The scene the probe belongs to is the last one rendered: its object names are needed.
+        out.push_back({impl_->probe_names.at(static_cast<std::size_t>(p.object)),
+                       impl_->cube_passes.readFaces(p.cube.radiance, p.resolution)});
+    }
+    return out;
+}
 
 void Renderer::setTimer(TimerKind kind) { impl_->profiler.setKind(kind); }
 

@@ -2,6 +2,7 @@
 #include "render/scene_pass.hpp"
 
 #include "gl/state.hpp"
+#include "shaders/common.glsl"
 
 namespace speculum {
 
@@ -17,11 +18,12 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bind(view, ctx.scene, ctx.options);
-    ctx.programs.surface.use();
+    const gl::Program& program = ctx.programs.surface(ctx.output);
+    program.use();
 
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         const Object& object = ctx.scene.objects[i];
-        if (static_cast<int>(i) == view.mirror_object || in.drawn_elsewhere[i]) continue;
+        if (static_cast<int>(i) == view.hidden_object || in.drawn_elsewhere[i]) continue;
         if (ctx.options.cull &&
             !boxMayBeVisible(ctx.scene.objectBounds(object), object.modelMatrix(), view.cull_planes.data(),
                              static_cast<int>(view.cull_planes.size()))) {
@@ -33,8 +35,30 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
         const bool both_sides = object.mirror.has_value() ||
                                 (!object.parts.empty() && object.parts.front().material.double_sided);
         both_sides ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
-        drawObject(ctx, ctx.programs.surface, view, object, /*set_material=*/true);
+        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true);
     }
+}
+
+void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
+    if (!ctx.sky_cube) return;  // a colour environment is the clear colour
+    // Behind everything: where the depth is still at the far plane.
+    gl::PipelineState state;
+    state.depth_func = GL_LEQUAL;
+    state.depth_write = false;
+    state.cull_back_faces = false;
+    if (ctx.options.stencil) {
+        state.stencil.test = true;
+        state.stencil.func = GL_EQUAL;
+        state.stencil.ref = in.stencil_level;
+    }
+    state.scissor = scissorFor(in.view, ctx.options);
+    gl::apply(state);
+    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.programs.skybox(ctx.output).use();
+    glBindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
+    glBindVertexArray(ctx.empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    ctx.stats.draw_calls += 1;
 }
 
 }  // namespace speculum

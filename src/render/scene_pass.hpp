@@ -15,4 +15,7 @@ struct ScenePassInput {
 
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in);
 
+// The environment cube map as the background of the same view, where nothing was drawn.
+void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in);
+
 }  // namespace speculum

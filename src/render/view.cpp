@@ -33,6 +33,20 @@ View cameraView(const Camera& camera, int width, int height) {
     return v;
 }
 
+View cubeFaceView(glm::vec3 centre, int face, int size, float near, float far) {
+    static const glm::vec3 look[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    View v;
+    v.width = v.height = size;
+    v.view = glm::lookAt(centre, centre + look[face], up[face]);
+    v.projection = v.camera_projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
+    v.eye = v.virtual_eye = centre;
+    v.scissor = {0, 0, size, size};
+    const Frustum f = frustumPlanes(v.worldToClip());
+    v.cull_planes.assign(f.begin(), f.end());
+    return v;
+}
+
 std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane, bool two_sided,
                                    int mirror_object, const ScreenRect& rect,
                                    const RenderOptions& options) {
@@ -48,7 +62,7 @@ std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane
     const glm::mat4 r = reflectionMatrix(plane);
     View child = parent;
     child.level = parent.level + 1;
-    child.mirror_object = mirror_object;
+    child.hidden_object = mirror_object;
     child.reflection = parent.reflection * r;
     child.virtual_eye = glm::vec3(r * glm::vec4(parent.virtual_eye, 1.0f));
     child.scissor = rect;

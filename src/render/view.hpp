@@ -15,7 +15,8 @@ namespace speculum {
 
 struct View {
     int level = 0;                 // 0: the camera; k: seen through k mirrors
-    int mirror_object = -1;        // the object this view looks through (left out of it)
+    int hidden_object = -1;        // the object this view looks out of (a mirror, or a probe's
+                                   // own object), left out of it
     int width = 0, height = 0;     // viewport
     glm::mat4 view{1.0f};          // the camera's V
     glm::mat4 projection{1.0f};    // P, oblique when the innermost mirror clips through it
@@ -36,6 +37,11 @@ struct View {
 };
 
 View cameraView(const Camera& camera, int width, int height);
+
+// The view onto cube face `face` (+X, −X, +Y, −Y, +Z, −Z) from `centre`: a 90° square frustum
+// with the look and up vectors that make rendered faces match the OpenGL face selection table
+// (+X: look +x, up −y; +Y: look +y, up +z; −Y: look −y, up −z; ±Z: look ±z, up −y).
+View cubeFaceView(glm::vec3 centre, int face, int size, float near, float far);
 
 // The view through a mirror seen from `parent`, or nullopt when the mirror cannot reflect
 // towards the eye: the eye is behind a one-sided mirror, or in its plane.

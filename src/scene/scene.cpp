@@ -34,10 +34,39 @@ Aabb Scene::objectBounds(const Object& object) const {
     return box;
 }
 
+glm::vec3 Scene::worldCentre(const Object& object) const {
+    const Aabb box = objectBounds(object);
+    const glm::vec3 local = box.empty() ? glm::vec3(0.0f) : 0.5f * (box.min + box.max);
+    return glm::vec3(object.modelMatrix() * glm::vec4(local, 1.0f));
+}
+
 const Object* Scene::find(const std::string& name) const {
     for (const Object& o : objects)
         if (o.name == name) return &o;
     return nullptr;
+}
+
+Object* Scene::find(const std::string& name) {
+    for (Object& o : objects)
+        if (o.name == name) return &o;
+    return nullptr;
+}
+
+void Scene::animate(double seconds) {
+    const float t = static_cast<float>(seconds);
+    for (Object& o : objects) {
+        if (!o.animation) continue;
+        const Animation& a = *o.animation;
+        o.transform = o.rest_transform;
+        o.transform.rotate_deg += a.rotate_deg_per_s * t;
+        if (a.orbit) {
+            // Rodrigues: the offset from the centre turned about the axis.
+            const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), glm::radians(a.orbit_deg_per_s * t),
+                                               glm::normalize(a.orbit_axis));
+            o.transform.translate =
+                a.orbit_center + glm::vec3(turn * glm::vec4(o.rest_transform.translate - a.orbit_center, 0.0f));
+        }
+    }
 }
 
 }  // namespace speculum

@@ -22,6 +22,7 @@
 #include "scene/model_import.hpp"
 #include "scene/shapes.hpp"
 #include "speculum/error.hpp"
+#include "speculum/image.hpp"
 
 namespace speculum {
 namespace {
@@ -460,15 +461,109 @@ class SceneReader {
 
     Environment readEnvironment(const json& j, const std::string& key) const {
         expectObject(j, key);
-        for (const char* later : {"cubemap", "equirect"})
-            if (find(j, later))
-                fail(childKey(key, later),
-                     "environment maps are not supported yet; use \"color\" for a uniform "
-                     "background");
-        checkKeys(j, key, {"color"});
+        checkKeys(j, key, {"color", "cubemap", "equirect"});
+        const int given = (find(j, "color") ? 1 : 0) + (find(j, "cubemap") ? 1 : 0) + (find(j, "equirect") ? 1 : 0);
+        if (given > 1) fail(key, "give one of \"color\", \"cubemap\" or \"equirect\", not several");
         Environment environment;
         if (const json* v = find(j, "color")) environment.color = color(*v, childKey(key, "color"));
+        if (const json* v = find(j, "cubemap")) {
+            const std::string cube_key = childKey(key, "cubemap");
+            if (!v->is_array() || v->size() != 6)
+                fail(cube_key, "expected an array of 6 image files in the order +X, -X, +Y, -Y, +Z, -Z, found " +
+                                   describe(*v));
+            environment.kind = EnvironmentKind::Cubemap;
+            for (std::size_t i = 0; i < 6; ++i) {
+                const std::string face_key = indexKey(cube_key, i);
+                const std::string path = resolvePath(base_dir_, string((*v)[i], face_key));
+                Image image;
+                try {
+                    image = readImage(path);
+                } catch (const Error& e) {
+                    fail(face_key, e.what());
+                }
+                if (image.width != image.height)
+                    fail(face_key, path + " is " + std::to_string(image.width) + "x" + std::to_string(image.height) +
+                                       ": cube map faces must be square");
+                if (i > 0 && image.width != environment.faces[0].width)
+                    fail(face_key, path + " is " + std::to_string(image.width) + " pixels a side, face 0 is " +
+                                       std::to_string(environment.faces[0].width) + ": faces must be of one size");
+                environment.faces.push_back({image.width, image.height, std::move(image.rgba)});
+            }
+        }
+        if (const json* v = find(j, "equirect")) {
+            const std::string eq_key = childKey(key, "equirect");
+            const std::string path = resolvePath(base_dir_, string(*v, eq_key));
+            environment.kind = EnvironmentKind::Equirect;
+            try {
+                environment.equirect = readHdrImage(path);
+            } catch (const Error& e) {
+                fail(eq_key, e.what());
+            }
+        }
         return environment;
+    }
+
+    Probe readProbe(const json& j, const std::string& key, const Scene& scene, const Object& object) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"resolution", "update", "near", "far", "box_projection"});
+        Probe probe;
+        if (const json* v = find(j, "resolution")) {
+            probe.resolution = integer(*v, childKey(key, "resolution"));
+            if (probe.resolution < 4 || probe.resolution > 2048)
+                fail(childKey(key, "resolution"), "expected pixels a face side from 4 to 2048, got " +
+                                                      std::to_string(probe.resolution));
+        }
+        if (const json* v = find(j, "update")) {
+            const std::string mode = string(*v, childKey(key, "update"));
+            if (mode == "every_frame") probe.update = ProbeUpdate::EveryFrame;
+            else if (mode == "once") probe.update = ProbeUpdate::Once;
+            else if (mode == "round_robin") probe.update = ProbeUpdate::RoundRobin;
+            else
+                fail(childKey(key, "update"), "unknown update mode " + inQuotes(mode) +
+                                                  "; expected \"every_frame\", \"once\" or \"round_robin\"");
+        }
+        if (const json* v = find(j, "near")) probe.near = positiveNumber(*v, childKey(key, "near"));
+        if (const json* v = find(j, "far")) probe.far = number(*v, childKey(key, "far"));
+        if (!(probe.far > probe.near))
+            fail(childKey(key, "far"), "must be greater than near (" + format(probe.near) + ")");
+        if (const json* v = find(j, "box_projection")) {
+            const std::string box_key = childKey(key, "box_projection");
+            expectObject(*v, box_key);
+            checkKeys(*v, box_key, {"min", "max"});
+            const json* lo = find(*v, "min");
+            const json* hi = find(*v, "max");
+            if (!lo || !hi) fail(box_key, "needs both \"min\" and \"max\" corners");
+            probe.box.min = vec3(*lo, childKey(box_key, "min"));
+            probe.box.max = vec3(*hi, childKey(box_key, "max"));
+            probe.box_projection = true;
+            const glm::vec3 c = scene.worldCentre(object);
+            if (glm::any(glm::greaterThanEqual(probe.box.min, probe.box.max)))
+                fail(box_key, "min must be less than max on every axis");
+            if (glm::any(glm::lessThanEqual(c, probe.box.min)) || glm::any(glm::greaterThanEqual(c, probe.box.max)))
+                fail(box_key, "the box does not contain the probe at " + object.name + "'s centre (" + format(c.x) +
+                                  ", " + format(c.y) + ", " + format(c.z) + ")");
+        }
+        return probe;
+    }
+
+    Animation readAnimation(const json& j, const std::string& key) const {
+        expectObject(j, key);
+        checkKeys(j, key, {"rotate_deg_per_s", "orbit"});
+        Animation a;
+        if (const json* v = find(j, "rotate_deg_per_s")) a.rotate_deg_per_s = vec3(*v, childKey(key, "rotate_deg_per_s"));
+        if (const json* v = find(j, "orbit")) {
+            const std::string orbit_key = childKey(key, "orbit");
+            expectObject(*v, orbit_key);
+            checkKeys(*v, orbit_key, {"center", "axis", "deg_per_s"});
+            a.orbit = true;
+            if (const json* c = find(*v, "center")) a.orbit_center = vec3(*c, childKey(orbit_key, "center"));
+            if (const json* ax = find(*v, "axis")) {
+                a.orbit_axis = vec3(*ax, childKey(orbit_key, "axis"));
+                if (glm::length(a.orbit_axis) <= 1e-12f) fail(childKey(orbit_key, "axis"), "is a zero vector");
+            }
+            if (const json* d = find(*v, "deg_per_s")) a.orbit_deg_per_s = number(*d, childKey(orbit_key, "deg_per_s"));
+        }
+        return a;
     }
 
     Light readLight(const json& j, const std::string& key) const {
@@ -511,7 +606,8 @@ class SceneReader {
     Object readObject(const json& j, const std::string& key, Scene& scene) const {
         expectObject(j, key);
         checkKeys(j, key,
-                  {"name", "shape", "size", "radius", "model", "transform", "material", "mirror"});
+                  {"name", "shape", "size", "radius", "model", "transform", "material", "mirror",
+                   "probe", "animate"});
         Object object;
         const json* name = find(j, "name");
         if (!name) fail(childKey(key, "name"), "missing required key (a unique, non-empty name)");
@@ -583,6 +679,9 @@ class SceneReader {
                                      "triangles all lie in one plane");
             object.mirror->local_plane = *plane;
         }
+        object.rest_transform = object.transform;
+        if (const json* v = find(j, "probe")) object.probe = readProbe(*v, childKey(key, "probe"), scene, object);
+        if (const json* v = find(j, "animate")) object.animation = readAnimation(*v, childKey(key, "animate"));
         return object;
     }
 
@@ -670,7 +769,8 @@ class SceneReader {
         expectObject(j, key);
         checkKeys(j, key,
                   {"reflections", "stencil", "clip_plane", "flip_winding", "blend",
-                   "reflect_lights", "cull", "scissor", "clip_mode", "max_depth", "msaa"});
+                   "reflect_lights", "cull", "scissor", "clip_mode", "max_depth", "msaa", "probes",
+                   "probe_mode", "fresnel"});
         RenderOptions r;
         const std::pair<const char*, bool*> switches[] = {{"reflections", &r.reflections},
                                                           {"stencil", &r.stencil},
@@ -679,7 +779,9 @@ class SceneReader {
                                                           {"blend", &r.blend},
                                                           {"reflect_lights", &r.reflect_lights},
                                                           {"cull", &r.cull},
-                                                          {"scissor", &r.scissor}};
+                                                          {"scissor", &r.scissor},
+                                                          {"probes", &r.probes},
+                                                          {"fresnel", &r.fresnel}};
         for (const auto& [name, field] : switches)
             if (const json* v = find(j, name)) *field = boolean(*v, childKey(key, name));
         if (const json* v = find(j, "clip_mode")) {
@@ -692,6 +794,14 @@ class SceneReader {
                 fail(childKey(key, "clip_mode"), "unknown clip mode " + inQuotes(mode) +
                                                      "; expected \"clip_distance\" or \"oblique\"");
             }
+        }
+        if (const json* v = find(j, "probe_mode")) {
+            const std::string mode = string(*v, childKey(key, "probe_mode"));
+            if (mode == "six_pass") r.probe_mode = ProbeMode::SixPass;
+            else if (mode == "layered") r.probe_mode = ProbeMode::Layered;
+            else
+                fail(childKey(key, "probe_mode"), "unknown probe mode " + inQuotes(mode) +
+                                                      "; expected \"six_pass\" or \"layered\"");
         }
         if (const json* v = find(j, "max_depth")) {
             r.max_depth = integer(*v, childKey(key, "max_depth"));

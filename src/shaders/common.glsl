@@ -17,6 +17,8 @@ SPECULUM_CONST kMaxClipPlanes = 8;  // the minimum GL_MAX_CLIP_DISTANCES of GL 4
 SPECULUM_CONST kViewBlockBinding = 0;
 SPECULUM_CONST kBaseColorUnit = 0;
 SPECULUM_CONST kMetallicRoughnessUnit = 1;
+SPECULUM_CONST kEnvironmentUnit = 2;  // prefiltered radiance cube map (or a probe's)
+SPECULUM_CONST kSourceUnit = 3;       // sources of conversion and prefiltering passes
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,
@@ -28,6 +30,8 @@ layout(std140, binding = 0) uniform ViewBlock {
 #endif
     mat4 view_projection;              // P · V
     mat4 reflection;                   // R = R1 · R2 ··· Rk (identity for the camera's view)
+    mat4 inverse_reflection;           // R⁻¹: mirror world back to world (environment lookups)
+    mat4 sky_from_clip;                // clip-space (x, y, 1, 1) to a world-space view direction
     vec4 eye_position;                 // xyz: the real eye (the mirror world is seen from it)
     vec4 ambient;                      // rgb: ambient light
     vec4 clip_planes[kMaxClipPlanes];  // world space (before R), kept where dot(plane, x) >= 0
@@ -36,9 +40,35 @@ layout(std140, binding = 0) uniform ViewBlock {
     ivec4 counts;                      // x: lights, y: clip planes
 #ifdef __cplusplus
 };
-static_assert(sizeof(ViewBlock) == 2 * 64 + 2 * 16 + (kMaxClipPlanes + 2 * kMaxLights) * 16 + 16,
+static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 2 * kMaxLights) * 16 + 16,
               "ViewBlock must match the std140 layout of the GLSL block");
 }  // namespace speculum::gpu
 #else
 } view_block;
+
+// Display transform: Narkowicz's fit of the ACES filmic curve, then the sRGB transfer function.
+// fromDisplay is its exact inverse, so that a colour given for display (unlit surfaces, the
+// background, LDR sky images) becomes the radiance that displays as exactly that colour.
+vec3 acesFit(vec3 x) { return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0); }
+vec3 srgbEncode(vec3 c) { return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c)); }
+vec3 srgbDecode(vec3 c) { return mix(c / 12.92, pow((c + 0.055) / 1.055, vec3(2.4)), step(0.04045, c)); }
+vec3 toDisplay(vec3 radiance) { return srgbEncode(acesFit(max(radiance, vec3(0.0)))); }
+vec3 fromDisplay(vec3 display) {
+    vec3 y = srgbDecode(clamp(display, 0.0, 1.0));
+    // Solve y·(2.43x² + 0.59x + 0.14) = 2.51x² + 0.03x for the positive root.
+    vec3 a = 2.43 * y - 2.51, b = 0.59 * y - 0.03, c = 0.14 * y;
+    return (-b - sqrt(max(b * b - 4.0 * a * c, 0.0))) / (2.0 * a);
+}
+
+// The direction through texel (s, t) of a cube face, from the OpenGL specification's face
+// selection table (major axis and sc, tc) read backwards.
+vec3 cubeFaceDirection(int face, vec2 st) {
+    vec2 c = 2.0 * st - 1.0;  // (sc, tc)
+    if (face == 0) return vec3(1.0, -c.y, -c.x);
+    if (face == 1) return vec3(-1.0, -c.y, c.x);
+    if (face == 2) return vec3(c.x, 1.0, c.y);
+    if (face == 3) return vec3(c.x, -1.0, -c.y);
+    if (face == 4) return vec3(c.x, -c.y, 1.0);
+    return vec3(-c.x, -c.y, -1.0);
+}
 #endif

@@ -1,9 +1,20 @@
-// Surfaces: glTF metallic-roughness under point and directional lights (GGX, Smith, Schlick),
+// Surfaces: glTF metallic-roughness under point and directional lights (GGX, Smith, Schlick)
+// and the environment (a prefiltered radiance cube: the scene's, or the object's own probe),
 // or unlit. With MIRROR_SURFACE, the mirror's own surface laid over its reflection through
 // dual-source blending: result = surface · (1 − F) + reflection · F · tint.
+// LINEAR_OUTPUT writes radiance (probe captures) instead of display values.
+#ifdef LAYERED
+in vec3 g_position;
+in vec3 g_normal;
+in vec2 g_uv;
+#define v_position g_position
+#define v_normal g_normal
+#define v_uv g_uv
+#else
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+#endif
 
 uniform vec3 u_color;
 uniform float u_metallic;
@@ -14,6 +25,18 @@ uniform int u_has_base_color_texture;
 uniform int u_has_metallic_roughness_texture;
 layout(binding = 0) uniform sampler2D u_base_color_texture;  // kBaseColorUnit, sRGB
 layout(binding = 1) uniform sampler2D u_metallic_roughness_texture;
+
+// The environment this object reflects.
+layout(binding = 2) uniform samplerCube u_environment;  // kEnvironmentUnit
+uniform int u_env_mode;             // 0: uniform radiance u_env_radiance; 1: the cube map
+uniform vec3 u_env_radiance;
+uniform float u_env_max_lod;        // roughness 1 → the last prefiltered level
+uniform int u_env_specular;         // 0: no environment reflection (render.reflections off)
+uniform int u_env_fresnel;          // render.fresnel
+uniform int u_box_projection;       // Lagarde: parallax-corrected lookups against a box
+uniform vec3 u_box_min;
+uniform vec3 u_box_max;
+uniform vec3 u_probe_position;
 
 #ifdef MIRROR_SURFACE
 uniform float u_reflectivity;
@@ -44,16 +67,26 @@ vec3 fresnelSchlick(vec3 f0, float cos_theta) {
     return f0 + (1.0 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
 }
 
-// Narkowicz's fit of the ACES filmic curve, then the sRGB transfer function.
-vec3 toDisplay(vec3 c) {
-    c = clamp((c * (2.51 * c + 0.03)) / (c * (2.43 * c + 0.59) + 0.14), 0.0, 1.0);
-    return mix(c * 12.92, 1.055 * pow(c, vec3(1.0 / 2.4)) - 0.055, step(0.0031308, c));
+// Lagarde and Zanuttini 2012: intersect the ray from the shaded point with the proxy box (from
+// inside) and look up the direction from the probe to that hit point.
+vec3 boxProjected(vec3 position, vec3 direction) {
+    vec3 to_max = (u_box_max - position) / direction;
+    vec3 to_min = (u_box_min - position) / direction;
+    vec3 far_side = max(to_max, to_min);
+    float t = min(min(far_side.x, far_side.y), far_side.z);
+    return position + direction * t - u_probe_position;
+}
+
+vec3 environment(vec3 direction, float lod) {
+    return u_env_mode == 1 ? textureLod(u_environment, direction, lod).rgb : u_env_radiance;
 }
 
 vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     vec3 f0 = mix(vec3(0.04), base, metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
-    float alpha = max(roughness * roughness, 1e-3);
+    // Point lights have no size: a floor on roughness keeps their highlights finite.
+    float light_roughness = max(roughness, 0.03);
+    float alpha = light_roughness * light_roughness;
     vec3 radiance_out = vec3(0.0);
     for (int i = 0; i < view_block.counts.x; ++i) {
         vec4 lp = view_block.light_position[i];
@@ -65,11 +98,27 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
         vec3 h = normalize(l + v);
         vec3 f = fresnelSchlick(f0, dot(h, v));
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
-                        geometrySmith(n_dot_v, n_dot_l, roughness) * f / (4.0 * n_dot_v * n_dot_l);
+                        geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
         vec3 diffuse = (1.0 - f) * (1.0 - metallic) * base / kPi;
         radiance_out += (diffuse + specular) * view_block.light_color[i].rgb * falloff * n_dot_l;
     }
-    return radiance_out + view_block.ambient.rgb * base * (1.0 - 0.5 * metallic);
+
+    // The environment, looked up in world space: shading happens in the mirror world (planar
+    // reflections), so directions go back through R⁻¹ (orthogonal: its transpose).
+    mat3 to_world = transpose(mat3(view_block.reflection));
+    vec3 n_world = to_world * n;
+    vec3 r_world = to_world * reflect(-v, n);
+    vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
+    if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
+    // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
+    // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
+    vec3 f_env = u_env_fresnel != 0
+                     ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
+                     : f0;
+    vec3 irradiance = environment(n_world, u_env_max_lod);
+    vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
+    vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
+    return radiance_out + k_diffuse * base * irradiance + f_env * specular_env;
 }
 
 void main() {
@@ -79,9 +128,9 @@ void main() {
     if (!gl_FrontFacing) n = -n;  // double-sided surfaces and the back of mirrors
     vec3 v = normalize(view_block.eye_position.xyz - v_position);
 
-    vec3 surface;
+    vec3 radiance;
     if (u_unlit != 0) {
-        surface = base;  // exactly as given: no lighting, no tone mapping
+        radiance = fromDisplay(base);  // displays exactly as given
     } else {
         float metallic = u_metallic;
         float roughness = u_roughness;
@@ -90,8 +139,13 @@ void main() {
             roughness *= mr.g;
             metallic *= mr.b;
         }
-        surface = toDisplay(shade(n, v, base, metallic, clamp(roughness, 0.03, 1.0)) + u_emissive);
+        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0)) + u_emissive;
     }
+#ifdef LINEAR_OUTPUT
+    vec3 surface = radiance;
+#else
+    vec3 surface = u_unlit != 0 ? base : toDisplay(radiance);
+#endif
 
 #ifdef MIRROR_SURFACE
     float weight = u_reflectivity;

@@ -10,18 +10,26 @@ uniform mat3 u_normal_matrix;
 out vec3 v_position;  // mirror-world space
 out vec3 v_normal;
 out vec2 v_uv;
+#ifndef LAYERED
 out float gl_ClipDistance[kMaxClipPlanes];
+#endif
 
 void main() {
     vec4 world = u_model * vec4(a_position, 1.0);
+#ifndef LAYERED
     for (int i = 0; i < kMaxClipPlanes; ++i)
         gl_ClipDistance[i] = i < view_block.counts.y ? dot(view_block.clip_planes[i], world) : 1.0;
+#endif
     vec4 mirrored = view_block.reflection * world;
     v_position = mirrored.xyz;
     // R is orthogonal in its 3x3 part, so it also carries normals.
     v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
     v_uv = a_uv;
+#ifdef LAYERED
+    gl_Position = mirrored;  // the geometry shader projects it onto each cube face
+#else
     gl_Position = view_block.view_projection * mirrored;
+#endif
 #ifdef FAR_DEPTH
     // On the far plane (z = w): resets depth inside a mirror before its reflection is drawn.
     gl_Position.z = gl_Position.w;

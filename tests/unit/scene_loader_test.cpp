@@ -284,13 +284,13 @@ TEST(SceneLoader, UnknownKeysAtEveryLevel) {
                   "objects[0].mirror.reflectance", {"unknown key", "reflectivity"}));
 }
 
-TEST(SceneLoader, EnvironmentMapsAreNotSupportedYet) {
-    EXPECT_TRUE(failsWith(withSection("environment", R"({"cubemap": "sky/"})"),
-                          "environment.cubemap", {"not supported yet"}));
-    EXPECT_TRUE(failsWith(withSection("environment", R"({"equirect": "sky.hdr"})"),
-                          "environment.equirect", {"not supported yet"}));
+TEST(SceneLoader, EnvironmentColorMustBeNonNegative) {
     EXPECT_TRUE(failsWith(withSection("environment", R"({"color": [0, -0.1, 0]})"),
                           "environment.color", {"0 or greater"}));
+    EXPECT_TRUE(failsWith(withSection("environment", R"({"color": [0, 0, 0], "equirect": "a.hdr"})"),
+                          "environment", {"one of"}));
+    EXPECT_TRUE(failsWith(withSection("environment", R"({"cubemap": "sky/"})"), "environment.cubemap",
+                          {"6 image files"}));
 }
 
 TEST(SceneLoader, WrongTypes) {

@@ -22,7 +22,7 @@ TEST(ReflectThrough, VirtualEyeIsTheMirroredEye) {
     auto r = reflectThrough(v, floor, false, 3, kFull, RenderOptions{});
     ASSERT_TRUE(r);
     EXPECT_EQ(r->level, 1);
-    EXPECT_EQ(r->mirror_object, 3);
+    EXPECT_EQ(r->hidden_object, 3);
     EXPECT_NEAR(glm::distance(r->virtual_eye, glm::vec3(0, -2, 5)), 0.0f, 1e-5f);
     EXPECT_NEAR(glm::determinant(r->reflection), -1.0f, 1e-5f);
     ASSERT_EQ(r->mirror_planes.size(), 1u);

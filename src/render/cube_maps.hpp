@@ -1,0 +1,51 @@
+// Cube map resources and the passes that fill them: the environment's radiance cube from its
+// images, GGX prefiltering into a mip chain, and reading faces back.
+#pragma once
+
+#include <array>
+
+#include "gl/objects.hpp"
+#include "render/programs.hpp"
+#include "speculum/image.hpp"
+#include "speculum/scene.hpp"
+
+namespace speculum {
+
+// A cube map texture, `levels` mip levels, with seamless filtering set up.
+gl::Texture makeCubeTexture(int size, int levels, GLenum internal_format);
+
+// Prefiltered levels for a face size: down to 4 texels a side, at most 6 (roughness 0, 0.2, ... 1).
+int prefilteredLevels(int size);
+
+// A radiance cube map and its GGX-prefiltered copy (level i for roughness i / (levels − 1)).
+struct RadianceCube {
+    int size = 0;
+    int levels = 0;
+    gl::Texture radiance;     // RGBA16F, full mip chain (the prefilter samples it)
+    gl::Texture prefiltered;  // RGBA16F, `levels` levels
+    float maxLod() const { return static_cast<float>(levels - 1); }
+};
+
+RadianceCube makeRadianceCube(int size);
+
+// Draws into cube faces with a full-screen triangle; owns the framebuffer and the empty vertex
+// array such draws need.
+class CubePasses {
+public:
+    // The environment's images into `cube.radiance` (level 0); then prefilter().
+    void convert(const Environment& environment, RadianceCube& cube, Programs& programs);
+    // Rebuilds the radiance mip chain and every prefiltered level from radiance level 0.
+    void prefilter(RadianceCube& cube, Programs& programs, int samples);
+    // Level 0 of a cube's six faces as display images (row 0 is texel row t = 0).
+    std::array<Image, 6> readFaces(const gl::Texture& cube, int size) const;
+    void bindEmptyVertexArray();
+
+private:
+    gl::Framebuffer framebuffer_;
+    gl::VertexArray empty_;
+};
+
+// The face size chosen for an environment's radiance cube.
+int environmentCubeSize(const Environment& environment);
+
+}  // namespace speculum

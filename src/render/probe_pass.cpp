@@ -1,0 +1,164 @@
+// Probe capture: six passes (each a full view: planar mirrors are reflected in it) or one
+// layered pass (a geometry shader picks gl_Layer; mirrors are drawn as their base surfaces, since
+// their stencil passes are per face).
+#include "render/probe_pass.hpp"
+
+#include <string>
+
+#include "gl/state.hpp"
+#include "shaders/common.glsl"
+#include "speculum/error.hpp"
+
+namespace speculum {
+
+unsigned facesToUpdate(ProbeState& state, ProbeUpdate update) {
+    if (!state.valid) return 0x3F;  // every mode renders all six faces the first time
+    switch (update) {
+        case ProbeUpdate::EveryFrame: return 0x3F;
+        case ProbeUpdate::Once: return 0;
+        case ProbeUpdate::RoundRobin: {
+            const int face = state.next_face;
+            state.next_face = (state.next_face + 1) % 6;
+            return 1u << face;
+        }
+    }
+    return 0;
+}
+
+void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {
+    std::vector<ProbeState> next;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& o = scene.objects[i];
+        if (!o.probe) continue;
+        ProbeState* existing = nullptr;
+        for (ProbeState& s : states)
+            if (s.object == static_cast<int>(i) && s.resolution == o.probe->resolution) existing = &s;
+        if (existing) {
+            next.push_back(std::move(*existing));
+            continue;
+        }
+        ProbeState s;
+        s.object = static_cast<int>(i);
+        s.resolution = o.probe->resolution;
+        s.cube = makeRadianceCube(s.resolution);
+        s.depth = gl::Renderbuffer::create();
+        glNamedRenderbufferStorage(s.depth.id(), GL_DEPTH24_STENCIL8, s.resolution, s.resolution);
+        s.framebuffer = gl::Framebuffer::create();
+        next.push_back(std::move(s));
+    }
+    states = std::move(next);
+}
+
+namespace {
+
+void checkComplete(GLuint fbo, const Object& object) {
+    const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
+    if (status != GL_FRAMEBUFFER_COMPLETE)
+        throw Error("", object.name + ".probe", "the probe's framebuffer is incomplete (status " +
+                                                    std::to_string(status) + ")");
+}
+
+void clearFace(glm::vec3 radiance) {
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glStencilMask(0xFF);
+    glClearColor(radiance.r, radiance.g, radiance.b, 1.0f);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
+void captureSixPass(const ProbeCaptureInput& in) {
+    const Object& object = in.ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
+    const GLuint fbo = in.state.framebuffer.id();
+    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, in.state.depth.id());
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, in.state.resolution, in.state.resolution);
+    for (int face = 0; face < 6; ++face) {
+        if (!(in.faces & (1u << face))) continue;
+        glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0, face);
+        checkComplete(fbo, object);
+        clearFace(in.clear_radiance);
+        View v = cubeFaceView(in.centre, face, in.state.resolution, in.probe.near, in.probe.far);
+        v.hidden_object = in.state.object;  // a probe never sees its own object
+        in.draw_view(v);
+    }
+}
+
+void captureLayered(const ProbeCaptureInput& in) {
+    const DrawContext& ctx = in.ctx;
+    const Object& probe_object = ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
+    if (!in.state.depth_cube) in.state.depth_cube = makeCubeTexture(in.state.resolution, 1, GL_DEPTH24_STENCIL8);
+    const GLuint fbo = in.state.framebuffer.id();
+    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0);
+    glNamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, in.state.depth_cube.id(), 0);
+    checkComplete(fbo, probe_object);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, in.state.resolution, in.state.resolution);
+    clearFace(in.clear_radiance);
+
+    View faces[6];
+    glm::mat4 face_view_projection[6], face_sky_from_clip[6];
+    for (int f = 0; f < 6; ++f) {
+        faces[f] = cubeFaceView(in.centre, f, in.state.resolution, in.probe.near, in.probe.far);
+        face_view_projection[f] = faces[f].worldToClip();
+        face_sky_from_clip[f] = glm::inverse(faces[f].projection * glm::mat4(glm::mat3(faces[f].view)));
+    }
+    gl::apply(gl::PipelineState{});
+    ctx.uniforms.bind(faces[0], ctx.scene, ctx.options);  // eye and lights; each face's matrix below
+    const gl::Program& program = ctx.programs.get(ProgramId::SurfaceLayered);
+    program.use();
+    glProgramUniformMatrix4fv(program.id(), program.location("u_face_view_projection[0]"), 6, GL_FALSE,
+                              &face_view_projection[0][0][0]);
+    for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
+        if (static_cast<int>(i) == in.state.object) continue;
+        const Object& object = ctx.scene.objects[i];
+        // Only the faces whose frustum may see the object.
+        int mask = 0;
+        for (int f = 0; f < 6; ++f)
+            if (in.faces & (1u << f) &&
+                (!ctx.options.cull || boxMayBeVisible(ctx.scene.objectBounds(object), object.modelMatrix(),
+                                                      faces[f].cull_planes.data(), 6)))
+                mask |= 1 << f;
+        if (!mask) {
+            ctx.stats.culled_objects += 1;
+            continue;
+        }
+        program.set("u_face_mask", mask);
+        const bool both_sides = object.mirror.has_value() ||
+                                (!object.parts.empty() && object.parts.front().material.double_sided);
+        both_sides ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
+        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true);
+    }
+    if (ctx.sky_cube) {
+        gl::PipelineState sky;
+        sky.depth_func = GL_LEQUAL;
+        sky.depth_write = false;
+        sky.cull_back_faces = false;
+        gl::apply(sky);
+        const gl::Program& sky_program = ctx.programs.get(ProgramId::SkyboxLayered);
+        sky_program.use();
+        glProgramUniformMatrix4fv(sky_program.id(), sky_program.location("u_face_sky_from_clip[0]"), 6, GL_FALSE,
+                                  &face_sky_from_clip[0][0][0]);
+        glBindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
+        glBindVertexArray(ctx.empty_vertex_array);
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+    }
+}
+
+}  // namespace
+
+void runProbeCapture(const ProbeCaptureInput& in) {
+    if (!in.faces) return;
+    if (in.ctx.options.probe_mode == ProbeMode::Layered && in.faces == 0x3F) {
+        captureLayered(in);
+    } else {
+        // A single face (round robin) is one pass either way.
+        captureSixPass(in);
+    }
+    in.state.valid = true;
+    in.state.updates += 1;
+}
+
+}  // namespace speculum

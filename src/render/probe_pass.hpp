@@ -1,0 +1,46 @@
+// Dynamic reflection probes: the scene rendered from an object's centre into a cube map through
+// a framebuffer object, one pass per face or one layered pass for all six, then prefiltered.
+#pragma once
+
+#include <functional>
+#include <vector>
+
+#include "render/cube_maps.hpp"
+#include "render/draw_context.hpp"
+
+namespace speculum {
+
+struct ProbeState {
+    int object = -1;
+    int resolution = 0;
+    RadianceCube cube;
+    gl::Renderbuffer depth;   // six-pass: one face's depth and stencil (planar mirrors need it)
+    gl::Texture depth_cube;   // layered: depth for all six faces
+    gl::Framebuffer framebuffer;
+    bool valid = false;       // rendered at least once
+    int next_face = 0;        // round robin
+    int updates = 0;          // frames in which any face was rendered
+};
+
+// Which faces to render this frame (bit i: face i), and advances the round robin.
+unsigned facesToUpdate(ProbeState& state, ProbeUpdate update);
+
+// Keeps one state per object with a probe, in scene order; recreates it when its resolution
+// changes.
+void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene);
+
+struct ProbeCaptureInput {
+    const DrawContext& ctx;          // with Output::Linear
+    ProbeState& state;
+    const Probe& probe;
+    glm::vec3 centre;
+    unsigned faces;
+    glm::vec3 clear_radiance;        // a colour environment's radiance (the background)
+    // Six-pass: draws everything one face sees, planar mirrors included (the renderer's view
+    // recursion).
+    std::function<void(const View&)> draw_view;
+};
+
+void runProbeCapture(const ProbeCaptureInput& in);
+
+}  // namespace speculum

@@ -1,0 +1,48 @@
+// Program variants: the same files with different #defines.
+#include "render/programs.hpp"
+
+namespace speculum {
+
+namespace {
+
+gl::Program build(ProgramId id) {
+    using gl::ShaderSource;
+    const ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
+    const ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
+    const ShaderSource depth_frag{GL_FRAGMENT_SHADER, "shaders/depth.frag"};
+    const ShaderSource layered_geom{GL_GEOMETRY_SHADER, "shaders/mesh_layered.geom"};
+    const ShaderSource fullscreen{GL_VERTEX_SHADER, "shaders/fullscreen.vert"};
+    const ShaderSource skybox_frag{GL_FRAGMENT_SHADER, "shaders/skybox.frag"};
+    const ShaderSource skybox_geom{GL_GEOMETRY_SHADER, "shaders/skybox_layered.geom"};
+    switch (id) {
+        case ProgramId::Surface: return gl::Program({mesh_vert, mesh_frag});
+        case ProgramId::SurfaceLinear: return gl::Program({mesh_vert, mesh_frag}, {"LINEAR_OUTPUT"});
+        case ProgramId::SurfaceLayered:
+            return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"LINEAR_OUTPUT", "LAYERED"});
+        case ProgramId::MirrorSurface: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE"});
+        case ProgramId::MirrorSurfaceLinear:
+            return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE", "LINEAR_OUTPUT"});
+        case ProgramId::DepthOnly: return gl::Program({mesh_vert, depth_frag});
+        case ProgramId::DepthFar: return gl::Program({mesh_vert, depth_frag}, {"FAR_DEPTH"});
+        case ProgramId::Skybox: return gl::Program({fullscreen, skybox_frag});
+        case ProgramId::SkyboxLinear: return gl::Program({fullscreen, skybox_frag}, {"LINEAR_OUTPUT"});
+        case ProgramId::SkyboxLayered:
+            return gl::Program({fullscreen, skybox_geom, skybox_frag}, {"LINEAR_OUTPUT", "LAYERED"});
+        case ProgramId::CubeConvert:
+            return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}});
+        case ProgramId::Prefilter:
+            return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}});
+        case ProgramId::Count: break;
+    }
+    return {};
+}
+
+}  // namespace
+
+const gl::Program& Programs::get(ProgramId id) {
+    auto& slot = programs_.at(static_cast<std::size_t>(id));
+    if (!slot) slot.emplace(build(id));
+    return *slot;
+}
+
+}  // namespace speculum

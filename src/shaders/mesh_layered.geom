@@ -1,0 +1,27 @@
+// Single-pass cube map capture: each triangle is sent to every face whose frustum may see its
+// object (u_face_mask), gl_Layer selecting the face.
+layout(triangles, invocations = 6) in;
+layout(triangle_strip, max_vertices = 3) out;
+
+uniform mat4 u_face_view_projection[6];
+uniform int u_face_mask;
+
+in vec3 v_position[];
+in vec3 v_normal[];
+in vec2 v_uv[];
+out vec3 g_position;
+out vec3 g_normal;
+out vec2 g_uv;
+
+void main() {
+    if ((u_face_mask & (1 << gl_InvocationID)) == 0) return;
+    for (int i = 0; i < 3; ++i) {
+        gl_Layer = gl_InvocationID;
+        gl_Position = u_face_view_projection[gl_InvocationID] * gl_in[i].gl_Position;
+        g_position = v_position[i];
+        g_normal = v_normal[i];
+        g_uv = v_uv[i];
+        EmitVertex();
+    }
+    EndPrimitive();
+}
