@@ -10,6 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "speculum/speculum.hpp"
+#ifdef SPECULUM_HAVE_VIEWER
+#include "viewer/viewer.hpp"
+#endif
 
 namespace speculum::cli {
 
@@ -116,6 +119,28 @@ int runBench(const BenchArgs& args) {
     out["renderer"] = context.renderer();
     std::cout << out.dump(2) << std::endl;
     return 0;
+}
+
+int runView(const ViewArgs& args) {
+    const auto [width, height] = parseSize(args.size);
+    if (args.frames < 1) throw Error("--frames", "", "must be at least 1");
+#ifdef SPECULUM_HAVE_VIEWER
+    viewer::ViewOptions options;
+    options.scene_file = args.scene_file;
+    options.overrides = args.overrides;
+    options.width = width;
+    options.height = height;
+    options.script = args.script;
+    options.screenshot = args.screenshot;
+    options.frames = args.frames;
+    options.vsync = !args.no_vsync;
+    return viewer::runViewer(options);
+#else
+    (void)width;
+    (void)height;
+    throw Error("", "", "this speculum was built without the viewer (SPECULUM_BUILD_VIEWER=OFF); "
+                        "use `speculum render` to render headless");
+#endif
 }
 
 }  // namespace speculum::cli

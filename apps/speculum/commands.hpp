@@ -22,8 +22,17 @@ struct BenchArgs : SceneArgs {
     int warmup = 3;
 };
 
+struct ViewArgs : SceneArgs {
+    std::string script;      // event script file (docs/viewer.md)
+    std::string screenshot;  // write the 3D view after `frames` frames, then exit
+    int frames = 3;
+    bool no_vsync = false;
+};
+
 int runRender(const RenderArgs& args);
 int runBench(const BenchArgs& args);
+// The windowed viewer (apps/speculum/viewer/); says so and fails when built without it.
+int runView(const ViewArgs& args);
 
 // "1280x720" → {1280, 720}; throws speculum::Error("--size", ...) for anything else or for an
 // absurd size.

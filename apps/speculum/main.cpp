@@ -30,6 +30,18 @@ int main(int argc, char** argv) {
     bench_cmd->add_option("--set", bench.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
         ->allow_extra_args(false);
 
+    ViewArgs view;
+    view.size = "1280x720";
+    CLI::App* view_cmd = app.add_subcommand("view", "Open a window on a scene: orbit, fly, flip the switches live");
+    view_cmd->add_option("scene", view.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    view_cmd->add_option("--size", view.size, "Window size WIDTHxHEIGHT")->capture_default_str();
+    view_cmd->add_option("--set", view.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
+        ->allow_extra_args(false);
+    view_cmd->add_option("--script", view.script, "Event script to run (see docs/viewer.md); exits at its end");
+    view_cmd->add_option("--screenshot", view.screenshot, "Write the 3D view (no panel) to a PNG after --frames, then exit");
+    view_cmd->add_option("--frames", view.frames, "Frames to render before --screenshot")->capture_default_str();
+    view_cmd->add_flag("--no-vsync", view.no_vsync, "Render as fast as possible");
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -39,6 +51,7 @@ int main(int argc, char** argv) {
     try {
         if (*render_cmd) return runRender(render);
         if (*bench_cmd) return runBench(bench);
+        if (*view_cmd) return runView(view);
     } catch (const speculum::Error& e) {
         std::fprintf(stderr, "speculum: error: %s\n", e.what());
         return 1;

@@ -1,0 +1,244 @@
+// The Dear ImGui panel.
+#include "viewer/panel.hpp"
+
+#include <algorithm>
+#include <cstdio>
+
+#include <imgui.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include "speculum/error.hpp"
+#include "viewer/settings.hpp"
+#include "viewer/window.hpp"
+
+namespace speculum::viewer {
+
+namespace {
+
+constexpr std::size_t kHistory = 240;
+
+// Draws the widget for one setting over a copy of its value; true when the user changed it.
+bool widget(const Setting& s) {
+    const char* label = s.label.c_str();
+    if (auto* b = std::get_if<bool*>(&s.value)) return ImGui::Checkbox(label, *b);
+    if (auto* i = std::get_if<int*>(&s.value)) {
+        if (s.key == "render.msaa") {
+            static const int samples[] = {1, 2, 4, 8};
+            static const char* names[] = {"off", "2x", "4x", "8x"};
+            int current = 0;
+            for (int k = 0; k < 4; ++k)
+                if (samples[k] == **i) current = k;
+            if (!ImGui::Combo(label, &current, names, 4)) return false;
+            **i = samples[current];
+            return true;
+        }
+        return ImGui::SliderInt(label, *i, int(s.min), int(s.max));
+    }
+    if (auto* f = std::get_if<float*>(&s.value)) {
+        if (s.widget == Widget::Slider) return ImGui::SliderFloat(label, *f, s.min, s.max);
+        return ImGui::DragFloat(label, *f, 0.01f, s.min, s.max);
+    }
+    if (auto* v = std::get_if<glm::vec3*>(&s.value)) {
+        if (s.widget == Widget::Color) return ImGui::ColorEdit3(label, &(*v)->x);
+        const float speed = s.key.ends_with(".rotate") ? 0.5f : 0.01f;
+        return ImGui::DragFloat3(label, &(*v)->x, speed, s.min, s.max, "%.3f");
+    }
+    auto* m = std::get_if<ClipMode*>(&s.value);
+    int current = **m == ClipMode::Oblique ? 1 : 0;
+    static const char* modes[] = {"clip distance", "oblique near plane"};
+    if (!ImGui::Combo(label, &current, modes, 2)) return false;
+    **m = current == 1 ? ClipMode::Oblique : ClipMode::ClipDistance;
+    return true;
+}
+
+}  // namespace
+
+Panel::Panel(Window& window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini left in the working directory
+    ImGui::StyleColorsDark();
+    ImGui::GetStyle().Alpha = 0.95f;
+    ImGui_ImplGlfw_InitForOpenGL(window.handle(), /* install_callbacks= */ true);
+    ImGui_ImplOpenGL3_Init("#version 450 core");
+}
+
+Panel::~Panel() {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+}
+
+bool Panel::wantsMouse() const { return ImGui::GetIO().WantCaptureMouse; }
+bool Panel::wantsKeyboard() const { return ImGui::GetIO().WantCaptureKeyboard; }
+
+void Panel::recordFrame(double frame_ms, const FrameStats& stats) {
+    frame_ms_.push_back(float(frame_ms));
+    if (frame_ms_.size() > kHistory) frame_ms_.pop_front();
+    stats_ = stats;
+    for (const PassTime& p : stats.pass_times) {
+        auto it = std::find_if(pass_avg_.begin(), pass_avg_.end(), [&](const auto& a) { return a.first == p.name; });
+        if (it == pass_avg_.end()) pass_avg_.emplace_back(p.name, p.ms);
+        else it->second = 0.9 * it->second + 0.1 * p.ms;
+    }
+}
+
+void Panel::edit(Session& session, const std::string& key, const nlohmann::json& value) {
+    try {
+        session.set(key, value);
+        edit_error_.clear();
+    } catch (const Error& e) {
+        edit_error_ = e.what();
+    }
+}
+
+PanelRequests Panel::draw(Session& session, const std::string& renderer_name, const std::string& status,
+                          bool visible) {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    PanelRequests requests;
+
+    // A load error shows even with the panel hidden: the scene on screen is the previous one.
+    if (!session.loadError().empty()) {
+        const ImGuiViewport* vp = ImGui::GetMainViewport();
+        ImGui::SetNextWindowPos(ImVec2(vp->Size.x * 0.5f, vp->Size.y - 10.0f), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+        ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(vp->Size.x - 20.0f, vp->Size.y * 0.5f));
+        ImGui::Begin("Scene error", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse);
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.45f, 0.4f, 1.0f));
+        ImGui::PushTextWrapPos(vp->Size.x - 40.0f);
+        ImGui::TextUnformatted(session.loadError().c_str());
+        ImGui::PopTextWrapPos();
+        ImGui::PopStyleColor();
+        ImGui::TextDisabled("Showing the last scene that loaded. Fix the file and it reloads.");
+        ImGui::End();
+    }
+
+    if (visible) {
+        ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+        ImGui::SetNextWindowSize(ImVec2(360, ImGui::GetMainViewport()->Size.y - 16.0f), ImGuiCond_FirstUseEver);
+        ImGui::Begin("Speculum");
+        const float fps = frame_ms_.empty() || frame_ms_.back() <= 0.0f ? 0.0f : 1000.0f / frame_ms_.back();
+        ImGui::Text("%.1f fps  %.2f ms", double(fps), frame_ms_.empty() ? 0.0 : double(frame_ms_.back()));
+        ImGui::TextDisabled("%s", renderer_name.c_str());
+        if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) drawTiming(requests);
+        if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) drawRender(session);
+        if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) drawObjects(session, requests);
+        if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) drawCamera(session, requests);
+        if (ImGui::CollapsingHeader("Files")) drawFiles(session, requests);
+        if (!edit_error_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", edit_error_.c_str());
+        if (!status.empty()) ImGui::TextDisabled("%s", status.c_str());
+        ImGui::End();
+    }
+    ImGui::Render();
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    return requests;
+}
+
+void Panel::drawRender(Session& session) {
+    RenderOptions copy = session.scene().render;
+    for (const Setting& s : renderSettings(copy))
+        if (widget(s)) edit(session, s.key, settingValue(s));
+}
+
+void Panel::drawObjects(Session& session, PanelRequests& requests) {
+    const Scene& scene = session.scene();
+    if (ImGui::BeginListBox("##objects", ImVec2(-1, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& o = scene.objects[i];
+            const std::string label = o.name + (o.mirror ? "  [mirror]" : "");
+            if (ImGui::Selectable(label.c_str(), session.selected() == int(i)))
+                session.select(session.selected() == int(i) ? -1 : int(i));
+        }
+        ImGui::EndListBox();
+    }
+    const Object* selected = session.selectedObject();
+    if (!selected) {
+        ImGui::TextDisabled("Click an object or pick it above.");
+        return;
+    }
+    const std::string prefix = "objects." + selected->name;
+    Object copy = *selected;
+    ImGui::PushID(selected->name.c_str());
+    for (const Setting& s : transformSettings(copy.transform, prefix + ".transform"))
+        if (widget(s)) edit(session, s.key, settingValue(s));
+    if (copy.mirror) {
+        ImGui::Separator();
+        ImGui::TextUnformatted("mirror");
+        for (const Setting& s : mirrorSettings(*copy.mirror, prefix + ".mirror"))
+            if (widget(s)) edit(session, s.key, settingValue(s));
+        const Plane p = selected->worldMirrorPlane();
+        ImGui::TextDisabled("plane: n = (%.3f, %.3f, %.3f), d = %.3f", double(p.normal.x), double(p.normal.y),
+                            double(p.normal.z), double(p.equation().w));
+    }
+    ImGui::PopID();
+    if (ImGui::Button("Frame (F)")) requests.frame_selected = true;
+}
+
+void Panel::drawCamera(Session& session, PanelRequests& requests) {
+    CameraController& controller = session.camera();
+    bool fly = controller.flyMode();
+    if (ImGui::Checkbox("fly mode (Tab)", &fly)) controller.setFlyMode(fly);
+    ImGui::SameLine();
+    if (ImGui::Button("Reset (R)")) requests.reset_camera = true;
+    Camera copy = controller.camera();
+    for (const Setting& s : cameraSettings(copy))
+        if (widget(s)) edit(session, s.key, settingValue(s));
+    const std::string snippet = cameraJson(controller.camera());
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("%s", snippet.c_str());
+    ImGui::PopTextWrapPos();
+    if (ImGui::Button("Copy camera JSON")) ImGui::SetClipboardText(snippet.c_str());
+}
+
+void Panel::drawTiming(PanelRequests& requests) {
+    std::vector<float> samples(frame_ms_.begin(), frame_ms_.end());
+    float top = 1.0f;
+    for (float s : samples) top = std::max(top, s);
+    char overlay[64];
+    std::snprintf(overlay, sizeof overlay, "frame ms (max %.1f)", double(top));
+    // ImGui's plot needs two samples (with fewer, 1.86 divides by zero).
+    if (samples.size() >= 2)
+        ImGui::PlotLines("##frame", samples.data(), int(samples.size()), 0, overlay, 0.0f, top * 1.1f,
+                         ImVec2(ImGui::GetContentRegionAvail().x, 60));
+    else
+        ImGui::Dummy(ImVec2(1, 60));
+    if (ImGui::Checkbox("time passes", &time_passes)) requests.timer_changed = true;
+    if (time_passes && ImGui::BeginTable("passes", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+        ImGui::TableSetupColumn("pass");
+        ImGui::TableSetupColumn("ms");
+        ImGui::TableSetupColumn("avg");
+        ImGui::TableHeadersRow();
+        for (const PassTime& p : stats_.pass_times) {
+            double avg = p.ms;
+            for (const auto& a : pass_avg_)
+                if (a.first == p.name) avg = a.second;
+            ImGui::TableNextRow();
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(p.name.c_str());
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", p.ms);
+            ImGui::TableNextColumn();
+            ImGui::Text("%.3f", avg);
+        }
+        ImGui::EndTable();
+    }
+    ImGui::Text("passes %d   draw calls %d", stats_.passes, stats_.draw_calls);
+    ImGui::Text("triangles %lld   culled %d   mirrors %d", stats_.triangles, stats_.culled_objects, stats_.mirrors_drawn);
+    if (ImGui::Button("Screenshot (P)")) requests.screenshot = true;
+}
+
+void Panel::drawFiles(Session& session, PanelRequests& requests) {
+    if (session.sceneFile().empty()) {
+        ImGui::TextDisabled("built-in default scene (not watched)");
+    } else {
+        for (const std::string& f : session.watcher().files()) ImGui::TextUnformatted(f.c_str());
+        if (ImGui::Button("Reload (F5)")) requests.reload = true;
+        ImGui::SameLine();
+        ImGui::TextDisabled("reloads: %d", session.reloadAttempts());
+    }
+    ImGui::TextDisabled("Drop a .glb, .gltf or .obj on the window to add it.");
+}
+
+}  // namespace speculum::viewer

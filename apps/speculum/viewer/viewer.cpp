@@ -1,0 +1,348 @@
+// The viewer's loop and the event script runner.
+#include "viewer/viewer.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+
+#include "speculum/speculum.hpp"
+#include "viewer/controls.hpp"
+#include "viewer/panel.hpp"
+#include "viewer/script.hpp"
+#include "viewer/session.hpp"
+#include "viewer/settings.hpp"
+#include "viewer/window.hpp"
+
+namespace speculum::viewer {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+class Viewer final : public ControlActions, public WindowEvents {
+public:
+    explicit Viewer(const ViewOptions& options)
+        : session_(options.scene_file, options.overrides),  // the scene loads before a window opens
+          window_("speculum view — " + (options.scene_file.empty() ? std::string("default scene") : options.scene_file),
+                  options.width, options.height, options.vsync && options.script.empty() && options.screenshot.empty()),
+          renderer_(std::make_unique<Renderer>()),
+          panel_(std::make_unique<Panel>(window_)),
+          controls_(session_.camera(), *this),
+          renderer_name_(currentRendererName()),
+          software_(currentRendererIsSoftware()) {
+        window_.setEvents(this);
+        applyTimer();
+        if (!options.script.empty()) {
+            script_source_ = options.script;
+            script_ = loadScript(options.script);
+        }
+        if (!options.screenshot.empty()) {
+            if (script_source_.empty()) script_source_ = "--screenshot";
+            const int line = script_.empty() ? 0 : script_.back().line;
+            script_.push_back({"frames", {std::to_string(options.frames)}, line + 1});
+            script_.push_back({"screenshot", {options.screenshot}, line + 1});
+        }
+        scripted_ = !script_source_.empty();
+        std::fprintf(stdout, "speculum view: %s on %s\n",
+                     options.scene_file.empty() ? "default scene" : options.scene_file.c_str(), renderer_name_.c_str());
+        std::fflush(stdout);
+    }
+
+    ~Viewer() override {
+        window_.setEvents(nullptr);
+        panel_.reset();     // ImGui's GL objects, then the renderer's, while the context lives
+        renderer_.reset();
+    }
+
+    int run() {
+        auto last = Clock::now();
+        while (!window_.shouldClose() && !quit_) {
+            const auto start = Clock::now();
+            window_.pollEvents();
+            // Scripted runs advance a fixed 1/60 s a frame, so that they do not depend on speed.
+            const float dt = scripted_ ? 1.0f / 60.0f : std::chrono::duration<float>(start - last).count();
+            last = start;
+            if (scripted_ && !stepScript()) break;
+            controls_.update(dt);
+            session_.pollFiles(start);
+            uploadIfNeeded();
+
+            const glm::ivec2 fb = window_.framebufferSize();
+            if (fb.x <= 0 || fb.y <= 0) continue;  // minimised
+            const FrameStats stats = renderer_->renderToFramebuffer(session_.scene(), 0, fb.x, fb.y);
+            window_.bindDefaultFramebuffer();
+            const PanelRequests requests = panel_->draw(session_, renderer_name_, status_, show_ui_);
+            if (!window_screenshot_.empty()) {
+                writePng(window_.readBackBuffer(), window_screenshot_);
+                report("wrote " + window_screenshot_ + " (window with the panel)");
+                window_screenshot_.clear();
+            }
+            window_.swapBuffers();
+            handle(requests);
+            panel_->recordFrame(std::chrono::duration<double, std::milli>(Clock::now() - start).count(), stats);
+            ++frame_;
+        }
+        return 0;
+    }
+
+    // ControlActions.
+    void frameSelected() override { session_.frameSelected(); }
+    void pick(glm::vec2 pixel) override {
+        const glm::ivec2 fb = window_.framebufferSize();
+        session_.pick(pixel, fb.x, fb.y);
+    }
+    void toggleUi() override { show_ui_ = !show_ui_; }
+    void screenshot() override {
+        std::string path;
+        for (int n = 1; path.empty() || fs::exists(path); ++n) {
+            char name[64];
+            std::snprintf(name, sizeof name, "speculum-view-%03d.png", n);
+            path = name;
+        }
+        writeViewScreenshot(path);
+    }
+    void reload() override { session_.reload(); }
+    void quit() override { quit_ = true; }
+
+    // WindowEvents: what the panel does not take goes to the controls. Releases always do, so
+    // that a drag ending over the panel ends.
+    void onMouseButton(MouseButton button, bool down, glm::vec2 pixel) override {
+        if (down && panel_->wantsMouse()) return;
+        controls_.mouseButton(button, down, pixel);
+    }
+    void onCursor(glm::vec2 pixel) override { controls_.cursorMoved(pixel, float(window_.framebufferSize().y)); }
+    void onScroll(float notches) override {
+        if (!panel_->wantsMouse()) controls_.scroll(notches);
+    }
+    void onKey(Key key, bool down) override {
+        if (down && panel_->wantsKeyboard()) return;
+        controls_.key(key, down);
+    }
+    void onDrop(const std::vector<std::string>& paths) override {
+        for (const std::string& path : paths) {
+            try {
+                session_.addModel(path);
+            } catch (const Error& e) {
+                report(std::string("cannot add the dropped file: ") + e.what());
+            }
+        }
+    }
+
+private:
+    void applyTimer() {
+        renderer_->setTimer(!panel_->time_passes ? TimerKind::None : software_ ? TimerKind::Wall : TimerKind::Gpu);
+    }
+
+    void uploadIfNeeded() {
+        if (session_.takeUploadRequest()) renderer_->upload(session_.scene());
+    }
+
+    void handle(const PanelRequests& r) {
+        if (r.screenshot) screenshot();
+        if (r.reload) session_.reload();
+        if (r.reset_camera) session_.camera().reset();
+        if (r.frame_selected) session_.frameSelected();
+        if (r.timer_changed) applyTimer();
+    }
+
+    void report(const std::string& message) {
+        status_ = message;
+        std::fprintf(stdout, "speculum view: %s\n", message.c_str());
+        std::fflush(stdout);
+    }
+
+    // The 3D view alone, as `speculum render` would write it: render() into the renderer's own
+    // target, read back resolved.
+    void writeViewScreenshot(const std::string& path) {
+        uploadIfNeeded();
+        const glm::ivec2 fb = window_.framebufferSize();
+        renderer_->render(session_.scene(), fb.x, fb.y);
+        writePng(renderer_->readImage(), path);
+        report("wrote " + path + " (" + std::to_string(fb.x) + "x" + std::to_string(fb.y) + ", 3D view)");
+    }
+
+    // Script: runs commands until one waits for frames. False when the script has ended.
+    bool stepScript();
+    bool runCommand(const ScriptCommand& c);  // true: continue with the next line this frame
+    [[noreturn]] void scriptFail(const ScriptCommand& c, const std::string& reason) const {
+        throw Error(script_source_, "line " + std::to_string(c.line), c.name + ": " + reason);
+    }
+    glm::vec2 viewCentre() const { return glm::vec2(window_.framebufferSize()) * 0.5f; }
+
+    Session session_;
+    Window window_;
+    std::unique_ptr<Renderer> renderer_;
+    std::unique_ptr<Panel> panel_;
+    Controls controls_;
+    std::string renderer_name_;
+    bool software_ = false;
+    bool show_ui_ = true;
+    bool quit_ = false;
+    std::string status_;
+    std::string window_screenshot_;  // written after this frame's panel
+    long long frame_ = 0;
+
+    // Script state.
+    std::string script_source_;
+    std::vector<ScriptCommand> script_;
+    bool scripted_ = false;
+    std::size_t next_ = 0;
+    int wait_frames_ = 0;
+    std::optional<Key> held_key_;
+    std::optional<Clock::time_point> reload_deadline_;
+    int reload_baseline_ = 0;
+};
+
+bool Viewer::stepScript() {
+    if (wait_frames_ > 0) {
+        if (--wait_frames_ > 0) return true;
+        if (held_key_) controls_.key(*std::exchange(held_key_, std::nullopt), /* down= */ false);
+    }
+    if (reload_deadline_) {
+        if (session_.reloadAttempts() > reload_baseline_) {
+            reload_deadline_.reset();
+        } else {
+            if (Clock::now() > *reload_deadline_) scriptFail(script_[next_ - 1], "no reload happened in time");
+            return true;
+        }
+    }
+    while (next_ < script_.size()) {
+        const ScriptCommand& c = script_[next_++];
+        if (!runCommand(c)) return !quit_;
+    }
+    return false;
+}
+
+bool Viewer::runCommand(const ScriptCommand& c) {
+    const auto num = [&](std::size_t i) { return scriptFloat(c, i, script_source_); };
+    const float height = float(window_.framebufferSize().y);
+    if (c.name == "frames") {
+        wait_frames_ = scriptInt(c, 0, script_source_);
+        return wait_frames_ == 0;
+    }
+    if (c.name == "orbit" || c.name == "look" || c.name == "pan") {
+        // A drag from the view's centre, through the same controls as the mouse.
+        const MouseButton button = c.name == "pan" ? MouseButton::Right : MouseButton::Left;
+        const glm::vec2 from = viewCentre(), to = from + glm::vec2(num(0), num(1));
+        controls_.mouseButton(button, true, from);
+        controls_.cursorMoved(to, height);
+        controls_.mouseButton(button, false, to);
+        return true;
+    }
+    if (c.name == "zoom") {
+        controls_.scroll(num(0));
+        return true;
+    }
+    if (c.name == "key" || c.name == "hold") {
+        const Key key = keyFromName(c.args[0]);
+        if (key == Key::Unknown) scriptFail(c, "unknown key \"" + c.args[0] + "\"");
+        controls_.key(key, true);
+        if (c.name == "key") {
+            controls_.key(key, false);
+            return true;
+        }
+        held_key_ = key;
+        wait_frames_ = scriptInt(c, 1, script_source_);
+        return wait_frames_ == 0;
+    }
+    if (c.name == "click") {
+        const glm::vec2 at(num(0), num(1));
+        controls_.mouseButton(MouseButton::Left, true, at);
+        controls_.mouseButton(MouseButton::Left, false, at);
+        return true;
+    }
+    if (c.name == "select") {
+        try {
+            session_.select(c.args[0]);
+        } catch (const Error& e) {
+            scriptFail(c, e.what());
+        }
+        return true;
+    }
+    if (c.name == "set") {
+        // "set KEY VALUE" or "set KEY=VALUE"; VALUE is JSON, or a bare word taken as a string.
+        const std::string& text = c.args.empty() ? std::string() : c.args[0];
+        const std::size_t split = text.find_first_of(" \t=");
+        if (split == std::string::npos) scriptFail(c, "expected KEY VALUE");
+        const std::string key = text.substr(0, split);
+        const std::string raw = text.substr(text.find_first_not_of(" \t=", split));
+        nlohmann::json value = nlohmann::json::parse(raw, nullptr, /* allow_exceptions= */ false);
+        if (value.is_discarded()) value = raw;
+        try {
+            session_.set(key, value);
+        } catch (const Error& e) {
+            scriptFail(c, e.what());
+        }
+        return true;
+    }
+    if (c.name == "drop") {
+        onDrop({c.args[0]});
+        return true;
+    }
+    if (c.name == "screenshot") {
+        writeViewScreenshot(c.args[0]);
+        return true;
+    }
+    if (c.name == "window-screenshot") {
+        window_screenshot_ = c.args[0];  // after this frame's panel; the next line waits for it
+        wait_frames_ = 1;
+        return false;
+    }
+    if (c.name == "camera-json") {
+        std::ofstream out(c.args[0]);
+        out << "{" << cameraJson(session_.camera().camera()) << "}\n";
+        if (!out) scriptFail(c, "cannot write " + c.args[0]);
+        return true;
+    }
+    if (c.name == "touch") {
+        std::error_code ec;
+        fs::last_write_time(c.args[0], fs::file_time_type::clock::now(), ec);
+        if (ec) scriptFail(c, "cannot touch " + c.args[0] + ": " + ec.message());
+        return true;
+    }
+    if (c.name == "signal") {
+        std::ofstream out(c.args[0]);
+        if (!out) scriptFail(c, "cannot write " + c.args[0]);
+        return true;
+    }
+    if (c.name == "wait-reload") {
+        const float seconds = c.args.empty() ? 30.0f : num(0);
+        reload_baseline_ = session_.reloadAttempts();
+        reload_deadline_ = Clock::now() + std::chrono::milliseconds(int(seconds * 1000.0f));
+        return false;
+    }
+    if (c.name == "expect-error") {
+        if (session_.loadError().empty()) scriptFail(c, "the scene loaded without an error");
+        if (!c.args.empty() && session_.loadError().find(c.args[0]) == std::string::npos)
+            scriptFail(c, "the error does not mention \"" + c.args[0] + "\": " + session_.loadError());
+        std::fprintf(stdout, "speculum view: expected error shown: %s\n", session_.loadError().c_str());
+        return true;
+    }
+    if (c.name == "expect-ok") {
+        if (!session_.loadError().empty()) scriptFail(c, "the scene failed to load: " + session_.loadError());
+        return true;
+    }
+    if (c.name == "echo") {
+        std::fprintf(stdout, "%s\n", c.args.empty() ? "" : c.args[0].c_str());
+        std::fflush(stdout);
+        return true;
+    }
+    if (c.name == "quit") {
+        quit_ = true;
+        return false;
+    }
+    scriptFail(c, "not implemented");
+}
+
+}  // namespace
+
+int runViewer(const ViewOptions& options) {
+    Viewer viewer(options);
+    return viewer.run();
+}
+
+}  // namespace speculum::viewer
