@@ -18,7 +18,8 @@ gtest_discover_tests(speculum_unit_tests DISCOVERY_TIMEOUT 60)
 add_executable(speculum_render_tests
     render/render_fixture.cpp
     render/planar_mirror_test.cpp
-    render/model_test.cpp)
+    render/model_test.cpp
+    render/environment_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

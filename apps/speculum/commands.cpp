@@ -5,7 +5,10 @@
 #include <chrono>
 #include <cstdio>
 #include <iostream>
+#include <filesystem>
 #include <regex>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -46,16 +49,68 @@ std::pair<int, int> parseSize(const std::string& text) {
     return {static_cast<int>(w), static_cast<int>(h)};
 }
 
+std::string frameFileName(const std::string& pattern, int frame) {
+    static const std::regex number("%(0?)([0-9]?)d");
+    std::smatch m;
+    if (!std::regex_search(pattern, m, number))
+        throw Error("-o", "", "a sequence of frames needs a frame number in the file name, such as out_%04d.png");
+    const std::string rest = m.suffix().str();
+    if (std::regex_search(rest, number) || rest.find('%') != std::string::npos ||
+        m.prefix().str().find('%') != std::string::npos)
+        throw Error("-o", "", "the file name pattern must hold exactly one %d or %0Nd, got '" + pattern + "'");
+    std::string digits = std::to_string(frame);
+    const std::size_t width = m[2].length() ? std::stoul(m[2]) : 0;
+    if (digits.size() < width) digits.insert(0, width - digits.size(), '0');
+    return m.prefix().str() + digits + rest;
+}
+
+namespace {
+
+// One line, rewritten in place, when stderr is a terminal.
+void showProgress(int done, int total) {
+    if (!::isatty(2)) return;
+    constexpr int kWidth = 40;
+    const int filled = total ? done * kWidth / total : kWidth;
+    std::fprintf(stderr, "\r[%s%s] %d/%d frames", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), done, total);
+    if (done == total) std::fputc('\n', stderr);
+    std::fflush(stderr);
+}
+
+void dumpProbes(Renderer& renderer, const std::string& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error(dir, "", "cannot create the directory: " + ec.message());
+    static const char* kFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
+    const auto probes = renderer.probeImages();
+    for (const ProbeImages& p : probes) {
+        const std::string base = (std::filesystem::path(dir) / p.object).string();
+        for (int f = 0; f < 6; ++f) writePng(p.faces[f], base + "_" + kFaceNames[f] + ".png");
+        writePng(cubeCross(p.faces.data()), base + "_cross.png");
+    }
+    std::fprintf(stderr, "speculum: wrote %zu probe cube map(s) to %s\n", probes.size(), dir.c_str());
+}
+
+}  // namespace
+
 int runRender(const RenderArgs& args) {
     const auto [width, height] = parseSize(args.size);
-    const Scene scene = loadFromArgs(args);  // all input checked before any GL work
+    if (args.frames < 1 || args.frames > 100000) throw Error("--frames", "", "expected 1 to 100000 frames");
+    if (!(args.fps > 0.0 && args.fps <= 1000.0)) throw Error("--fps", "", "expected frames per second above 0, at most 1000");
+    if (args.frames > 1) frameFileName(args.output, 0);  // a bad pattern fails before any work
+    Scene scene = loadFromArgs(args);  // all input checked before any GL work
     HeadlessContext context;
     Renderer renderer;
     renderer.upload(scene);
-    const Image image = renderer.renderImage(scene, width, height);
-    writePng(image, args.output);
-    std::fprintf(stderr, "speculum: wrote %s (%dx%d, %s)\n", args.output.c_str(), width, height,
-                 context.renderer().c_str());
+    for (int frame = 0; frame < args.frames; ++frame) {
+        scene.animate(frame / args.fps);
+        const Image image = renderer.renderImage(scene, width, height);
+        writePng(image, args.frames > 1 ? frameFileName(args.output, frame) : args.output);
+        if (args.frames > 1) showProgress(frame + 1, args.frames);
+    }
+    if (!args.dump_probes.empty()) dumpProbes(renderer, args.dump_probes);
+    std::fprintf(stderr, "speculum: wrote %s (%d frame%s, %dx%d, %s)\n", args.output.c_str(), args.frames,
+                 args.frames > 1 ? "s" : "", width, height, context.renderer().c_str());
     return 0;
 }
 

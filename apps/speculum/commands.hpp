@@ -14,7 +14,10 @@ struct SceneArgs {
 };
 
 struct RenderArgs : SceneArgs {
-    std::string output = "speculum.png";
+    std::string output = "speculum.png";  // with --frames > 1, a pattern such as out_%04d.png
+    int frames = 1;                       // an animation: frame i shows time i / fps
+    double fps = 30.0;
+    std::string dump_probes;              // directory for each probe's cube map (cross and faces)
 };
 
 struct BenchArgs : SceneArgs {
@@ -37,5 +40,9 @@ int runView(const ViewArgs& args);
 // "1280x720" → {1280, 720}; throws speculum::Error("--size", ...) for anything else or for an
 // absurd size.
 std::pair<int, int> parseSize(const std::string& text);
+
+// out_%04d.png and frame 7 → out_0007.png. The pattern must hold exactly one %d or %0Nd;
+// throws speculum::Error("-o", ...) otherwise.
+std::string frameFileName(const std::string& pattern, int frame);
 
 }  // namespace speculum::cli

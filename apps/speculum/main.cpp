@@ -18,6 +18,11 @@ int main(int argc, char** argv) {
     render_cmd->add_option("scene", render.scene_file, "Scene file (JSON); the built-in default scene if omitted");
     render_cmd->add_option("-o,--output", render.output, "Output PNG file")->capture_default_str();
     render_cmd->add_option("--size", render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    render_cmd->add_option("--frames", render.frames, "Render an animation of N frames (-o then holds %04d)")
+        ->capture_default_str();
+    render_cmd->add_option("--fps", render.fps, "Frames per second of the animation")->capture_default_str();
+    render_cmd->add_option("--dump-probes", render.dump_probes,
+                           "Write each probe's cube map to DIR (cross layout and six faces)");
     render_cmd->add_option("--set", render.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
         ->allow_extra_args(false);
 

@@ -54,6 +54,11 @@ write(nonplanar.json "{${good_camera}, \"objects\": [{\"name\": \"ball\", \"shap
 write(zero_up.json "{\"camera\": {\"position\": [0, 1, 4], \"target\": [0, 0, 0], \"up\": [0, 0, 0]}, \"objects\": []}")
 write(zero_size.json "{${good_camera}, \"objects\": [{\"name\": \"flat\", \"shape\": \"box\", \"size\": [1, 0, 1]}]}")
 write(zero_scale.json "{${good_camera}, \"objects\": [{\"name\": \"gone\", \"shape\": \"box\", \"transform\": {\"scale\": [1, 0, 1]}}]}")
+write(missing_face.json "{${good_camera}, \"objects\": [], \"environment\": {\"cubemap\": [\"a.png\", \"b.png\", \"c.png\", \"d.png\", \"e.png\", \"f.png\"]}}")
+write(not_hdr.json "{${good_camera}, \"objects\": [], \"environment\": {\"equirect\": \"malformed.json\"}}")
+write(probe_zero.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\": \"sphere\", \"probe\": {\"resolution\": 0}}]}")
+write(probe_huge.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\": \"sphere\", \"probe\": {\"resolution\": 100000}}]}")
+write(probe_box.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\": \"sphere\", \"transform\": {\"translate\": [5, 0, 0]}, \"probe\": {\"box_projection\": {\"min\": [-1, -1, -1], \"max\": [1, 1, 1]}}}]}")
 write(good.json "{${good_camera}, \"objects\": [{\"name\": \"box\", \"shape\": \"box\"}]}")
 
 expect_error(malformed "malformed\\.json.*line 3" render malformed.json)
@@ -72,6 +77,13 @@ expect_error(bad_set_value "render\\.max_depth" render good.json --set render.ma
 expect_error(bad_set_syntax "--set.*=" render good.json --set render.stencil)
 expect_error(bad_set_key "render\\.stencl" render good.json --set render.stencl=false)
 expect_error(unwritable "cannot write|does not exist" render good.json --size 8x8 -o "${WORK_DIR}/no/such/dir/x.png")
+
+expect_error(missing_face "missing_face\\.json.*environment\\.cubemap\\[0\\].*a\\.png" render missing_face.json)
+expect_error(not_hdr "not_hdr\\.json.*environment\\.equirect.*not a Radiance HDR" render not_hdr.json)
+expect_error(probe_zero "probe_zero\\.json.*objects\\[0\\]\\.probe\\.resolution" render probe_zero.json)
+expect_error(probe_huge "probe_huge\\.json.*objects\\[0\\]\\.probe\\.resolution" render probe_huge.json)
+expect_error(probe_box "probe_box\\.json.*box_projection.*does not contain" render probe_box.json)
+expect_error(frames_pattern "-o.*frame number" render good.json --frames 3 -o "${WORK_DIR}/seq.png")
 
 if(failures GREATER 0)
     message(FATAL_ERROR "${failures} bad-input case(s) failed")

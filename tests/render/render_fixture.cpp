@@ -62,6 +62,29 @@ glm::vec2 project(const Camera& c, int width, int height, glm::vec3 world) {
     return {(ndc.x * 0.5f + 0.5f) * width, (0.5f - ndc.y * 0.5f) * height};
 }
 
+Renderer& sharedRenderer() { return *environment->renderer; }
+
+Ray pixelRay(const Camera& c, int width, int height, int x, int y) {
+    const glm::mat4 inv = glm::inverse(
+        glm::perspective(glm::radians(c.fov_y_deg), float(width) / float(height), c.near, c.far) *
+        glm::lookAt(c.position, c.target, c.up));
+    const glm::vec2 ndc{(x + 0.5f) / width * 2.0f - 1.0f, 1.0f - (y + 0.5f) / height * 2.0f};
+    glm::vec4 far_point = inv * glm::vec4(ndc, 1.0f, 1.0f);
+    far_point /= far_point.w;
+    return {c.position, glm::normalize(glm::vec3(far_point) - c.position)};
+}
+
+double meanDifference(const Image& a, const Image& b, const std::vector<bool>& mask) {
+    double sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t p = 0; p < std::size_t(a.width) * a.height; ++p) {
+        if (!mask.empty() && !mask[p]) continue;
+        for (int c = 0; c < 3; ++c) sum += std::abs(int(a.rgba[p * 4 + c]) - int(b.rgba[p * 4 + c]));
+        count += 3;
+    }
+    return count ? sum / double(count) : 0.0;
+}
+
 glm::vec3 mirrorPoint(glm::vec3 x, glm::vec3 p, glm::vec3 n) {
     n = glm::normalize(n);
     return x - 2.0f * glm::dot(x - p, n) * n;

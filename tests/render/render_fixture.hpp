@@ -38,4 +38,16 @@ glm::u8vec4 pixelAt(const Image& image, glm::vec2 position);
 
 int maxChannelDifference(glm::u8vec4 a, glm::u8vec3 b);
 
+// The renderer shared by the render tests, for sequences of frames with state kept between them.
+Renderer& sharedRenderer();
+
+// The world-space ray through the centre of pixel (x, y) (y down).
+struct Ray {
+    glm::vec3 origin, direction;
+};
+Ray pixelRay(const Camera& camera, int width, int height, int x, int y);
+
+// Mean absolute difference per channel over the pixels where `mask` is true (all when empty).
+double meanDifference(const Image& a, const Image& b, const std::vector<bool>& mask = {});
+
 }  // namespace speculum::test
