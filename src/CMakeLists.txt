@@ -10,7 +10,8 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox_layered.geom
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_convert.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
 # The default scene and the model it shows travel inside the library.
@@ -59,6 +60,7 @@ add_library(speculum
     render/draw_context.cpp
     render/scene_pass.cpp
     render/mirror_pass.cpp
+    render/debug_pass.cpp
     render/renderer.cpp
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_resources.cpp)
 add_library(speculum::speculum ALIAS speculum)

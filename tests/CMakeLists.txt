@@ -8,7 +8,8 @@ add_executable(speculum_unit_tests
     unit/view_test.cpp
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp
-    unit/environment_loader_test.cpp)
+    unit/environment_loader_test.cpp
+    unit/debug_view_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -19,7 +20,8 @@ add_executable(speculum_render_tests
     render/render_fixture.cpp
     render/planar_mirror_test.cpp
     render/model_test.cpp
-    render/environment_test.cpp)
+    render/environment_test.cpp
+    render/debug_view_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -43,7 +45,7 @@ set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRO
 # viewer itself end to end under a virtual X display (xvfb-run, llvmpipe). Where xvfb-run is
 # missing the end-to-end tests report "SKIPPED:" and ctest counts them as skipped.
 if(SPECULUM_BUILD_VIEWER AND TARGET speculum_viewer_core)
-    add_executable(speculum_viewer_unit_tests viewer/camera_controller_test.cpp)
+    add_executable(speculum_viewer_unit_tests viewer/camera_controller_test.cpp unit/viewer_probe_settings_test.cpp)
     target_link_libraries(speculum_viewer_unit_tests PRIVATE speculum_viewer_core GTest::gtest_main)
     gtest_discover_tests(speculum_viewer_unit_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer.unit.)
 

@@ -14,6 +14,11 @@ enum class ClipMode {
     Oblique,       // Lengyel's oblique near plane
 };
 
+enum class DebugView {
+    None,
+    StencilLevels,  // each reflection level in a false colour, blended over the image
+};
+
 struct RenderOptions {
     bool reflections = true;     // master switch for every reflection
     bool stencil = true;         // keep each reflection inside its mirror
@@ -29,6 +34,9 @@ struct RenderOptions {
     bool probes = true;          // render dynamic probes (off: objects reflect the environment)
     ProbeMode probe_mode = ProbeMode::SixPass;
     bool fresnel = true;         // Schlick Fresnel on environment reflections (off: F0 alone)
+    // StencilLevels shows each pixel's deepest reflection level; the mirror surface pass then
+    // keeps its level instead of returning it (see docs/viewer.md for what that changes).
+    DebugView debug_view = DebugView::None;
 };
 
 }  // namespace speculum

@@ -112,16 +112,17 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     }
 }
 
-void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples) {
+void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces) {
     glGenerateTextureMipmap(cube.radiance.id());
     // Level 0 is the mirror-sharp one: a copy.
-    glCopyImageSubData(cube.radiance.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, cube.prefiltered.id(),
-                       GL_TEXTURE_CUBE_MAP, 0, 0, 0, 0, cube.size, cube.size, 6);
+    for (int face = 0; face < 6; ++face)
+        if (faces & (1u << face))
+            glCopyImageSubData(cube.radiance.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.prefiltered.id(),
+                               GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.size, cube.size, 1);
     if (cube.levels < 2) return;
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
     const gl::Program& program = programs.get(ProgramId::Prefilter);
     program.use();
-    program.set("u_sample_count", samples);
     program.set("u_source_size", static_cast<float>(cube.size));
     glBindTextureUnit(gpu::kSourceUnit, cube.radiance.id());
     fullscreenState();
@@ -131,7 +132,11 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples) 
         const int size = std::max(1, cube.size >> level);
         glViewport(0, 0, size, size);
         program.set("u_roughness", static_cast<float>(level) / static_cast<float>(cube.levels - 1));
+        // The first level is the largest and its lobe the narrowest: filtered importance
+        // sampling needs fewer samples there.
+        program.set("u_sample_count", level == 1 ? std::max(samples / 2, 4) : samples);
         for (int face = 0; face < 6; ++face) {
+            if (!(faces & (1u << face))) continue;
             glNamedFramebufferTextureLayer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, cube.prefiltered.id(), level, face);
             checkComplete(framebuffer_.id());
             program.set("u_face", face);

@@ -63,6 +63,12 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
 // The environment uniforms of `program` for an object.
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);
 
+// The stencil-levels debug view keeps each mirror's level after its surface pass (final image
+// only, not probe faces), so that the levels survive to the end of the frame for display.
+inline bool keepsStencilLevels(const DrawContext& ctx) {
+    return ctx.options.debug_view == DebugView::StencilLevels && ctx.output == Output::Display;
+}
+
 // The scissor box of a reflected view: its mirror's screen rectangle (none for the camera).
 gl::ScissorState scissorFor(const View& view, const RenderOptions& options);
 

@@ -53,8 +53,13 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     s.blend = gl::BlendMode::DualSourceOver;
     if (ctx.options.stencil) {
         // Write the mirror's depth over the reflection's and return the stencil to level L.
+        // The stencil levels debug view keeps L+1; deeper levels inside then stay too, so the
+        // surface is drawn where the stencil is L+1 or more (GL_LEQUAL: ref ≤ stencil), as it
+        // would be over levels returned to L+1.
+        const bool keep_level = keepsStencilLevels(ctx);
         s.depth_func = GL_ALWAYS;
-        s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_DECR};
+        s.stencil = {true, keep_level ? GLenum(GL_LEQUAL) : GLenum(GL_EQUAL), in.stencil_level + 1, 0xFF, 0xFF,
+                     GL_KEEP, GL_KEEP, keep_level ? GLenum(GL_KEEP) : GLenum(GL_DECR)};
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);

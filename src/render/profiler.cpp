@@ -10,8 +10,7 @@ void Profiler::beginFrame() { samples_.clear(); }
 
 void Profiler::begin(const char* name) {
     if (kind_ == TimerKind::None) return;
-    assert(!open_ && "profiler scopes do not nest");
-    open_ = true;
+    if (depth_++ > 0) return;  // inside another scope: counted there
     Sample s{name, {}, 0.0};
     if (kind_ == TimerKind::Gpu) {
         s.query = gl::Query(GL_TIME_ELAPSED);
@@ -25,7 +24,8 @@ void Profiler::begin(const char* name) {
 
 void Profiler::end() {
     if (kind_ == TimerKind::None) return;
-    open_ = false;
+    assert(depth_ > 0 && "end() without begin()");
+    if (--depth_ > 0) return;
     if (kind_ == TimerKind::Gpu) {
         glEndQuery(GL_TIME_ELAPSED);
     } else {

@@ -16,7 +16,8 @@ public:
     void setKind(TimerKind kind) { kind_ = kind; }
     TimerKind kind() const { return kind_; }
     void beginFrame();
-    // Times are summed by name over the frame. Scopes do not nest.
+    // Times are summed by name over the frame. A scope opened inside another is part of the
+    // outer one's time (probe captures draw whole views, whose passes count as "probes").
     void begin(const char* name);
     void end();
     std::vector<PassTime> endFrame();
@@ -30,7 +31,7 @@ private:
     TimerKind kind_ = TimerKind::None;
     std::vector<Sample> samples_;
     std::chrono::steady_clock::time_point started_;
-    bool open_ = false;
+    int depth_ = 0;
 };
 
 // Times the enclosing block as one pass.

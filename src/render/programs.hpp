@@ -25,6 +25,7 @@ enum class ProgramId {
     SkyboxLayered,
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
+    DebugColor,            // a flat colour blended over the image (debug views)
     Count,
 };
 

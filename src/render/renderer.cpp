@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "render/cube_maps.hpp"
+#include "render/debug_pass.hpp"
 #include "render/display.hpp"
 #include "render/draw_context.hpp"
 #include "render/probe_pass.hpp"
@@ -48,7 +49,6 @@ struct Renderer::Impl {
         chooseEnvironments(scene);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         if (options.reflections && options.probes) {
-            ScopedPass pass(profiler, "probes");
             DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                                   Output::Linear, environments, sky, static_cast<GLuint>(empty_vao)};
             updateProbes(probe_ctx);
@@ -68,6 +68,12 @@ struct Renderer::Impl {
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                         Output::Display, environments, sky, static_cast<GLuint>(empty_vao)};
         drawView(ctx, cameraView(scene.camera, width, height));
+        // Over the finished view: the stencil still holds each pixel's deepest level (the
+        // surface passes kept it), so each level can be coloured where it lies.
+        if (options.debug_view == DebugView::StencilLevels && options.stencil) {
+            ScopedPass pass(profiler, "debug_stencil_levels");
+            runStencilLevelsPass(ctx, options.max_depth);
+        }
     }
 
     void finishFrame() { stats.pass_times = profiler.endFrame(); }
@@ -108,10 +114,14 @@ struct Renderer::Impl {
             const Object& o = scene.objects.at(static_cast<std::size_t>(p.object));
             const unsigned faces = facesToUpdate(p, o.probe->update);
             if (!faces) continue;
-            runProbeCapture({ctx, p, *o.probe, scene.worldCentre(o), faces,
-                             environment_cube ? glm::vec3(0.0f) : environment_radiance,
-                             [&](const View& v) { drawView(ctx, v); }});
-            cube_passes.prefilter(p.cube, programs, /*samples=*/16);
+            {
+                ScopedPass pass(profiler, "probe_capture");
+                runProbeCapture({ctx, p, *o.probe, scene.worldCentre(o), faces,
+                                 environment_cube ? glm::vec3(0.0f) : environment_radiance,
+                                 [&](const View& v) { drawView(ctx, v); }});
+            }
+            ScopedPass pass(profiler, "probe_prefilter");
+            cube_passes.prefilter(p.cube, programs, /*samples=*/16, faces);
             environments[static_cast<std::size_t>(p.object)] = probeSource(scene, p);
         }
     }

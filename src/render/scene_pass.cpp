@@ -6,13 +6,19 @@
 
 namespace speculum {
 
+namespace {
+// When mirrors keep their stencil levels (debug view), a view's passes draw where the stencil is
+// at least its level: the deeper mirrors inside it then count as the usual EQUAL after DECR does.
+GLenum levelTest(const DrawContext& ctx) { return keepsStencilLevels(ctx) ? GL_LEQUAL : GL_EQUAL; }
+}  // namespace
+
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
     gl::PipelineState state;  // depth LESS with writes, colour on, back faces culled
     state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
     if (ctx.options.stencil) {
         state.stencil.test = true;
-        state.stencil.func = GL_EQUAL;
+        state.stencil.func = levelTest(ctx);
         state.stencil.ref = in.stencil_level;
     }
     state.scissor = scissorFor(view, ctx.options);
@@ -48,7 +54,7 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     state.cull_back_faces = false;
     if (ctx.options.stencil) {
         state.stencil.test = true;
-        state.stencil.func = GL_EQUAL;
+        state.stencil.func = levelTest(ctx);
         state.stencil.ref = in.stencil_level;
     }
     state.scissor = scissorFor(in.view, ctx.options);

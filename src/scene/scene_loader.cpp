@@ -770,7 +770,7 @@ class SceneReader {
         checkKeys(j, key,
                   {"reflections", "stencil", "clip_plane", "flip_winding", "blend",
                    "reflect_lights", "cull", "scissor", "clip_mode", "max_depth", "msaa", "probes",
-                   "probe_mode", "fresnel"});
+                   "probe_mode", "fresnel", "debug_view"});
         RenderOptions r;
         const std::pair<const char*, bool*> switches[] = {{"reflections", &r.reflections},
                                                           {"stencil", &r.stencil},
@@ -802,6 +802,14 @@ class SceneReader {
             else
                 fail(childKey(key, "probe_mode"), "unknown probe mode " + inQuotes(mode) +
                                                       "; expected \"six_pass\" or \"layered\"");
+        }
+        if (const json* v = find(j, "debug_view")) {
+            const std::string view = string(*v, childKey(key, "debug_view"));
+            if (view == "none") r.debug_view = DebugView::None;
+            else if (view == "stencil_levels") r.debug_view = DebugView::StencilLevels;
+            else
+                fail(childKey(key, "debug_view"), "unknown debug view " + inQuotes(view) +
+                                                      "; expected \"none\" or \"stencil_levels\"");
         }
         if (const json* v = find(j, "max_depth")) {
             r.max_depth = integer(*v, childKey(key, "max_depth"));

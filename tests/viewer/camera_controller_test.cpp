@@ -252,8 +252,8 @@ TEST(Settings, BadKeysAndValuesAreErrorsNamingTheKey) {
 TEST(Settings, EveryRenderOptionHasASetting) {
     RenderOptions options;
     const auto settings = renderSettings(options);
-    // RenderOptions has 11 fields (options.hpp); a new one needs a widget and a key here.
-    EXPECT_EQ(settings.size(), 11u);
+    // RenderOptions has 15 fields (options.hpp); a new one needs a widget and a key here.
+    EXPECT_EQ(settings.size(), 15u);
     for (const Setting& s : settings) EXPECT_TRUE(s.key.starts_with("render."));
 }
 

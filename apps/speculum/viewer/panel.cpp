@@ -2,8 +2,11 @@
 #include "viewer/panel.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <utility>
 
+#include <epoxy/gl.h>
 #include <imgui.h>
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_opengl3.h>
@@ -33,6 +36,20 @@ bool widget(const Setting& s) {
             **i = samples[current];
             return true;
         }
+        if (s.widget == Widget::Choice) {
+            // Powers of two (a probe's face size); a size from the file that is not one shows as is.
+            bool changed = false;
+            if (ImGui::BeginCombo(label, std::to_string(**i).c_str())) {
+                for (int n = 16; n <= 1024; n *= 2) {
+                    if (ImGui::Selectable(std::to_string(n).c_str(), n == **i) && n != **i) {
+                        **i = n;
+                        changed = true;
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            return changed;
+        }
         return ImGui::SliderInt(label, *i, int(s.min), int(s.max));
     }
     if (auto* f = std::get_if<float*>(&s.value)) {
@@ -44,15 +61,64 @@ bool widget(const Setting& s) {
         const float speed = s.key.ends_with(".rotate") ? 0.5f : 0.01f;
         return ImGui::DragFloat3(label, &(*v)->x, speed, s.min, s.max, "%.3f");
     }
-    auto* m = std::get_if<ClipMode*>(&s.value);
-    int current = **m == ClipMode::Oblique ? 1 : 0;
-    static const char* modes[] = {"clip distance", "oblique near plane"};
-    if (!ImGui::Combo(label, &current, modes, 2)) return false;
-    **m = current == 1 ? ClipMode::Oblique : ClipMode::ClipDistance;
+    // An enum: a combo over its named values.
+    const std::vector<std::string> labels = choiceLabels(s);
+    std::vector<const char*> items;
+    for (const std::string& l : labels) items.push_back(l.c_str());
+    int current = choiceIndex(s);
+    if (!ImGui::Combo(label, &current, items.data(), int(items.size()))) return false;
+    setChoiceIndex(s, current);
     return true;
 }
 
+ImTextureID textureId(const PanelTexture& t) { return reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(t.id())); }
+
+// An image scaled to the window's width (at most `max_scale` times its size).
+void showTexture(const PanelTexture& t, float max_scale = 2.0f) {
+    if (t.empty()) {
+        ImGui::TextDisabled("(waiting for the first picture)");
+        return;
+    }
+    const float scale = std::min(max_scale, ImGui::GetContentRegionAvail().x / float(t.width()));
+    ImGui::Image(textureId(t), ImVec2(float(t.width()) * scale, float(t.height()) * scale));
+}
+
 }  // namespace
+
+PanelTexture::~PanelTexture() {
+    if (id_) glDeleteTextures(1, &id_);
+}
+
+PanelTexture::PanelTexture(PanelTexture&& other) noexcept
+    : id_(std::exchange(other.id_, 0u)), width_(std::exchange(other.width_, 0)), height_(std::exchange(other.height_, 0)) {}
+
+PanelTexture& PanelTexture::operator=(PanelTexture&& other) noexcept {
+    if (this != &other) {
+        if (id_) glDeleteTextures(1, &id_);
+        id_ = std::exchange(other.id_, 0u);
+        width_ = std::exchange(other.width_, 0);
+        height_ = std::exchange(other.height_, 0);
+    }
+    return *this;
+}
+
+void PanelTexture::upload(const Image& image) {
+    if (image.width <= 0 || image.height <= 0) return;
+    if (id_ && (image.width != width_ || image.height != height_)) *this = PanelTexture();  // storage is immutable
+    if (!id_) {
+        glCreateTextures(GL_TEXTURE_2D, 1, &id_);
+        glTextureStorage2D(id_, 1, GL_RGBA8, image.width, image.height);
+        glTextureParameteri(id_, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+        glTextureParameteri(id_, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+        glTextureParameteri(id_, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+        glTextureParameteri(id_, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        width_ = image.width;
+        height_ = image.height;
+    }
+    // Row 0 (the top) at t = 0, where ImGui's default uv (0, 0) samples: it shows upright.
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTextureSubImage2D(id_, 0, 0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+}
 
 Panel::Panel(Window& window) {
     IMGUI_CHECKVERSION();
@@ -94,7 +160,7 @@ void Panel::edit(Session& session, const std::string& key, const nlohmann::json&
 }
 
 PanelRequests Panel::draw(Session& session, const std::string& renderer_name, const std::string& status,
-                          bool visible) {
+                          bool visible, const DebugImages& debug) {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
@@ -126,10 +192,12 @@ PanelRequests Panel::draw(Session& session, const std::string& renderer_name, co
         if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) drawRender(session);
         if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) drawObjects(session, requests);
         if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) drawCamera(session, requests);
+        if (ImGui::CollapsingHeader("Debug", ImGuiTreeNodeFlags_DefaultOpen)) drawDebug(session);
         if (ImGui::CollapsingHeader("Files")) drawFiles(session, requests);
         if (!edit_error_.empty()) ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", edit_error_.c_str());
         if (!status.empty()) ImGui::TextDisabled("%s", status.c_str());
         ImGui::End();
+        drawDebugWindows(debug);
     }
     ImGui::Render();
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
@@ -172,8 +240,72 @@ void Panel::drawObjects(Session& session, PanelRequests& requests) {
         ImGui::TextDisabled("plane: n = (%.3f, %.3f, %.3f), d = %.3f", double(p.normal.x), double(p.normal.y),
                             double(p.normal.z), double(p.equation().w));
     }
+    if (copy.probe) drawProbe(session, *selected, prefix + ".probe");
     ImGui::PopID();
     if (ImGui::Button("Frame (F)")) requests.frame_selected = true;
+}
+
+void Panel::drawProbe(Session& session, const Object& object, const std::string& prefix) {
+    ImGui::Separator();
+    ImGui::TextUnformatted("probe");
+    Probe copy = *object.probe;
+    for (const Setting& s : probeSettings(copy, prefix)) {
+        // The box's corners only while box projection is on.
+        if (!copy.box_projection && s.key.find(".box_projection.") != std::string::npos) continue;
+        if (widget(s)) edit(session, s.key, settingValue(s));
+    }
+    const glm::vec3 c = session.scene().worldCentre(object);
+    ImGui::TextDisabled("at (%.3f, %.3f, %.3f)", double(c.x), double(c.y), double(c.z));
+    if (!show_probe_maps && ImGui::SmallButton("Show cube maps")) show_probe_maps = true;
+}
+
+void Panel::drawDebug(Session& session) {
+    bool stencil_levels = session.scene().render.debug_view == DebugView::StencilLevels;
+    if (ImGui::Checkbox("stencil levels (false colour)", &stencil_levels))
+        edit(session, "render.debug_view", stencil_levels ? "stencil_levels" : "none");
+    if (stencil_levels) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("(?)");
+        if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("Each pixel's deepest reflection level: 1 green, 2 blue, 3 yellow, 4 magenta, ...\n"
+                              "While on, objects in front of a mirror are hidden where they cover it.");
+    }
+    ImGui::Checkbox("probe cube maps", &show_probe_maps);
+    ImGui::Checkbox("clip plane on | off", &show_clip_compare);
+}
+
+void Panel::drawDebugWindows(const DebugImages& debug) {
+    const ImGuiViewport* vp = ImGui::GetMainViewport();
+    if (show_probe_maps) {
+        ImGui::SetNextWindowPos(ImVec2(vp->Size.x - 8.0f, 8.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
+        ImGui::SetNextWindowSize(ImVec2(420, 0), ImGuiCond_FirstUseEver);
+        if (ImGui::Begin("Probe cube maps", &show_probe_maps)) {
+            if (debug.probes.empty()) ImGui::TextDisabled("No probe in this scene (or render.probes is off).");
+            for (const DebugImages::Probe& p : debug.probes) {
+                ImGui::Text("%s  (%d px a face)", p.object.c_str(), p.resolution);
+                showTexture(p.cross);
+            }
+            ImGui::TextDisabled("+Y above; -X +Z +X -Z; -Y below. Refreshed 4 times a second.");
+        }
+        ImGui::End();
+    }
+    if (show_clip_compare) {
+        ImGui::SetNextWindowPos(ImVec2(vp->Size.x - 8.0f, vp->Size.y - 8.0f), ImGuiCond_FirstUseEver, ImVec2(1.0f, 1.0f));
+        ImGui::SetNextWindowSize(ImVec2(std::min(720.0f, vp->Size.x * 0.6f), 0), ImGuiCond_FirstUseEver);
+        if (ImGui::Begin("Clip plane on | off", &show_clip_compare)) {
+            if (ImGui::BeginTable("clip", 2)) {
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted("render.clip_plane = true");
+                showTexture(debug.clip_on);
+                ImGui::TableNextColumn();
+                ImGui::TextUnformatted("render.clip_plane = false");
+                showTexture(debug.clip_off);
+                ImGui::EndTable();
+            }
+            ImGui::TextDisabled("Half-size renders of the current view, refreshed 4 times a second.");
+        }
+        ImGui::End();
+    }
 }
 
 void Panel::drawCamera(Session& session, PanelRequests& requests) {

@@ -24,6 +24,7 @@ const std::map<std::string, Arity>& commands() {
         {"window-screenshot", {1, 1}}, {"camera-json", {1, 1}}, {"touch", {1, 1}},
         {"signal", {1, 1}},       {"wait-reload", {0, 1}},  {"expect-error", {0, -1}},
         {"expect-ok", {0, 0}},    {"echo", {0, -1}},        {"quit", {0, 0}},
+        {"debug", {2, 2}},
     };
     return table;
 }

@@ -15,6 +15,8 @@
 //   screenshot PATH            the 3D view without the UI, as a PNG
 //   window-screenshot PATH     the whole window with the UI, as a PNG
 //   camera-json PATH           the panel's camera snippet, written to a file
+//   debug VIEW on|off          a debug view (probe_maps, clip_plane, stencil_levels) as the panel's
+//                              Debug section turns it on
 //   touch PATH                 give PATH a new modification time (as an editor saving it)
 //   signal PATH                write an empty file (tells a test the script reached this line)
 //   wait-reload [SECONDS]      render until the scene has been reloaded (or failed to), 30 s default

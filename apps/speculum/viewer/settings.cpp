@@ -3,8 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <span>
+#include <type_traits>
 
 #include "speculum/error.hpp"
+#include "viewer/camera_controller.hpp"
 
 namespace speculum::viewer {
 
@@ -12,7 +15,44 @@ namespace {
 
 using nlohmann::json;
 
-const char* clipModeName(ClipMode mode) { return mode == ClipMode::Oblique ? "oblique" : "clip_distance"; }
+// The named values of each enum setting: scene-file name, panel label.
+template <class E>
+struct Choice {
+    E value;
+    const char* name;
+    const char* label;
+};
+constexpr Choice<ClipMode> kClipModes[] = {{ClipMode::ClipDistance, "clip_distance", "clip distance"},
+                                           {ClipMode::Oblique, "oblique", "oblique near plane"}};
+constexpr Choice<ProbeMode> kProbeModes[] = {{ProbeMode::SixPass, "six_pass", "six passes"},
+                                             {ProbeMode::Layered, "layered", "layered (one pass)"}};
+constexpr Choice<ProbeUpdate> kProbeUpdates[] = {{ProbeUpdate::EveryFrame, "every_frame", "every frame"},
+                                                 {ProbeUpdate::Once, "once", "once"},
+                                                 {ProbeUpdate::RoundRobin, "round_robin", "round robin (a face a frame)"}};
+constexpr Choice<DebugView> kDebugViews[] = {{DebugView::None, "none", "none"},
+                                             {DebugView::StencilLevels, "stencil_levels", "stencil levels"}};
+std::span<const Choice<ClipMode>> choices(ClipMode*) { return kClipModes; }
+std::span<const Choice<ProbeMode>> choices(ProbeMode*) { return kProbeModes; }
+std::span<const Choice<ProbeUpdate>> choices(ProbeUpdate*) { return kProbeUpdates; }
+std::span<const Choice<DebugView>> choices(DebugView*) { return kDebugViews; }
+
+template <class T>
+constexpr bool kIsChoice = std::is_enum_v<std::remove_pointer_t<T>>;
+
+// Calls f(pointer, table) for an enum setting; false for any other.
+template <class F>
+bool visitChoice(const Setting& s, F&& f) {
+    return std::visit(
+        [&](auto* p) {
+            if constexpr (kIsChoice<decltype(p)>) {
+                f(p, choices(p));
+                return true;
+            } else {
+                return false;
+            }
+        },
+        s.value);
+}
 
 float number(const json& v, const std::string& key) {
     if (!v.is_number()) throw Error("", key, "expected a number, got " + v.dump());
@@ -54,12 +94,62 @@ void assign(const Setting& s, const json& v) {
         const glm::vec3 x = vec3(v, s.key, s.key.ends_with(".scale"));
         for (int k = 0; k < 3; ++k) checkRange(s, x[k]);
         **c = x;
-    } else if (auto* m = std::get_if<ClipMode*>(&s.value)) {
-        if (v == "clip_distance") **m = ClipMode::ClipDistance;
-        else if (v == "oblique") **m = ClipMode::Oblique;
-        else throw Error("", s.key, "expected \"clip_distance\" or \"oblique\", got " + v.dump());
+    } else {
+        visitChoice(s, [&](auto* e, auto table) {
+            std::string expected;
+            for (const auto& c : table) {
+                if (v == c.name) {
+                    *e = c.value;
+                    return;
+                }
+                expected += std::string(expected.empty() ? "" : " or ") + "\"" + c.name + "\"";
+            }
+            throw Error("", s.key, "expected " + expected + ", got " + v.dump());
+        });
     }
 }
+
+// The object `key` names: the longest object name that "objects." + name + "." starts the key
+// with (names may hold dots). Null when none does.
+Object* objectForKey(Scene& scene, const std::string& key) {
+    Object* best = nullptr;
+    for (Object& o : scene.objects) {
+        const std::string head = "objects." + o.name + ".";
+        if (key.starts_with(head) && (!best || o.name.size() > best->name.size())) best = &o;
+    }
+    return best;
+}
+
+bool validBox(const Aabb& b) { return !glm::any(glm::greaterThanEqual(b.min, b.max)); }
+
+// After a probe setting changed: a box turned on without corners gets the scene's bounds (the
+// room around the probe, widened to hold it); corners that cross, or near ≥ far, are refused.
+void checkProbe(const Scene& scene, const Object& object, Probe& probe, const Probe& before, const std::string& key) {
+    if (probe.near >= probe.far) {
+        probe = before;
+        throw Error("", key, "the probe's near distance must be less than its far distance");
+    }
+    if (!probe.box_projection) return;
+    if (key.ends_with(".box_projection") && !validBox(probe.box)) {
+        Aabb box;
+        for (const Object& o : scene.objects) {
+            const Aabb b = transformBox(scene.objectBounds(o), o.modelMatrix());
+            if (!b.empty()) {
+                box.extend(b.min);
+                box.extend(b.max);
+            }
+        }
+        const glm::vec3 c = scene.worldCentre(object);
+        box.extend(c - glm::vec3(0.5f));
+        box.extend(c + glm::vec3(0.5f));
+        probe.box = box;
+    }
+    if (!validBox(probe.box)) {
+        probe = before;
+        throw Error("", key, "the box's min must be less than its max on every axis");
+    }
+}
+
 
 std::string str(float x) {
     char buf[32];
@@ -85,6 +175,10 @@ std::vector<Setting> renderSettings(RenderOptions& o) {
         {p + "scissor", "scissor", &o.scissor, Widget::Check},
         {p + "max_depth", "max depth", &o.max_depth, Widget::Slider, 0.0f, 8.0f},
         {p + "msaa", "msaa", &o.msaa, Widget::Choice, 1.0f, 8.0f},
+        {p + "probes", "probes", &o.probes, Widget::Check},
+        {p + "probe_mode", "probe mode", &o.probe_mode, Widget::Choice},
+        {p + "fresnel", "fresnel (environment)", &o.fresnel, Widget::Check},
+        {p + "debug_view", "debug view", &o.debug_view, Widget::Choice},
     };
 }
 
@@ -95,6 +189,19 @@ std::vector<Setting> mirrorSettings(Mirror& m, const std::string& prefix) {
         {p + "tint", "tint", &m.tint, Widget::Color, 0.0f, 1.0f},
         {p + "two_sided", "two sided", &m.two_sided, Widget::Check},
         {p + "fresnel", "fresnel", &m.fresnel, Widget::Check},
+    };
+}
+
+std::vector<Setting> probeSettings(Probe& probe, const std::string& prefix) {
+    const std::string p = prefix + ".";
+    return {
+        {p + "resolution", "resolution", &probe.resolution, Widget::Choice, 4.0f, 2048.0f},
+        {p + "update", "update", &probe.update, Widget::Choice},
+        {p + "near", "near", &probe.near, Widget::Drag, 1e-4f, 1e3f},
+        {p + "far", "far", &probe.far, Widget::Drag, 1e-2f, 1e6f},
+        {p + "box_projection", "box projection", &probe.box_projection, Widget::Check},
+        {p + "box_projection.min", "box min", &probe.box.min, Widget::Drag},
+        {p + "box_projection.max", "box max", &probe.box.max, Widget::Drag},
     };
 }
 
@@ -124,25 +231,34 @@ void setSetting(Scene& scene, const std::string& key, const json& value) {
     } else if (key.starts_with("camera.")) {
         candidates = cameraSettings(scene.camera);
     } else if (key.starts_with("objects.")) {
-        // objects.NAME.(mirror|transform).FIELD; NAME may hold dots, so split from the right.
-        const std::size_t field_dot = key.rfind('.');
-        const std::size_t group_dot = field_dot == std::string::npos ? field_dot : key.rfind('.', field_dot - 1);
-        if (group_dot == std::string::npos || group_dot <= 8)
-            throw Error("", key, "expected objects.NAME.mirror.FIELD or objects.NAME.transform.FIELD");
-        const std::string name = key.substr(8, group_dot - 8);
-        const std::string group = key.substr(group_dot + 1, field_dot - group_dot - 1);
-        Object* object = nullptr;
-        for (Object& o : scene.objects)
-            if (o.name == name) object = &o;
-        if (!object) throw Error("", key, "no object named \"" + name + "\"");
+        // objects.NAME.(mirror|transform|probe).FIELD; NAME may hold dots, so it is matched
+        // against the scene's names, the longest first.
+        Object* object = objectForKey(scene, key);
+        if (!object) {
+            const std::size_t dot = key.find('.', 8);
+            throw Error("", key, "no object named \"" + key.substr(8, dot == std::string::npos ? dot : dot - 8) + "\"");
+        }
+        const std::string& name = object->name;
+        const std::string rest = key.substr(8 + name.size() + 1);
+        const std::string group = rest.substr(0, rest.find('.'));
         const std::string prefix = "objects." + name + "." + group;
         if (group == "transform") {
             candidates = transformSettings(object->transform, prefix);
         } else if (group == "mirror") {
             if (!object->mirror) throw Error("", key, name + " is not a mirror");
             candidates = mirrorSettings(*object->mirror, prefix);
+        } else if (group == "probe") {
+            if (!object->probe) throw Error("", key, name + " has no probe");
+            const Probe before = *object->probe;
+            for (const Setting& s : probeSettings(*object->probe, prefix)) {
+                if (s.key != key) continue;
+                assign(s, value);
+                checkProbe(scene, *object, *object->probe, before, key);
+                return;
+            }
+            throw Error("", key, "not a setting the viewer can change");
         } else {
-            throw Error("", key, "expected mirror or transform after the object's name, got \"" + group + "\"");
+            throw Error("", key, "expected mirror, transform or probe after the object's name, got \"" + group + "\"");
         }
     }
     for (const Setting& s : candidates)
@@ -155,7 +271,43 @@ json settingValue(const Setting& s) {
     if (auto* i = std::get_if<int*>(&s.value)) return **i;
     if (auto* f = std::get_if<float*>(&s.value)) return **f;
     if (auto* c = std::get_if<glm::vec3*>(&s.value)) return json::array({(*c)->x, (*c)->y, (*c)->z});
-    return clipModeName(**std::get_if<ClipMode*>(&s.value));
+    json out;
+    visitChoice(s, [&](auto* e, auto table) {
+        for (const auto& c : table)
+            if (c.value == *e) out = c.name;
+    });
+    return out;
+}
+
+std::vector<std::string> choiceNames(const Setting& s) {
+    std::vector<std::string> out;
+    visitChoice(s, [&](auto*, auto table) {
+        for (const auto& c : table) out.push_back(c.name);
+    });
+    return out;
+}
+
+std::vector<std::string> choiceLabels(const Setting& s) {
+    std::vector<std::string> out;
+    visitChoice(s, [&](auto*, auto table) {
+        for (const auto& c : table) out.push_back(c.label);
+    });
+    return out;
+}
+
+int choiceIndex(const Setting& s) {
+    int index = -1;
+    visitChoice(s, [&](auto* e, auto table) {
+        for (std::size_t i = 0; i < table.size(); ++i)
+            if (table[i].value == *e) index = int(i);
+    });
+    return index;
+}
+
+void setChoiceIndex(const Setting& s, int index) {
+    visitChoice(s, [&](auto* e, auto table) {
+        if (index >= 0 && std::size_t(index) < table.size()) *e = table[std::size_t(index)].value;
+    });
 }
 
 std::string cameraJson(const Camera& c) {

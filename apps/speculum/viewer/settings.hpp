@@ -1,5 +1,6 @@
 // The viewer's editable values, named by the scene file's dotted keys ("render.stencil",
-// "objects.wall_mirror.mirror.tint", "objects.suzanne.transform.rotate", "camera.fov_y").
+// "objects.wall_mirror.mirror.tint", "objects.suzanne.transform.rotate", "camera.fov_y",
+// "objects.chrome_ball.probe.resolution", "objects.chrome_ball.probe.box_projection.min").
 // The panel and the event script both change the scene through setSetting(), so that a script
 // exercises exactly what a click in the panel does. No GL, no ImGui.
 #pragma once
@@ -20,7 +21,7 @@ enum class Widget { Check, Slider, Drag, Color, Choice };
 struct Setting {
     std::string key;    // dotted path, as in a scene file
     std::string label;  // for the panel
-    std::variant<bool*, int*, float*, glm::vec3*, ClipMode*> value;
+    std::variant<bool*, int*, float*, glm::vec3*, ClipMode*, ProbeMode*, ProbeUpdate*, DebugView*> value;
     Widget widget = Widget::Drag;
     float min = 0.0f, max = 0.0f;  // for sliders and drags; min == max: unbounded
 };
@@ -29,6 +30,9 @@ struct Setting {
 std::vector<Setting> renderSettings(RenderOptions& options);
 // A mirror's reflectivity, tint, two_sided, fresnel; `prefix` is "objects.NAME.mirror".
 std::vector<Setting> mirrorSettings(Mirror& mirror, const std::string& prefix);
+// A probe's resolution, update mode, near, far, box projection on/off and the box's corners
+// (box_projection.min, box_projection.max); `prefix` is "objects.NAME.probe".
+std::vector<Setting> probeSettings(Probe& probe, const std::string& prefix);
 // translate, rotate, scale; `prefix` is "objects.NAME.transform".
 std::vector<Setting> transformSettings(Transform& transform, const std::string& prefix);
 // position, target, fov_y, near, far.
@@ -38,6 +42,13 @@ std::vector<Setting> cameraSettings(Camera& camera);
 // "oblique"), checking its type and range. Throws speculum::Error(key, reason) when the key is
 // unknown or the value does not fit.
 void setSetting(Scene& scene, const std::string& key, const nlohmann::json& value);
+
+// A choice among named values (an enum setting): the names the scene file uses, labels for the
+// panel, the current value's index, and assignment by index. Empty/-1 for other settings.
+std::vector<std::string> choiceNames(const Setting& setting);
+std::vector<std::string> choiceLabels(const Setting& setting);
+int choiceIndex(const Setting& setting);
+void setChoiceIndex(const Setting& setting, int index);
 
 // The current value of a setting as JSON, for messages and tests.
 nlohmann::json settingValue(const Setting& setting);

@@ -1,6 +1,7 @@
 // The viewer's loop and the event script runner.
 #include "viewer/viewer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -54,7 +55,9 @@ public:
 
     ~Viewer() override {
         window_.setEvents(nullptr);
-        panel_.reset();     // ImGui's GL objects, then the renderer's, while the context lives
+        debug_images_ = {};  // the panel's textures, ImGui's GL objects, then the renderers', while the
+        panel_.reset();      // context lives
+        compare_renderer_.reset();
         renderer_.reset();
     }
 
@@ -74,8 +77,10 @@ public:
             const glm::ivec2 fb = window_.framebufferSize();
             if (fb.x <= 0 || fb.y <= 0) continue;  // minimised
             const FrameStats stats = renderer_->renderToFramebuffer(session_.scene(), 0, fb.x, fb.y);
+            debug_clock_ += dt;
+            refreshDebugImages(fb);
             window_.bindDefaultFramebuffer();
-            const PanelRequests requests = panel_->draw(session_, renderer_name_, status_, show_ui_);
+            const PanelRequests requests = panel_->draw(session_, renderer_name_, status_, show_ui_, debug_images_);
             if (!window_screenshot_.empty()) {
                 writePng(window_.readBackBuffer(), window_screenshot_);
                 report("wrote " + window_screenshot_ + " (window with the panel)");
@@ -138,7 +143,53 @@ private:
     }
 
     void uploadIfNeeded() {
-        if (session_.takeUploadRequest()) renderer_->upload(session_.scene());
+        if (!session_.takeUploadRequest()) return;
+        renderer_->upload(session_.scene());
+        compare_needs_upload_ = true;
+    }
+
+    // The debug windows' pictures, at most every kDebugRefreshS (reading back is slow on
+    // software renderers): each probe's cube map unfolded, and the view with the clip plane on
+    // and off rendered at half size by a second renderer (its own target and probes, so the
+    // main view's target is not resized twice a frame).
+    static constexpr double kDebugRefreshS = 0.25;
+    void refreshDebugImages(glm::ivec2 fb) {
+        if (panel_->show_probe_maps && due(last_probe_refresh_)) {
+            debug_images_.probes.resize(0);
+            for (ProbeImages& p : renderer_->probeImages()) {
+                DebugImages::Probe shown;
+                shown.object = p.object;
+                shown.resolution = p.faces[0].width;
+                shown.cross.upload(cubeCross(p.faces.data()));
+                debug_images_.probes.push_back(std::move(shown));
+            }
+        }
+        if (panel_->show_clip_compare && due(last_clip_refresh_)) {
+            if (!compare_renderer_) {
+                compare_renderer_ = std::make_unique<Renderer>();
+                compare_needs_upload_ = true;
+            }
+            Scene copy = session_.scene();
+            copy.render.debug_view = DebugView::None;  // the comparison is about the clip plane alone
+            if (std::exchange(compare_needs_upload_, false)) compare_renderer_->upload(copy);
+            const int w = std::max(1, fb.x / 2), h = std::max(1, fb.y / 2);
+            copy.render.clip_plane = true;
+            debug_images_.clip_on.upload(compare_renderer_->renderImage(copy, w, h));
+            copy.render.clip_plane = false;
+            debug_images_.clip_off.upload(compare_renderer_->renderImage(copy, w, h));
+        }
+        if (!panel_->show_clip_compare && compare_renderer_) {
+            compare_renderer_.reset();  // its GPU copy of the scene goes when the window closes
+            debug_images_.clip_on = {};
+            debug_images_.clip_off = {};
+            last_clip_refresh_.reset();
+        }
+        if (!panel_->show_probe_maps) last_probe_refresh_.reset();
+    }
+    bool due(std::optional<double>& last) {
+        if (last && debug_clock_ - *last < kDebugRefreshS) return false;
+        last = debug_clock_;
+        return true;
     }
 
     void handle(const PanelRequests& r) {
@@ -185,6 +236,13 @@ private:
     std::string status_;
     std::string window_screenshot_;  // written after this frame's panel
     long long frame_ = 0;
+
+    // Debug windows.
+    DebugImages debug_images_;
+    std::unique_ptr<Renderer> compare_renderer_;  // clip plane on/off, while that window is open
+    bool compare_needs_upload_ = true;
+    double debug_clock_ = 0.0;  // seconds of frames (scripted: 1/60 s a frame)
+    std::optional<double> last_probe_refresh_, last_clip_refresh_;
 
     // Script state.
     std::string script_source_;
@@ -277,6 +335,18 @@ bool Viewer::runCommand(const ScriptCommand& c) {
         } catch (const Error& e) {
             scriptFail(c, e.what());
         }
+        return true;
+    }
+    if (c.name == "debug") {
+        // "debug probe_maps|clip_plane|stencil_levels on|off": as the panel's Debug section.
+        const std::string& view = c.args[0];
+        const std::string& state = c.args[1];
+        if (state != "on" && state != "off") scriptFail(c, "expected on or off, got \"" + state + "\"");
+        const bool on = state == "on";
+        if (view == "probe_maps") panel_->show_probe_maps = on;
+        else if (view == "clip_plane") panel_->show_clip_compare = on;
+        else if (view == "stencil_levels") session_.set("render.debug_view", on ? "stencil_levels" : "none");
+        else scriptFail(c, "unknown debug view \"" + view + "\" (probe_maps, clip_plane, stencil_levels)");
         return true;
     }
     if (c.name == "drop") {

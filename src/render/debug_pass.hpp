@@ -1,0 +1,24 @@
+// Debug views drawn over the finished main view, before the resolve.
+//   stencil levels: each reflection level L ≥ 1 in its own false colour, blended over the image,
+//   read from the stencil the mirror passes leave when RenderOptions::debug_view asks for it
+//   (the surface pass then keeps level L+1 instead of returning it to L: see mirror_pass.cpp).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "render/draw_context.hpp"
+
+namespace speculum {
+
+// The share of the false colour in a debug overlay pixel (the rest is the image).
+inline constexpr float kDebugOverlayWeight = 0.5f;
+
+// The false colour of reflection level `level` (1..8; other levels wrap), display values 0..1.
+glm::vec3 stencilLevelColor(int level);
+
+// For L = 1..max_level: a full-screen triangle where stencil == L, blending stencilLevelColor(L)
+// over the image at kDebugOverlayWeight. Level 0 (nothing reflected) is left untouched. Reads
+// the stencil, writes neither stencil nor depth.
+void runStencilLevelsPass(const DrawContext& ctx, int max_level);
+
+}  // namespace speculum
