@@ -39,5 +39,28 @@ render two-sided-back-no-clip scenes/two_sided_mirror.json "${back[@]}" --set re
 for depth in 1 2 6; do
     render "facing-mirrors-depth-$depth" scenes/facing_mirrors.json --set render.max_depth=$depth
 done
+# Environment maps: an HDR panorama and a cube map as skybox and reflections, roughness.
+render env-equirect scenes/environment_spheres.json
+render env-cubemap scenes/cubemap_skybox.json
+render env-fresnel-off scenes/environment_spheres.json --set render.fresnel=false
+render env-reflections-off scenes/environment_spheres.json --set render.reflections=false
+# Dynamic probes: a room with two probe spheres, a wall mirror and an orbiting cube.
+render probes scenes/probe_room.json
+render probes-off scenes/probe_room.json --set render.probes=false
+render probes-no-box scenes/probe_room.json --set 'objects.chrome_ball.probe={"resolution":128}'
+render probes-layered scenes/probe_room.json --set 'render.probe_mode="layered"'
+# What the chrome ball's probe sees, unfolded.
+"$speculum" render scenes/probe_room.json --size 320x180 -o /tmp/speculum-doc-probe.png --dump-probes "$out/probe-dump"
+cp "$out/probe-dump/chrome_ball_cross.png" "$out/probe-chrome-ball-cross.png"
+rm -rf "$out/probe-dump" /tmp/speculum-doc-probe.png
+# Update modes in motion: the cube orbits the chrome ball at 60°/s; frames 0, 3 and 6 at 1.5 frames
+# a second (0°, 120°, 240°).
+for mode in once round_robin every_frame; do
+    "$speculum" render scenes/probe_room.json --size 320x180 --frames 7 --fps 1.5 \
+        --set 'camera.position=[0.9, 1.3, 1.6]' --set 'camera.target=[-0.7, 0.7, -0.4]' --set camera.fov_y=35 \
+        --set "objects.chrome_ball.probe.update=\"$mode\"" -o "/tmp/speculum-doc-$mode-%d.png"
+    for f in 0 3 6; do mv "/tmp/speculum-doc-$mode-$f.png" "$out/update-$mode-$f.png"; done
+    rm -f /tmp/speculum-doc-$mode-*.png
+done
 "$speculum" render --size 1280x720 -o "$out/default-1280.png"
 echo "pictures in $out"

@@ -67,7 +67,9 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     program.set("u_box_min", env.box.min);
     program.set("u_box_max", env.box.max);
     program.set("u_probe_position", env.probe_position);
-    if (env.cube) glBindTextureUnit(gpu::kEnvironmentUnit, env.cube);
+    // Unbind for uniform environments too: a texture left bound costs every later draw on
+    // software rasterisers, which set up each bound sampler per draw.
+    glBindTextureUnit(gpu::kEnvironmentUnit, env.cube);
 }
 
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
@@ -92,10 +94,12 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
             program.set("u_unlit", mat.unlit ? 1 : 0);
             program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
             program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
-            if (mat.base_color_texture >= 0)
-                glBindTextureUnit(gpu::kBaseColorUnit, ctx.gpu.texture(mat.base_color_texture));
-            if (mat.metallic_roughness_texture >= 0)
-                glBindTextureUnit(gpu::kMetallicRoughnessUnit, ctx.gpu.texture(mat.metallic_roughness_texture));
+            // Unbound where unused: see bindEnvironment.
+            glBindTextureUnit(gpu::kBaseColorUnit,
+                              mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
+            glBindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
+                                                               ? ctx.gpu.texture(mat.metallic_roughness_texture)
+                                                               : 0);
         }
         const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
         glBindVertexArray(mesh.vertex_array.id());

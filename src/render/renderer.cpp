@@ -2,6 +2,7 @@
 #include "speculum/renderer.hpp"
 
 #include <cassert>
+#include <cstdlib>
 
 #include "render/cube_maps.hpp"
 #include "render/debug_pass.hpp"
