@@ -11,6 +11,8 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox_layered.geom
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_convert.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.vert
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
@@ -49,6 +51,7 @@ add_library(speculum
     image/image_io.cpp
     gl/program.cpp
     gl/state.cpp
+    gl/framebuffer.cpp
     platform/egl_context.cpp
     render/gpu_scene.cpp
     render/programs.cpp

@@ -16,7 +16,8 @@ enum class ClipMode {
 
 enum class DebugView {
     None,
-    StencilLevels,  // each reflection level in a false colour, blended over the image
+    StencilLevels,    // each reflection level in a false colour, blended over the image
+    ReflectedFrusta,  // each reflected camera's frustum (through its mirror) drawn as lines
 };
 
 struct RenderOptions {

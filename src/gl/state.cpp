@@ -38,4 +38,14 @@ void apply(const PipelineState& s) {
     if (s.scissor.enabled) glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);
 }
 
+void clearAll(glm::vec3 color) {
+    PipelineState open;
+    open.stencil.write_mask = 0xFF;
+    apply(open);
+    glClearColor(color.r, color.g, color.b, 1.0f);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 }  // namespace speculum::gl

@@ -4,6 +4,8 @@
 
 #include <epoxy/gl.h>
 
+#include <glm/glm.hpp>
+
 namespace speculum::gl {
 
 struct StencilState {
@@ -46,7 +48,13 @@ struct PipelineState {
 // Sets every field of `state`.
 void apply(const PipelineState& state);
 
-// Per-draw changes inside a pass (winding depends on each object's transform).
+// Clears colour, depth (to 1) and stencil (to 0) of the bound framebuffer, whatever the write
+// masks and scissor were: glClear honours them, so they are opened first.
+void clearAll(glm::vec3 color);
+
+// Per-draw changes inside a pass: winding depends on each part's transform, culling on its
+// material (double-sided) and on whether it is a mirror.
 inline void setFrontFaceClockwise(bool clockwise) { glFrontFace(clockwise ? GL_CW : GL_CCW); }
+inline void setBackFaceCulling(bool cull) { cull ? glEnable(GL_CULL_FACE) : glDisable(GL_CULL_FACE); }
 
 }  // namespace speculum::gl

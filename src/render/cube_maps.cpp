@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/framebuffer.hpp"
+#include "gl/state.hpp"
 #include "render/display.hpp"
 #include "shaders/common.glsl"
 #include "speculum/error.hpp"
@@ -53,21 +55,15 @@ void CubePasses::bindEmptyVertexArray() {
 
 namespace {
 
+// Full-screen triangles into cube faces: no depth, no culling, no stencil, no blending.
 void fullscreenState() {
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glDisable(GL_STENCIL_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    for (int i = 0; i < gpu::kMaxClipPlanes; ++i) glDisable(GL_CLIP_DISTANCE0 + i);
+    gl::PipelineState s;
+    s.depth_test = false;
+    s.depth_write = false;
+    s.cull_back_faces = false;
+    gl::apply(s);
 }
 
-void checkComplete(GLuint fbo) {
-    if (glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("", "", "a cube map face framebuffer is incomplete");
-}
 
 }  // namespace
 
@@ -106,7 +102,7 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     glViewport(0, 0, cube.size, cube.size);
     for (int face = 0; face < 6; ++face) {
         glNamedFramebufferTextureLayer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, cube.radiance.id(), 0, face);
-        checkComplete(framebuffer_.id());
+        gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
         program.set("u_face", face);
         glDrawArrays(GL_TRIANGLES, 0, 3);
     }
@@ -138,7 +134,7 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
         for (int face = 0; face < 6; ++face) {
             if (!(faces & (1u << face))) continue;
             glNamedFramebufferTextureLayer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, cube.prefiltered.id(), level, face);
-            checkComplete(framebuffer_.id());
+            gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
             program.set("u_face", face);
             glDrawArrays(GL_TRIANGLES, 0, 3);
         }

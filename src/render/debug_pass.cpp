@@ -4,6 +4,7 @@
 #include <array>
 
 #include "gl/state.hpp"
+#include "render/display.hpp"
 
 namespace speculum {
 
@@ -39,6 +40,71 @@ void runStencilLevelsPass(const DrawContext& ctx, int max_level) {
         glDrawArrays(GL_TRIANGLES, 0, 3);
         ctx.stats.draw_calls += 1;
     }
+    ctx.stats.passes += 1;
+}
+
+void ReflectedFrustaPass::run(const DrawContext& ctx, const View& camera, const std::vector<View>& reflected) {
+    struct LineVertex {
+        glm::vec3 position;
+        glm::vec3 color;
+    };
+    std::vector<LineVertex> lines;
+    for (const View& v : reflected) {
+        // Clip space of the reflected view (without an oblique near plane) narrowed to its
+        // mirror's rectangle, taken back to the world: the corners of what the mirror shows.
+        const glm::mat4 to_world = glm::inverse(subRectProjection(v.scissor, v.width, v.height) *
+                                                v.camera_projection * v.view * v.reflection);
+        glm::vec3 near_corner[4], far_corner[4];
+        const glm::vec2 ndc[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+        // As far as three times the distance from the virtual eye to the near corners' centre
+        // through the mirror: the far plane itself is usually far outside the scene.
+        for (int i = 0; i < 4; ++i) {
+            glm::vec4 n = to_world * glm::vec4(ndc[i], -1.0f, 1.0f);
+            glm::vec4 f = to_world * glm::vec4(ndc[i], 1.0f, 1.0f);
+            near_corner[i] = glm::vec3(n) / n.w;
+            far_corner[i] = glm::vec3(f) / f.w;
+        }
+        const float reach = 3.0f * glm::distance(v.virtual_eye, glm::vec3(ctx.scene.camera.target));
+        for (glm::vec3& f : far_corner) {
+            const glm::vec3 d = f - v.virtual_eye;
+            if (glm::length(d) > reach) f = v.virtual_eye + d * (reach / glm::length(d));
+        }
+        const glm::vec3 color = fromDisplay(stencilLevelColor(v.level));
+        auto line = [&](glm::vec3 a, glm::vec3 b) {
+            lines.push_back({a, color});
+            lines.push_back({b, color});
+        };
+        for (int i = 0; i < 4; ++i) {
+            line(near_corner[i], near_corner[(i + 1) % 4]);
+            line(far_corner[i], far_corner[(i + 1) % 4]);
+            line(near_corner[i], far_corner[i]);
+        }
+    }
+    if (lines.empty()) return;
+    if (!vertex_array_) {
+        vertex_array_ = gl::VertexArray::create();
+        glEnableVertexArrayAttrib(vertex_array_.id(), 0);
+        glVertexArrayAttribFormat(vertex_array_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
+        glVertexArrayAttribBinding(vertex_array_.id(), 0, 0);
+        glEnableVertexArrayAttrib(vertex_array_.id(), 1);
+        glVertexArrayAttribFormat(vertex_array_.id(), 1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3));
+        glVertexArrayAttribBinding(vertex_array_.id(), 1, 0);
+    }
+    // A new buffer each frame: the previous frame's may still be read.
+    vertices_ = gl::Buffer::create();
+    glNamedBufferStorage(vertices_.id(), static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(), 0);
+    glVertexArrayVertexBuffer(vertex_array_.id(), 0, vertices_.id(), 0, sizeof(LineVertex));
+
+    gl::PipelineState s;
+    s.depth_func = GL_LEQUAL;
+    s.depth_write = false;
+    s.cull_back_faces = false;
+    gl::apply(s);
+    ctx.uniforms.bind(camera, ctx.scene, ctx.options);
+    ctx.programs.get(ProgramId::DebugLines).use();
+    glBindVertexArray(vertex_array_.id());
+    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+    ctx.stats.draw_calls += 1;
     ctx.stats.passes += 1;
 }
 

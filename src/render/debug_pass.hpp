@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include <vector>
+
 #include "render/draw_context.hpp"
 
 namespace speculum {
@@ -20,5 +22,17 @@ glm::vec3 stencilLevelColor(int level);
 // over the image at kDebugOverlayWeight. Level 0 (nothing reflected) is left untouched. Reads
 // the stencil, writes neither stencil nor depth.
 void runStencilLevelsPass(const DrawContext& ctx, int max_level);
+
+// Each reflected view's frustum as lines in `camera`'s view: the region of the world seen through
+// its mirror (the camera frustum through the mirror's screen rectangle, reflected), from its near
+// plane to a few mirror distances away, in its level's false colour. Depth-tested, no writes.
+class ReflectedFrustaPass {
+public:
+    void run(const DrawContext& ctx, const View& camera, const std::vector<View>& reflected);
+
+private:
+    gl::Buffer vertices_;
+    gl::VertexArray vertex_array_;
+};
 
 }  // namespace speculum

@@ -30,10 +30,7 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
     block.view_projection = view.projection * view.view;
     block.reflection = view.reflection;
     block.inverse_reflection = glm::inverse(view.reflection);
-    // A pixel's view ray: through the camera's own projection (an oblique one changes depth
-    // only) and rotation, then from the mirror world back to the world (R⁻¹ = Rᵀ on directions).
-    block.sky_from_clip = glm::mat4(glm::transpose(glm::mat3(view.reflection))) *
-                          glm::inverse(view.camera_projection * glm::mat4(glm::mat3(view.view)));
+    block.sky_from_clip = view.skyFromClip();
     block.eye_position = glm::vec4(view.eye, 1.0f);
     block.ambient = glm::vec4(scene.environment.color, 0.0f);
     const std::vector<glm::vec4> planes = view.clipDistancePlanes();
@@ -73,7 +70,7 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
 }
 
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material) {
+                bool set_material, bool per_part_culling) {
     const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
     if (set_material) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(object_index)));
     const glm::mat4 model = object.modelMatrix();
@@ -85,6 +82,7 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
         // inside a reflection comes out right too.
         const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
         gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
+        if (per_part_culling) gl::setBackFaceCulling(!object.mirror && !part.material.double_sided);
         if (set_material) {
             const Material& mat = part.material;
             program.set("u_color", mat.color);

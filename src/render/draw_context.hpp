@@ -57,8 +57,10 @@ struct DrawContext {
 
 // Draws every part of an object with `program` (uniforms for the material set by the caller for
 // each part through `set_material`), with the winding flipped where the transform mirrors.
+// With `per_part_culling`, back faces are culled part by part except for double-sided materials
+// and mirrors (seen from behind as their base material); otherwise the pass's state decides.
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material);
+                bool set_material, bool per_part_culling = false);
 
 // The environment uniforms of `program` for an object.
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "gl/framebuffer.hpp"
 #include "gl/state.hpp"
 #include "shaders/common.glsl"
 #include "speculum/error.hpp"
@@ -51,24 +52,6 @@ void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {
 
 namespace {
 
-void checkComplete(GLuint fbo, const Object& object) {
-    const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_DRAW_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("", object.name + ".probe", "the probe's framebuffer is incomplete (status " +
-                                                    std::to_string(status) + ")");
-}
-
-void clearFace(glm::vec3 radiance) {
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    glStencilMask(0xFF);
-    glClearColor(radiance.r, radiance.g, radiance.b, 1.0f);
-    glClearDepth(1.0);
-    glClearStencil(0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
-}
-
 void captureSixPass(const ProbeCaptureInput& in) {
     const Object& object = in.ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
     const GLuint fbo = in.state.framebuffer.id();
@@ -78,8 +61,8 @@ void captureSixPass(const ProbeCaptureInput& in) {
     for (int face = 0; face < 6; ++face) {
         if (!(in.faces & (1u << face))) continue;
         glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0, face);
-        checkComplete(fbo, object);
-        clearFace(in.clear_radiance);
+        gl::checkFramebufferComplete(fbo, "objects." + object.name + ".probe");
+        gl::clearAll(in.clear_radiance);
         View v = cubeFaceView(in.centre, face, in.state.resolution, in.probe.near, in.probe.far);
         v.hidden_object = in.state.object;  // a probe never sees its own object
         in.draw_view(v);
@@ -93,17 +76,17 @@ void captureLayered(const ProbeCaptureInput& in) {
     const GLuint fbo = in.state.framebuffer.id();
     glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0);
     glNamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, in.state.depth_cube.id(), 0);
-    checkComplete(fbo, probe_object);
+    gl::checkFramebufferComplete(fbo, "objects." + probe_object.name + ".probe");
     glBindFramebuffer(GL_FRAMEBUFFER, fbo);
     glViewport(0, 0, in.state.resolution, in.state.resolution);
-    clearFace(in.clear_radiance);
+    gl::clearAll(in.clear_radiance);
 
     View faces[6];
     glm::mat4 face_view_projection[6], face_sky_from_clip[6];
     for (int f = 0; f < 6; ++f) {
         faces[f] = cubeFaceView(in.centre, f, in.state.resolution, in.probe.near, in.probe.far);
         face_view_projection[f] = faces[f].worldToClip();
-        face_sky_from_clip[f] = glm::inverse(faces[f].projection * glm::mat4(glm::mat3(faces[f].view)));
+        face_sky_from_clip[f] = faces[f].skyFromClip();
     }
     gl::apply(gl::PipelineState{});
     ctx.uniforms.bind(faces[0], ctx.scene, ctx.options);  // eye and lights; each face's matrix below
@@ -126,10 +109,7 @@ void captureLayered(const ProbeCaptureInput& in) {
             continue;
         }
         program.set("u_face_mask", mask);
-        const bool both_sides = object.mirror.has_value() ||
-                                (!object.parts.empty() && object.parts.front().material.double_sided);
-        both_sides ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
-        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true);
+        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true);
     }
     if (ctx.sky_cube) {
         gl::PipelineState sky;

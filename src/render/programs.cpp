@@ -32,6 +32,8 @@ gl::Program build(ProgramId id) {
             return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}});
         case ProgramId::Prefilter:
             return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}});
+        case ProgramId::DebugLines:
+            return gl::Program({{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}});
         case ProgramId::DebugColor:
             return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}});
         case ProgramId::Count: break;

@@ -26,6 +26,7 @@ enum class ProgramId {
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
     DebugColor,            // a flat colour blended over the image (debug views)
+    DebugLines,            // coloured lines in world space (debug views)
     Count,
 };
 

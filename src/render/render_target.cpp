@@ -1,6 +1,8 @@
 // Multisampled framebuffer with stencil, resolve and read-back.
 #include "render/render_target.hpp"
 
+#include "gl/framebuffer.hpp"
+
 #include <algorithm>
 #include <cstring>
 #include <string>
@@ -9,14 +11,6 @@
 
 namespace speculum {
 
-namespace {
-void checkComplete(GLuint fbo, const char* what) {
-    const GLenum status = glCheckNamedFramebufferStatus(fbo, GL_FRAMEBUFFER);
-    if (status != GL_FRAMEBUFFER_COMPLETE)
-        throw Error("", "", std::string(what) + " framebuffer is incomplete (status 0x" +
-                                [&] { char b[16]; std::snprintf(b, sizeof b, "%x", status); return std::string(b); }() + ")");
-}
-}  // namespace
 
 void RenderTarget::ensure(int width, int height, int samples) {
     GLint max_samples = 1, max_size = 0;
@@ -39,13 +33,13 @@ void RenderTarget::ensure(int width, int height, int samples) {
     framebuffer_ = gl::Framebuffer::create();
     glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
     glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_stencil_.id());
-    checkComplete(framebuffer_.id(), "render");
+    gl::checkFramebufferComplete(framebuffer_.id(), "render target");
 
     resolved_color_ = gl::Renderbuffer::create();
     glNamedRenderbufferStorage(resolved_color_.id(), GL_RGBA8, width, height);
     resolved_ = gl::Framebuffer::create();
     glNamedFramebufferRenderbuffer(resolved_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color_.id());
-    checkComplete(resolved_.id(), "resolve");
+    gl::checkFramebufferComplete(resolved_.id(), "resolve target");
 }
 
 void RenderTarget::bind() const {

@@ -30,6 +30,8 @@ struct Renderer::Impl {
     std::vector<ProbeState> probes;
     std::vector<EnvironmentSource> environments;   // per object, this frame
     std::vector<std::string> probe_names;          // object names of the last frame's scene
+    std::vector<View> reflected_views;             // this frame's, for the frusta debug view
+    ReflectedFrustaPass frusta_pass;
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
@@ -59,16 +61,17 @@ struct Renderer::Impl {
         target.bind();
         {
             ScopedPass pass(profiler, "clear");
-            gl::apply(gl::PipelineState{});
-            const glm::vec3 bg = scene.environment.color;
-            glClearColor(bg.r, bg.g, bg.b, 1.0f);
-            glClearDepth(1.0);
-            glClearStencil(0);
-            glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+            gl::clearAll(scene.environment.color);
         }
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                         Output::Display, environments, sky, static_cast<GLuint>(empty_vao)};
-        drawView(ctx, cameraView(scene.camera, width, height));
+        reflected_views.clear();
+        const View camera = cameraView(scene.camera, width, height);
+        drawView(ctx, camera);
+        if (options.debug_view == DebugView::ReflectedFrusta) {
+            ScopedPass pass(profiler, "debug_reflected_frusta");
+            frusta_pass.run(ctx, camera, reflected_views);
+        }
         // Over the finished view: the stencil still holds each pixel's deepest level (the
         // surface passes kept it), so each level can be coloured where it lies.
         if (options.debug_view == DebugView::StencilLevels && options.stencil) {
@@ -101,9 +104,12 @@ struct Renderer::Impl {
         EnvironmentSource e;
         e.cube = p.cube.prefiltered.id();
         e.max_lod = p.cube.maxLod();
-        e.box_projection = o.probe->box_projection;
-        e.box = o.probe->box;
         e.probe_position = scene.worldCentre(o);
+        // The box is in world space; a probe animated out of it would look up behind itself.
+        e.box_projection = o.probe->box_projection &&
+                           glm::all(glm::greaterThan(e.probe_position, o.probe->box.min)) &&
+                           glm::all(glm::lessThan(e.probe_position, o.probe->box.max));
+        e.box = o.probe->box;
         return e;
     }
 
@@ -150,6 +156,8 @@ struct Renderer::Impl {
                 const std::optional<View> reflected = reflectThrough(
                     view, object.worldMirrorPlane(), object.mirror->two_sided, static_cast<int>(i), rect, options);
                 if (!reflected) continue;  // seen from behind: drawn as its base material below
+                if (options.debug_view == DebugView::ReflectedFrusta && ctx.output == Output::Display)
+                    reflected_views.push_back(*reflected);
 
                 const MirrorPassInput in{view, static_cast<int>(i), view.level, rect};
                 {

@@ -36,12 +36,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
             ctx.stats.culled_objects += 1;
             continue;
         }
-        // Mirrors are seen from behind as their base material, and double-sided materials
-        // from both sides.
-        const bool both_sides = object.mirror.has_value() ||
-                                (!object.parts.empty() && object.parts.front().material.double_sided);
-        both_sides ? glDisable(GL_CULL_FACE) : glEnable(GL_CULL_FACE);
-        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true);
+        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true);
     }
 }
 

@@ -32,6 +32,13 @@ struct View {
     std::vector<glm::vec4> cull_planes;  // world-space frustum (through `scissor`)
 
     glm::mat4 worldToClip() const { return projection * view * reflection; }
+    // Clip-space (x, y, 1, 1) to the world-space direction of that pixel's view ray: through the
+    // camera's own projection (an oblique one changes depth only) and rotation, then from the
+    // mirror world back to the world (R⁻¹ = Rᵀ on directions). No divide needed: w stays > 0.
+    glm::mat4 skyFromClip() const {
+        return glm::mat4(glm::transpose(glm::mat3(reflection))) *
+               glm::inverse(camera_projection * glm::mat4(glm::mat3(view)));
+    }
     // The planes that the vertex shader clips against.
     std::vector<glm::vec4> clipDistancePlanes() const;
 };

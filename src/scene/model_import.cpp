@@ -100,7 +100,13 @@ public:
 
         const int scene_index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
         if (model_.scenes.empty()) {
-            for (std::size_t n = 0; n < model_.nodes.size(); ++n) visit(static_cast<int>(n), glm::mat4(1.0f));
+            // No scene: every node that is nobody's child is a root.
+            std::vector<bool> is_child(model_.nodes.size(), false);
+            for (const tinygltf::Node& node : model_.nodes)
+                for (int child : node.children)
+                    if (child >= 0 && std::size_t(child) < is_child.size()) is_child[std::size_t(child)] = true;
+            for (std::size_t n = 0; n < model_.nodes.size(); ++n)
+                if (!is_child[n]) visit(static_cast<int>(n), glm::mat4(1.0f));
         } else {
             for (int root : model_.scenes.at(scene_index).nodes) visit(root, glm::mat4(1.0f));
         }
@@ -128,6 +134,17 @@ private:
     }
 
     void visit(int node_index, const glm::mat4& parent) {
+        if (node_index < 0 || std::size_t(node_index) >= model_.nodes.size())
+            throw Error(path_, "nodes", "a node refers to node " + std::to_string(node_index) + ", which does not exist");
+        // A node already on the path from the root would make the hierarchy a cycle.
+        if (std::find(path_nodes_.begin(), path_nodes_.end(), node_index) != path_nodes_.end())
+            throw Error(path_, "nodes[" + std::to_string(node_index) + "]", "the node hierarchy has a cycle");
+        path_nodes_.push_back(node_index);
+        visitNode(node_index, parent);
+        path_nodes_.pop_back();
+    }
+
+    void visitNode(int node_index, const glm::mat4& parent) {
         const tinygltf::Node& node = model_.nodes.at(node_index);
         const glm::mat4 world = parent * nodeMatrix(node);
         if (node.mesh >= 0) {
@@ -272,6 +289,7 @@ private:
     std::vector<MeshPart> parts_;
     std::map<std::pair<int, int>, int> meshes_;
     std::map<int, int> images_;
+    std::vector<int> path_nodes_;  // the nodes from the root to the one being visited
 };
 
 // ---- OBJ ----------------------------------------------------------------------------------

@@ -807,9 +807,10 @@ class SceneReader {
             const std::string view = string(*v, childKey(key, "debug_view"));
             if (view == "none") r.debug_view = DebugView::None;
             else if (view == "stencil_levels") r.debug_view = DebugView::StencilLevels;
+            else if (view == "reflected_frusta") r.debug_view = DebugView::ReflectedFrusta;
             else
                 fail(childKey(key, "debug_view"), "unknown debug view " + inQuotes(view) +
-                                                      "; expected \"none\" or \"stencil_levels\"");
+                                                      "; expected \"none\", \"stencil_levels\" or \"reflected_frusta\"");
         }
         if (const json* v = find(j, "max_depth")) {
             r.max_depth = integer(*v, childKey(key, "max_depth"));

@@ -7,6 +7,10 @@ layout(location = 2) in vec2 a_uv;
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
 
+// The mark, depth-reset, surface and scene passes are separate programs drawing the same
+// triangles: without invariance a mirror's edge pixel could be INCR'd and never DECR'd.
+invariant gl_Position;
+
 out vec3 v_position;  // mirror-world space
 out vec3 v_normal;
 out vec2 v_uv;

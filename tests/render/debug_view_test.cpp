@@ -71,14 +71,69 @@ TEST(DebugView, StencilLevelsColourEachImageOfTheNestAtItsLevel) {
     }
 }
 
-TEST(DebugView, StencilLevelsDoNotChangeProbesOrLaterFrames) {
-    // The surface pass keeps the level only while the debug view is on: the next frame without
-    // it is the plain image again.
-    const std::string text = facingMirrors().dump();
-    const Image before = render(text, kW, kH);
+TEST(DebugView, StencilLevelsLeaveNothingForLaterFrames) {
+    // The debug view leaves each mirror's level in the stencil at the end of its frame; the next
+    // frame must start from a cleared stencil. Seen from elsewhere, leftover levels would hide
+    // parts of the next image, so compare a moved view after a debug frame with the same moved
+    // view after a plain one.
+    json moved_scene = facingMirrors();
+    moved_scene["camera"]["position"] = {0.6, -0.4, 2.8};
+    const std::string text = facingMirrors().dump(), moved = moved_scene.dump();
     render(text, kW, kH, {"render.debug_view=\"stencil_levels\""});
-    const Image after = render(text, kW, kH);
-    EXPECT_EQ(before.rgba, after.rgba);
+    const Image after_debug = render(moved, kW, kH);
+    render(text, kW, kH);
+    const Image after_plain = render(moved, kW, kH);
+    EXPECT_EQ(after_debug.rgba, after_plain.rgba);
+}
+
+TEST(DebugView, ReflectedFrustaRunThroughTheMirrorsCorners) {
+    // A floor mirror seen from above: the reflected camera's frustum is the camera frustum
+    // through the mirror's screen rectangle, reflected. An edge of it runs from the reflected
+    // eye through the point where the camera's ray through a rectangle corner meets the floor,
+    // and on into the room, where it is drawn in level 1's colour.
+    json s = {{"camera", {{"position", {0.3, 1.6, 3.0}}, {"target", {0, 0, 0}}}},
+              {"environment", {{"color", {0, 0, 0}}}},
+              {"objects", {{{"name", "floor"}, {"shape", "quad"}, {"size", {2.0, 2.0}},
+                            {"transform", {{"rotate", {-90, 0, 0}}}},
+                            {"material", {{"color", {0, 0, 0}}, {"unlit", true}}}, {"mirror", json::object()}}}},
+              {"render", {{"msaa", 1}, {"debug_view", "reflected_frusta"}}}};
+    const Scene scene = parse(s.dump());
+    const Image img = render(scene, kW, kH);
+    // The mirror's screen rectangle, from its projected corners (pixel centres, y down).
+    glm::vec2 lo{1e9f}, hi{-1e9f};
+    for (glm::vec3 c : {glm::vec3(-1, 0, -1), glm::vec3(1, 0, -1), glm::vec3(1, 0, 1), glm::vec3(-1, 0, 1)}) {
+        const glm::vec2 p = project(scene.camera, kW, kH, c);
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    const glm::vec3 eye = scene.camera.position;
+    const glm::vec3 reflected_eye{eye.x, -eye.y, eye.z};
+    const glm::vec3 green = glm::vec3(stencilLevelColor(1)) * 255.0f;
+    int found = 0, looked = 0;
+    // The two upper corners of the rectangle (far side of the floor): their edges rise into view.
+    for (glm::vec2 corner : {glm::vec2(std::floor(lo.x), std::floor(lo.y)), glm::vec2(std::ceil(hi.x), std::floor(lo.y))}) {
+        const Ray ray = pixelRay(scene.camera, kW, kH, int(corner.x), int(corner.y));
+        const float t = -ray.origin.y / ray.direction.y;
+        const glm::vec3 hit = ray.origin + t * ray.direction;
+        const glm::vec3 along = glm::normalize(hit - reflected_eye);
+        for (float d : {0.3f, 0.6f, 0.9f}) {
+            const glm::vec2 at = project(scene.camera, kW, kH, hit + d * along);
+            if (at.x < 1 || at.y < 1 || at.x > kW - 2 || at.y > kH - 2) continue;
+            ++looked;
+            bool near_line = false;
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const glm::u8vec4 px = pixelAt(img, at + glm::vec2(dx, dy));
+                    if (glm::length(glm::vec3(px) - green) < 40.0f) near_line = true;
+                }
+            found += near_line ? 1 : 0;
+        }
+    }
+    ASSERT_GE(looked, 3);
+    EXPECT_EQ(found, looked);
+    // Nothing is drawn when the view is off.
+    const Image plain = render(s.dump(), kW, kH, {"render.debug_view=\"none\""});
+    EXPECT_EQ(findColor(plain, glm::u8vec3(green), 40).count, 0);
 }
 
 TEST(DebugView, WithoutTheStencilNothingIsColoured) {

@@ -108,6 +108,57 @@ TEST(ReflectThrough, FacingMirrorsChainTheirReflections) {
     }
 }
 
+TEST(ReflectThrough, OuterMirrorPlaneIsPulledBackThroughTheInnerMirror) {
+    // Mirror A: a wall at x = -2 tilted to face up a little; mirror B: a two-sided floor y = 0.
+    // The eye sees B inside A from below the floor (A's virtual eye is below it), so B keeps
+    // what lies below the floor, and a world point x shows at level 2 only if its image in B
+    // (y mirrored) lies in front of A. Points chosen so that x itself and its image fall on
+    // opposite sides of A: testing A's plane on x instead of its image gets every one wrong.
+    const Plane a{{-2, 0, 0}, glm::normalize(glm::vec3(1, 0.3f, 0))};
+    const Plane b{{0, 0, 0}, {0, 1, 0}};
+    const View v = camera({1, 1.5f, 2}, {-2, 0.5f, 0});
+    auto first = reflectThrough(v, a, false, 0, kFull, RenderOptions{});
+    ASSERT_TRUE(first);
+    ASSERT_LT(first->virtual_eye.y, 0.0f);
+    auto second = reflectThrough(*first, b, /*two_sided=*/true, 1, kFull, RenderOptions{});
+    ASSERT_TRUE(second);
+    auto kept = [&](glm::vec3 x) {
+        for (const glm::vec4& p : second->mirror_planes)
+            if (glm::dot(p, glm::vec4(x, 1.0f)) < 0.0f) return false;
+        return true;
+    };
+    auto in_front_of_a = [&](glm::vec3 x) { return a.signedDistance(x) > 0.0f; };
+    for (glm::vec3 x : {glm::vec3(-2.1f, -1, 0), glm::vec3(-1.9f, -1, 0)}) {
+        ASSERT_FALSE(in_front_of_a(x));
+        ASSERT_TRUE(in_front_of_a({x.x, -x.y, x.z}));
+        EXPECT_TRUE(kept(x)) << x.x << "," << x.y;
+    }
+    EXPECT_FALSE(kept({-2.1f, 1, 0}));   // above the floor: B shows the other side
+    EXPECT_FALSE(kept({-2.5f, -0.5f, 0}));  // its image is behind A
+}
+
+TEST(CubeFaceView, FacesMatchTheOpenGLFaceSelectionTable) {
+    // For each face and a few (sc, tc), the direction through that point of the rendered face
+    // (pixel x along s, window y along t) must be the one the table maps to (face, s, t).
+    for (int face = 0; face < 6; ++face) {
+        const View v = cubeFaceView({1, 2, 3}, face, 64, 0.1f, 10.0f);
+        const glm::mat4 inv = glm::inverse(v.projection * v.view);
+        for (glm::vec2 c : {glm::vec2(0, 0), glm::vec2(0.5f, -0.25f), glm::vec2(-0.7f, 0.6f)}) {
+            glm::vec4 far_point = inv * glm::vec4(c, 1.0f, 1.0f);
+            const glm::vec3 d = glm::normalize(glm::vec3(far_point) / far_point.w - glm::vec3(1, 2, 3));
+            // The table: major axis, then sc and tc of that face.
+            const glm::vec3 a = glm::abs(d);
+            const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+            const int expected_face = axis * 2 + (d[axis] < 0 ? 1 : 0);
+            const float ma = a[axis];
+            const glm::vec2 sc_tc[6] = {{-d.z, -d.y}, {d.z, -d.y}, {d.x, d.z}, {d.x, -d.z}, {d.x, -d.y}, {-d.x, -d.y}};
+            EXPECT_EQ(expected_face, face);
+            EXPECT_NEAR(sc_tc[face].x / ma, c.x, 1e-4f) << "face " << face;
+            EXPECT_NEAR(sc_tc[face].y / ma, c.y, 1e-4f) << "face " << face;
+        }
+    }
+}
+
 TEST(MirrorScreenRect, CoversTheProjectedMirror) {
     const View v = camera({0, 0, 4}, {0, 0, 0});
     // A 2×2 quad at the origin, two triangles.

@@ -30,7 +30,8 @@ constexpr Choice<ProbeUpdate> kProbeUpdates[] = {{ProbeUpdate::EveryFrame, "ever
                                                  {ProbeUpdate::Once, "once", "once"},
                                                  {ProbeUpdate::RoundRobin, "round_robin", "round robin (a face a frame)"}};
 constexpr Choice<DebugView> kDebugViews[] = {{DebugView::None, "none", "none"},
-                                             {DebugView::StencilLevels, "stencil_levels", "stencil levels"}};
+                                             {DebugView::StencilLevels, "stencil_levels", "stencil levels"},
+                                             {DebugView::ReflectedFrusta, "reflected_frusta", "reflected frusta"}};
 std::span<const Choice<ClipMode>> choices(ClipMode*) { return kClipModes; }
 std::span<const Choice<ProbeMode>> choices(ProbeMode*) { return kProbeModes; }
 std::span<const Choice<ProbeUpdate>> choices(ProbeUpdate*) { return kProbeUpdates; }
