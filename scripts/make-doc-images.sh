@@ -62,5 +62,7 @@ for mode in once round_robin every_frame; do
     for f in 0 3 6; do mv "/tmp/speculum-doc-$mode-$f.png" "$out/update-$mode-$f.png"; done
     rm -f /tmp/speculum-doc-$mode-*.png
 done
+render debug-reflected-frusta --set 'render.debug_view="reflected_frusta"'
+render debug-stencil-levels scenes/facing_mirrors.json --set 'render.debug_view="stencil_levels"'
 "$speculum" render --size 1280x720 -o "$out/default-1280.png"
 echo "pictures in $out"
