@@ -384,6 +384,22 @@ class SceneReader {
         return value.get<bool>();
     }
 
+    // One of a fixed set of names: "unknown <what> "x"; expected "a", "b" or "c"" otherwise.
+    template <typename Enum>
+    Enum choice(const json& value, const std::string& key, const std::string& what,
+                std::initializer_list<std::pair<const char*, Enum>> names) const {
+        const std::string given = string(value, key);
+        std::string expected;
+        std::size_t i = 0;
+        for (const auto& [name, e] : names) {
+            if (given == name) return e;
+            if (i > 0) expected += i + 1 == names.size() ? " or " : ", ";
+            expected += inQuotes(name);
+            ++i;
+        }
+        fail(key, "unknown " + what + " " + inQuotes(given) + "; expected " + expected);
+    }
+
     std::string string(const json& value, const std::string& key) const {
         if (!value.is_string()) fail(key, "expected a string, found " + typeName(value));
         return value.get<std::string>();
@@ -513,15 +529,11 @@ class SceneReader {
                 fail(childKey(key, "resolution"), "expected pixels a face side from 4 to 2048, got " +
                                                       std::to_string(probe.resolution));
         }
-        if (const json* v = find(j, "update")) {
-            const std::string mode = string(*v, childKey(key, "update"));
-            if (mode == "every_frame") probe.update = ProbeUpdate::EveryFrame;
-            else if (mode == "once") probe.update = ProbeUpdate::Once;
-            else if (mode == "round_robin") probe.update = ProbeUpdate::RoundRobin;
-            else
-                fail(childKey(key, "update"), "unknown update mode " + inQuotes(mode) +
-                                                  "; expected \"every_frame\", \"once\" or \"round_robin\"");
-        }
+        if (const json* v = find(j, "update"))
+            probe.update = choice<ProbeUpdate>(*v, childKey(key, "update"), "update mode",
+                                               {{"every_frame", ProbeUpdate::EveryFrame},
+                                                {"once", ProbeUpdate::Once},
+                                                {"round_robin", ProbeUpdate::RoundRobin}});
         if (const json* v = find(j, "near")) probe.near = positiveNumber(*v, childKey(key, "near"));
         if (const json* v = find(j, "far")) probe.far = number(*v, childKey(key, "far"));
         if (!(probe.far > probe.near))
@@ -784,34 +796,17 @@ class SceneReader {
                                                           {"fresnel", &r.fresnel}};
         for (const auto& [name, field] : switches)
             if (const json* v = find(j, name)) *field = boolean(*v, childKey(key, name));
-        if (const json* v = find(j, "clip_mode")) {
-            const std::string mode = string(*v, childKey(key, "clip_mode"));
-            if (mode == "clip_distance") {
-                r.clip_mode = ClipMode::ClipDistance;
-            } else if (mode == "oblique") {
-                r.clip_mode = ClipMode::Oblique;
-            } else {
-                fail(childKey(key, "clip_mode"), "unknown clip mode " + inQuotes(mode) +
-                                                     "; expected \"clip_distance\" or \"oblique\"");
-            }
-        }
-        if (const json* v = find(j, "probe_mode")) {
-            const std::string mode = string(*v, childKey(key, "probe_mode"));
-            if (mode == "six_pass") r.probe_mode = ProbeMode::SixPass;
-            else if (mode == "layered") r.probe_mode = ProbeMode::Layered;
-            else
-                fail(childKey(key, "probe_mode"), "unknown probe mode " + inQuotes(mode) +
-                                                      "; expected \"six_pass\" or \"layered\"");
-        }
-        if (const json* v = find(j, "debug_view")) {
-            const std::string view = string(*v, childKey(key, "debug_view"));
-            if (view == "none") r.debug_view = DebugView::None;
-            else if (view == "stencil_levels") r.debug_view = DebugView::StencilLevels;
-            else if (view == "reflected_frusta") r.debug_view = DebugView::ReflectedFrusta;
-            else
-                fail(childKey(key, "debug_view"), "unknown debug view " + inQuotes(view) +
-                                                      "; expected \"none\", \"stencil_levels\" or \"reflected_frusta\"");
-        }
+        if (const json* v = find(j, "clip_mode"))
+            r.clip_mode = choice<ClipMode>(*v, childKey(key, "clip_mode"), "clip mode",
+                                           {{"clip_distance", ClipMode::ClipDistance}, {"oblique", ClipMode::Oblique}});
+        if (const json* v = find(j, "probe_mode"))
+            r.probe_mode = choice<ProbeMode>(*v, childKey(key, "probe_mode"), "probe mode",
+                                             {{"six_pass", ProbeMode::SixPass}, {"layered", ProbeMode::Layered}});
+        if (const json* v = find(j, "debug_view"))
+            r.debug_view = choice<DebugView>(*v, childKey(key, "debug_view"), "debug view",
+                                             {{"none", DebugView::None},
+                                              {"stencil_levels", DebugView::StencilLevels},
+                                              {"reflected_frusta", DebugView::ReflectedFrusta}});
         if (const json* v = find(j, "max_depth")) {
             r.max_depth = integer(*v, childKey(key, "max_depth"));
             if (r.max_depth < 0 || r.max_depth > 8)
