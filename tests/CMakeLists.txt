@@ -9,6 +9,7 @@ add_executable(speculum_unit_tests
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp
     unit/environment_loader_test.cpp
+    unit/probe_levels_test.cpp
     unit/debug_view_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)

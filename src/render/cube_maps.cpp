@@ -35,6 +35,11 @@ RadianceCube makeRadianceCube(int size) {
     const int full_chain = 1 + static_cast<int>(std::floor(std::log2(size)));
     cube.radiance = makeCubeTexture(size, full_chain, GL_RGBA16F);
     cube.prefiltered = makeCubeTexture(size, cube.levels, GL_RGBA16F);
+    // Levels a material never samples are not prefiltered; they still must not hold NaNs, which
+    // a zero weight (a metal's diffuse term) would not cancel.
+    const float zero[4] = {0, 0, 0, 0};
+    for (int level = 0; level < cube.levels; ++level)
+        glClearTexImage(cube.prefiltered.id(), level, GL_RGBA, GL_FLOAT, zero);
     return cube;
 }
 
@@ -108,11 +113,11 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     }
 }
 
-void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces) {
+void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels) {
     glGenerateTextureMipmap(cube.radiance.id());
     // Level 0 is the mirror-sharp one: a copy.
     for (int face = 0; face < 6; ++face)
-        if (faces & (1u << face))
+        if (faces & (1u << face) && levels & 1u)
             glCopyImageSubData(cube.radiance.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.prefiltered.id(),
                                GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.size, cube.size, 1);
     if (cube.levels < 2) return;
@@ -125,6 +130,7 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     bindEmptyVertexArray();
     glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     for (int level = 1; level < cube.levels; ++level) {
+        if (!(levels & (1u << level))) continue;
         const int size = std::max(1, cube.size >> level);
         glViewport(0, 0, size, size);
         program.set("u_roughness", static_cast<float>(level) / static_cast<float>(cube.levels - 1));

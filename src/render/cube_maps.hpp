@@ -34,10 +34,11 @@ class CubePasses {
 public:
     // The environment's images into `cube.radiance` (level 0); then prefilter().
     void convert(const Environment& environment, RadianceCube& cube, Programs& programs);
-    // Rebuilds the radiance mip chain and the prefiltered levels of the faces in `faces` (bit i:
-    // face i) from radiance level 0. A face's prefiltered texels gather light from its
-    // neighbours too, through the (rebuilt) mip chain.
-    void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces = 0x3F);
+    // Rebuilds the radiance mip chain and, for the faces in `faces` (bit i: face i), the
+    // prefiltered levels in `levels` (bit i: level i; level 0 is a copy) from radiance level 0.
+    // A face's prefiltered texels gather light from its neighbours too, through the mip chain.
+    void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces = 0x3F,
+                   unsigned levels = ~0u);
     // Level 0 of a cube's six faces as display images (row 0 is texel row t = 0).
     std::array<Image, 6> readFaces(const gl::Texture& cube, int size) const;
     void bindEmptyVertexArray();

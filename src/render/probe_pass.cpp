@@ -3,6 +3,8 @@
 // their stencil passes are per face).
 #include "render/probe_pass.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 
 #include "gl/framebuffer.hpp"
@@ -24,6 +26,23 @@ unsigned facesToUpdate(ProbeState& state, ProbeUpdate update) {
         }
     }
     return 0;
+}
+
+unsigned levelsNeeded(const Object& object, int levels) {
+    const int last = levels - 1;
+    float roughest = 0.0f;
+    bool diffuse = false;
+    for (const MeshPart& part : object.parts) {
+        const Material& m = part.material;
+        if (m.unlit) continue;
+        roughest = std::max(roughest, m.roughness);  // a roughness texture only scales it down
+        diffuse = diffuse || m.metallic < 1.0f || m.metallic_roughness_texture >= 0;
+    }
+    const int top = std::min(last, static_cast<int>(std::ceil(roughest * static_cast<float>(last) - 1e-4f)));
+    unsigned mask = 0;
+    for (int level = 0; level <= top; ++level) mask |= 1u << level;
+    if (diffuse) mask |= 1u << last;
+    return mask | 1u;
 }
 
 void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {

@@ -20,10 +20,17 @@ struct ProbeState {
     bool valid = false;       // rendered at least once
     int next_face = 0;        // round robin
     int updates = 0;          // frames in which any face was rendered
+    unsigned levels_ready = 0;  // prefiltered levels (bit i) valid on all six faces
 };
 
 // Which faces to render this frame (bit i: face i), and advances the round robin.
 unsigned facesToUpdate(ProbeState& state, ProbeUpdate update);
+
+// The prefiltered levels (bit i: level i) an object's materials can sample from a cube with
+// `levels` levels: level 0, those its roughest material reaches (roughness · (levels − 1),
+// rounded up for the trilinear blend), and the roughest level when a material has a diffuse
+// part (its irradiance).
+unsigned levelsNeeded(const Object& object, int levels);
 
 // Keeps one state per object with a probe, in scene order; recreates it when its resolution
 // changes.

@@ -120,15 +120,24 @@ struct Renderer::Impl {
         for (ProbeState& p : probes) {
             const Object& o = scene.objects.at(static_cast<std::size_t>(p.object));
             const unsigned faces = facesToUpdate(p, o.probe->update);
-            if (!faces) continue;
-            {
+            // Only the levels the object's materials sample are prefiltered; a level that
+            // becomes needed later (a material edited in the viewer) is filled in then.
+            const unsigned needed = levelsNeeded(o, p.cube.levels);
+            const unsigned missing = needed & ~p.levels_ready;
+            if (!faces && !missing) continue;
+            if (faces) {
                 ScopedPass pass(profiler, "probe_capture");
                 runProbeCapture({ctx, p, *o.probe, scene.worldCentre(o), faces,
                                  environment_cube ? glm::vec3(0.0f) : environment_radiance,
                                  [&](const View& v) { drawView(ctx, v); }});
             }
-            ScopedPass pass(profiler, "probe_prefilter");
-            cube_passes.prefilter(p.cube, programs, /*samples=*/16, faces);
+            {
+                ScopedPass pass(profiler, "probe_prefilter");
+                if (faces) cube_passes.prefilter(p.cube, programs, /*samples=*/16, faces, needed);
+                if (missing && faces != 0x3F) cube_passes.prefilter(p.cube, programs, 16, 0x3F & ~faces, missing);
+            }
+            // After a capture, levels not needed now are stale on the faces it rendered.
+            p.levels_ready = faces ? needed : (p.levels_ready | missing);
             environments[static_cast<std::size_t>(p.object)] = probeSource(scene, p);
         }
     }
