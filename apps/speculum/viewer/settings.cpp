@@ -98,12 +98,12 @@ void assign(const Setting& s, const json& v) {
     } else {
         visitChoice(s, [&](auto* e, auto table) {
             std::string expected;
-            for (const auto& c : table) {
-                if (v == c.name) {
-                    *e = c.value;
+            for (const auto& option : table) {
+                if (v == option.name) {
+                    *e = option.value;
                     return;
                 }
-                expected += std::string(expected.empty() ? "" : " or ") + "\"" + c.name + "\"";
+                expected += std::string(expected.empty() ? "" : " or ") + "\"" + option.name + "\"";
             }
             throw Error("", s.key, "expected " + expected + ", got " + v.dump());
         });
