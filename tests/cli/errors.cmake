@@ -85,6 +85,17 @@ expect_error(probe_huge "probe_huge\\.json.*objects\\[0\\]\\.probe\\.resolution"
 expect_error(probe_box "probe_box\\.json.*box_projection.*does not contain" render probe_box.json)
 expect_error(frames_pattern "-o.*frame number" render good.json --frames 3 -o "${WORK_DIR}/seq.png")
 
+# No GL driver: glvnd finds no EGL vendor, and the message says what to install.
+execute_process(COMMAND "${CMAKE_COMMAND}" -E env __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/vendor.json
+                        "${SPECULUM}" render good.json -o "${WORK_DIR}/no_driver.png"
+                RESULT_VARIABLE rc ERROR_VARIABLE stderr WORKING_DIRECTORY "${WORK_DIR}" TIMEOUT 60)
+if(rc EQUAL 0 OR NOT stderr MATCHES "no EGL driver.*install Mesa" OR EXISTS "${WORK_DIR}/no_driver.png")
+    message(SEND_ERROR "no_driver: expected a clear failure, got ${rc}: ${stderr}")
+    math(EXPR failures "${failures} + 1")
+else()
+    message(STATUS "ok: no_driver: ${stderr}")
+endif()
+
 if(failures GREATER 0)
     message(FATAL_ERROR "${failures} bad-input case(s) failed")
 endif()
