@@ -1,9 +1,6 @@
 // The renderer: the frame as a script of passes, mirrors recursing deepest level first.
 #include "speculum/renderer.hpp"
 
-#include <cassert>
-#include <cstdlib>
-
 #include "render/cube_maps.hpp"
 #include "render/debug_pass.hpp"
 #include "render/display.hpp"
