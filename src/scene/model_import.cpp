@@ -392,11 +392,11 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
 }  // namespace
 
 std::vector<MeshPart> importModel(const std::string& path, Scene& scene) {
-    if (!fileExists(path)) throw Error(path, "", "model file not found");
     const std::string ext = lowerExtension(path);
-    if (ext == ".gltf" || ext == ".glb") return GltfImporter(path, scene).run();
-    if (ext == ".obj") return importObj(path, scene);
-    throw Error(path, "", "unsupported model format '" + ext + "' (use .gltf, .glb or .obj)");
+    if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
+        throw Error(path, "", "unsupported model format '" + ext + "' (use .gltf, .glb or .obj)");
+    if (!fileExists(path)) throw Error(path, "", "model file not found");
+    return ext == ".obj" ? importObj(path, scene) : GltfImporter(path, scene).run();
 }
 
 }  // namespace speculum

@@ -703,23 +703,12 @@ class SceneReader {
         if (!model) fail(key, "missing required key for a mesh (a .gltf, .glb or .obj file)");
         const std::string relative = string(*model, key);
         if (relative.empty()) fail(key, "must not be empty");
-        const std::size_t dot = relative.rfind('.');
-        std::string extension = dot == std::string::npos ? "" : relative.substr(dot);
-        std::transform(extension.begin(), extension.end(), extension.begin(),
-                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-        if (extension != ".gltf" && extension != ".glb" && extension != ".obj")
-            fail(key,
-                 "unsupported model format " + inQuotes(relative) + "; use .gltf, .glb or .obj");
-        const std::string path = resolvePath(base_dir_, relative);
-        if (!fileExists(path)) fail(key, "model file not found: " + path);
-        std::vector<MeshPart> parts;
+        // importModel checks the format, the file and its contents; its message names the file.
         try {
-            parts = importModel(path, scene);
+            return importModel(resolvePath(base_dir_, relative), scene);
         } catch (const Error& e) {
-            fail(key, std::string("cannot load the model: ") + e.what());
+            fail(key, e.what());
         }
-        if (parts.empty()) fail(key, "the model " + path + " holds no triangles");
-        return parts;
     }
 
     Transform readTransform(const json& j, const std::string& key) const {
