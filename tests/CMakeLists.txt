@@ -10,7 +10,9 @@ add_executable(speculum_unit_tests
     unit/scene_loader_test.cpp
     unit/environment_loader_test.cpp
     unit/probe_levels_test.cpp
-    unit/debug_view_test.cpp)
+    unit/debug_view_test.cpp
+    unit/model_import_hardening_test.cpp
+    unit/scene_limits_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
@@ -37,6 +39,13 @@ add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:specu
          -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-errors
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
 set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
+# Hostile input and output paths: each case file includes cli/common.cmake.
+foreach(name IN ITEMS hostile_models hostile_scenes output)
+    add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
+             -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-${name}
+             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.cmake)
+    set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}" LABELS cli)
+endforeach()
 add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
 set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
