@@ -2,6 +2,10 @@ add_executable(speculum_cli speculum/main.cpp speculum/commands.cpp)
 set_target_properties(speculum_cli PROPERTIES OUTPUT_NAME speculum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(speculum_cli PRIVATE speculum::speculum CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(speculum_cli PRIVATE ${SPECULUM_WARNINGS})
+target_compile_definitions(speculum_cli PRIVATE SPECULUM_VERSION="${PROJECT_VERSION}")
+# Installed, the program finds libspeculum beside it, whatever the prefix.
+file(RELATIVE_PATH lib_from_bin "/${CMAKE_INSTALL_BINDIR}" "/${CMAKE_INSTALL_LIBDIR}")
+set_target_properties(speculum_cli PROPERTIES INSTALL_RPATH "$ORIGIN/${lib_from_bin}")
 install(TARGETS speculum_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # The viewer (speculum view): GLFW and Dear ImGui live here, in the front end; libspeculum knows

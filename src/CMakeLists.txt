@@ -49,9 +49,12 @@ add_library(speculum
     scene/model_import.cpp
     scene/scene_loader.cpp
     image/image_io.cpp
+    image/image_write.cpp
+    image/output_file.cpp
     gl/program.cpp
     gl/state.cpp
     gl/framebuffer.cpp
+    gl/debug.cpp
     platform/egl_context.cpp
     render/gpu_scene.cpp
     render/programs.cpp

@@ -22,6 +22,7 @@ namespace speculum::cli {
 namespace {
 
 constexpr int kMaxSide = 16384;
+constexpr int kMaxFrames = 100000;
 
 Scene loadFromArgs(const SceneArgs& args) {
     return args.scene_file.empty() ? loadDefaultScene(args.overrides) : loadScene(args.scene_file, args.overrides);
@@ -77,10 +78,18 @@ void showProgress(int done, int total) {
     std::fflush(stderr);
 }
 
+// The probe dump directory is checked before any rendering, so that a file in its way fails
+// the command before the image is written.
+void checkProbeDirectory(const std::string& dir) {
+    std::error_code ec;
+    if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+        throw Error("--dump-probes", "", dir + " exists and is not a directory");
+}
+
 void dumpProbes(Renderer& renderer, const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error(dir, "", "cannot create the directory: " + ec.message());
+    if (ec) throw Error("--dump-probes", "", "cannot create the directory " + dir + ": " + ec.message());
     static const char* kFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
     const auto probes = renderer.probeImages();
     for (const ProbeImages& p : probes) {
@@ -91,13 +100,27 @@ void dumpProbes(Renderer& renderer, const std::string& dir) {
     std::fprintf(stderr, "speculum: wrote %zu probe cube map(s) to %s\n", probes.size(), dir.c_str());
 }
 
+// Every output path of a command is checked before the scene is loaded: a typo in -o fails in
+// a moment, not after a long render.
+void checkOutput(const std::string& option, const std::string& path) {
+    if (path.empty()) throw Error(option, "", "the output file name is empty");
+    checkImageOutput(path);
+}
+
+void checkCount(const char* option, int value, int lo, int hi) {
+    if (value < lo || value > hi)
+        throw Error(option, "", "expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
+                                    std::to_string(value));
+}
+
 }  // namespace
 
 int runRender(const RenderArgs& args) {
     const auto [width, height] = parseSize(args.size);
-    if (args.frames < 1 || args.frames > 100000) throw Error("--frames", "", "expected 1 to 100000 frames");
+    checkCount("--frames", args.frames, 1, kMaxFrames);
     if (!(args.fps > 0.0 && args.fps <= 1000.0)) throw Error("--fps", "", "expected frames per second above 0, at most 1000");
-    if (args.frames > 1) frameFileName(args.output, 0);  // a bad pattern fails before any work
+    checkOutput("-o", args.frames > 1 ? frameFileName(args.output, 0) : args.output);
+    if (!args.dump_probes.empty()) checkProbeDirectory(args.dump_probes);
     Scene scene = loadFromArgs(args);  // all input checked before any GL work
     HeadlessContext context;
     Renderer renderer;
@@ -105,7 +128,7 @@ int runRender(const RenderArgs& args) {
     for (int frame = 0; frame < args.frames; ++frame) {
         scene.animate(frame / args.fps);
         const Image image = renderer.renderImage(scene, width, height);
-        writePng(image, args.frames > 1 ? frameFileName(args.output, frame) : args.output);
+        writeImage(image, args.frames > 1 ? frameFileName(args.output, frame) : args.output);
         if (args.frames > 1) showProgress(frame + 1, args.frames);
     }
     if (!args.dump_probes.empty()) dumpProbes(renderer, args.dump_probes);
@@ -116,7 +139,8 @@ int runRender(const RenderArgs& args) {
 
 int runBench(const BenchArgs& args) {
     const auto [width, height] = parseSize(args.size);
-    if (args.frames < 1) throw Error("--frames", "", "must be at least 1");
+    checkCount("--frames", args.frames, 1, kMaxFrames);
+    checkCount("--warmup", args.warmup, 0, kMaxFrames);
     const Scene scene = loadFromArgs(args);
     HeadlessContext context;
     Renderer renderer;
@@ -178,7 +202,8 @@ int runBench(const BenchArgs& args) {
 
 int runView(const ViewArgs& args) {
     const auto [width, height] = parseSize(args.size);
-    if (args.frames < 1) throw Error("--frames", "", "must be at least 1");
+    checkCount("--frames", args.frames, 1, kMaxFrames);
+    if (!args.screenshot.empty()) checkOutput("--screenshot", args.screenshot);
 #ifdef SPECULUM_HAVE_VIEWER
     viewer::ViewOptions options;
     options.scene_file = args.scene_file;

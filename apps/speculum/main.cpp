@@ -2,6 +2,7 @@
 // A thin front end over libspeculum: parse, call the library, report.
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +13,7 @@ int main(int argc, char** argv) {
     using namespace speculum::cli;
     CLI::App app{"Speculum: real-time reflections (planar mirrors) rendered with OpenGL 4.5"};
     app.require_subcommand(1);
+    app.set_version_flag("--version", std::string("speculum ") + SPECULUM_VERSION);
 
     RenderArgs render;
     CLI::App* render_cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
@@ -49,8 +51,13 @@ int main(int argc, char** argv) {
 
     try {
         app.parse(argc, argv);
-    } catch (const CLI::ParseError& e) {
+    } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        // One line in the form of every other error, and the documented exit code 1 (CLI11's
+        // own codes, 104 to 114, say nothing to a script that CLI11's documentation does not).
+        std::fprintf(stderr, "speculum: error: %s (see speculum --help)\n", e.what());
+        return 1;
     }
 
     try {
@@ -59,6 +66,9 @@ int main(int argc, char** argv) {
         if (*view_cmd) return runView(view);
     } catch (const speculum::Error& e) {
         std::fprintf(stderr, "speculum: error: %s\n", e.what());
+        return 1;
+    } catch (const std::bad_alloc&) {
+        std::fprintf(stderr, "speculum: error: out of memory\n");
         return 1;
     } catch (const std::exception& e) {
         std::fprintf(stderr, "speculum: internal error: %s\n", e.what());

@@ -1,4 +1,4 @@
-// An RGBA8 image, row 0 at the top, and PNG output.
+// An RGBA8 image, row 0 at the top, and PNG or JPEG output.
 #pragma once
 
 #include <cstdint>
@@ -20,8 +20,26 @@ struct Image {
     }
 };
 
-// Writes a PNG atomically: to a temporary file beside `path`, renamed into place when complete,
-// so that a failure never leaves a half-written file. Throws speculum::Error on failure.
+enum class ImageFormat { Png, Jpeg };
+
+// The format a file name asks for by its extension: .png, or .jpg/.jpeg (any case). A device
+// or FIFO without an extension (/dev/null, /dev/stdout) gets PNG. Throws speculum::Error naming
+// `path` for any other extension, so that `-o out.exr` is refused rather than written as PNG.
+ImageFormat imageFormatFor(const std::string& path);
+
+// Checks, before any rendering, that writeImage(…, path) can succeed as far as the path goes:
+// a known extension, an existing writable directory, and something that may be written (see
+// writeImage). Writes nothing. Throws speculum::Error naming `path`.
+void checkImageOutput(const std::string& path);
+
+// Writes `image` in the format its extension names (imageFormatFor), completely or not at all.
+// A regular file is replaced atomically (a temporary file beside it, renamed into place, its
+// permissions kept); a symbolic link is written through to the file it names; a character
+// device or a FIFO (/dev/null, /dev/stdout) is written in place and never replaced; a
+// directory, a block device or a socket is refused. Throws speculum::Error on failure.
+void writeImage(const Image& image, const std::string& path);
+
+// The same, always as PNG whatever the file name says.
 void writePng(const Image& image, const std::string& path);
 
 // Reads a PNG (or any format stb_image decodes) as RGBA8. Throws speculum::Error on failure.

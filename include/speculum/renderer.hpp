@@ -70,6 +70,11 @@ public:
 
     // How the next frames time their passes.
     void setTimer(TimerKind kind);
+
+    // Records GL errors through a KHR_debug callback; a frame (or upload) that made one then
+    // throws speculum::Error naming the pass and the driver's message. On by default in debug
+    // builds; SPECULUM_GL_DEBUG=1 (or 0) in the environment overrides the default.
+    void setGlDebug(bool enabled);
     const FrameStats& lastFrameStats() const;
 
 private:

@@ -1,6 +1,5 @@
-// PNG output (atomic) and image input, through stb.
+// Image input through stb_image, and the cube cross layout.
 #include <stb_image.h>
-#include <stb_image_write.h>
 
 #include <cerrno>
 #include <cstdio>
@@ -14,26 +13,6 @@
 #include "speculum/image.hpp"
 
 namespace speculum {
-
-void writePng(const Image& image, const std::string& path) {
-    if (image.width <= 0 || image.height <= 0 ||
-        image.rgba.size() != std::size_t(image.width) * image.height * 4)
-        throw Error(path, "", "refusing to write an empty or inconsistent image");
-    const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-    if (!stbi_write_png(tmp.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-        std::remove(tmp.c_str());
-        const auto dir = std::filesystem::path(path).parent_path();
-        std::error_code ec;
-        if (!dir.empty() && !std::filesystem::is_directory(dir, ec))
-            throw Error(path, "", "cannot write: directory " + dir.string() + " does not exist");
-        throw Error(path, "", "cannot write PNG (" + std::string(std::strerror(errno)) + ")");
-    }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        const std::string why = std::strerror(errno);
-        std::remove(tmp.c_str());
-        throw Error(path, "", "cannot move the finished PNG into place: " + why);
-    }
-}
 
 Image readImage(const std::string& path) {
     const auto bytes = readFileBytes(path);

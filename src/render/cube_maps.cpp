@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/debug.hpp"
 #include "gl/framebuffer.hpp"
 #include "gl/state.hpp"
 #include "render/display.hpp"
@@ -15,6 +16,7 @@ namespace speculum {
 gl::Texture makeCubeTexture(int size, int levels, GLenum internal_format) {
     gl::Texture tex(GL_TEXTURE_CUBE_MAP);
     glTextureStorage2D(tex.id(), levels, internal_format, size, size);
+    gl::checkAllocation("cube map (" + std::to_string(size) + " pixels a face, " + std::to_string(levels) + " levels)");
     glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
     glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})

@@ -3,6 +3,8 @@
 // their stencil passes are per face).
 #include "render/probe_pass.hpp"
 
+#include "gl/debug.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -63,6 +65,7 @@ void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {
         s.cube = makeRadianceCube(s.resolution);
         s.depth = gl::Renderbuffer::create();
         glNamedRenderbufferStorage(s.depth.id(), GL_DEPTH24_STENCIL8, s.resolution, s.resolution);
+        gl::checkAllocation("probe depth buffer of " + o.name);
         s.framebuffer = gl::Framebuffer::create();
         next.push_back(std::move(s));
     }

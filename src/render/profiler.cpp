@@ -9,6 +9,7 @@ namespace speculum {
 void Profiler::beginFrame() { samples_.clear(); }
 
 void Profiler::begin(const char* name) {
+    debug_.pushGroup(name);
     if (kind_ == TimerKind::None) return;
     if (depth_++ > 0) return;  // inside another scope: counted there
     Sample s{name, {}, 0.0};
@@ -23,6 +24,7 @@ void Profiler::begin(const char* name) {
 }
 
 void Profiler::end() {
+    debug_.popGroup();
     if (kind_ == TimerKind::None) return;
     assert(depth_ > 0 && "end() without begin()");
     if (--depth_ > 0) return;

@@ -1,11 +1,13 @@
-// Per-pass timing: GL timer queries on a GPU, wall clock around glFinish on software
-// rasterisers (whose timer queries measure only command submission).
+// Pass scopes: per-pass timing (GL timer queries on a GPU, wall clock around glFinish on
+// software rasterisers, whose timer queries measure only command submission), and the debug
+// group that names the pass in GL error reports.
 #pragma once
 
 #include <chrono>
 #include <string>
 #include <vector>
 
+#include "gl/debug.hpp"
 #include "gl/objects.hpp"
 #include "speculum/renderer.hpp"
 
@@ -21,6 +23,7 @@ public:
     void begin(const char* name);
     void end();
     std::vector<PassTime> endFrame();
+    gl::DebugOutput& debugOutput() { return debug_; }
 
 private:
     struct Sample {
@@ -32,6 +35,7 @@ private:
     std::vector<Sample> samples_;
     std::chrono::steady_clock::time_point started_;
     int depth_ = 0;
+    gl::DebugOutput debug_;
 };
 
 // Times the enclosing block as one pass.

@@ -1,9 +1,15 @@
 // Multisampled framebuffer with stencil, resolve and read-back.
 #include "render/render_target.hpp"
 
+#include "gl/debug.hpp"
 #include "gl/framebuffer.hpp"
+#include "speculum/context.hpp"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstdio>
+
+#include <unistd.h>
 #include <cstring>
 #include <string>
 
@@ -11,17 +17,47 @@
 
 namespace speculum {
 
+namespace {
+
+std::string gib(std::uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GiB", static_cast<double>(bytes) / double(1ull << 30));
+    return text;
+}
+
+// Physical memory not in use now, for software rasterisers whose render targets live in it.
+std::uint64_t availableMemory() {
+    const long pages = ::sysconf(_SC_AVPHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
+}
+
+}  // namespace
 
 void RenderTarget::ensure(int width, int height, int samples) {
-    GLint max_samples = 1, max_size = 0;
+    GLint max_samples = 1, max_size = 0, max_fb_width = 0, max_fb_height = 0;
     glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    if (width > max_size || height > max_size)
-        throw Error("", "", "image size " + std::to_string(width) + "x" + std::to_string(height) +
-                                " exceeds this GL driver's limit of " + std::to_string(max_size) + " pixels a side");
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &max_fb_width);
+    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &max_fb_height);
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width > std::min(max_size, max_fb_width) || height > std::min(max_size, max_fb_height))
+        throw Error("", "", "image size " + size + " exceeds this GL driver's limit of " +
+                                std::to_string(std::min(max_size, max_fb_width)) + "x" +
+                                std::to_string(std::min(max_size, max_fb_height)) + " pixels");
     samples = std::clamp(samples, 1, std::max(max_samples, 1));
     if (width == width_ && height == height_ && samples == samples_ && framebuffer_) return;
 
+    // Colour (RGBA8) and depth-stencil (D24S8) per sample, the resolved colour, and the image
+    // read back: refused up front where a software rasteriser could not hold them in memory.
+    const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
+    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * 8 + 4 + 4);
+    const std::string what = size + " with " + std::to_string(samples) + "x MSAA";
+    if (currentRendererIsSoftware()) {
+        const std::uint64_t available = availableMemory();
+        if (available && bytes > available / 2)
+            throw Error("", "", "image size " + what + " needs " + gib(bytes) + " of render targets, more than half of the " +
+                                    gib(available) + " of memory available: use a smaller --size or render.msaa");
+    }
     width_ = width;
     height_ = height;
     samples_ = samples;
@@ -30,16 +66,23 @@ void RenderTarget::ensure(int width, int height, int samples) {
     depth_stencil_ = gl::Renderbuffer::create();
     glNamedRenderbufferStorageMultisample(color_.id(), s, GL_RGBA8, width, height);
     glNamedRenderbufferStorageMultisample(depth_stencil_.id(), s, GL_DEPTH24_STENCIL8, width, height);
+    gl::checkAllocation("render target " + what);
     framebuffer_ = gl::Framebuffer::create();
     glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
     glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_stencil_.id());
-    gl::checkFramebufferComplete(framebuffer_.id(), "render target");
+    const auto incomplete = [&](const char* which) {
+        framebuffer_.reset();  // the next frame tries again rather than drawing into nothing
+        throw Error("", "", "the GL driver could not make a " + what + " " + which + " (" + gib(bytes) +
+                                " in all): use a smaller --size or render.msaa");
+    };
+    if (!gl::framebufferComplete(framebuffer_.id())) incomplete("render target");
 
     resolved_color_ = gl::Renderbuffer::create();
     glNamedRenderbufferStorage(resolved_color_.id(), GL_RGBA8, width, height);
+    gl::checkAllocation("resolve target " + size);
     resolved_ = gl::Framebuffer::create();
     glNamedFramebufferRenderbuffer(resolved_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color_.id());
-    gl::checkFramebufferComplete(resolved_.id(), "resolve target");
+    if (!gl::framebufferComplete(resolved_.id())) incomplete("resolve target");
 }
 
 void RenderTarget::bind() const {

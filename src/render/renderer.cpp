@@ -12,6 +12,9 @@
 #include "speculum/context.hpp"
 #include "speculum/error.hpp"
 
+#include <cstdlib>
+#include <string>
+
 namespace speculum {
 
 struct Renderer::Impl {
@@ -32,7 +35,28 @@ struct Renderer::Impl {
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
-    Impl() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }
+    Impl() {
+        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
+        profiler.debugOutput().setEnabled(glDebugWanted());
+    }
+
+    // Debug builds record GL errors by default; SPECULUM_GL_DEBUG=0 or 1 overrides.
+    static bool glDebugWanted() {
+        if (const char* env = std::getenv("SPECULUM_GL_DEBUG")) return std::string(env) != "0";
+#ifdef NDEBUG
+        return false;
+#else
+        return true;
+#endif
+    }
+
+    // With GL debugging on, any GL error of the frame (or upload) fails it, naming the pass.
+    void throwOnGlErrors(const char* when) {
+        const std::vector<std::string> errors = profiler.debugOutput().takeErrors();
+        if (errors.empty()) return;
+        std::string message = std::to_string(errors.size()) + " GL error(s) " + when + ", the first " + errors.front();
+        throw Error("", "GL", message);
+    }
 
     void frame(const Scene& scene, int width, int height) {
         if (width <= 0 || height <= 0) throw Error("", "", "the image size must be positive");
@@ -77,7 +101,10 @@ struct Renderer::Impl {
         }
     }
 
-    void finishFrame() { stats.pass_times = profiler.endFrame(); }
+    void finishFrame() {
+        stats.pass_times = profiler.endFrame();
+        throwOnGlErrors("in the frame");
+    }
 
     // Every object reflects the scene's environment, or its own probe once that has a picture.
     void chooseEnvironments(const Scene& scene) {
@@ -189,6 +216,13 @@ struct Renderer::Impl {
     }
 
     void upload(const Scene& scene) {
+        profiler.debugOutput().pushGroup("upload");
+        uploadScene(scene);
+        profiler.debugOutput().popGroup();
+        throwOnGlErrors("in upload");
+    }
+
+    void uploadScene(const Scene& scene) {
         gpu.upload(scene);
         uploaded_meshes = scene.meshes.size();
         uploaded_textures = scene.textures.size();
@@ -206,6 +240,10 @@ struct Renderer::Impl {
 };
 
 Renderer::Renderer() {
+    // Without a current context GL answers nothing (glvnd's dispatch returns null).
+    if (!glGetString(GL_VERSION))
+        throw Error("", "", "no OpenGL context is current on this thread: create a speculum::HeadlessContext, or "
+                            "make your window's OpenGL 4.5 core context current, before creating a Renderer");
     GLint major = 0, minor = 0;
     glGetIntegerv(GL_MAJOR_VERSION, &major);
     glGetIntegerv(GL_MINOR_VERSION, &minor);
@@ -259,6 +297,8 @@ std::vector<ProbeImages> Renderer::probeImages() {
 }
 
 void Renderer::setTimer(TimerKind kind) { impl_->profiler.setKind(kind); }
+
+void Renderer::setGlDebug(bool enabled) { impl_->profiler.debugOutput().setEnabled(enabled); }
 
 const FrameStats& Renderer::lastFrameStats() const { return impl_->stats; }
 

@@ -10,10 +10,15 @@ endfunction()
 
 # expect_error(<case name> <regex the message must match> <args...>): a non-zero exit within
 # 20 seconds (a hang fails), a message matching the pattern, and no image file left behind.
-# Without -o among the arguments, -o WORK_DIR/<case name>.png is added.
+# For `render` without -o among the arguments, -o WORK_DIR/<case name>.png is added.
 function(expect_error name pattern)
     set(args ${ARGN})
-    if(NOT "-o" IN_LIST args)
+    list(LENGTH args count)
+    set(command "")
+    if(count GREATER 0)
+        list(GET args 0 command)
+    endif()
+    if(command STREQUAL "render" AND NOT "-o" IN_LIST args)
         list(APPEND args -o "${WORK_DIR}/${name}.png")
     endif()
     execute_process(COMMAND "${SPECULUM}" ${args}
@@ -35,7 +40,13 @@ function(expect_error name pattern)
         message(SEND_ERROR "${name}: the message leaks an internal error:\n${stderr}")
         set(ok FALSE)
     endif()
-    file(GLOB_RECURSE leftovers "${WORK_DIR}/*.png*" "${WORK_DIR}/*.jpg*" "${WORK_DIR}/*.tmp-*")
+    file(GLOB_RECURSE found "${WORK_DIR}/*.png*" "${WORK_DIR}/*.jpg*" "${WORK_DIR}/*.tmp-*")
+    set(leftovers "")
+    foreach(path IN LISTS found)
+        if(NOT IS_SYMLINK "${path}")  # links a case made itself
+            list(APPEND leftovers "${path}")
+        endif()
+    endforeach()
     if(leftovers)
         message(SEND_ERROR "${name}: left a file behind: ${leftovers}")
         file(REMOVE ${leftovers})

@@ -1,6 +1,7 @@
 // Event script parsing.
 #include "viewer/script.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -71,6 +72,11 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
 }
 
 std::vector<ScriptCommand> loadScript(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec))
+        throw Error(path, "", std::filesystem::is_directory(path, ec) ? "is a directory, not a script file"
+                              : std::filesystem::exists(path, ec)      ? "is not a regular file"
+                                                                       : "no such script file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path, "", "cannot read the script");
     std::ostringstream text;

@@ -82,7 +82,7 @@ public:
             window_.bindDefaultFramebuffer();
             const PanelRequests requests = panel_->draw(session_, renderer_name_, status_, show_ui_, debug_images_);
             if (!window_screenshot_.empty()) {
-                writePng(window_.readBackBuffer(), window_screenshot_);
+                writeImage(window_.readBackBuffer(), window_screenshot_);
                 report("wrote " + window_screenshot_ + " (window with the panel)");
                 window_screenshot_.clear();
             }
@@ -212,7 +212,7 @@ private:
         uploadIfNeeded();
         const glm::ivec2 fb = window_.framebufferSize();
         renderer_->render(session_.scene(), fb.x, fb.y);
-        writePng(renderer_->readImage(), path);
+        writeImage(renderer_->readImage(), path);
         report("wrote " + path + " (" + std::to_string(fb.x) + "x" + std::to_string(fb.y) + ", 3D view)");
     }
 
@@ -350,7 +350,12 @@ bool Viewer::runCommand(const ScriptCommand& c) {
         return true;
     }
     if (c.name == "drop") {
-        onDrop({c.args[0]});
+        // A window reports a failed drop and goes on; a script that drops a bad file fails.
+        try {
+            session_.addModel(c.args[0]);
+        } catch (const Error& e) {
+            scriptFail(c, std::string("cannot add the dropped file: ") + e.what());
+        }
         return true;
     }
     if (c.name == "screenshot") {
