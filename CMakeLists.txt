@@ -10,6 +10,7 @@ option(SPECULUM_BUILD_TESTS "Build the tests" ON)
 option(SPECULUM_BUILD_VIEWER "Build the windowed viewer (GLFW, Dear ImGui)" ON)
 option(SPECULUM_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(SPECULUM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SPECULUM_BUILD_FUZZERS "Build the libFuzzer targets (clang; see docs/fuzzing.md)" OFF)
 
 include(GNUInstallDirs)
 include(cmake/Embed.cmake)
@@ -43,6 +44,9 @@ if(SPECULUM_BUILD_TESTS)
 endif()
 if(SPECULUM_BUILD_BENCHMARKS)
     add_subdirectory(benchmarks)
+endif()
+if(SPECULUM_BUILD_FUZZERS)
+    add_subdirectory(tests/fuzz)
 endif()
 
 # find_package(speculum) for programs that embed the library.

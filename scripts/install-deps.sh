@@ -14,6 +14,8 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # viewer under a virtual display
   xvfb xauth x11-utils
 )

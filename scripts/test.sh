@@ -12,6 +12,9 @@ cmake --workflow --preset ci
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 cmake --workflow --preset ci-sanitize
 
+# The file loaders under libFuzzer (docs/fuzzing.md): the checked-in corpus, then 40 s a target.
+SPECULUM_FUZZ_SECONDS=${SPECULUM_FUZZ_SECONDS:-40} ./scripts/fuzz.sh
+
 # The library as an embedding program sees it: install, then build examples/embed against it.
 prefix=$(mktemp -d)
 trap 'rm -rf "$prefix"' EXIT
