@@ -38,6 +38,18 @@ private:
     std::vector<std::string> errors_;
 };
 
+// Names the enclosing block in GL error reports (DebugOutput::pushGroup/popGroup, exception-safe).
+class DebugGroup {
+public:
+    DebugGroup(DebugOutput& output, const char* name) : output_(output) { output_.pushGroup(name); }
+    ~DebugGroup() { output_.popGroup(); }
+    DebugGroup(const DebugGroup&) = delete;
+    DebugGroup& operator=(const DebugGroup&) = delete;
+
+private:
+    DebugOutput& output_;
+};
+
 // Right after a GL allocation (buffer, texture or renderbuffer storage): throws
 // speculum::Error("", what, ...) when the GL reports GL_OUT_OF_MEMORY or another error.
 void checkAllocation(const std::string& what);

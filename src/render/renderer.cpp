@@ -216,9 +216,10 @@ struct Renderer::Impl {
     }
 
     void upload(const Scene& scene) {
-        profiler.debugOutput().pushGroup("upload");
-        uploadScene(scene);
-        profiler.debugOutput().popGroup();
+        {
+            gl::DebugGroup group(profiler.debugOutput(), "upload");
+            uploadScene(scene);
+        }
         throwOnGlErrors("in upload");
     }
 

@@ -19,6 +19,8 @@ struct GlEnvironment : ::testing::Environment {
     void SetUp() override {
         context = std::make_unique<HeadlessContext>();
         renderer = std::make_unique<Renderer>();
+        // Any GL error in a render test fails it, naming the pass (KHR_debug).
+        renderer->setGlDebug(true);
         std::printf("render tests on %s\n", context->renderer().c_str());
     }
     void TearDown() override {
