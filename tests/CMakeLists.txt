@@ -51,6 +51,16 @@ add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FI
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
 set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 
+# A short soak: every frame of an animated scene with probes and nested mirrors leaves the live
+# GL objects and the heap where the first frames put them (benchmarks/soak.cpp; 10,000 frames
+# there, a few hundred here).
+if(SPECULUM_BUILD_BENCHMARKS)
+    add_test(NAME soak.short COMMAND speculum_soak --frames 300 --every 50 --size 96x54 --max-heap-growth-mib 2)
+    set_tests_properties(soak.short PROPERTIES
+                         ENVIRONMENT "${GL_TEST_ENVIRONMENT};GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824"
+                         LABELS "render;soak")
+endif()
+
 # ---- viewer (speculum view): begin ----------------------------------------------------------
 # The viewer's GL-free half (camera math, controls, settings, scripts) as unit tests, and the
 # viewer itself end to end under a virtual X display (xvfb-run, llvmpipe). Where xvfb-run is

@@ -4,17 +4,22 @@
 
 #include <epoxy/gl.h>
 
+#include <atomic>
 #include <utility>
 
 namespace speculum::gl {
+
+// How many GL objects the wrappers hold now, all kinds together: a soak test's measure that
+// frames leak none.
+inline std::atomic<long> live_objects{0};
 
 // Owns one GL name; Traits supplies create/destroy. Copy is deleted; move empties the source.
 template <typename Traits>
 class Object {
 public:
     Object() = default;
-    explicit Object(GLenum target) : id_(Traits::create(target)) {}
-    static Object create() { Object o; o.id_ = Traits::create(0); return o; }
+    explicit Object(GLenum target) : id_(Traits::create(target)) { counted(); }
+    static Object create() { Object o; o.id_ = Traits::create(0); o.counted(); return o; }
     ~Object() { reset(); }
     Object(const Object&) = delete;
     Object& operator=(const Object&) = delete;
@@ -29,11 +34,18 @@ public:
     GLuint id() const { return id_; }
     explicit operator bool() const { return id_ != 0; }
     void reset() {
-        if (id_) Traits::destroy(id_);
+        if (id_) {
+            Traits::destroy(id_);
+            --live_objects;
+        }
         id_ = 0;
     }
 
 private:
+    void counted() {
+        if (id_) ++live_objects;
+    }
+
     GLuint id_ = 0;
 };
 
