@@ -47,6 +47,7 @@ add_library(speculum
     scene/scene.cpp
     scene/shapes.cpp
     scene/model_import.cpp
+    scene/gltf_checks.cpp
     scene/scene_loader.cpp
     image/image_io.cpp
     image/image_write.cpp

@@ -3,8 +3,11 @@
 #include "scene/model_import.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
+#include <string_view>
 
 #include <stb_image.h>
 #include <tiny_gltf.h>
@@ -14,6 +17,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "scene/files.hpp"
+#include "scene/gltf_checks.hpp"
 #include "speculum/error.hpp"
 
 namespace speculum {
@@ -48,17 +52,111 @@ void computeNormals(Mesh& mesh) {
         v.normal = glm::length(v.normal) > 0.0f ? glm::normalize(v.normal) : glm::vec3(0, 1, 0);
 }
 
-ImageData decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& name) {
+// ---- images -----------------------------------------------------------------------------
+
+std::string imageSignature(const std::vector<std::uint8_t>& bytes) {
+    static const std::uint8_t png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    if (bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0) return "PNG";
+    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return "JPEG";
+    return "";
+}
+
+// Decodes to RGBA8 after checking the size the header gives (stbi_info decodes nothing), so a
+// hostile header cannot make a huge allocation. `png_or_jpeg_only`: glTF allows no other format
+// (glTF 2.0 §3.8.1); an OBJ's textures may be anything stb reads. `budget` is what the model may
+// still decode, in bytes.
+ImageData decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& file, const std::string& key,
+                      bool png_or_jpeg_only, std::size_t& budget) {
+    const std::string format = imageSignature(bytes);
+    if (bytes.empty()) throw Error(file, key, "the image is empty");
+    if (png_or_jpeg_only && format.empty()) throw Error(file, key, "not a PNG or JPEG image");
+    if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
+        throw Error(file, key, "the image file is larger than 2 GB");
+    const int size = static_cast<int>(bytes.size());
     int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h,
-                                            &channels, 4);
-    if (!pixels) throw Error(name, "", std::string("cannot decode image: ") + stbi_failure_reason());
-    ImageData image{w, h, std::vector<std::uint8_t>(pixels, pixels + std::size_t(w) * h * 4)};
+    auto checkSize = [&] {
+        if (w <= 0 || h <= 0 || w > gltf::kMaxTextureSide || h > gltf::kMaxTextureSide)
+            throw Error(file, key, "the image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels; at most " +
+                                       std::to_string(gltf::kMaxTextureSide) + " a side are supported");
+    };
+    // stb refuses images over 2^30 bytes as "too large" without their size: read a PNG's size
+    // from its IHDR chunk first (PNG §11.2.2) so that the message can give it.
+    if (format == "PNG" && bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
+        auto be32 = [&](std::size_t at) {
+            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
+                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
+        };
+        w = int(std::min<std::uint32_t>(be32(16), 1u << 30));
+        h = int(std::min<std::uint32_t>(be32(20), 1u << 30));
+        checkSize();
+    }
+    if (!stbi_info_from_memory(bytes.data(), size, &w, &h, &channels)) {
+        const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
+        if (format.empty()) throw Error(file, key, "not an image format Speculum reads (PNG, JPEG, TGA, BMP, ...)");
+        if (why == "too large") throw Error(file, key, "the " + format + " image is too large to decode");
+        throw Error(file, key, "the " + format + " header is corrupt or truncated (" + why + ")");
+    }
+    checkSize();
+    const std::size_t decoded = std::size_t(w) * std::size_t(h) * 4;
+    if (decoded > budget)
+        throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
+                                   " bytes decoded, the most Speculum loads");
+    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &w, &h, &channels, 4);
+    if (!pixels) {
+        const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
+        throw Error(file, key, "the " + (format.empty() ? std::string("image") : format) +
+                                   " data is corrupt or truncated (" + why + ")");
+    }
+    budget -= decoded;
+    ImageData image{w, h, std::vector<std::uint8_t>(pixels, pixels + decoded)};
     stbi_image_free(pixels);
     return image;
 }
 
+// tinygltf's image callback: keep the encoded bytes; they are decoded, with the checks above,
+// only when a material uses them.
+bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::string*, int, int,
+                      const unsigned char* bytes, int size, void*) {
+    image->image.assign(bytes, bytes + size);
+    image->as_is = true;
+    return true;
+}
+
+// Strips the newlines tinygltf ends its messages with.
+std::string tinygltfMessage(std::string message) {
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    for (char& c : message)
+        if (c == '\n') c = ';';
+    return message.empty() ? "unknown error" : message;
+}
+
 // ---- glTF ---------------------------------------------------------------------------------
+
+std::string item(const std::string& key, std::size_t i) { return key + "[" + std::to_string(i) + "]"; }
+
+const char* modeName(int mode) {
+    static const char* names[] = {"POINTS", "LINES", "LINE_LOOP", "LINE_STRIP",
+                                  "TRIANGLES", "TRIANGLE_STRIP", "TRIANGLE_FAN"};
+    return mode >= 0 && mode <= 6 ? names[mode] : "unknown";
+}
+
+// Triangle lists from strips and fans (glTF 2.0 §3.7.2.1): strips alternate winding so that
+// every triangle faces the same way; fans share the first vertex.
+std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& v, int mode) {
+    std::vector<std::uint32_t> out;
+    if (mode == TINYGLTF_MODE_TRIANGLES) {
+        out = v;
+    } else if (v.size() >= 3) {
+        out.reserve((v.size() - 2) * 3);
+        for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+            if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
+                out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
+            else
+                out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+        }
+    }
+    return out;
+}
 
 class GltfImporter {
 public:
@@ -85,32 +183,48 @@ public:
             return false;
         };
         loader.SetFsCallbacks(fs);
+        loader.SetImageLoader(keepEncodedImage, nullptr);
 
         const std::vector<std::uint8_t> bytes = readFileBytes(path_);
+        if (bytes.size() > std::numeric_limits<std::uint32_t>::max())
+            throw Error(path_, "", "the file is larger than 4 GB, the most glTF allows");
         const std::string base = parentDirectory(path_);
         std::string err, warn;
         bool ok = false;
-        if (lowerExtension(path_) == ".glb")
+        if (lowerExtension(path_) == ".glb") {
+            const gltf::GlbChunks chunks = gltf::checkGlbLayout(bytes, path_);
+            gltf::checkGltfJson(chunks.json, &chunks, path_);
             ok = loader.LoadBinaryFromMemory(&model_, &err, &warn, bytes.data(),
                                              static_cast<unsigned>(bytes.size()), base);
-        else
+        } else {
+            gltf::checkGltfJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
+                                nullptr, path_);
             ok = loader.LoadASCIIFromString(&model_, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                             static_cast<unsigned>(bytes.size()), base);
-        if (!ok) throw Error(path_, "", "cannot load glTF: " + (err.empty() ? warn : err));
+        }
+        if (!ok) throw Error(path_, "", "cannot load glTF: " + tinygltfMessage(err.empty() ? warn : err));
 
-        const int scene_index = model_.defaultScene >= 0 ? model_.defaultScene : 0;
         if (model_.scenes.empty()) {
             // No scene: every node that is nobody's child is a root.
             std::vector<bool> is_child(model_.nodes.size(), false);
             for (const tinygltf::Node& node : model_.nodes)
                 for (int child : node.children)
                     if (child >= 0 && std::size_t(child) < is_child.size()) is_child[std::size_t(child)] = true;
+            std::vector<int> roots;
             for (std::size_t n = 0; n < model_.nodes.size(); ++n)
-                if (!is_child[n]) visit(static_cast<int>(n), glm::mat4(1.0f));
+                if (!is_child[n]) roots.push_back(static_cast<int>(n));
+            visit(roots);
         } else {
-            for (int root : model_.scenes.at(scene_index).nodes) visit(root, glm::mat4(1.0f));
+            const std::size_t scene = model_.defaultScene >= 0 ? std::size_t(model_.defaultScene) : 0;
+            if (scene >= model_.scenes.size()) throw Error(path_, "scene", "scene " + std::to_string(scene) + " does not exist");
+            visit(model_.scenes[scene].nodes);
         }
-        if (parts_.empty()) throw Error(path_, "", "the model holds no triangles");
+        if (parts_.empty()) {
+            if (!skipped_primitive_.empty())
+                throw Error(path_, skipped_primitive_, "mode " + std::to_string(skipped_mode_) + " (" +
+                                                           modeName(skipped_mode_) + ") draws no triangles");
+            throw Error(path_, "", "the model holds no triangles");
+        }
         return parts_;
     }
 
@@ -133,68 +247,134 @@ private:
         return m;
     }
 
-    void visit(int node_index, const glm::mat4& parent) {
-        if (node_index < 0 || std::size_t(node_index) >= model_.nodes.size())
-            throw Error(path_, "nodes", "a node refers to node " + std::to_string(node_index) + ", which does not exist");
-        // A node already on the path from the root would make the hierarchy a cycle.
-        if (std::find(path_nodes_.begin(), path_nodes_.end(), node_index) != path_nodes_.end())
-            throw Error(path_, "nodes[" + std::to_string(node_index) + "]", "the node hierarchy has a cycle");
-        path_nodes_.push_back(node_index);
-        visitNode(node_index, parent);
-        path_nodes_.pop_back();
+    // Depth-first over the node trees with an explicit stack: a deep hierarchy cannot overflow
+    // the call stack. gltf_checks already refused cycles, shared children and deep trees; the
+    // checks here keep this function safe on its own.
+    void visit(const std::vector<int>& roots) {
+        struct Pending {
+            int node;
+            glm::mat4 parent;
+            std::size_t depth;
+        };
+        std::vector<Pending> stack;
+        for (auto it = roots.rbegin(); it != roots.rend(); ++it) stack.push_back({*it, glm::mat4(1.0f), 1});
+        std::vector<bool> visited(model_.nodes.size(), false);
+        while (!stack.empty()) {
+            const Pending pending = stack.back();
+            stack.pop_back();
+            const int n = pending.node;
+            if (n < 0 || std::size_t(n) >= model_.nodes.size())
+                throw Error(path_, "nodes", "a node refers to node " + std::to_string(n) + ", which does not exist");
+            const std::string key = item("nodes", std::size_t(n));
+            if (visited[std::size_t(n)]) throw Error(path_, key, "the node hierarchy has a cycle");
+            visited[std::size_t(n)] = true;
+            if (pending.depth > gltf::kMaxNodeDepth)
+                throw Error(path_, key, "the node hierarchy is deeper than " + gltf::withThousands(gltf::kMaxNodeDepth) +
+                                            " levels, the most Speculum loads");
+            const tinygltf::Node& node = model_.nodes[std::size_t(n)];
+            const glm::mat4 world = pending.parent * nodeMatrix(node);
+            if (node.mesh >= 0) addMeshParts(node.mesh, world, key);
+            for (auto it = node.children.rbegin(); it != node.children.rend(); ++it)
+                stack.push_back({*it, world, pending.depth + 1});
+        }
     }
 
-    void visitNode(int node_index, const glm::mat4& parent) {
-        const tinygltf::Node& node = model_.nodes.at(node_index);
-        const glm::mat4 world = parent * nodeMatrix(node);
-        if (node.mesh >= 0) {
-            const auto& primitives = model_.meshes.at(node.mesh).primitives;
-            for (std::size_t p = 0; p < primitives.size(); ++p) {
-                const int mesh = meshFor(node.mesh, static_cast<int>(p));
-                if (mesh < 0) continue;
-                parts_.push_back({mesh, world, materialFor(primitives[p].material)});
+    void addMeshParts(int mesh_index, const glm::mat4& world, const std::string& node_key) {
+        if (std::size_t(mesh_index) >= model_.meshes.size())
+            throw Error(path_, node_key + ".mesh", "mesh " + std::to_string(mesh_index) + " does not exist");
+        const auto& primitives = model_.meshes[std::size_t(mesh_index)].primitives;
+        for (std::size_t p = 0; p < primitives.size(); ++p) {
+            const int mesh = meshFor(mesh_index, static_cast<int>(p));
+            if (mesh < 0) continue;
+            if (parts_.size() >= gltf::kMaxParts)
+                throw Error(path_, node_key, "the model draws more than " + gltf::withThousands(gltf::kMaxParts) +
+                                                 " primitives, the most Speculum loads");
+            parts_.push_back({mesh, world, materialFor(primitives[p].material)});
+        }
+    }
+
+    // The accessor's bytes, bounds-checked with overflow-safe arithmetic.
+    struct AccessorBytes {
+        const unsigned char* data;
+        std::size_t stride;
+        std::size_t count;
+    };
+    AccessorBytes accessorBytes(int accessor_index, std::size_t element_size, const std::string& key) {
+        const std::string name = "accessor " + std::to_string(accessor_index);
+        if (accessor_index < 0 || std::size_t(accessor_index) >= model_.accessors.size())
+            throw Error(path_, key, name + " does not exist");
+        const tinygltf::Accessor& acc = model_.accessors[std::size_t(accessor_index)];
+        if (acc.sparse.isSparse) throw Error(path_, key, name + " is sparse; sparse accessors are not supported");
+        if (acc.bufferView < 0 || std::size_t(acc.bufferView) >= model_.bufferViews.size())
+            throw Error(path_, key, name + " has no bufferView; zero-filled accessors are not supported");
+        const tinygltf::BufferView& view = model_.bufferViews[std::size_t(acc.bufferView)];
+        if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
+            throw Error(path_, key, name + ": buffer " + std::to_string(view.buffer) + " does not exist");
+        const tinygltf::Buffer& buffer = model_.buffers[std::size_t(view.buffer)];
+        const int stride = acc.ByteStride(view);
+        const std::size_t available = std::min(buffer.data.size(), view.byteOffset + view.byteLength);
+        const std::size_t offset = view.byteOffset + acc.byteOffset;
+        const std::size_t max = std::numeric_limits<std::size_t>::max();
+        const bool fits = stride > 0 && acc.count > 0 && offset <= available &&
+                          acc.count - 1 <= (max - element_size) / std::size_t(stride) &&
+                          (acc.count - 1) * std::size_t(stride) + element_size <= available - offset;
+        if (!fits) throw Error(path_, key, name + " lies outside its buffer");
+        return {buffer.data.data() + offset, std::size_t(stride), acc.count};
+    }
+
+    // Reads a float attribute of N components; TEXCOORD also as normalised unsigned bytes or
+    // shorts (glTF 2.0 §3.7.2.1). Every value must be finite.
+    template <int N>
+    std::vector<glm::vec<N, float>> readFloats(int accessor_index, const std::string& key) {
+        const tinygltf::Accessor& acc = model_.accessors.at(std::size_t(std::max(accessor_index, 0)));
+        const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
+        const bool normalized = acc.normalized && (acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                   acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
+        if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized)
+            throw Error(path_, key, "accessor " + std::to_string(accessor_index) + ": only float vertex attributes are supported");
+        const AccessorBytes in = accessorBytes(accessor_index, std::size_t(N * size), key);
+        std::vector<glm::vec<N, float>> out(in.count);
+        for (std::size_t i = 0; i < in.count; ++i) {
+            const unsigned char* p = in.data + i * in.stride;
+            for (int c = 0; c < N; ++c) {
+                float value = 0.0f;
+                if (size == 4) {
+                    std::memcpy(&value, p + 4 * c, 4);
+                } else if (size == 2) {
+                    std::uint16_t s;
+                    std::memcpy(&s, p + 2 * c, 2);
+                    value = float(s) / 65535.0f;
+                } else {
+                    value = float(p[c]) / 255.0f;
+                }
+                if (!std::isfinite(value))
+                    throw Error(path_, key, "accessor " + std::to_string(accessor_index) + " element " +
+                                                std::to_string(i) + " is not finite (" + std::to_string(value) + ")");
+                out[i][c] = value;
             }
         }
-        for (int child : node.children) visit(child, world);
-    }
-
-    // Reads accessor element i as floats (normalised integers scaled to [0, 1]).
-    template <int N>
-    std::vector<glm::vec<N, float>> readFloats(int accessor_index) {
-        const tinygltf::Accessor& acc = model_.accessors.at(accessor_index);
-        const tinygltf::BufferView& view = model_.bufferViews.at(acc.bufferView);
-        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
-        if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
-            throw Error(path_, "accessors[" + std::to_string(accessor_index) + "]",
-                        "only float vertex attributes are supported");
-        const int stride = acc.ByteStride(view);
-        const std::size_t offset = view.byteOffset + acc.byteOffset;
-        if (stride <= 0 || offset + (acc.count ? (acc.count - 1) * stride + N * 4 : 0) > buffer.data.size())
-            throw Error(path_, "accessors[" + std::to_string(accessor_index) + "]", "out of buffer bounds");
-        std::vector<glm::vec<N, float>> out(acc.count);
-        for (std::size_t i = 0; i < acc.count; ++i)
-            std::memcpy(&out[i], buffer.data.data() + offset + i * stride, sizeof(float) * N);
         return out;
     }
 
-    std::vector<std::uint32_t> readIndices(int accessor_index, std::size_t vertex_count) {
-        const tinygltf::Accessor& acc = model_.accessors.at(accessor_index);
-        const tinygltf::BufferView& view = model_.bufferViews.at(acc.bufferView);
-        const tinygltf::Buffer& buffer = model_.buffers.at(view.buffer);
-        const int size = tinygltf::GetComponentSizeInBytes(acc.componentType);
-        const int stride = acc.ByteStride(view);
-        const std::size_t offset = view.byteOffset + acc.byteOffset;
-        if (size <= 0 || stride <= 0 || offset + (acc.count ? (acc.count - 1) * stride + size : 0) > buffer.data.size())
-            throw Error(path_, "accessors[" + std::to_string(accessor_index) + "]", "bad index accessor");
-        std::vector<std::uint32_t> out(acc.count);
-        for (std::size_t i = 0; i < acc.count; ++i) {
-            const unsigned char* p = buffer.data.data() + offset + i * stride;
+    std::vector<std::uint32_t> readIndices(int accessor_index, std::size_t vertex_count, const std::string& key) {
+        const tinygltf::Accessor& acc = model_.accessors.at(std::size_t(std::max(accessor_index, 0)));
+        const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
+        if (acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            throw Error(path_, key, "accessor " + std::to_string(accessor_index) + ": indices must be unsigned integers");
+        const AccessorBytes in = accessorBytes(accessor_index, std::size_t(size), key);
+        std::vector<std::uint32_t> out(in.count);
+        for (std::size_t i = 0; i < in.count; ++i) {
+            const unsigned char* p = in.data + i * in.stride;
             std::uint32_t v = 0;
             if (size == 1) v = *p;
             else if (size == 2) { std::uint16_t s; std::memcpy(&s, p, 2); v = s; }
             else std::memcpy(&v, p, 4);
             if (v >= vertex_count)
-                throw Error(path_, "accessors[" + std::to_string(accessor_index) + "]", "index out of range");
+                throw Error(path_, key, "accessor " + std::to_string(accessor_index) + " element " + std::to_string(i) +
+                                            ": vertex " + std::to_string(v) + " does not exist (" +
+                                            std::to_string(vertex_count) + " vertices)");
             out[i] = v;
         }
         return out;
@@ -203,29 +383,33 @@ private:
     int meshFor(int mesh_index, int primitive_index) {
         const auto key = std::make_pair(mesh_index, primitive_index);
         if (auto it = meshes_.find(key); it != meshes_.end()) return it->second;
-        const tinygltf::Primitive& prim = model_.meshes[mesh_index].primitives[primitive_index];
+        const tinygltf::Primitive& prim = model_.meshes[std::size_t(mesh_index)].primitives[std::size_t(primitive_index)];
+        const std::string prim_key = item(item("meshes", std::size_t(mesh_index)) + ".primitives", std::size_t(primitive_index));
+        const std::string attr_key = prim_key + ".attributes";
+        const int mode = prim.mode == -1 ? TINYGLTF_MODE_TRIANGLES : prim.mode;
         int result = -1;
-        if (prim.mode == TINYGLTF_MODE_TRIANGLES || prim.mode == -1) {
+        if (mode == TINYGLTF_MODE_TRIANGLES || mode == TINYGLTF_MODE_TRIANGLE_STRIP || mode == TINYGLTF_MODE_TRIANGLE_FAN) {
             auto pos = prim.attributes.find("POSITION");
-            if (pos == prim.attributes.end())
-                throw Error(path_, "meshes[" + std::to_string(mesh_index) + "]", "primitive without POSITION");
+            if (pos == prim.attributes.end()) throw Error(path_, attr_key, "has no POSITION");
             Mesh mesh;
-            const auto positions = readFloats<3>(pos->second);
+            const auto positions = readFloats<3>(pos->second, attr_key + ".POSITION");
             mesh.vertices.resize(positions.size());
             for (std::size_t i = 0; i < positions.size(); ++i) mesh.vertices[i] = {positions[i], {0, 1, 0}, {0, 0}};
             if (auto uv = prim.attributes.find("TEXCOORD_0"); uv != prim.attributes.end()) {
-                const auto uvs = readFloats<2>(uv->second);
+                const auto uvs = readFloats<2>(uv->second, attr_key + ".TEXCOORD_0");
                 for (std::size_t i = 0; i < std::min(uvs.size(), mesh.vertices.size()); ++i) mesh.vertices[i].uv = uvs[i];
             }
+            std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) {
-                mesh.indices = readIndices(prim.indices, mesh.vertices.size());
+                indices = readIndices(prim.indices, mesh.vertices.size(), prim_key + ".indices");
             } else {
-                mesh.indices.resize(mesh.vertices.size());
-                for (std::size_t i = 0; i < mesh.indices.size(); ++i) mesh.indices[i] = static_cast<std::uint32_t>(i);
+                indices.resize(mesh.vertices.size());
+                for (std::size_t i = 0; i < indices.size(); ++i) indices[i] = static_cast<std::uint32_t>(i);
             }
+            mesh.indices = toTriangleList(indices, mode);
             mesh.indices.resize(mesh.indices.size() / 3 * 3);
             if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
-                const auto normals = readFloats<3>(nrm->second);
+                const auto normals = readFloats<3>(nrm->second, attr_key + ".NORMAL");
                 for (std::size_t i = 0; i < std::min(normals.size(), mesh.vertices.size()); ++i)
                     mesh.vertices[i].normal = normals[i];
             } else {
@@ -236,27 +420,36 @@ private:
                 scene_.meshes.push_back(std::move(mesh));
                 result = static_cast<int>(scene_.meshes.size()) - 1;
             }
+        } else if (skipped_primitive_.empty()) {
+            skipped_primitive_ = prim_key;  // points and lines: named if nothing else draws
+            skipped_mode_ = mode;
         }
         meshes_[key] = result;
         return result;
     }
 
-    int textureFor(int texture_index) {
+    int textureFor(int texture_index, const std::string& key) {
         if (texture_index < 0) return -1;
-        const int source = model_.textures.at(texture_index).source;
+        if (std::size_t(texture_index) >= model_.textures.size())
+            throw Error(path_, key, "texture " + std::to_string(texture_index) + " does not exist");
+        const int source = model_.textures[std::size_t(texture_index)].source;
         if (source < 0) return -1;
         if (auto it = images_.find(source); it != images_.end()) return it->second;
-        const tinygltf::Image& img = model_.images.at(source);
-        if (img.image.empty() || img.width <= 0 || img.height <= 0 || img.component < 1)
-            throw Error(path_, "images[" + std::to_string(source) + "]", "image could not be decoded");
-        if (img.bits != 8)
-            throw Error(path_, "images[" + std::to_string(source) + "]", "only 8-bit images are supported");
-        ImageData data{img.width, img.height, std::vector<std::uint8_t>(std::size_t(img.width) * img.height * 4)};
-        for (std::size_t p = 0; p < std::size_t(img.width) * img.height; ++p)
-            for (int c = 0; c < 4; ++c)
-                data.rgba[p * 4 + c] = c < img.component ? img.image[p * img.component + c]
-                                                         : (c == 3 ? 255 : img.image[p * img.component]);
-        scene_.textures.push_back(std::move(data));
+        const std::string image_key = item("images", std::size_t(source));
+        if (std::size_t(source) >= model_.images.size())
+            throw Error(path_, item("textures", std::size_t(texture_index)) + ".source",
+                        "image " + std::to_string(source) + " does not exist");
+        const tinygltf::Image& img = model_.images[std::size_t(source)];
+        const std::string what = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : "'" + img.uri + "': ";
+        if (img.image.empty()) {
+            if (!what.empty()) throw Error(path_, image_key + ".uri", what + "file not found or unreadable");
+            throw Error(path_, image_key, "the image holds no data");
+        }
+        try {
+            scene_.textures.push_back(decodeImage(img.image, path_, image_key, true, texture_budget_));
+        } catch (const Error& e) {
+            throw Error(path_, image_key, what + e.reason());
+        }
         const int index = static_cast<int>(scene_.textures.size()) - 1;
         images_[source] = index;
         return index;
@@ -268,7 +461,10 @@ private:
         m.metallic = 1.0f;
         m.roughness = 1.0f;
         if (material_index < 0) return m;
-        const tinygltf::Material& src = model_.materials.at(material_index);
+        const std::string key = item("materials", std::size_t(material_index));
+        if (std::size_t(material_index) >= model_.materials.size())
+            throw Error(path_, key, "material " + std::to_string(material_index) + " does not exist");
+        const tinygltf::Material& src = model_.materials[std::size_t(material_index)];
         const auto& pbr = src.pbrMetallicRoughness;
         if (pbr.baseColorFactor.size() >= 3)
             m.color = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
@@ -278,8 +474,9 @@ private:
             m.emissive = {src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]};
         m.double_sided = src.doubleSided;
         m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
-        m.base_color_texture = textureFor(pbr.baseColorTexture.index);
-        m.metallic_roughness_texture = textureFor(pbr.metallicRoughnessTexture.index);
+        m.base_color_texture = textureFor(pbr.baseColorTexture.index, key + ".pbrMetallicRoughness.baseColorTexture.index");
+        m.metallic_roughness_texture =
+            textureFor(pbr.metallicRoughnessTexture.index, key + ".pbrMetallicRoughness.metallicRoughnessTexture.index");
         return m;
     }
 
@@ -289,10 +486,123 @@ private:
     std::vector<MeshPart> parts_;
     std::map<std::pair<int, int>, int> meshes_;
     std::map<int, int> images_;
-    std::vector<int> path_nodes_;  // the nodes from the root to the one being visited
+    std::size_t texture_budget_ = gltf::kMaxTextureBytes;
+    std::string skipped_primitive_;  // the first primitive of points or lines, for the message
+    int skipped_mode_ = 0;
 };
 
 // ---- OBJ ----------------------------------------------------------------------------------
+
+// The most vertices one OBJ face may have: tinyobjloader's triangulation is quadratic or worse
+// in the face size, so one 100,000-vertex face would take minutes.
+constexpr std::size_t kMaxObjFaceVertices = 1024;
+
+// One `f` corner's references, 1-based as written (0: not given), negative: relative.
+struct ObjCorner {
+    long v = 0, vt = 0, vn = 0;
+};
+
+std::vector<std::string_view> objTokens(std::string_view line) {
+    std::vector<std::string_view> tokens;
+    std::size_t i = 0;
+    while (i < line.size()) {
+        while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+        const std::size_t start = i;
+        while (i < line.size() && line[i] != ' ' && line[i] != '\t') ++i;
+        if (i > start) tokens.push_back(line.substr(start, i - start));
+    }
+    return tokens;
+}
+
+// Checks what tinyobjloader does not, before it runs: face sizes, references to vertices,
+// texture coordinates and normals that exist (counted over the whole file; negative references
+// count back from the line), and finite numbers. Errors name the line.
+void prescanObj(const std::string& text, const std::string& path) {
+    struct Face {
+        std::size_t line;
+        ObjCorner largest;  // the largest positive reference of each kind
+    };
+    std::vector<Face> faces;
+    std::size_t counts[3] = {0, 0, 0};  // v, vt, vn so far
+    const char* kinds[3] = {"v", "vt", "vn"};
+    const char* names[3] = {"vertex", "texture coordinate", "normal"};
+    std::size_t line_number = 0;
+    for (std::size_t pos = 0; pos < text.size();) {
+        std::size_t end = text.find('\n', pos);
+        if (end == std::string::npos) end = text.size();
+        std::string_view line(text.data() + pos, end - pos);
+        pos = end + 1;
+        ++line_number;
+        if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
+        if (const std::size_t hash = line.find('#'); hash != std::string_view::npos) line = line.substr(0, hash);
+        const std::vector<std::string_view> tokens = objTokens(line);
+        if (tokens.empty()) continue;
+        const std::string key = "line " + std::to_string(line_number);
+        for (int k = 0; k < 3; ++k) {
+            if (tokens[0] != kinds[k]) continue;
+            ++counts[k];
+            for (std::size_t t = 1; t < tokens.size(); ++t) {
+                const std::string number(tokens[t]);
+                char* parsed_end = nullptr;
+                const double value = std::strtod(number.c_str(), &parsed_end);
+                if (parsed_end != number.c_str() && !std::isfinite(value))
+                    throw Error(path, key, std::string(kinds[k]) + ": '" + number + "' is not a finite number");
+            }
+        }
+        if (tokens[0] != "f") continue;
+        if (tokens.size() - 1 > kMaxObjFaceVertices)
+            throw Error(path, key, "f: a face of " + gltf::withThousands(tokens.size() - 1) + " vertices; at most " +
+                                       std::to_string(kMaxObjFaceVertices) + " are supported");
+        Face face{line_number, {}};
+        for (std::size_t t = 1; t < tokens.size(); ++t) {
+            std::string_view corner = tokens[t];
+            for (int k = 0; k < 3 && !corner.empty(); ++k) {
+                const std::size_t slash = corner.find('/');
+                const std::string field(corner.substr(0, slash));
+                corner = slash == std::string_view::npos ? std::string_view() : corner.substr(slash + 1);
+                if (field.empty()) continue;
+                char* parsed_end = nullptr;
+                const long ref = std::strtol(field.c_str(), &parsed_end, 10);
+                if (*parsed_end != '\0' || ref == 0)
+                    throw Error(path, key, "f: '" + std::string(tokens[t]) + "' is not a valid reference (" +
+                                               names[k] + " numbers start at 1)");
+                long& largest = k == 0 ? face.largest.v : k == 1 ? face.largest.vt : face.largest.vn;
+                if (ref < 0 && std::size_t(-ref) > counts[k])
+                    throw Error(path, key, "f: " + std::string(names[k]) + " " + field + " does not exist (" +
+                                               std::to_string(counts[k]) + " " + kinds[k] + " lines above)");
+                if (ref > 0) largest = std::max(largest, ref);
+            }
+        }
+        faces.push_back(face);
+    }
+    for (const Face& face : faces) {
+        const long largest[3] = {face.largest.v, face.largest.vt, face.largest.vn};
+        for (int k = 0; k < 3; ++k)
+            if (std::size_t(largest[k]) > counts[k])
+                throw Error(path, "line " + std::to_string(face.line),
+                            "f: " + std::string(names[k]) + " " + std::to_string(largest[k]) + " does not exist (the file has " +
+                                std::to_string(counts[k]) + " " + kinds[k] + " lines)");
+    }
+}
+
+// The scene validator's ranges for an OBJ material (colours ≥ 0 and finite, metallic and
+// roughness 0..1).
+void checkObjMaterial(const tinyobj::material_t& m, const std::string& path) {
+    const std::string key = "material '" + m.name + "'";
+    auto colour = [&](const float* c, const char* name) {
+        for (int i = 0; i < 3; ++i)
+            if (!std::isfinite(c[i]) || c[i] < 0)
+                throw Error(path, key, std::string(name) + ": " + std::to_string(c[i]) + " is not a finite number ≥ 0");
+    };
+    colour(m.diffuse, "Kd");
+    colour(m.emission, "Ke");
+    auto unit = [&](float v, const char* name) {
+        if (!std::isfinite(v) || v < 0 || v > 1)
+            throw Error(path, key, std::string(name) + ": " + std::to_string(v) + " is out of range (0 to 1)");
+    };
+    unit(m.metallic, "Pm");
+    unit(m.roughness, "Pr");
+}
 
 std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
     const std::string obj_text = readFileText(path);
@@ -311,6 +621,7 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
         if (!fileExists(mtl_path)) throw Error(path, "mtllib", "material library not found: " + mtl_path);
         mtl_text += readFileText(mtl_path) + "\n";
     }
+    prescanObj(obj_text, path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     tinyobj::ObjReader reader;
@@ -318,13 +629,20 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
         throw Error(path, "", "cannot parse OBJ: " + reader.Error());
     const auto& attrib = reader.GetAttrib();
     const auto& materials = reader.GetMaterials();
+    for (const auto& material : materials) checkObjMaterial(material, path);
+    std::size_t triangles = 0;
+    for (const auto& shape : reader.GetShapes()) triangles += shape.mesh.num_face_vertices.size();
+    if (triangles > gltf::kMaxTriangles)
+        throw Error(path, "", "the model holds more than " + gltf::withThousands(gltf::kMaxTriangles) +
+                                  " triangles, the most Speculum loads");
+    std::size_t texture_budget = gltf::kMaxTextureBytes;
 
     std::map<std::string, int> textures;
     auto texture = [&](const std::string& name) -> int {
         if (name.empty()) return -1;
         if (auto it = textures.find(name); it != textures.end()) return it->second;
         const std::string tex_path = resolvePath(base, name);
-        scene.textures.push_back(decodeImage(readFileBytes(tex_path), tex_path));
+        scene.textures.push_back(decodeImage(readFileBytes(tex_path), tex_path, "", false, texture_budget));
         return textures[name] = static_cast<int>(scene.textures.size()) - 1;
     };
 
@@ -343,13 +661,20 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
                 Vertex v{};
                 v.position = {attrib.vertices[3 * i.vertex_index], attrib.vertices[3 * i.vertex_index + 1],
                               attrib.vertices[3 * i.vertex_index + 2]};
-                if (i.normal_index >= 0 && std::size_t(3 * i.normal_index + 2) < attrib.normals.size())
+                // prescanObj refused references to missing normals and texture coordinates.
+                if (i.normal_index >= 0) {
+                    if (std::size_t(3 * i.normal_index + 2) >= attrib.normals.size())
+                        throw Error(path, "f", "face refers to a missing normal");
                     v.normal = {attrib.normals[3 * i.normal_index], attrib.normals[3 * i.normal_index + 1],
                                 attrib.normals[3 * i.normal_index + 2]};
-                else
+                } else {
                     has_normals = false;
-                if (i.texcoord_index >= 0 && std::size_t(2 * i.texcoord_index + 1) < attrib.texcoords.size())
+                }
+                if (i.texcoord_index >= 0) {
+                    if (std::size_t(2 * i.texcoord_index + 1) >= attrib.texcoords.size())
+                        throw Error(path, "f", "face refers to a missing texture coordinate");
                     v.uv = {attrib.texcoords[2 * i.texcoord_index], attrib.texcoords[2 * i.texcoord_index + 1]};
+                }
                 mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
                 mesh.vertices.push_back(v);
             }

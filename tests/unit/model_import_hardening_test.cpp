@@ -1,1 +1,587 @@
+// Hostile model files (issue 12): every malformed glTF, GLB or OBJ fails with one speculum::Error
+// naming the file, the JSON path (or OBJ line) and the reason; none crashes, hangs or leaks a
+// library exception. The models are generated here from one valid triangle, changed one way each.
 #include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "scene/gltf_checks.hpp"
+#include "scene/model_import.hpp"
+#include "speculum/error.hpp"
+
+namespace speculum {
+namespace {
+
+namespace fs = std::filesystem;
+using json = nlohmann::json;
+
+std::string base64(const std::vector<std::uint8_t>& bytes) {
+    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    std::string out;
+    for (std::size_t i = 0; i < bytes.size(); i += 3) {
+        const std::uint32_t n = std::uint32_t(bytes[i]) << 16 |
+                                (i + 1 < bytes.size() ? std::uint32_t(bytes[i + 1]) << 8 : 0) |
+                                (i + 2 < bytes.size() ? std::uint32_t(bytes[i + 2]) : 0);
+        out += table[n >> 18 & 63];
+        out += table[n >> 12 & 63];
+        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
+        out += i + 2 < bytes.size() ? table[n & 63] : '=';
+    }
+    return out;
+}
+
+template <typename T>
+void append(std::vector<std::uint8_t>& bytes, std::initializer_list<T> values) {
+    for (T v : values) {
+        std::uint8_t raw[sizeof(T)];
+        std::memcpy(raw, &v, sizeof(T));
+        bytes.insert(bytes.end(), raw, raw + sizeof(T));
+    }
+}
+
+// The vertex data of one triangle: positions (bytes 0-35), normals (36-71), uvs (72-95) and
+// unsigned short indices (96-101, padded to 104).
+std::vector<std::uint8_t> triangleBuffer(float first_x = 0.0f, float first_normal_y = 0.0f, float first_u = 0.0f) {
+    std::vector<std::uint8_t> bytes;
+    append<float>(bytes, {first_x, 0, 0, 1, 0, 0, 0, 1, 0});
+    append<float>(bytes, {0, first_normal_y, 1, 0, 0, 1, 0, 0, 1});
+    append<float>(bytes, {first_u, 0, 1, 0, 0, 1});
+    append<std::uint16_t>(bytes, {0, 1, 2, 0});
+    return bytes;
+}
+
+json bufferJson(const std::vector<std::uint8_t>& bytes) {
+    return {{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}};
+}
+
+// A valid glTF: one node drawing one indexed triangle with one material.
+json triangleGltf(const std::vector<std::uint8_t>& buffer = triangleBuffer()) {
+    json doc = json::parse(R"({
+      "asset": {"version": "2.0"},
+      "scene": 0,
+      "scenes": [{"nodes": [0]}],
+      "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2},
+                                  "indices": 3, "material": 0}]}],
+      "materials": [{"pbrMetallicRoughness": {"baseColorFactor": [1, 1, 1, 1],
+                                              "metallicFactor": 0.5, "roughnessFactor": 0.5}}],
+      "accessors": [
+        {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+        {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3"},
+        {"bufferView": 2, "componentType": 5126, "count": 3, "type": "VEC2"},
+        {"bufferView": 3, "componentType": 5123, "count": 3, "type": "SCALAR"}],
+      "bufferViews": [
+        {"buffer": 0, "byteOffset": 0, "byteLength": 36},
+        {"buffer": 0, "byteOffset": 36, "byteLength": 36},
+        {"buffer": 0, "byteOffset": 72, "byteLength": 24},
+        {"buffer": 0, "byteOffset": 96, "byteLength": 6}]
+    })");
+    doc["buffers"] = json::array({bufferJson(buffer)});
+    return doc;
+}
+
+// A chain of `depth` nodes, each the only child of the one before; the last draws the triangle.
+json nodeChainGltf(std::size_t depth) {
+    json doc = triangleGltf();
+    json nodes = json::array();
+    for (std::size_t i = 0; i + 1 < depth; ++i) nodes.push_back({{"children", {i + 1}}});
+    nodes.push_back({{"mesh", 0}});
+    doc["nodes"] = nodes;
+    return doc;
+}
+
+class ModelImportHardening : public testing::Test {
+  protected:
+    void SetUp() override {
+        dir_ = fs::path(testing::TempDir()) /
+               ("speculum_model_hardening_" +
+                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
+        fs::remove_all(dir_);
+        fs::create_directories(dir_);
+    }
+    void TearDown() override { fs::remove_all(dir_); }
+
+    std::string write(const std::string& name, const std::string& bytes) const {
+        const fs::path path = dir_ / name;
+        std::ofstream(path, std::ios::binary) << bytes;
+        return path.string();
+    }
+    std::string write(const std::string& name, const std::vector<std::uint8_t>& bytes) const {
+        return write(name, std::string(bytes.begin(), bytes.end()));
+    }
+    std::string writeGltf(const json& doc, const std::string& name = "model.gltf") const {
+        return write(name, doc.dump());
+    }
+
+    // importModel(path) must fail with an Error of this file and key whose reason holds every word.
+    static testing::AssertionResult failsWith(const std::string& path, const std::string& key,
+                                              std::initializer_list<const char*> words) {
+        Scene scene;
+        try {
+            importModel(path, scene);
+        } catch (const Error& e) {
+            if (e.file() != path)
+                return testing::AssertionFailure() << "file is '" << e.file() << "' in: " << e.what();
+            if (e.key() != key)
+                return testing::AssertionFailure() << "key is '" << e.key() << "', expected '" << key
+                                                   << "' in: " << e.what();
+            for (const char* word : words)
+                if (e.reason().find(word) == std::string::npos)
+                    return testing::AssertionFailure() << "reason lacks '" << word << "': " << e.what();
+            return testing::AssertionSuccess();
+        } catch (const std::exception& e) {
+            return testing::AssertionFailure() << "threw a non-speculum exception: " << e.what();
+        }
+        return testing::AssertionFailure() << "imported without error: " << path;
+    }
+    testing::AssertionResult gltfFailsWith(const json& doc, const std::string& key,
+                                           std::initializer_list<const char*> words) const {
+        return failsWith(writeGltf(doc), key, words);
+    }
+
+    fs::path dir_;
+};
+
+std::vector<std::uint8_t> readBytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// ---- the valid models still load ------------------------------------------------------------
+
+TEST_F(ModelImportHardening, TheTriangleAndTheShippedModelsLoad) {
+    Scene scene;
+    const auto parts = importModel(writeGltf(triangleGltf()), scene);
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(scene.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2}));
+    for (const char* model : {"Box.glb", "BoxTextured.glb", "NegativeScaleTest.glb", "OrientationTest.glb",
+                              "Suzanne/Suzanne.gltf", "teapot.obj"}) {
+        Scene s;
+        EXPECT_NO_THROW(importModel(std::string(SPECULUM_ASSET_DIR) + "/models/" + model, s)) << model;
+    }
+}
+
+// ---- node hierarchy (crash: stack overflow in the recursive visit) ---------------------------
+
+TEST_F(ModelImportHardening, DeepNodeHierarchyIsRefusedNotACrash) {
+    const std::string path = writeGltf(nodeChainGltf(16000));
+    const std::string key = "nodes[" + std::to_string(gltf::kMaxNodeDepth) + "]";
+    EXPECT_TRUE(failsWith(path, key, {"deeper than"}));
+}
+
+TEST_F(ModelImportHardening, DeepButAllowedHierarchyLoads) {
+    Scene scene;
+    const auto parts = importModel(writeGltf(nodeChainGltf(gltf::kMaxNodeDepth)), scene);
+    EXPECT_EQ(parts.size(), 1u);
+}
+
+TEST_F(ModelImportHardening, NodeCyclesAndSharedChildrenAreRefused) {
+    json cycle = triangleGltf();
+    cycle.erase("scene");
+    cycle.erase("scenes");
+    cycle["nodes"] = json::parse(R"([{"mesh": 0, "children": [1]}, {"children": [0]}])");
+    EXPECT_TRUE(gltfFailsWith(cycle, "nodes[0]", {"cycle"}));
+
+    json self = triangleGltf();
+    self["nodes"][0]["children"] = {0};
+    EXPECT_TRUE(gltfFailsWith(self, "nodes[0]", {"cycle"}));
+
+    json shared = triangleGltf();
+    shared["nodes"] = json::parse(R"([{"children": [2]}, {"children": [2]}, {"mesh": 0}])");
+    shared["scenes"][0]["nodes"] = {0, 1};
+    EXPECT_TRUE(gltfFailsWith(shared, "nodes[1].children[0]", {"node 2", "already a child of node 0"}));
+
+    json not_root = triangleGltf();
+    not_root["nodes"] = json::parse(R"([{"children": [1]}, {"mesh": 0}])");
+    not_root["scenes"][0]["nodes"] = {1};
+    EXPECT_TRUE(gltfFailsWith(not_root, "scenes[0].nodes[0]", {"root nodes only"}));
+}
+
+// ---- indices out of range ("internal error" from std::out_of_range) --------------------------
+
+TEST_F(ModelImportHardening, EveryIndexIsCheckedAtItsJsonPath) {
+    struct Case {
+        const char* pointer;  // where the bad index goes
+        int value;
+        const char* key;
+        const char* what;
+    };
+    const Case cases[] = {
+        {"/meshes/0/primitives/0/attributes/POSITION", -5, "meshes[0].primitives[0].attributes.POSITION", "accessor -5"},
+        {"/meshes/0/primitives/0/attributes/NORMAL", 4, "meshes[0].primitives[0].attributes.NORMAL", "accessor 4"},
+        {"/meshes/0/primitives/0/indices", 9, "meshes[0].primitives[0].indices", "accessor 9"},
+        {"/meshes/0/primitives/0/material", 6, "meshes[0].primitives[0].material", "material 6"},
+        {"/accessors/0/bufferView", 7, "accessors[0].bufferView", "bufferView 7"},
+        {"/bufferViews/0/buffer", 3, "bufferViews[0].buffer", "buffer 3"},
+        {"/nodes/0/mesh", 2, "nodes[0].mesh", "mesh 2"},
+        {"/scene", 4, "scene", "scene 4"},
+        {"/scenes/0/nodes/0", 1, "scenes[0].nodes[0]", "node 1"},
+    };
+    for (const Case& c : cases) {
+        json doc = triangleGltf();
+        doc[json::json_pointer(c.pointer)] = c.value;
+        EXPECT_TRUE(gltfFailsWith(doc, c.key, {c.what, "does not exist"})) << c.pointer;
+    }
+}
+
+TEST_F(ModelImportHardening, TextureImageAndSamplerIndicesAreChecked) {
+    json doc = triangleGltf();
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 9}};
+    EXPECT_TRUE(gltfFailsWith(doc, "materials[0].pbrMetallicRoughness.baseColorTexture.index",
+                              {"texture 9", "does not exist"}));
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", -1}};
+    EXPECT_TRUE(gltfFailsWith(doc, "materials[0].pbrMetallicRoughness.baseColorTexture.index",
+                              {"texture -1", "does not exist"}));
+
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    doc["textures"] = json::parse(R"([{"source": 5}])");
+    EXPECT_TRUE(gltfFailsWith(doc, "textures[0].source", {"image 5", "does not exist"}));
+    doc["textures"] = json::parse(R"([{"sampler": 2}])");
+    EXPECT_TRUE(gltfFailsWith(doc, "textures[0].sampler", {"sampler 2", "does not exist"}));
+}
+
+// ---- accessor types the importer reads --------------------------------------------------------
+
+TEST_F(ModelImportHardening, AttributeAndIndexTypesAreChecked) {
+    json vec2_position = triangleGltf();
+    vec2_position["accessors"][0]["type"] = "VEC2";
+    EXPECT_TRUE(gltfFailsWith(vec2_position, "meshes[0].primitives[0].attributes.POSITION", {"VEC2", "VEC3 of FLOAT"}));
+
+    json float_indices = triangleGltf();
+    float_indices["accessors"][3]["componentType"] = 5126;
+    float_indices["bufferViews"][3]["byteLength"] = 8;  // room for the wider elements: only the type is wrong
+    float_indices["accessors"][3]["count"] = 2;
+    EXPECT_TRUE(gltfFailsWith(float_indices, "meshes[0].primitives[0].indices", {"FLOAT", "UNSIGNED"}));
+
+    json vec2_normal = triangleGltf();
+    vec2_normal["accessors"][1]["type"] = "VEC2";
+    EXPECT_TRUE(gltfFailsWith(vec2_normal, "meshes[0].primitives[0].attributes.NORMAL", {"VEC2", "VEC3 of FLOAT"}));
+
+    json vec3_uv = triangleGltf();
+    vec3_uv["accessors"][2]["type"] = "VEC3";
+    vec3_uv["accessors"][2]["count"] = 2;
+    vec3_uv["accessors"][0]["count"] = 2;
+    vec3_uv["accessors"][1]["count"] = 2;
+    EXPECT_TRUE(gltfFailsWith(vec3_uv, "meshes[0].primitives[0].attributes.TEXCOORD_0", {"VEC3", "VEC2"}));
+
+    json short_count = triangleGltf();
+    short_count["accessors"][1]["count"] = 2;
+    EXPECT_TRUE(gltfFailsWith(short_count, "meshes[0].primitives[0].attributes.NORMAL", {"2 elements", "same count"}));
+}
+
+TEST_F(ModelImportHardening, NormalizedUnsignedTexcoordsAreRead) {
+    std::vector<std::uint8_t> buffer = triangleBuffer();
+    buffer.resize(72);  // positions and normals
+    append<std::uint16_t>(buffer, {0, 0, 65535, 0, 0, 65535});
+    append<std::uint16_t>(buffer, {0, 1, 2, 0});
+    json doc = triangleGltf(buffer);
+    doc["accessors"][2] = {{"bufferView", 2}, {"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}};
+    doc["bufferViews"][2] = {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 12}};
+    doc["bufferViews"][3] = {{"buffer", 0}, {"byteOffset", 84}, {"byteLength", 6}};
+    Scene scene;
+    importModel(writeGltf(doc), scene);
+    EXPECT_FLOAT_EQ(scene.meshes[0].vertices[1].uv.x, 1.0f);
+    EXPECT_FLOAT_EQ(scene.meshes[0].vertices[2].uv.y, 1.0f);
+
+    doc["accessors"][2]["normalized"] = false;
+    EXPECT_TRUE(gltfFailsWith(doc, "meshes[0].primitives[0].attributes.TEXCOORD_0", {"UNSIGNED_SHORT", "normalized"}));
+}
+
+TEST_F(ModelImportHardening, SparseAndZeroFilledAccessorsAreRefused) {
+    json no_view = triangleGltf();
+    no_view["accessors"][0].erase("bufferView");
+    EXPECT_TRUE(gltfFailsWith(no_view, "meshes[0].primitives[0].attributes.POSITION", {"no bufferView"}));
+    json sparse = triangleGltf();
+    sparse["accessors"][0]["sparse"] = json::object();
+    EXPECT_TRUE(gltfFailsWith(sparse, "meshes[0].primitives[0].attributes.POSITION", {"sparse"}));
+}
+
+// ---- sizes: buffers, views and accessors ------------------------------------------------------
+
+TEST_F(ModelImportHardening, BuffersViewsAndAccessorsMustFit) {
+    json long_buffer = triangleGltf();
+    long_buffer["buffers"][0]["byteLength"] = 1'000'000'000;
+    EXPECT_TRUE(gltfFailsWith(long_buffer, "buffers[0].byteLength", {"1,000,000,000", "104"}));
+
+    json long_view = triangleGltf();
+    long_view["bufferViews"][3]["byteLength"] = 100;
+    EXPECT_TRUE(gltfFailsWith(long_view, "bufferViews[3]", {"outside buffer 0"}));
+
+    // (count − 1) × stride would overflow 32 bits; the check must not.
+    json huge_count = triangleGltf();
+    for (int a = 0; a < 3; ++a) huge_count["accessors"][a]["count"] = 4'000'000'000LL;
+    EXPECT_TRUE(gltfFailsWith(huge_count, "accessors[0]", {"4,000,000,000 elements", "bufferView 0"}));
+}
+
+// ---- node transforms and schema types ---------------------------------------------------------
+
+TEST_F(ModelImportHardening, NodeTransformsHaveTheirSizes) {
+    const std::pair<const char*, int> cases[] = {{"matrix", 3}, {"translation", 2}, {"rotation", 3}, {"scale", 4}};
+    for (const auto& [name, size] : cases) {
+        json doc = triangleGltf();
+        doc["nodes"][0][name] = std::vector<double>(std::size_t(size), 0.5);
+        const std::string found = "found " + std::to_string(size);
+        EXPECT_TRUE(gltfFailsWith(doc, std::string("nodes[0].") + name, {found.c_str()})) << name;
+    }
+}
+
+TEST_F(ModelImportHardening, SchemaTypesAreChecked) {
+    json name = triangleGltf();
+    name["meshes"][0]["name"] = 42;
+    EXPECT_TRUE(gltfFailsWith(name, "meshes[0].name", {"expected a string", "a number"}));
+
+    json scale = triangleGltf();
+    scale["materials"][0]["normalTexture"] = {{"index", 0}, {"scale", "not a number"}};
+    scale["textures"] = json::parse(R"([{}])");
+    EXPECT_TRUE(gltfFailsWith(scale, "materials[0].normalTexture.scale", {"expected a number", "a string"}));
+
+    json transform = triangleGltf();
+    transform["textures"] = json::parse(R"([{}])");
+    transform["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
+        json::parse(R"({"index": 0, "extensions": {"KHR_texture_transform": {"offset": [0, "x"]}}})");
+    EXPECT_TRUE(gltfFailsWith(
+        transform, "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform.offset[1]",
+        {"expected a number"}));
+
+    json not_object = triangleGltf();
+    not_object["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
+        json::parse(R"({"index": 0, "extensions": {"KHR_texture_transform": 5}})");
+    not_object["textures"] = json::parse(R"([{}])");
+    EXPECT_TRUE(gltfFailsWith(not_object,
+                              "materials[0].pbrMetallicRoughness.baseColorTexture.extensions.KHR_texture_transform",
+                              {"expected an object"}));
+}
+
+TEST_F(ModelImportHardening, RequiredExtensionsMustBeImplemented) {
+    json draco = triangleGltf();
+    draco["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    draco["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    EXPECT_TRUE(gltfFailsWith(draco, "extensionsRequired[0]", {"KHR_draco_mesh_compression", "does not implement"}));
+
+    json quantization = triangleGltf();
+    quantization["extensionsRequired"] = {"KHR_materials_unlit", "KHR_mesh_quantization"};
+    EXPECT_TRUE(gltfFailsWith(quantization, "extensionsRequired[1]", {"KHR_mesh_quantization"}));
+
+    json used_only = triangleGltf();
+    used_only["extensionsUsed"] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
+    Scene scene;
+    EXPECT_NO_THROW(importModel(writeGltf(used_only), scene));
+}
+
+TEST_F(ModelImportHardening, MaterialFactorsOutOfRangeAreRefused) {
+    struct Case {
+        const char* pointer;
+        json value;
+        const char* key;
+    };
+    const Case cases[] = {
+        {"/materials/0/pbrMetallicRoughness/metallicFactor", -5, "materials[0].pbrMetallicRoughness.metallicFactor"},
+        {"/materials/0/pbrMetallicRoughness/roughnessFactor", 7, "materials[0].pbrMetallicRoughness.roughnessFactor"},
+        {"/materials/0/pbrMetallicRoughness/baseColorFactor/0", -1, "materials[0].pbrMetallicRoughness.baseColorFactor[0]"},
+        {"/materials/0/pbrMetallicRoughness/baseColorFactor/1", 3e38, "materials[0].pbrMetallicRoughness.baseColorFactor[1]"},
+        {"/materials/0/emissiveFactor", json::array({0, -1, 0}), "materials[0].emissiveFactor[1]"},
+        {"/materials/0/emissiveFactor", json::array({0, 0, 1e38}), "materials[0].emissiveFactor[2]"},
+    };
+    for (const Case& c : cases) {
+        json doc = triangleGltf();
+        doc[json::json_pointer(c.pointer)] = c.value;
+        EXPECT_TRUE(gltfFailsWith(doc, c.key, {"out of range"})) << c.pointer;
+    }
+}
+
+// ---- vertex data ------------------------------------------------------------------------------
+
+TEST_F(ModelImportHardening, NonFiniteVertexDataIsRefused) {
+    const float inf = std::numeric_limits<float>::infinity();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    EXPECT_TRUE(gltfFailsWith(triangleGltf(triangleBuffer(inf)), "meshes[0].primitives[0].attributes.POSITION",
+                              {"accessor 0", "element 0", "not finite"}));
+    EXPECT_TRUE(gltfFailsWith(triangleGltf(triangleBuffer(0, nan)), "meshes[0].primitives[0].attributes.NORMAL",
+                              {"accessor 1", "not finite"}));
+    EXPECT_TRUE(gltfFailsWith(triangleGltf(triangleBuffer(0, 0, -inf)),
+                              "meshes[0].primitives[0].attributes.TEXCOORD_0", {"accessor 2", "not finite"}));
+}
+
+TEST_F(ModelImportHardening, StripsAndFansBecomeTriangleLists) {
+    // Four and five vertices, no indices, no normals.
+    std::vector<std::uint8_t> buffer;
+    append<float>(buffer, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0});
+    json doc = json::parse(R"({
+      "asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 5}]}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3"}],
+      "bufferViews": [{"buffer": 0, "byteLength": 60}]})");
+    doc["buffers"] = {bufferJson(buffer)};
+    Scene strip;
+    importModel(writeGltf(doc), strip);
+    // glTF 2.0 §3.7.2.1: triangle i of a strip is (i, i+1, i+2) for even i, (i, i+2, i+1) for odd.
+    EXPECT_EQ(strip.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2}));
+
+    doc["meshes"][0]["primitives"][0]["mode"] = 6;
+    doc["accessors"][0]["count"] = 5;
+    Scene fan;
+    importModel(writeGltf(doc), fan);
+    // Triangle i of a fan is (i+1, i+2, 0).
+    EXPECT_EQ(fan.meshes[0].indices, (std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+
+    doc["meshes"][0]["primitives"][0]["mode"] = 1;
+    doc["accessors"][0]["count"] = 4;
+    EXPECT_TRUE(gltfFailsWith(doc, "meshes[0].primitives[0]", {"mode 1 (LINES)", "draws no triangles"}));
+
+    doc["meshes"][0]["primitives"][0]["mode"] = 4;
+    EXPECT_TRUE(gltfFailsWith(doc, "meshes[0].primitives[0]", {"4 vertices", "whole triangles"}));
+}
+
+// ---- versions and file layout -----------------------------------------------------------------
+
+TEST_F(ModelImportHardening, OnlyGltf2IsRead) {
+    json v1 = triangleGltf();
+    v1["asset"]["version"] = "1.0";
+    EXPECT_TRUE(gltfFailsWith(v1, "asset.version", {"1.0", "only glTF 2.0"}));
+    // glTF 1.0 keyed its objects by name.
+    EXPECT_TRUE(failsWith(write("old.gltf", R"({"meshes": {"box": {}}})"), "", {"glTF 1.0"}));
+}
+
+TEST_F(ModelImportHardening, BadJsonIsReportedWithoutLibraryInternals) {
+    const std::string path = write("broken.gltf", "{\n  \"asset\": {\"version\": \"2.0\"},,\n}");
+    EXPECT_TRUE(failsWith(path, "", {"invalid JSON", "line 2"}));
+    Scene scene;
+    try {
+        importModel(path, scene);
+    } catch (const Error& e) {
+        EXPECT_EQ(std::string(e.what()).find("json.exception"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(failsWith(write("deep.gltf", std::string(100000, '[') + std::string(100000, ']')), "",
+                          {"nested deeper than"}));
+}
+
+TEST_F(ModelImportHardening, GlbHeaderIsCheckedAgainstTheFile) {
+    const std::vector<std::uint8_t> box = readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Box.glb");
+    ASSERT_GT(box.size(), 100u);
+    const std::vector<std::uint8_t> half(box.begin(), box.begin() + std::ptrdiff_t(box.size() / 2));
+    const std::string said = "header says " + gltf::withThousands(box.size());
+    EXPECT_TRUE(failsWith(write("half.glb", half), "GLB header",
+                          {("file is " + gltf::withThousands(half.size()) + " bytes").c_str(), said.c_str(), "truncated"}));
+    EXPECT_TRUE(failsWith(write("text.glb", triangleGltf().dump()), "GLB header", {"JSON text", ".gltf"}));
+    EXPECT_TRUE(failsWith(write("short.glb", std::string("glTF")), "GLB header", {"4 bytes", "truncated"}));
+
+    std::vector<std::uint8_t> magic = box;
+    magic[0] = 'X';
+    EXPECT_TRUE(failsWith(write("magic.glb", magic), "GLB header", {"\"glTF\""}));
+    std::vector<std::uint8_t> version = box;
+    version[4] = 1;
+    EXPECT_TRUE(failsWith(write("version.glb", version), "GLB header", {"version 1", "only glTF 2.0"}));
+    std::vector<std::uint8_t> json_chunk = box;
+    json_chunk[15] = 0x7f;  // the JSON chunk's length, far past the end
+    EXPECT_TRUE(failsWith(write("chunk.glb", json_chunk), "GLB header", {"JSON chunk claims", "truncated"}));
+}
+
+// ---- images -----------------------------------------------------------------------------------
+
+class ModelImportImages : public ModelImportHardening {
+  protected:
+    // The triangle with a base-colour texture read from `uri`.
+    json texturedGltf(const std::string& uri) const {
+        json doc = triangleGltf();
+        doc["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+        doc["textures"] = json::parse(R"([{"source": 0}])");
+        doc["images"] = {{{"uri", uri}}};
+        return doc;
+    }
+};
+
+TEST_F(ModelImportImages, UndecodableImagesAreNamedWithAReason) {
+    write("garbage.png", std::string("this is not an image at all"));
+    EXPECT_TRUE(gltfFailsWith(texturedGltf("garbage.png"), "images[0]", {"garbage.png", "not a PNG or JPEG"}));
+
+    const std::vector<std::uint8_t> png =
+        readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Suzanne/Suzanne_BaseColor.png");
+    ASSERT_GT(png.size(), 1000u);
+    write("cut.png", std::vector<std::uint8_t>(png.begin(), png.begin() + 1000));
+    EXPECT_TRUE(gltfFailsWith(texturedGltf("cut.png"), "images[0]", {"cut.png", "PNG", "corrupt or truncated"}));
+
+    EXPECT_TRUE(gltfFailsWith(texturedGltf("missing.png"), "images[0].uri", {"missing.png", "not found"}));
+}
+
+TEST_F(ModelImportImages, HugeImagesAreRefusedBeforeDecoding) {
+    // A PNG signature and an IHDR chunk claiming 20000 x 20000 RGBA pixels, and no pixel data.
+    std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (std::uint32_t side : {20000u, 20000u})
+        for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
+    png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
+    write("huge.png", png);
+    EXPECT_TRUE(gltfFailsWith(texturedGltf("huge.png"), "images[0]", {"20000x20000", "at most"}));
+}
+
+// ---- OBJ --------------------------------------------------------------------------------------
+
+TEST_F(ModelImportHardening, HugeObjFaceIsRefusedQuickly) {
+    std::string obj;
+    const int n = 100000;
+    for (int i = 0; i < n; ++i) obj += "v " + std::to_string(std::cos(i * 1e-4)) + " " + std::to_string(std::sin(i * 1e-4)) + " 0\n";
+    obj += "f";
+    for (int i = 1; i <= n; ++i) obj += " " + std::to_string(i);
+    obj += "\n";
+    const auto start = std::chrono::steady_clock::now();
+    const std::string line = "line " + std::to_string(n + 1);
+    EXPECT_TRUE(failsWith(write("huge_face.obj", obj), line, {"100,000 vertices", "at most"}));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST_F(ModelImportHardening, ObjReferencesMustExist) {
+    const std::string v = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+    EXPECT_TRUE(failsWith(write("uv.obj", v + "vt 0 0\nf 1/1 2/2 3/1\n"), "line 5", {"texture coordinate 2", "does not exist"}));
+    EXPECT_TRUE(failsWith(write("vn.obj", v + "vn 0 0 1\nf 1//1 2//1 3//7\n"), "line 5", {"normal 7", "does not exist"}));
+    EXPECT_TRUE(failsWith(write("v.obj", v + "f 1 2 4\n"), "line 4", {"vertex 4", "does not exist"}));
+    EXPECT_TRUE(failsWith(write("rel.obj", v + "f -1 -2 -4\n"), "line 4", {"vertex -4", "does not exist"}));
+    EXPECT_TRUE(failsWith(write("zero.obj", v + "f 0 1 2\n"), "line 4", {"start at 1"}));
+}
+
+TEST_F(ModelImportHardening, ObjNonFiniteNumbersAreRefused) {
+    EXPECT_TRUE(failsWith(write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), "line 2", {"v", "'nan'", "not a finite"}));
+    EXPECT_TRUE(failsWith(write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e999\nf 1//1 2//1 3//1\n"), "line 4",
+                          {"vn", "1e999"}));
+    EXPECT_TRUE(failsWith(write("vt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt inf 0\nf 1/1 2/1 3/1\n"), "line 4", {"vt", "inf"}));
+}
+
+// ---- the checked-in regression files ----------------------------------------------------------
+
+// Every regress-* file in the fuzz seed corpora fails with a speculum::Error (the one valid
+// triangle strip loads): none crashes or throws anything else.
+TEST(ModelImportRegressions, CorpusFilesFailCleanly) {
+    const fs::path corpus = fs::path(SPECULUM_ASSET_DIR) / ".." / "tests" / "fuzz" / "corpus";
+    int files = 0;
+    for (const char* kind : {"gltf", "obj"}) {
+        for (const auto& entry : fs::directory_iterator(corpus / kind)) {
+            const std::string name = entry.path().filename().string();
+            if (name.rfind("regress-", 0) != 0) continue;
+            ++files;
+            Scene scene;
+            if (name == "regress-triangle-strip.gltf") {
+                EXPECT_NO_THROW(importModel(entry.path().string(), scene)) << name;
+                continue;
+            }
+            try {
+                importModel(entry.path().string(), scene);
+                ADD_FAILURE() << name << " imported without error";
+            } catch (const Error& e) {
+                EXPECT_EQ(e.file(), entry.path().string()) << e.what();
+            } catch (const std::exception& e) {
+                ADD_FAILURE() << name << " threw a non-speculum exception: " << e.what();
+            }
+        }
+    }
+    EXPECT_GE(files, 20);
+}
+
+}  // namespace
+}  // namespace speculum
