@@ -50,6 +50,8 @@ add_library(speculum
     scene/gltf_checks.cpp
     scene/scene_loader.cpp
     image/image_io.cpp
+    image/image_decode.cpp
+    image/radiance_hdr.cpp
     image/image_write.cpp
     image/output_file.cpp
     gl/program.cpp

@@ -8,6 +8,8 @@
 
 #include <unistd.h>
 
+#include "image/image_decode.hpp"
+#include "image/radiance_hdr.hpp"
 #include "scene/files.hpp"
 #include "speculum/error.hpp"
 #include "speculum/image.hpp"
@@ -15,13 +17,8 @@
 namespace speculum {
 
 Image readImage(const std::string& path) {
-    const auto bytes = readFileBytes(path);
-    int w = 0, h = 0, channels = 0;
-    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), static_cast<int>(bytes.size()), &w, &h, &channels, 4);
-    if (!pixels) throw Error(path, "", std::string("cannot decode image: ") + stbi_failure_reason());
-    Image image{w, h, std::vector<std::uint8_t>(pixels, pixels + std::size_t(w) * h * 4)};
-    stbi_image_free(pixels);
-    return image;
+    // Format, size and length are checked before stb_image decodes (image/image_decode.cpp).
+    return decodeLdrImage(readFileBytes(path, kMaxImageFileBytes), path);
 }
 
 Image cubeCross(const Image faces[6]) {
@@ -37,16 +34,8 @@ Image cubeCross(const Image faces[6]) {
 }
 
 HdrImage readHdrImage(const std::string& path) {
-    const auto bytes = readFileBytes(path);
-    const int size = static_cast<int>(bytes.size());
-    if (!stbi_is_hdr_from_memory(bytes.data(), size))
-        throw Error(path, "", "is not a Radiance HDR (.hdr) image");
-    int w = 0, h = 0, channels = 0;
-    float* pixels = stbi_loadf_from_memory(bytes.data(), size, &w, &h, &channels, 3);
-    if (!pixels) throw Error(path, "", std::string("cannot decode HDR image: ") + stbi_failure_reason());
-    HdrImage image{w, h, std::vector<float>(pixels, pixels + std::size_t(w) * h * 3)};
-    stbi_image_free(pixels);
-    return image;
+    // Decoded here, not by stb_image, which loops forever on a truncated file (image/radiance_hdr.cpp).
+    return decodeRadianceHdr(readFileBytes(path, kMaxImageFileBytes), path);
 }
 
 }  // namespace speculum

@@ -3,8 +3,10 @@
 #include "speculum/scene_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <initializer_list>
@@ -19,6 +21,7 @@
 
 #include "resources/resources.hpp"
 #include "scene/files.hpp"
+#include "shaders/common.glsl"
 #include "scene/model_import.hpp"
 #include "scene/shapes.hpp"
 #include "speculum/error.hpp"
@@ -79,6 +82,50 @@ bool isAllDigits(std::string_view text) {
 // JSON text to a document. nlohmann keeps the last of duplicate keys silently and reports
 // overflowing numbers without a position, so a parse callback tracks where the parser is.
 
+// nlohmann nests without a limit, and a scene needs a handful of levels; deeper text is refused
+// before it is parsed, so that a file of 100,000 "[" costs one pass and no memory.
+constexpr std::size_t kMaxNestingDepth = 256;
+
+// "line 3, column 7" (both from 1; the column counts bytes) of the byte at `offset`.
+std::string positionOf(std::string_view text, std::size_t offset) {
+    const std::string_view before = text.substr(0, std::min(offset, text.size()));
+    const std::size_t line = 1 + static_cast<std::size_t>(std::count(before.begin(), before.end(), '\n'));
+    const std::size_t newline = before.rfind('\n');
+    const std::size_t line_start = newline == std::string_view::npos ? 0 : newline + 1;
+    return "line " + std::to_string(line) + ", column " + std::to_string(offset - line_start + 1);
+}
+
+// Counts brackets outside strings; throws at the first one past kMaxNestingDepth.
+void checkNestingDepth(std::string_view text, const std::string& source, const std::string& key) {
+    std::size_t depth = 0;
+    bool in_string = false, escaped = false;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        const char c = text[i];
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > kMaxNestingDepth)
+                throw Error(source, key, "nested deeper than " + std::to_string(kMaxNestingDepth) + " levels at " +
+                                             positionOf(text, i) + " (a scene needs a few)");
+        } else if ((c == ']' || c == '}') && depth > 0) {
+            --depth;
+        }
+    }
+}
+
+// What nlohmann's message says went wrong, without its "[json.exception.parse_error.101] parse
+// error at line 1, column 5: " prefix (the position is given in our own words).
+std::string parseProblem(const json::parse_error& e) {
+    std::string what = e.what();
+    const std::size_t tag_end = what.find("] ");
+    const std::size_t colon = what.find(": ", tag_end == std::string::npos ? 0 : tag_end);
+    return colon == std::string::npos ? what : what.substr(colon + 2);
+}
+
 class ParseTracker {
   public:
     explicit ParseTracker(const std::string& source) : source_(source) {}
@@ -87,8 +134,7 @@ class ParseTracker {
         switch (event) {
             case json::parse_event_t::object_start:
             case json::parse_event_t::array_start:
-                frames_.push_back(
-                    {event == json::parse_event_t::array_start, currentPath(), {}, {}, 0});
+                frames_.push_back({event == json::parse_event_t::array_start, {}, {}, 0});
                 break;
             case json::parse_event_t::object_end:
             case json::parse_event_t::array_end:
@@ -99,7 +145,7 @@ class ParseTracker {
                 Frame& frame = frames_.back();
                 const std::string key = parsed.get<std::string>();
                 if (!frame.keys.insert(key).second)
-                    throw Error(source_, childKey(frame.path, key), "duplicate key");
+                    throw Error(source_, childKey(pathThrough(frames_.size() - 1), key), "duplicate key");
                 frame.last_key = key;
                 break;
             }
@@ -111,21 +157,25 @@ class ParseTracker {
     }
 
     // The key path of the value being read now.
-    std::string currentPath() const {
-        if (frames_.empty()) return "";
-        const Frame& frame = frames_.back();
-        return frame.is_array ? indexKey(frame.path, frame.next_index)
-                              : childKey(frame.path, frame.last_key);
-    }
+    std::string currentPath() const { return pathThrough(frames_.size()); }
 
   private:
+    // Each frame holds only its own position, not its path, so that the memory and time spent
+    // grow with the depth, not its square; paths are built only for messages.
     struct Frame {
         bool is_array;
-        std::string path;
         std::set<std::string> keys;
         std::string last_key;
         std::size_t next_index;
     };
+
+    // The path of the element being read in frames_[depth - 1] ("" for depth 0).
+    std::string pathThrough(std::size_t depth) const {
+        std::string path;
+        for (std::size_t i = 0; i < depth; ++i)
+            path = frames_[i].is_array ? indexKey(path, frames_[i].next_index) : childKey(path, frames_[i].last_key);
+        return path;
+    }
 
     void countElement() {
         if (!frames_.empty() && frames_.back().is_array) ++frames_.back().next_index;
@@ -136,6 +186,7 @@ class ParseTracker {
 };
 
 json parseDocument(const std::string& text, const std::string& source) {
+    checkNestingDepth(text, source, "");
     ParseTracker tracker(source);
     try {
         return json::parse(text, [&tracker](int, json::parse_event_t event, json& parsed) {
@@ -144,21 +195,9 @@ json parseDocument(const std::string& text, const std::string& source) {
     } catch (const json::parse_error& e) {
         // nlohmann's byte offset counts the character it failed on (one past the end at EOF).
         const std::size_t failed_at = static_cast<std::size_t>(e.byte);
-        const std::string_view read =
-            std::string_view(text).substr(0, std::min(failed_at, text.size()));
-        const std::size_t line =
-            1 + static_cast<std::size_t>(std::count(read.begin(), read.end(), '\n'));
-        const std::size_t line_start =
-            read.rfind('\n') == std::string_view::npos ? 0 : read.rfind('\n') + 1;
-        const std::size_t column = failed_at - line_start;
-        // e.what() is "[json.exception.parse_error.101] parse error at ...: <what went wrong>".
-        std::string what = e.what();
-        const std::size_t tag_end = what.find("] ");
-        const std::size_t colon = what.find(": ", tag_end == std::string::npos ? 0 : tag_end);
-        if (colon != std::string::npos) what = what.substr(colon + 2);
         throw Error(source, "",
-                    "invalid JSON at line " + std::to_string(line) + ", column " +
-                        std::to_string(column) + ": " + what);
+                    "invalid JSON at " + positionOf(text, failed_at == 0 ? 0 : failed_at - 1) + ": " +
+                        parseProblem(e));
     } catch (const json::out_of_range&) {
         // The one case: a number too large for a double (1e999).
         throw Error(source, tracker.currentPath(), "number out of range (not finite)");
@@ -167,6 +206,36 @@ json parseDocument(const std::string& text, const std::string& source) {
 
 // ---------------------------------------------------------------------------------------------
 // `--set key.path=value`, applied to the document before validation.
+
+// "tru", "True", "NULL": a JSON literal mistyped, not a word meant as a string.
+bool looksLikeLiteral(std::string_view text) {
+    std::string lower(text);
+    std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    for (std::string_view literal : {"true", "false", "null"})
+        if (lower == literal || (lower.size() >= 3 && literal.substr(0, lower.size()) == lower)) return true;
+    return false;
+}
+
+// Text that starts like JSON ([, {, ", a digit, a sign or a point) or names a JSON literal
+// must be JSON: `camera.position=[0,1` is a typo to report, not the string "[0,1". Other text
+// is a string, so that plain words need no quotes on a command line: `render.clip_mode=oblique`.
+json parseOverrideValue(const std::string& text, const std::string& path) {
+    const std::size_t first = text.find_first_not_of(" \t");
+    const char c = first == std::string::npos ? '\0' : text[first];
+    const bool json_like = c == '[' || c == '{' || c == '"' || c == '-' || c == '+' || c == '.' ||
+                           (c >= '0' && c <= '9') || looksLikeLiteral(text);
+    if (!json_like) return text;
+    checkNestingDepth(text, kOverrideSource, path);
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        throw Error(kOverrideSource, path,
+                    inQuotes(text) + " is not valid JSON: " + parseProblem(e) +
+                        (looksLikeLiteral(text) ? " (JSON's literals are true, false and null, in lower case)" : ""));
+    } catch (const json::out_of_range&) {
+        throw Error(kOverrideSource, path, "number out of range (not finite) in " + inQuotes(text));
+    }
+}
 
 void applyOverride(json& root, const std::string& assignment) {
     const std::size_t equals = assignment.find('=');
@@ -187,16 +256,7 @@ void applyOverride(json& root, const std::string& assignment) {
         start = dot + 1;
     }
 
-    json value;
-    try {
-        value = json::parse(value_text);
-    } catch (const json::parse_error&) {
-        // Plain words need no quotes on a command line: `render.clip_mode=oblique`.
-        value = value_text;
-    } catch (const json::out_of_range&) {
-        throw Error(kOverrideSource, path,
-                    "number out of range (not finite) in " + inQuotes(value_text));
-    }
+    const json value = parseOverrideValue(value_text, path);
 
     json* node = &root;
     std::string walked;  // the segments so far, for messages
@@ -247,6 +307,23 @@ void applyOverride(json& root, const std::string& assignment) {
 // ---------------------------------------------------------------------------------------------
 // Validation: each reader checks types, ranges and unknown keys, and names the key path.
 
+// Numeric bounds where float precision or the renderer ends (docs/scene-format.md, "Resource
+// bounds"). Coordinates: float32 steps are 1/16 at 1e6, and lengths of such vectors still square
+// without overflow. Colours: the probes and the environment are RGBA16F (largest 65504).
+// Light intensity times colour stays below 1e10, which the ACES tone map squares well inside a
+// float (its x² overflows past 1.8e19 and the pixel turns black). Depth: a 24-bit depth buffer
+// and float32 depth keep 1 - near/z distinct from 1 only while far/near < 2^24.
+constexpr float kMaxCoordinate = 1e6f;  // |any component of a vector|, |any rate|
+constexpr float kMinSize = 1e-6f;       // sizes, radii and |scale| components
+constexpr float kMaxSize = 1e6f;
+constexpr float kMaxColor = 1e4f;       // colour components, emissive included
+constexpr float kMaxIntensity = 1e6f;
+constexpr float kMinNear = 1e-6f;
+constexpr float kMaxFar = 1e7f;
+constexpr float kMaxFarOverNear = 1e7f;
+constexpr std::size_t kMaxLights = static_cast<std::size_t>(gpu::kMaxLights);  // what the shaders light with
+constexpr std::size_t kMaxObjects = 4096;
+
 // What the scene gives for a material; only the keys it sets replace a model's values.
 struct MaterialSettings {
     std::optional<glm::vec3> color;
@@ -282,12 +359,18 @@ class SceneReader {
             scene.environment = readEnvironment(*v, "environment");
         if (const json* v = find(root, "lights")) {
             expectArray(*v, "lights");
+            if (v->size() > kMaxLights)
+                fail("lights", "has " + std::to_string(v->size()) + " lights; the renderer lights with at most " +
+                                   std::to_string(kMaxLights));
             for (std::size_t i = 0; i < v->size(); ++i)
                 scene.lights.push_back(readLight((*v)[i], indexKey("lights", i)));
         }
         const json* objects = find(root, "objects");
         if (!objects) fail("objects", "missing required key (an array of objects, may be empty)");
         expectArray(*objects, "objects");
+        if (objects->size() > kMaxObjects)
+            fail("objects", "has " + std::to_string(objects->size()) + " objects, more than the limit of " +
+                                std::to_string(kMaxObjects));
         std::map<std::string, std::size_t> index_of_name;
         for (std::size_t i = 0; i < objects->size(); ++i) {
             const std::string key = indexKey("objects", i);
@@ -357,6 +440,22 @@ class SceneReader {
         return x;
     }
 
+    // A size, radius or scale magnitude: from kMinSize to kMaxSize.
+    void expectSize(float x, const std::string& key, const char* what) const {
+        if (std::abs(x) < kMinSize || std::abs(x) > kMaxSize)
+            fail(key, std::string(what) + " must be from " + format(kMinSize) + " to " + format(kMaxSize) +
+                          " (float precision ends beyond)");
+    }
+
+    // Each component within ±kMaxCoordinate.
+    float boundedNumber(const json& value, const std::string& key) const {
+        const float x = number(value, key);
+        if (std::abs(x) > kMaxCoordinate)
+            fail(key, "expected a number from -" + format(kMaxCoordinate) + " to " + format(kMaxCoordinate) +
+                          " (float precision ends beyond)");
+        return x;
+    }
+
     float positiveNumber(const json& value, const std::string& key) const {
         const float x = number(value, key);
         if (!(x > 0.0f)) fail(key, "must be greater than 0");
@@ -405,8 +504,15 @@ class SceneReader {
         return value.get<std::string>();
     }
 
+    // A file name: a non-empty string (an empty one would name the scene's own directory).
+    std::string filePath(const json& value, const std::string& key) const {
+        std::string path = string(value, key);
+        if (path.empty()) fail(key, "must not be empty (expected a file name)");
+        return path;
+    }
+
     template <int N>
-    glm::vec<N, float> vector(const json& value, const std::string& key) const {
+    glm::vec<N, float> vector(const json& value, const std::string& key, float limit = kMaxCoordinate) const {
         const std::string expected = "expected an array of " + std::to_string(N) + " numbers";
         if (!value.is_array() || value.size() != N)
             fail(key, expected + ", found " + describe(value));
@@ -416,6 +522,9 @@ class SceneReader {
                 fail(key,
                      expected + ", element " + std::to_string(i) + " is " + typeName(value[i]));
             v[i] = number(value[i], key);
+            if (std::abs(v[i]) > limit)
+                fail(key, "element " + std::to_string(i) + " is out of range: components must be from -" +
+                              format(limit) + " to " + format(limit) + " (float precision ends beyond)");
         }
         return v;
     }
@@ -426,9 +535,12 @@ class SceneReader {
 
     // Colours are linear RGB; above 1 is allowed (bright lights), negative is not.
     glm::vec3 color(const json& value, const std::string& key) const {
-        const glm::vec3 c = vec3(value, key);
+        const glm::vec3 c = vector<3>(value, key, std::numeric_limits<float>::max());
         if (c.x < 0.0f || c.y < 0.0f || c.z < 0.0f)
             fail(key, "color components must be 0 or greater");
+        if (c.x > kMaxColor || c.y > kMaxColor || c.z > kMaxColor)
+            fail(key, "color components must be at most " + format(kMaxColor) +
+                          " (the HDR buffers hold at most 65504)");
         return c;
     }
 
@@ -437,10 +549,26 @@ class SceneReader {
     }
 
     static std::string format(float x) {
+        if (x != 0.0f && std::abs(x) < 1e-3f) {  // 1e-06, not 0.000001
+            char text[32];
+            std::snprintf(text, sizeof text, "%g", double(x));
+            return text;
+        }
         std::string s = std::to_string(x);
         s.erase(s.find_last_not_of('0') + 1);
         if (s.back() == '.') s.pop_back();
         return s;
+    }
+
+    // near and far of a perspective projection onto a 24-bit depth buffer.
+    void checkDepthRange(float near, float far, const std::string& key) const {
+        if (near < kMinNear)
+            fail(childKey(key, "near"), "must be at least " + format(kMinNear) + " (depth precision ends below)");
+        if (!(far > near)) fail(childKey(key, "far"), "must be greater than near (" + format(near) + ")");
+        if (far > kMaxFar) fail(childKey(key, "far"), "must be at most " + format(kMaxFar));
+        if (far / near > kMaxFarOverNear)
+            fail(childKey(key, "far"), "is more than " + format(kMaxFarOverNear) + " times near (" + format(near) +
+                                           "): the depth buffer cannot tell distances apart over that range");
     }
 
     Camera readCamera(const json& j, const std::string& key) const {
@@ -459,8 +587,7 @@ class SceneReader {
         if (const json* v = find(j, "near"))
             camera.near = positiveNumber(*v, childKey(key, "near"));
         if (const json* v = find(j, "far")) camera.far = number(*v, childKey(key, "far"));
-        if (!(camera.far > camera.near))
-            fail(childKey(key, "far"), "must be greater than near (" + format(camera.near) + ")");
+        checkDepthRange(camera.near, camera.far, key);
 
         // glm::lookAt needs a view direction and an up vector that is not along it.
         const glm::vec3 view = camera.target - camera.position;
@@ -490,7 +617,7 @@ class SceneReader {
             environment.kind = EnvironmentKind::Cubemap;
             for (std::size_t i = 0; i < 6; ++i) {
                 const std::string face_key = indexKey(cube_key, i);
-                const std::string path = resolvePath(base_dir_, string((*v)[i], face_key));
+                const std::string path = resolvePath(base_dir_, filePath((*v)[i], face_key));
                 Image image;
                 try {
                     image = readImage(path);
@@ -508,7 +635,7 @@ class SceneReader {
         }
         if (const json* v = find(j, "equirect")) {
             const std::string eq_key = childKey(key, "equirect");
-            const std::string path = resolvePath(base_dir_, string(*v, eq_key));
+            const std::string path = resolvePath(base_dir_, filePath(*v, eq_key));
             environment.kind = EnvironmentKind::Equirect;
             try {
                 environment.equirect = readHdrImage(path);
@@ -536,8 +663,7 @@ class SceneReader {
                                                 {"round_robin", ProbeUpdate::RoundRobin}});
         if (const json* v = find(j, "near")) probe.near = positiveNumber(*v, childKey(key, "near"));
         if (const json* v = find(j, "far")) probe.far = number(*v, childKey(key, "far"));
-        if (!(probe.far > probe.near))
-            fail(childKey(key, "far"), "must be greater than near (" + format(probe.near) + ")");
+        checkDepthRange(probe.near, probe.far, key);
         if (const json* v = find(j, "box_projection")) {
             const std::string box_key = childKey(key, "box_projection");
             expectObject(*v, box_key);
@@ -573,7 +699,7 @@ class SceneReader {
                 a.orbit_axis = vec3(*ax, childKey(orbit_key, "axis"));
                 if (glm::length(a.orbit_axis) <= 1e-12f) fail(childKey(orbit_key, "axis"), "is a zero vector");
             }
-            if (const json* d = find(*v, "deg_per_s")) a.orbit_deg_per_s = number(*d, childKey(orbit_key, "deg_per_s"));
+            if (const json* d = find(*v, "deg_per_s")) a.orbit_deg_per_s = boundedNumber(*d, childKey(orbit_key, "deg_per_s"));
         }
         return a;
     }
@@ -610,8 +736,12 @@ class SceneReader {
                                             "; expected \"point\" or \"directional\"");
         }
         if (const json* v = find(j, "color")) light.color = color(*v, childKey(key, "color"));
-        if (const json* v = find(j, "intensity"))
+        if (const json* v = find(j, "intensity")) {
             light.intensity = nonNegativeNumber(*v, childKey(key, "intensity"));
+            if (light.intensity > kMaxIntensity)
+                fail(childKey(key, "intensity"), "must be at most " + format(kMaxIntensity) +
+                                                     " (brighter overflows the tone map to black)");
+        }
         return light;
     }
 
@@ -661,17 +791,21 @@ class SceneReader {
                 if (const json* v = find(j, "size")) size = vector<2>(*v, childKey(key, "size"));
                 if (!(size.x > 0.0f && size.y > 0.0f))
                     fail(childKey(key, "size"), "sizes must be greater than 0");
+                for (int i = 0; i < 2; ++i) expectSize(size[i], childKey(key, "size"), "sizes");
                 mesh = makeQuad(size);
             } else if (object.shape == "box") {
                 glm::vec3 size{1.0f};
                 if (const json* v = find(j, "size")) size = vec3(*v, childKey(key, "size"));
                 if (!(size.x > 0.0f && size.y > 0.0f && size.z > 0.0f))
                     fail(childKey(key, "size"), "sizes must be greater than 0");
+                for (int i = 0; i < 3; ++i) expectSize(size[i], childKey(key, "size"), "sizes");
                 mesh = makeBox(size);
             } else {
                 float radius = 0.5f;
-                if (const json* v = find(j, "radius"))
+                if (const json* v = find(j, "radius")) {
                     radius = positiveNumber(*v, childKey(key, "radius"));
+                    expectSize(radius, childKey(key, "radius"), "the radius");
+                }
                 mesh = makeSphere(radius);
             }
             scene.meshes.push_back(std::move(mesh));
@@ -684,7 +818,11 @@ class SceneReader {
         if (const json* v = find(j, "mirror")) {
             const std::string mirror_key = childKey(key, "mirror");
             object.mirror = readMirror(*v, mirror_key);
-            const std::optional<Plane> plane = fitPlane(scene, object);
+            PlaneFitFailure why{};
+            const std::optional<Plane> plane = fitPlane(scene, object, &why);
+            if (!plane && why == PlaneFitFailure::NoArea)
+                fail(mirror_key, object.name + " is degenerate (its " + object.shape +
+                                     " has zero area): a mirror needs flat geometry with an area");
             if (!plane)
                 fail(mirror_key, object.name + " is not planar (it is a " + object.shape +
                                      "): a mirror needs flat geometry, a quad or a mesh whose "
@@ -701,8 +839,7 @@ class SceneReader {
                                           Scene& scene) const {
         const json* model = find(j, "model");
         if (!model) fail(key, "missing required key for a mesh (a .gltf, .glb or .obj file)");
-        const std::string relative = string(*model, key);
-        if (relative.empty()) fail(key, "must not be empty");
+        const std::string relative = filePath(*model, key);
         // importModel checks the format, the file and its contents; its message names the file.
         try {
             return importModel(resolvePath(base_dir_, relative), scene);
@@ -732,6 +869,7 @@ class SceneReader {
             // Negative scales mirror the object and are allowed; zero flattens it away.
             if (transform.scale.x == 0.0f || transform.scale.y == 0.0f || transform.scale.z == 0.0f)
                 fail(scale_key, "a zero scale component makes a zero-size object");
+            for (int i = 0; i < 3; ++i) expectSize(transform.scale[i], scale_key, "scale components (in size)");
         }
         return transform;
     }
@@ -830,7 +968,7 @@ Scene parseScene(const std::string& json_text, const std::string& source_name,
 }
 
 Scene loadScene(const std::string& path, const std::vector<std::string>& overrides) {
-    return parseScene(readFileText(path), path, parentDirectory(path), overrides);
+    return parseScene(readFileText(path, kMaxSceneFileBytes), path, parentDirectory(path), overrides);
 }
 
 Scene loadDefaultScene(const std::vector<std::string>& overrides) {

@@ -76,10 +76,11 @@ Mesh makeSphere(float radius, int segments, int rings) {
     return mesh;
 }
 
-std::optional<Plane> fitPlane(const Scene& scene, const Object& object) {
+std::optional<Plane> fitPlane(const Scene& scene, const Object& object, PlaneFitFailure* why) {
     // The normal: the area-weighted sum of the front-face normals (robust for any triangulation);
     // the point: the centroid of the vertices. Then every vertex must lie on that plane.
     glm::vec3 normal_sum{0.0f};
+    float area_sum = 0.0f;  // twice the total area, to tell degenerate geometry from closed shapes
     glm::vec3 centroid{0.0f};
     std::size_t vertex_count = 0;
     Aabb box;
@@ -90,6 +91,7 @@ std::optional<Plane> fitPlane(const Scene& scene, const Object& object) {
             for (int k = 0; k < 3; ++k)
                 p[k] = glm::vec3(part.local * glm::vec4(mesh.vertices[mesh.indices[i + k]].position, 1.0f));
             const glm::vec3 area = glm::cross(p[1] - p[0], p[2] - p[0]);
+            area_sum += glm::length(area);
             // Part transforms with negative determinant flip the winding and so the front face.
             normal_sum += glm::determinant(glm::mat3(part.local)) < 0 ? -area : area;
         }
@@ -101,14 +103,20 @@ std::optional<Plane> fitPlane(const Scene& scene, const Object& object) {
         }
     }
     const float extent = box.empty() ? 0.0f : glm::length(box.max - box.min);
-    if (vertex_count == 0 || glm::length(normal_sum) <= 1e-12f * std::max(extent * extent, 1e-30f))
+    const auto failed = [why](PlaneFitFailure reason) {
+        if (why) *why = reason;
         return std::nullopt;
+    };
+    const float negligible_area = 1e-12f * std::max(extent * extent, 1e-30f);
+    if (vertex_count == 0 || !(area_sum > negligible_area)) return failed(PlaneFitFailure::NoArea);
+    // Normals that cancel (a box, a sphere) have area but no one facing.
+    if (!(glm::length(normal_sum) > negligible_area)) return failed(PlaneFitFailure::NotPlanar);
     Plane plane{centroid / static_cast<float>(vertex_count), glm::normalize(normal_sum)};
     const float tolerance = 1e-4f * extent;
     for (const MeshPart& part : object.parts)
         for (const Vertex& v : scene.meshes.at(part.mesh).vertices)
-            if (std::abs(plane.signedDistance(glm::vec3(part.local * glm::vec4(v.position, 1.0f)))) > tolerance)
-                return std::nullopt;
+            if (!(std::abs(plane.signedDistance(glm::vec3(part.local * glm::vec4(v.position, 1.0f)))) <= tolerance))
+                return failed(PlaneFitFailure::NotPlanar);
     return plane;
 }
 

@@ -86,7 +86,7 @@ TEST_F(EnvironmentLoader, BadFacesAreRefused) {
     EXPECT_EQ(errorKey(with(3, "wide.png"), "must be square"), "environment.cubemap[3]");
     EXPECT_EQ(errorKey(with(5, "big.png"), "of one size"), "environment.cubemap[5]");
     std::ofstream(dir_ / "garbage.png") << "not an image";
-    EXPECT_EQ(errorKey(with(0, "garbage.png"), "cannot decode"), "environment.cubemap[0]");
+    EXPECT_EQ(errorKey(with(0, "garbage.png"), "is not a PNG, JPEG, BMP or TGA image"), "environment.cubemap[0]");
     faces.pop_back();
     EXPECT_EQ(errorKey(cubemapScene(faces), "6 image files"), "environment.cubemap");
 }

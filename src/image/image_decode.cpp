@@ -1,0 +1,143 @@
+// 8-bit image decoding: stb_image decodes, but only what these checks let through. stb reads
+// zeros past the end of a truncated BMP, TGA or JPEG and returns a silently wrong image, tries
+// every format it knows (some with loops a hostile file can spin), and names a failure with a
+// terse code; so the format, the size and the data's length are checked here first.
+#include "image/image_decode.hpp"
+
+#include <stb_image.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <initializer_list>
+#include <optional>
+#include <string_view>
+
+#include "image/radiance_hdr.hpp"
+#include "speculum/error.hpp"
+
+namespace speculum {
+namespace {
+
+enum class Format { Png, Jpeg, Bmp, Tga, Gif, Psd, Pic, Pnm, RadianceHdr, Unknown };
+
+bool startsWith(std::span<const std::uint8_t> bytes, std::initializer_list<std::uint8_t> signature) {
+    return bytes.size() >= signature.size() && std::equal(signature.begin(), signature.end(), bytes.begin());
+}
+
+std::uint32_t littleEndian(std::span<const std::uint8_t> bytes, std::size_t at, int size) {
+    std::uint32_t value = 0;
+    for (int i = size - 1; i >= 0; --i) value = (value << 8) | bytes[at + std::size_t(i)];
+    return value;
+}
+
+// The format by its signature (TGA has none: it is what stb_image recognises of the rest).
+Format sniff(std::span<const std::uint8_t> bytes) {
+    if (startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) return Format::Png;
+    if (startsWith(bytes, {0xff, 0xd8, 0xff})) return Format::Jpeg;
+    if (startsWith(bytes, {'B', 'M'})) return Format::Bmp;
+    if (startsWith(bytes, {'G', 'I', 'F', '8'})) return Format::Gif;
+    if (startsWith(bytes, {'8', 'B', 'P', 'S'})) return Format::Psd;
+    if (startsWith(bytes, {0x53, 0x80, 0xf6, 0x34})) return Format::Pic;
+    if (bytes.size() >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6')) return Format::Pnm;
+    if (hasRadianceSignature(bytes)) return Format::RadianceHdr;
+    if (stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), nullptr, nullptr, nullptr))
+        return Format::Tga;
+    return Format::Unknown;
+}
+
+const char* nameOf(Format format) {
+    switch (format) {
+        case Format::Png: return "PNG";
+        case Format::Jpeg: return "JPEG";
+        case Format::Bmp: return "BMP";
+        case Format::Tga: return "TGA";
+        case Format::Gif: return "GIF";
+        case Format::Psd: return "Photoshop (PSD)";
+        case Format::Pic: return "Softimage PIC";
+        case Format::Pnm: return "PNM";
+        case Format::RadianceHdr: return "Radiance HDR";
+        case Format::Unknown: break;
+    }
+    return "unknown";
+}
+
+// The fewest bytes the header's size needs, where the format says without decoding; 0 where it
+// does not (PNG: stb_image checks its zlib stream itself).
+std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
+    const auto pixels = std::size_t(width) * std::size_t(height);
+    if (format == Format::Bmp && bytes.size() >= 34 && littleEndian(bytes, 14, 4) >= 40) {
+        // BITMAPINFOHEADER: bits per pixel at 28, compression at 30 (0: none, 3: bit fields).
+        const std::uint32_t bits = littleEndian(bytes, 28, 2);
+        const std::uint32_t compression = littleEndian(bytes, 30, 4);
+        if (compression != 0 && compression != 3) return 0;
+        const std::size_t row = (std::size_t(width) * bits + 31) / 32 * 4;  // rows pad to 4 bytes
+        return littleEndian(bytes, 10, 4) + row * std::size_t(height);
+    }
+    if (format == Format::Tga && bytes.size() >= 18) {
+        const std::size_t id = bytes[0];
+        const std::size_t palette = littleEndian(bytes, 5, 2) * ((bytes[7] + 7u) / 8u);
+        const std::size_t pixel = (bytes[16] + 7u) / 8u;
+        const std::uint8_t type = bytes[2];
+        const std::size_t data = type >= 9 ? (pixels + 127) / 128 * (1 + pixel)  // longest runs
+                                           : pixels * pixel;
+        return 18 + id + palette + data;
+    }
+    return 0;
+}
+
+// A JPEG ends with the end-of-image marker after its last scan; no marker can occur inside
+// entropy-coded data (a 0xff there is followed by 0x00), so a truncated file lacks it.
+bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
+    constexpr std::array<std::uint8_t, 2> kStartOfScan{0xff, 0xda}, kEndOfImage{0xff, 0xd9};
+    const auto scan = std::find_end(bytes.begin(), bytes.end(), kStartOfScan.begin(), kStartOfScan.end());
+    if (scan == bytes.end()) return false;
+    return std::search(scan, bytes.end(), kEndOfImage.begin(), kEndOfImage.end()) != bytes.end();
+}
+
+void checkSize(int width, int height, const std::string& name) {
+    const std::string size = std::to_string(width) + "x" + std::to_string(height);
+    if (width < 1 || height < 1) throw Error(name, "", "the image is empty (" + size + ")");
+    if (width > kMaxImageSide || height > kMaxImageSide)
+        throw Error(name, "", "is " + size + ", larger than the limit of " + std::to_string(kMaxImageSide) +
+                                  " pixels a side");
+    if (std::size_t(width) * std::size_t(height) > kMaxImagePixels)
+        throw Error(name, "", "is " + size + ", more than the limit of " + std::to_string(kMaxImagePixels >> 20) +
+                                  " Mpixel for an image");
+}
+
+}  // namespace
+
+Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name) {
+    if (bytes.size() > std::size_t(INT32_MAX)) throw Error(name, "", "is too large to decode");
+    const int size = static_cast<int>(bytes.size());
+    const Format format = sniff(bytes);
+    switch (format) {
+        case Format::Png: case Format::Jpeg: case Format::Bmp: case Format::Tga: break;
+        case Format::Unknown:
+            throw Error(name, "", bytes.empty() ? "is empty (not a PNG, JPEG, BMP or TGA image)"
+                                                : "is not a PNG, JPEG, BMP or TGA image");
+        default:
+            throw Error(name, "", std::string("is a ") + nameOf(format) +
+                                      " image; 8-bit images must be PNG, JPEG, BMP or TGA");
+    }
+    const std::string corrupt = std::string("corrupt or truncated ") + nameOf(format) + " image";
+    int width = 0, height = 0, channels = 0;
+    if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
+        throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");
+    checkSize(width, height, name);
+    const std::size_t least = leastBytes(format, bytes, width, height);
+    if (bytes.size() < least || (format == Format::Jpeg && !jpegIsComplete(bytes)))
+        throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " +
+                                  (least ? std::to_string(bytes.size()) + " bytes, a " + std::to_string(width) + "x" +
+                                               std::to_string(height) + " image needs at least " + std::to_string(least)
+                                         : std::string("no end-of-image marker after the last scan")));
+
+    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &width, &height, &channels, 4);
+    if (!pixels) throw Error(name, "", corrupt + " (" + stbi_failure_reason() + ")");
+    Image image{width, height, std::vector<std::uint8_t>(pixels, pixels + std::size_t(width) * height * 4)};
+    stbi_image_free(pixels);
+    return image;
+}
+
+}  // namespace speculum

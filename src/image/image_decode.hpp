@@ -1,0 +1,23 @@
+// 8-bit images (cube-map faces) decoded through stb_image, after checks of their own: the format
+// by its signature, the size from the header before any pixel is decoded, and the data's length.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+
+#include "speculum/image.hpp"
+
+namespace speculum {
+
+// Bounds on an 8-bit image: 16384 pixels a side (the GL 4.5 minimum texture size) and 64 Mpixel
+// (256 MiB as RGBA8; six 8192 x 8192 cube faces are 1.5 GiB).
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr std::size_t kMaxImagePixels = std::size_t(64) << 20;
+
+// PNG, JPEG, BMP or TGA as RGBA8. Throws Error(name, "", reason): not one of those formats (with
+// the format it is, where known), beyond the bounds, truncated, or corrupt.
+Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name);
+
+}  // namespace speculum
