@@ -23,3 +23,14 @@ cmake -S examples/embed -B "$prefix/build" -G Ninja -DCMAKE_PREFIX_PATH="$prefix
 cmake --build "$prefix/build" >/dev/null
 LD_LIBRARY_PATH="$prefix/lib:${LD_LIBRARY_PATH:-}" "$prefix/build/embed_example" "$prefix/embed.png"
 echo "embed example: ok"
+
+# The installed program runs from its prefix, and from a copy of it elsewhere: it finds
+# libspeculum through its RUNPATH ($ORIGIN/../lib), not through LD_LIBRARY_PATH.
+moved=$(mktemp -d)
+trap 'rm -rf "$prefix" "$moved"' EXIT
+cp -a "$prefix/." "$moved/"
+for bin in "$prefix/bin/speculum" "$moved/bin/speculum"; do
+  env -u LD_LIBRARY_PATH "$bin" --version
+  env -u LD_LIBRARY_PATH "$bin" render --size 32x18 -o "$moved/installed.png" 2>/dev/null
+done
+echo "installed speculum: ok"
