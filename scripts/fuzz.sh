@@ -38,6 +38,10 @@ cmake --preset fuzz >/dev/null || exit 2
 cmake --build --preset fuzz || exit 2
 
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1}
+# The targets write each input to a file in here; a crashing run cannot clean up after itself.
+SPECULUM_FUZZ_SCRATCH=$(mktemp -d /dev/shm/speculum-fuzz.XXXXXX 2>/dev/null || mktemp -d)
+export SPECULUM_FUZZ_SCRATCH
+trap 'rm -rf "$SPECULUM_FUZZ_SCRATCH"' EXIT
 # One input may take 10 s before it counts as a hang, 2 GiB before it counts as a memory blow-up.
 common=(-timeout=10 -rss_limit_mb=2048)
 

@@ -16,12 +16,14 @@
 namespace fuzz {
 
 // The loaders read from paths (src/scene/files.hpp has no in-memory source besides the
-// embedded resources), so each input is written to a file first: in /dev/shm when there is one,
-// in a directory of this process's own so that parallel fuzzing jobs do not collide.
+// embedded resources), so each input is written to a file first: under $SPECULUM_FUZZ_SCRATCH
+// (scripts/fuzz.sh removes it, also after a crash), else in /dev/shm when there is one, in a
+// directory of this process's own so that parallel fuzzing jobs do not collide.
 inline const std::string& scratchDir() {
     // Never destroyed: the exit handler that removes the directory runs after static destructors.
     static const std::string* dir = [] {
-        std::string base = std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
+        const char* env = std::getenv("SPECULUM_FUZZ_SCRATCH");
+        std::string base = env && *env ? env : std::filesystem::is_directory("/dev/shm") ? "/dev/shm" : "/tmp";
         std::string templ = base + "/speculum-fuzz-XXXXXX";
         if (!mkdtemp(templ.data())) std::abort();
         std::atexit([] { std::error_code ec; std::filesystem::remove_all(scratchDir(), ec); });
