@@ -62,6 +62,22 @@ const char* nameOf(Format format) {
     return "unknown";
 }
 
+// Where run-length TGA data (Truevision TGA 2.0 specification, image types 9 to 11) of `pixels`
+// pixels of `pixel` bytes ends: each packet is a byte, then one pixel repeated (count - 127
+// times, high bit set) or count + 1 literal pixels. One past the data where it ends early.
+std::size_t tgaRunLengthEnd(std::span<const std::uint8_t> bytes, std::size_t at, std::size_t pixels,
+                            std::size_t pixel) {
+    std::size_t done = 0;
+    while (done < pixels) {
+        if (at >= bytes.size()) return bytes.size() + 1;
+        const std::uint8_t packet = bytes[at++];
+        const std::size_t count = std::size_t(packet & 0x7f) + 1;
+        at += (packet & 0x80) ? pixel : count * pixel;
+        done += count;
+    }
+    return at;
+}
+
 // The fewest bytes the header's size needs, where the format says without decoding; 0 where it
 // does not (PNG: stb_image checks its zlib stream itself).
 std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
@@ -78,10 +94,8 @@ std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int w
         const std::size_t id = bytes[0];
         const std::size_t palette = littleEndian(bytes, 5, 2) * ((bytes[7] + 7u) / 8u);
         const std::size_t pixel = (bytes[16] + 7u) / 8u;
-        const std::uint8_t type = bytes[2];
-        const std::size_t data = type >= 9 ? (pixels + 127) / 128 * (1 + pixel)  // longest runs
-                                           : pixels * pixel;
-        return 18 + id + palette + data;
+        const std::size_t start = 18 + id + palette;
+        return bytes[2] >= 9 ? tgaRunLengthEnd(bytes, start, pixels, pixel) : start + pixels * pixel;
     }
     return 0;
 }

@@ -441,9 +441,10 @@ class SceneReader {
     }
 
     // A size, radius or scale magnitude: from kMinSize to kMaxSize.
-    void expectSize(float x, const std::string& key, const char* what) const {
+    void expectSize(float x, const std::string& key, const std::string& what) const {
         if (std::abs(x) < kMinSize || std::abs(x) > kMaxSize)
-            fail(key, std::string(what) + " must be from " + format(kMinSize) + " to " + format(kMaxSize) +
+            fail(key, what + " must be from " + format(kMinSize) + " to " + format(kMaxSize) +
+                          (x < 0.0f || what == "scale components" ? " in magnitude" : "") +
                           " (float precision ends beyond)");
     }
 
@@ -869,7 +870,7 @@ class SceneReader {
             // Negative scales mirror the object and are allowed; zero flattens it away.
             if (transform.scale.x == 0.0f || transform.scale.y == 0.0f || transform.scale.z == 0.0f)
                 fail(scale_key, "a zero scale component makes a zero-size object");
-            for (int i = 0; i < 3; ++i) expectSize(transform.scale[i], scale_key, "scale components (in size)");
+            for (int i = 0; i < 3; ++i) expectSize(transform.scale[i], scale_key, "scale components");
         }
         return transform;
     }

@@ -240,6 +240,7 @@ Bytes encoded(const char* format) {
     if (f == "png") stbi_write_png_to_func(appendBytes, &out, 16, 16, 4, rgba.data(), 16 * 4);
     if (f == "jpg") stbi_write_jpg_to_func(appendBytes, &out, 16, 16, 4, rgba.data(), 90);
     if (f == "bmp") stbi_write_bmp_to_func(appendBytes, &out, 16, 16, 4, rgba.data());
+    if (f == "tgarle") stbi_write_tga_to_func(appendBytes, &out, 16, 16, 4, rgba.data());  // run-length
     if (f == "tga") {
         stbi_write_tga_with_rle = 0;
         stbi_write_tga_to_func(appendBytes, &out, 16, 16, 4, rgba.data());
@@ -249,7 +250,7 @@ Bytes encoded(const char* format) {
 }
 
 TEST_F(SceneLimits, TruncatedImagesAreErrorsNotSilentlyBlackPixels) {
-    for (const char* format : {"png", "jpg", "bmp", "tga"}) {
+    for (const char* format : {"png", "jpg", "bmp", "tga", "tgarle"}) {
         const Bytes whole = encoded(format);
         ASSERT_GT(whole.size(), 100u) << format;
         const Image image = readImage(write(std::string("whole.") + format, whole));
@@ -470,6 +471,61 @@ TEST(SceneLimitsNumbers, EmptyFileNamesNameTheirKey) {
                            "environment.cubemap[0]", {"must not be empty"}));
     EXPECT_TRUE(sceneFails(withObject(R"({"name": "m", "shape": "mesh", "model": ""})"), "objects[0].model",
                            {"must not be empty"}));
+}
+
+// ---- The fuzzers' regression inputs ---------------------------------------------------------------
+
+// Every regress-* input checked in for the HDR, image and scene fuzz targets is one
+// speculum::Error, quickly (scripts/fuzz.sh replays them too, under the sanitizers).
+std::vector<fs::path> regressionInputs(const std::string& target) {
+    std::vector<fs::path> inputs;
+    for (const auto& entry : fs::directory_iterator(fs::path(kAssets) / ".." / "tests" / "fuzz" / "corpus" / target))
+        if (entry.path().filename().string().rfind("regress-", 0) == 0) inputs.push_back(entry.path());
+    return inputs;
+}
+
+template <typename F>
+void expectRefusedQuickly(const fs::path& input, F&& load) {
+    const auto start = std::chrono::steady_clock::now();
+    try {
+        load();
+        ADD_FAILURE() << input << " loaded without error";
+    } catch (const Error& e) {
+        EXPECT_FALSE(e.reason().empty()) << input;
+    } catch (const std::exception& e) {
+        ADD_FAILURE() << input << " threw a non-speculum exception: " << e.what();
+    }
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5)) << input;
+}
+
+TEST(FuzzRegressions, HdrInputsAreRefused) {
+    const auto inputs = regressionInputs("hdr");
+    EXPECT_GE(inputs.size(), 5u);
+    for (const fs::path& input : inputs) expectRefusedQuickly(input, [&] { readHdrImage(input.string()); });
+}
+
+TEST(FuzzRegressions, ImageInputsAreRefused) {
+    const auto inputs = regressionInputs("image");
+    EXPECT_GE(inputs.size(), 5u);
+    for (const fs::path& input : inputs) expectRefusedQuickly(input, [&] { readImage(input.string()); });
+}
+
+TEST(FuzzRegressions, SceneInputsAreRefused) {
+    // As the scene target reads its input: the JSON, then NUL-separated `--set` strings.
+    const auto inputs = regressionInputs("scene");
+    EXPECT_GE(inputs.size(), 5u);
+    for (const fs::path& input : inputs) {
+        const Bytes bytes = readAll(input.string());
+        std::vector<std::string> parts(1);
+        for (std::uint8_t b : bytes) {
+            if (b == 0)
+                parts.emplace_back();
+            else
+                parts.back().push_back(char(b));
+        }
+        const std::vector<std::string> overrides(parts.begin() + 1, parts.end());
+        expectRefusedQuickly(input, [&] { parseScene(parts[0], "fuzz.json", testing::TempDir(), overrides); });
+    }
 }
 
 }  // namespace
