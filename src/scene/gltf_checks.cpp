@@ -4,6 +4,7 @@
 #include "scene/gltf_checks.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -11,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "scene/files.hpp"
 #include "speculum/error.hpp"
 
 namespace speculum::gltf {
@@ -164,10 +166,25 @@ std::string describeExtension(const std::string& name) {
     return name;
 }
 
+// A relative URI's %XX escapes decoded (RFC 3986 §2.1), as tinygltf decodes them.
+std::string decodeUri(const std::string& uri) {
+    std::string out;
+    for (std::size_t i = 0; i < uri.size(); ++i) {
+        if (uri[i] == '%' && i + 2 < uri.size() && std::isxdigit(static_cast<unsigned char>(uri[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(uri[i + 2]))) {
+            out += static_cast<char>(std::stoi(uri.substr(i + 1, 2), nullptr, 16));
+            i += 2;
+        } else {
+            out += uri[i];
+        }
+    }
+    return out;
+}
+
 class Checker {
 public:
-    Checker(const json& doc, const GlbChunks* glb, const std::string& file)
-        : doc_(doc), glb_(glb), file_(file) {}
+    Checker(const json& doc, const GlbChunks* glb, const std::string& file, const std::string& base_dir)
+        : doc_(doc), glb_(glb), file_(file), base_dir_(base_dir) {}
 
     void run() {
         if (!doc_.is_object()) fail("", "the file holds " + typeName(doc_) + ", not a glTF JSON object");
@@ -265,7 +282,7 @@ private:
         if (!v) return std::nullopt;
         return number(*v, child(key, name), lo, hi);
     }
-    // Integers as JSON holds them: whole numbers up to 2^53 (1.0 counts as 1).
+    // Integers as JSON writes them (no fraction, no exponent), up to 2^53.
     std::int64_t integer(const json& v, const std::string& key) const {
         if (!v.is_number()) fail(key, "expected an integer, found " + typeName(v));
         if (v.is_number_unsigned()) {
@@ -273,10 +290,8 @@ private:
             return std::int64_t(v.get<std::uint64_t>());
         }
         if (v.is_number_integer()) return v.get<std::int64_t>();
-        const double d = v.get<double>();
-        if (!std::isfinite(d) || std::floor(d) != d) fail(key, "expected an integer, found " + numberText(v));
-        if (std::fabs(d) > kMaxSafeInteger) fail(key, numberText(v) + " is too large");
-        return std::int64_t(d);
+        // 1.0 is refused too: tinygltf would silently drop it.
+        fail(key, "expected an integer, found " + numberText(v));
     }
     std::optional<std::int64_t> optInteger(const json& o, const char* name, const std::string& key,
                                            std::int64_t lo, std::int64_t hi = std::int64_t(kMaxSafeInteger)) const {
@@ -391,7 +406,10 @@ private:
                                                    withThousands(glb_->bin_size));
             return;
         }
-        if (uri->rfind("data:", 0) == 0) {
+        if (uri->rfind("data:", 0) != 0) {
+            if (!fileExists(resolvePath(base_dir_, decodeUri(*uri))))
+                fail(child(key, "uri"), "'" + *uri + "' not found");
+        } else {
             const std::size_t comma = uri->find(',');
             const std::string header = uri->substr(0, comma);
             if (comma == std::string::npos || header.size() < 7 || header.compare(header.size() - 7, 7, ";base64") != 0)
@@ -565,9 +583,12 @@ private:
     }
 
     // The accessors Speculum reads must hold what it reads (§3.7.2.1 attribute types).
-    void checkReadable(const AccessorInfo& a, const json& v, const std::string& key) const {
+    void checkReadable(const AccessorInfo& a, const json& v, const std::string& key, bool draco) const {
         const std::string name = "accessor " + v.dump();
         if (a.sparse) fail(key, name + " is sparse; sparse accessors are not supported");
+        if (!a.has_view && draco)
+            fail(key, name + " has no bufferView: the primitive is Draco-compressed (KHR_draco_mesh_compression), "
+                             "which Speculum does not implement");
         if (!a.has_view) fail(key, name + " has no bufferView; zero-filled accessors are not supported");
     }
 
@@ -595,12 +616,14 @@ private:
             }
         }
         const std::int64_t mode = optInteger(o, "mode", key, 0, 6).value_or(4);
+        const json* extensions = member(o, "extensions");
+        const bool draco = extensions && extensions->is_object() && extensions->contains("KHR_draco_mesh_compression");
         if (const json* pos = member(*attributes, "POSITION")) {
             const AccessorInfo& a = attribute(*attributes, "POSITION", ak);
             if (a.type != "VEC3" || a.component_type != 5126)
                 fail(child(ak, "POSITION"), "accessor " + pos->dump() + " is " + a.type + " of " +
                                                 componentName(a.component_type) + "; POSITION must be VEC3 of FLOAT");
-            checkReadable(a, *pos, child(ak, "POSITION"));
+            checkReadable(a, *pos, child(ak, "POSITION"), draco);
         } else if (mode >= 4) {
             fail(ak, "has no POSITION");
         }
@@ -609,7 +632,7 @@ private:
             if (a.type != "VEC3" || a.component_type != 5126)
                 fail(child(ak, "NORMAL"), "accessor " + nrm->dump() + " is " + a.type + " of " +
                                               componentName(a.component_type) + "; NORMAL must be VEC3 of FLOAT");
-            checkReadable(a, *nrm, child(ak, "NORMAL"));
+            checkReadable(a, *nrm, child(ak, "NORMAL"), draco);
         }
         if (const json* uv = member(*attributes, "TEXCOORD_0")) {
             const AccessorInfo& a = attribute(*attributes, "TEXCOORD_0", ak);
@@ -620,7 +643,7 @@ private:
                      "accessor " + uv->dump() + " is " + a.type + " of " + componentName(a.component_type) +
                          (a.normalized ? " (normalized)" : "") +
                          "; TEXCOORD_0 must be VEC2 of FLOAT, or of normalized UNSIGNED_BYTE or UNSIGNED_SHORT");
-            checkReadable(a, *uv, child(ak, "TEXCOORD_0"));
+            checkReadable(a, *uv, child(ak, "TEXCOORD_0"), draco);
         }
         std::uint64_t element_count = common_count.value_or(0);
         if (const std::optional<std::size_t> indices = optIndex(o, "indices", key, "accessors", "accessor")) {
@@ -630,7 +653,7 @@ private:
                 fail(ik, "accessor " + std::to_string(*indices) + " is " + a.type + " of " +
                              componentName(a.component_type) +
                              "; indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
-            checkReadable(a, o["indices"], ik);
+            checkReadable(a, o["indices"], ik, draco);
             element_count = a.count;
         }
         optIndex(o, "material", key, "materials", "material");
@@ -737,6 +760,7 @@ private:
     const json& doc_;
     const GlbChunks* glb_;
     const std::string& file_;
+    const std::string& base_dir_;
     std::vector<std::uint64_t> buffer_lengths_;
     std::vector<ViewInfo> views_;
     std::vector<AccessorInfo> accessors_;
@@ -781,9 +805,10 @@ json parseJson(std::string_view text, const std::string& file) {
 
 }  // namespace
 
-void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::string& file) {
+void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::string& file,
+                   const std::string& base_dir) {
     const json doc = parseJson(json_text, file);
-    Checker(doc, glb, file).run();
+    Checker(doc, glb, file, base_dir).run();
 }
 
 }  // namespace speculum::gltf

@@ -34,9 +34,11 @@ struct GlbChunks {
 GlbChunks checkGlbLayout(const std::vector<std::uint8_t>& bytes, const std::string& file);
 
 // Parses the glTF JSON and checks the schema types, index references, ranges and the limits
-// above for every object Speculum reads. `glb` is null for a .gltf file. Throws Error(file, key,
-// reason) with key the JSON path of the offending value.
-void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::string& file);
+// above for every object Speculum reads, and that external buffer files exist in `base_dir`.
+// `glb` is null for a .gltf file. Throws Error(file, key, reason) with key the JSON path of the
+// offending value.
+void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::string& file,
+                   const std::string& base_dir);
 
 // "1,234,567": byte counts in messages.
 std::string withThousands(std::uint64_t n);

@@ -193,12 +193,12 @@ public:
         bool ok = false;
         if (lowerExtension(path_) == ".glb") {
             const gltf::GlbChunks chunks = gltf::checkGlbLayout(bytes, path_);
-            gltf::checkGltfJson(chunks.json, &chunks, path_);
+            gltf::checkGltfJson(chunks.json, &chunks, path_, base);
             ok = loader.LoadBinaryFromMemory(&model_, &err, &warn, bytes.data(),
                                              static_cast<unsigned>(bytes.size()), base);
         } else {
             gltf::checkGltfJson(std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()),
-                                nullptr, path_);
+                                nullptr, path_, base);
             ok = loader.LoadASCIIFromString(&model_, &err, &warn, reinterpret_cast<const char*>(bytes.data()),
                                             static_cast<unsigned>(bytes.size()), base);
         }
@@ -299,11 +299,15 @@ private:
         std::size_t stride;
         std::size_t count;
     };
+    const tinygltf::Accessor& accessor(int accessor_index, const std::string& key) const {
+        if (accessor_index < 0 || std::size_t(accessor_index) >= model_.accessors.size())
+            throw Error(path_, key, "accessor " + std::to_string(accessor_index) + " does not exist");
+        return model_.accessors[std::size_t(accessor_index)];
+    }
+
     AccessorBytes accessorBytes(int accessor_index, std::size_t element_size, const std::string& key) {
         const std::string name = "accessor " + std::to_string(accessor_index);
-        if (accessor_index < 0 || std::size_t(accessor_index) >= model_.accessors.size())
-            throw Error(path_, key, name + " does not exist");
-        const tinygltf::Accessor& acc = model_.accessors[std::size_t(accessor_index)];
+        const tinygltf::Accessor& acc = accessor(accessor_index, key);
         if (acc.sparse.isSparse) throw Error(path_, key, name + " is sparse; sparse accessors are not supported");
         if (acc.bufferView < 0 || std::size_t(acc.bufferView) >= model_.bufferViews.size())
             throw Error(path_, key, name + " has no bufferView; zero-filled accessors are not supported");
@@ -326,7 +330,7 @@ private:
     // shorts (glTF 2.0 §3.7.2.1). Every value must be finite.
     template <int N>
     std::vector<glm::vec<N, float>> readFloats(int accessor_index, const std::string& key) {
-        const tinygltf::Accessor& acc = model_.accessors.at(std::size_t(std::max(accessor_index, 0)));
+        const tinygltf::Accessor& acc = accessor(accessor_index, key);
         const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
         const bool normalized = acc.normalized && (acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
                                                    acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
@@ -357,7 +361,7 @@ private:
     }
 
     std::vector<std::uint32_t> readIndices(int accessor_index, std::size_t vertex_count, const std::string& key) {
-        const tinygltf::Accessor& acc = model_.accessors.at(std::size_t(std::max(accessor_index, 0)));
+        const tinygltf::Accessor& acc = accessor(accessor_index, key);
         const int size = tinygltf::GetComponentSizeInBytes(static_cast<std::uint32_t>(acc.componentType));
         if (acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
             acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
@@ -496,6 +500,9 @@ private:
 // The most vertices one OBJ face may have: tinyobjloader's triangulation is quadratic or worse
 // in the face size, so one 100,000-vertex face would take minutes.
 constexpr std::size_t kMaxObjFaceVertices = 1024;
+// And over the whole file, the sum of n² for the faces of n > 4 vertices (the ones that take
+// real work): 2^26 is 64 faces of 1024 vertices, under a second.
+constexpr std::size_t kMaxObjPolygonWork = std::size_t(1) << 26;
 
 // One `f` corner's references, 1-based as written (0: not given), negative: relative.
 struct ObjCorner {
@@ -527,6 +534,7 @@ void prescanObj(const std::string& text, const std::string& path) {
     const char* kinds[3] = {"v", "vt", "vn"};
     const char* names[3] = {"vertex", "texture coordinate", "normal"};
     std::size_t line_number = 0;
+    std::size_t polygon_work = 0;
     for (std::size_t pos = 0; pos < text.size();) {
         std::size_t end = text.find('\n', pos);
         if (end == std::string::npos) end = text.size();
@@ -553,6 +561,11 @@ void prescanObj(const std::string& text, const std::string& path) {
         if (tokens.size() - 1 > kMaxObjFaceVertices)
             throw Error(path, key, "f: a face of " + gltf::withThousands(tokens.size() - 1) + " vertices; at most " +
                                        std::to_string(kMaxObjFaceVertices) + " are supported");
+        const std::size_t n = tokens.size() - 1;
+        if (n > 4 && (polygon_work += n * n) > kMaxObjPolygonWork)
+            throw Error(path, key, "f: the file's polygons of more than 4 vertices are too many to triangulate (at most " +
+                                       gltf::withThousands(kMaxObjPolygonWork) +
+                                       " for the sum of their vertex counts squared)");
         Face face{line_number, {}};
         for (std::size_t t = 1; t < tokens.size(); ++t) {
             std::string_view corner = tokens[t];

@@ -322,6 +322,28 @@ TEST_F(ModelImportHardening, BuffersViewsAndAccessorsMustFit) {
     EXPECT_TRUE(gltfFailsWith(huge_count, "accessors[0]", {"4,000,000,000 elements", "bufferView 0"}));
 }
 
+TEST_F(ModelImportHardening, ExternalBuffersMustExist) {
+    json doc = triangleGltf();
+    const std::vector<std::uint8_t> bytes = triangleBuffer();
+    write("tri angle.bin", bytes);
+    doc["buffers"][0] = {{"byteLength", bytes.size()}, {"uri", "tri%20angle.bin"}};
+    Scene scene;
+    EXPECT_NO_THROW(importModel(writeGltf(doc), scene));
+    doc["buffers"][0]["uri"] = "gone.bin";
+    EXPECT_TRUE(gltfFailsWith(doc, "buffers[0].uri", {"'gone.bin'", "not found"}));
+}
+
+TEST_F(ModelImportHardening, DracoPrimitivesSaySo) {
+    // Draco in extensionsUsed only: allowed, but a primitive with no uncompressed fallback
+    // (accessors without bufferView) cannot be drawn.
+    json doc = triangleGltf();
+    doc["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    doc["meshes"][0]["primitives"][0]["extensions"] = {{"KHR_draco_mesh_compression", {{"bufferView", 0}}}};
+    doc["accessors"][0].erase("bufferView");
+    EXPECT_TRUE(gltfFailsWith(doc, "meshes[0].primitives[0].attributes.POSITION",
+                              {"Draco", "KHR_draco_mesh_compression", "does not implement"}));
+}
+
 // ---- node transforms and schema types ---------------------------------------------------------
 
 TEST_F(ModelImportHardening, NodeTransformsHaveTheirSizes) {
@@ -338,6 +360,10 @@ TEST_F(ModelImportHardening, SchemaTypesAreChecked) {
     json name = triangleGltf();
     name["meshes"][0]["name"] = 42;
     EXPECT_TRUE(gltfFailsWith(name, "meshes[0].name", {"expected a string", "a number"}));
+
+    json fraction = triangleGltf();
+    fraction["nodes"][0]["mesh"] = 0.5;
+    EXPECT_TRUE(gltfFailsWith(fraction, "nodes[0].mesh", {"expected an integer", "0.5"}));
 
     json scale = triangleGltf();
     scale["materials"][0]["normalTexture"] = {{"index", 0}, {"scale", "not a number"}};
@@ -551,6 +577,29 @@ TEST_F(ModelImportHardening, ObjNonFiniteNumbersAreRefused) {
     EXPECT_TRUE(failsWith(write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e999\nf 1//1 2//1 3//1\n"), "line 4",
                           {"vn", "1e999"}));
     EXPECT_TRUE(failsWith(write("vt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt inf 0\nf 1/1 2/1 3/1\n"), "line 4", {"vt", "inf"}));
+}
+
+TEST_F(ModelImportHardening, ManyLargeObjPolygonsAreRefusedQuickly) {
+    // 100 faces of 1024 vertices: each allowed, together too slow to triangulate.
+    std::string obj;
+    const int n = 1024;
+    for (int i = 0; i < n; ++i) obj += "v " + std::to_string(std::cos(i * 6.283 / n)) + " " + std::to_string(std::sin(i * 6.283 / n)) + " 0\n";
+    std::string face = "f";
+    for (int i = 1; i <= n; ++i) face += " " + std::to_string(i);
+    for (int f = 0; f < 100; ++f) obj += face + "\n";
+    const auto start = std::chrono::steady_clock::now();
+    // 2^26 / 1024^2 = 64 faces fit; the 65th, on line n + 65, does not.
+    EXPECT_TRUE(failsWith(write("many_faces.obj", obj), "line " + std::to_string(n + 65), {"too many to triangulate"}));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+}
+
+TEST_F(ModelImportHardening, ObjMaterialFactorsOutOfRangeAreRefused) {
+    write("bad.mtl", "newmtl paint\nKd -1 0.5 0.5\n");
+    EXPECT_TRUE(failsWith(write("kd.obj", "mtllib bad.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl paint\nf 1 2 3\n"),
+                          "material 'paint'", {"Kd", "-1"}));
+    write("rough.mtl", "newmtl paint\nKd 1 1 1\nPr 7\n");
+    EXPECT_TRUE(failsWith(write("pr.obj", "mtllib rough.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl paint\nf 1 2 3\n"),
+                          "material 'paint'", {"Pr", "out of range"}));
 }
 
 // ---- the checked-in regression files ----------------------------------------------------------
