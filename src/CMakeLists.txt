@@ -64,6 +64,7 @@ add_library(speculum
     render/cube_maps.cpp
     render/probe_pass.cpp
     render/view.cpp
+    render/frame_plan.cpp
     render/render_target.cpp
     render/profiler.cpp
     render/draw_context.cpp

@@ -6,6 +6,7 @@ add_executable(speculum_unit_tests
     unit/reflection_test.cpp
     unit/projection_test.cpp
     unit/view_test.cpp
+    unit/frame_plan_test.cpp
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp
     unit/environment_loader_test.cpp
@@ -14,7 +15,7 @@ add_executable(speculum_unit_tests
     unit/model_import_hardening_test.cpp
     unit/scene_limits_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
-target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json)
+target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(speculum_unit_tests DISCOVERY_TIMEOUT 60)
 

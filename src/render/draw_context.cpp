@@ -107,17 +107,6 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
     }
 }
 
-std::vector<glm::vec3> worldTriangles(const Scene& scene, const Object& object) {
-    std::vector<glm::vec3> out;
-    const glm::mat4 model = object.modelMatrix();
-    for (const MeshPart& part : object.parts) {
-        const Mesh& mesh = scene.meshes.at(part.mesh);
-        const glm::mat4 m = model * part.local;
-        for (std::uint32_t i : mesh.indices) out.push_back(glm::vec3(m * glm::vec4(mesh.vertices[i].position, 1.0f)));
-    }
-    return out;
-}
-
 gl::ScissorState scissorFor(const View& view, const RenderOptions& options) {
     // Without the stencil the reflection is not confined at all: the textbook's artifact.
     if (!options.scissor || !options.stencil || view.level == 0) return {};

@@ -74,7 +74,4 @@ inline bool keepsStencilLevels(const DrawContext& ctx) {
 // The scissor box of a reflected view: its mirror's screen rectangle (none for the camera).
 gl::ScissorState scissorFor(const View& view, const RenderOptions& options);
 
-// The object's triangles in world space (mirror bounds on screen).
-std::vector<glm::vec3> worldTriangles(const Scene& scene, const Object& object);
-
 }  // namespace speculum

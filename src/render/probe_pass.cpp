@@ -72,26 +72,7 @@ void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {
     states = std::move(next);
 }
 
-namespace {
-
-void captureSixPass(const ProbeCaptureInput& in) {
-    const Object& object = in.ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
-    const GLuint fbo = in.state.framebuffer.id();
-    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, in.state.depth.id());
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, in.state.resolution, in.state.resolution);
-    for (int face = 0; face < 6; ++face) {
-        if (!(in.faces & (1u << face))) continue;
-        glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0, face);
-        gl::checkFramebufferComplete(fbo, "objects." + object.name + ".probe");
-        gl::clearAll(in.clear_radiance);
-        View v = cubeFaceView(in.centre, face, in.state.resolution, in.probe.near, in.probe.far);
-        v.hidden_object = in.state.object;  // a probe never sees its own object
-        in.draw_view(v);
-    }
-}
-
-void captureLayered(const ProbeCaptureInput& in) {
+void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     const DrawContext& ctx = in.ctx;
     const Object& probe_object = ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
     if (!in.state.depth_cube) in.state.depth_cube = makeCubeTexture(in.state.resolution, 1, GL_DEPTH24_STENCIL8);
@@ -149,18 +130,14 @@ void captureLayered(const ProbeCaptureInput& in) {
     }
 }
 
-}  // namespace
-
-void runProbeCapture(const ProbeCaptureInput& in) {
-    if (!in.faces) return;
-    if (in.ctx.options.probe_mode == ProbeMode::Layered && in.faces == 0x3F) {
-        captureLayered(in);
-    } else {
-        // A single face (round robin) is one pass either way.
-        captureSixPass(in);
-    }
-    in.state.valid = true;
-    in.state.updates += 1;
+void bindProbeFace(const ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
+    const GLuint fbo = state.framebuffer.id();
+    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, state.depth.id());
+    glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, state.cube.radiance.id(), 0, face);
+    gl::checkFramebufferComplete(fbo, "objects." + object_name + ".probe");
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, state.resolution, state.resolution);
+    gl::clearAll(clear_radiance);
 }
 
 }  // namespace speculum

@@ -2,7 +2,7 @@
 // a framebuffer object, one pass per face or one layered pass for all six, then prefiltered.
 #pragma once
 
-#include <functional>
+#include <string>
 #include <vector>
 
 #include "render/cube_maps.hpp"
@@ -19,7 +19,6 @@ struct ProbeState {
     gl::Framebuffer framebuffer;
     bool valid = false;       // rendered at least once
     int next_face = 0;        // round robin
-    int updates = 0;          // frames in which any face was rendered
     unsigned levels_ready = 0;  // prefiltered levels (bit i) valid on all six faces
 };
 
@@ -43,11 +42,15 @@ struct ProbeCaptureInput {
     glm::vec3 centre;
     unsigned faces;
     glm::vec3 clear_radiance;        // a colour environment's radiance (the background)
-    // Six-pass: draws everything one face sees, planar mirrors included (the renderer's view
-    // recursion).
-    std::function<void(const View&)> draw_view;
 };
 
-void runProbeCapture(const ProbeCaptureInput& in);
+// All six faces in one layered pass: a geometry shader picks gl_Layer from each object's face
+// mask. Planar mirrors are drawn as their base surfaces (their stencil passes are per face).
+void runProbeCaptureLayered(const ProbeCaptureInput& in);
+
+// Six-pass capture, one face at a time: binds the probe's framebuffer with face `face` (+X, −X,
+// +Y, −Y, +Z, −Z) as its colour target and clears it. The face's plan (planProbeFaces) is then
+// drawn into it like any view, planar mirrors included.
+void bindProbeFace(const ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
 
 }  // namespace speculum

@@ -1,10 +1,12 @@
-// The renderer: the frame as a script of passes, mirrors recursing deepest level first.
+// The renderer: each frame planned (render/frame_plan.hpp), then executed as a flat script of
+// passes: probes first, then the camera, mirrors deepest level first.
 #include "speculum/renderer.hpp"
 
 #include "render/cube_maps.hpp"
 #include "render/debug_pass.hpp"
 #include "render/display.hpp"
 #include "render/draw_context.hpp"
+#include "render/frame_plan.hpp"
 #include "render/probe_pass.hpp"
 #include "render/mirror_pass.hpp"
 #include "render/render_target.hpp"
@@ -30,7 +32,6 @@ struct Renderer::Impl {
     std::vector<ProbeState> probes;
     std::vector<EnvironmentSource> environments;   // per object, this frame
     std::vector<std::string> probe_names;          // object names of the last frame's scene
-    std::vector<View> reflected_views;             // this frame's, for the frusta debug view
     ReflectedFrustaPass frusta_pass;
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
@@ -78,19 +79,17 @@ struct Renderer::Impl {
             updateProbes(probe_ctx);
         }
 
-        target.ensure(width, height, options.msaa);
-        target.bind();
-        {
-            ScopedPass pass(profiler, "clear");
-            gl::clearAll(scene.environment.color);
-        }
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                         Output::Display, environments, sky, static_cast<GLuint>(empty_vao)};
-        reflected_views.clear();
-        const View camera = cameraView(scene.camera, width, height);
-        drawView(ctx, camera);
+        const FramePlan plan = planCamera(scene, width, height);
+        target.ensure(width, height, options.msaa);
+        execute(ctx, plan);
+        const View& camera = plan.nodes.front().view;
         if (options.debug_view == DebugView::ReflectedFrusta) {
             ScopedPass pass(profiler, "debug_reflected_frusta");
+            std::vector<View> reflected_views;
+            for (const PlanNode& node : plan.nodes)
+                if (node.kind == NodeKind::StencilMirror) reflected_views.push_back(node.view);
             frusta_pass.run(ctx, camera, reflected_views);
         }
         // Over the finished view: the stencil still holds each pixel's deepest level (the
@@ -151,9 +150,14 @@ struct Renderer::Impl {
             if (!faces && !missing) continue;
             if (faces) {
                 ScopedPass pass(profiler, "probe_capture");
-                runProbeCapture({ctx, p, *o.probe, scene.worldCentre(o), faces,
-                                 environment_cube ? glm::vec3(0.0f) : environment_radiance,
-                                 [&](const View& v) { drawView(ctx, v); }});
+                const glm::vec3 clear = environment_cube ? glm::vec3(0.0f) : environment_radiance;
+                // All six faces at once can be one layered pass; a single face (round robin)
+                // is one pass either way.
+                if (ctx.options.probe_mode == ProbeMode::Layered && faces == 0x3F)
+                    runProbeCaptureLayered({ctx, p, *o.probe, scene.worldCentre(o), faces, clear});
+                else
+                    execute(ctx, planProbeFaces(scene, p.object, faces), &p, clear);
+                p.valid = true;
             }
             {
                 ScopedPass pass(profiler, "probe_prefilter");
@@ -166,53 +170,50 @@ struct Renderer::Impl {
         }
     }
 
-    // Everything seen in `view`: first each mirror's reflection, recursively (deepest level
-    // first), then the view's own objects, which cover the mirrors where they stand in front,
-    // then the sky where nothing was drawn.
-    void drawView(const DrawContext& ctx, const View& view) {
+    // The executor: one loop over the plan's steps, each a pass with its explicit input. Probe
+    // faces draw into `probe`'s cube map, cleared to `clear`; the image into the render target.
+    void execute(const DrawContext& ctx, const FramePlan& plan, const ProbeState* probe = nullptr,
+                 glm::vec3 clear = glm::vec3(0.0f)) {
         const Scene& scene = ctx.scene;
-        const RenderOptions& options = ctx.options;
-        std::vector<bool> surface_drawn(scene.objects.size(), false);
-        // The stencil counts levels in 8 bits; the scene loader caps max_depth well below that.
-        if (options.reflections && view.level < options.max_depth) {
-            for (std::size_t i = 0; i < scene.objects.size(); ++i) {
-                const Object& object = scene.objects[i];
-                if (!object.mirror || static_cast<int>(i) == view.hidden_object) continue;
-                if (options.cull &&
-                    !boxMayBeVisible(scene.objectBounds(object), object.modelMatrix(), view.cull_planes.data(),
-                                     static_cast<int>(view.cull_planes.size())))
-                    continue;
-                ScreenRect rect = mirrorScreenRect(worldTriangles(scene, object), view).intersect(view.scissor);
-                if (rect.empty()) continue;
-                // Without the stencil nothing confines the reflection: it covers the whole view.
-                if (!options.stencil) rect = {0, 0, view.width, view.height};
-                const std::optional<View> reflected = reflectThrough(
-                    view, object.worldMirrorPlane(), object.mirror->two_sided, static_cast<int>(i), rect, options);
-                if (!reflected) continue;  // seen from behind: drawn as its base material below
-                if (options.debug_view == DebugView::ReflectedFrusta && ctx.output == Output::Display)
-                    reflected_views.push_back(*reflected);
-
-                const MirrorPassInput in{view, static_cast<int>(i), view.level, rect};
-                {
+        for (const PlanStep& step : plan.steps) {
+            const PlanNode& node = plan.nodes[static_cast<std::size_t>(step.node)];
+            switch (step.op) {
+                case PlanStep::Op::BeginTarget:
+                    if (node.target.kind == PlanTarget::Kind::ProbeFace) {
+                        bindProbeFace(*probe, node.target.face, clear,
+                                      scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
+                    } else {
+                        target.bind();
+                        ScopedPass pass(profiler, "clear");
+                        gl::clearAll(scene.environment.color);
+                    }
+                    break;
+                case PlanStep::Op::MarkMirror: {
+                    const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
+                    const MirrorPassInput in{parent, node.mirror, parent.level, node.rect};
                     ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorMark(ctx, in);
                     runMirrorDepthReset(ctx, in);
+                    break;
                 }
-                drawView(ctx, *reflected);
-                {
+                case PlanStep::Op::DrawView: {
+                    ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
+                    const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
+                    const ScenePassInput in{node.view, node.view.level, drawn_elsewhere};
+                    runScenePass(ctx, in);
+                    runSkyboxPass(ctx, in);
+                    break;
+                }
+                case PlanStep::Op::MirrorSurface: {
+                    const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
                     ScopedPass pass(profiler, "mirror_surface");
-                    runMirrorSurface(ctx, in);
+                    runMirrorSurface(ctx, {parent, node.mirror, parent.level, node.rect});
+                    break;
                 }
-                surface_drawn[i] = true;
-                stats.mirrors_drawn += 1;
-                stats.passes += 3;
             }
         }
-        ScopedPass pass(profiler, view.level == 0 ? "scene" : "reflected_scene");
-        const ScenePassInput in{view, view.level, surface_drawn};
-        runScenePass(ctx, in);
-        runSkyboxPass(ctx, in);
-        stats.passes += 1;
+        stats.mirrors_drawn += plan.reflectionCount();
+        stats.passes += plan.passCount();
     }
 
     void upload(const Scene& scene) {

@@ -1,0 +1,113 @@
+// The frame plan: views and reflections decided once, before drawing (frame_plan.hpp).
+#include "render/frame_plan.hpp"
+
+#include <algorithm>
+
+namespace speculum {
+
+namespace {
+
+// Adds the reflections `node` shows, each followed by its own, and the steps that draw them
+// around the node's own view: for each mirror, mark, its subtree, surface; then the view.
+void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& options, int node) {
+    // A copy: plan.nodes grows below, which would move the parent's view away.
+    const View view = plan.nodes[static_cast<std::size_t>(node)].view;
+    // The stencil counts levels in 8 bits; the scene loader caps max_depth well below that.
+    if (options.reflections && view.level < options.max_depth) {
+        for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+            const Object& object = scene.objects[i];
+            if (!object.mirror || static_cast<int>(i) == view.hidden_object) continue;
+            if (options.cull && !boxMayBeVisible(scene.objectBounds(object), object.modelMatrix(),
+                                                 view.cull_planes.data(), static_cast<int>(view.cull_planes.size())))
+                continue;
+            ScreenRect rect = mirrorScreenRect(worldTriangles(scene, object), view).intersect(view.scissor);
+            if (rect.empty()) continue;
+            // Without the stencil nothing confines the reflection: it covers the whole view.
+            if (!options.stencil) rect = {0, 0, view.width, view.height};
+            std::optional<View> reflected = reflectThrough(view, object.worldMirrorPlane(), object.mirror->two_sided,
+                                                           static_cast<int>(i), rect, options);
+            if (!reflected) continue;  // seen from behind: drawn as its base material by the view
+
+            PlanNode child;
+            child.kind = NodeKind::StencilMirror;
+            child.view = std::move(*reflected);
+            child.mirror = static_cast<int>(i);
+            child.rect = rect;
+            child.parent = node;
+            child.target = plan.nodes[static_cast<std::size_t>(node)].target;
+            const int index = static_cast<int>(plan.nodes.size());
+            plan.nodes.push_back(std::move(child));
+            plan.nodes[static_cast<std::size_t>(node)].children.push_back(index);
+
+            plan.steps.push_back({PlanStep::Op::MarkMirror, index});
+            planReflections(plan, scene, options, index);
+            plan.steps.push_back({PlanStep::Op::MirrorSurface, index});
+        }
+    }
+    plan.steps.push_back({PlanStep::Op::DrawView, node});
+}
+
+}  // namespace
+
+int FramePlan::reflectionCount() const {
+    return static_cast<int>(std::count_if(nodes.begin(), nodes.end(),
+                                          [](const PlanNode& n) { return n.kind == NodeKind::StencilMirror; }));
+}
+
+int FramePlan::passCount() const {
+    int passes = 0;
+    for (const PlanStep& s : steps)
+        passes += s.op == PlanStep::Op::DrawView ? 1 : s.op == PlanStep::Op::MirrorSurface ? 3 : 0;
+    return passes;
+}
+
+std::vector<bool> FramePlan::mirrorsDrawnBy(int node, std::size_t object_count) const {
+    std::vector<bool> drawn(object_count, false);
+    for (int child : nodes[static_cast<std::size_t>(node)].children)
+        drawn[static_cast<std::size_t>(nodes[static_cast<std::size_t>(child)].mirror)] = true;
+    return drawn;
+}
+
+void planView(FramePlan& plan, const Scene& scene, const RenderOptions& options, NodeKind kind, const View& root,
+              PlanTarget target) {
+    PlanNode node;
+    node.kind = kind;
+    node.view = root;
+    node.target = target;
+    const int index = static_cast<int>(plan.nodes.size());
+    plan.nodes.push_back(std::move(node));
+    plan.steps.push_back({PlanStep::Op::BeginTarget, index});
+    planReflections(plan, scene, options, index);
+}
+
+FramePlan planCamera(const Scene& scene, int width, int height) {
+    FramePlan plan;
+    planView(plan, scene, scene.render, NodeKind::Camera, cameraView(scene.camera, width, height), {});
+    return plan;
+}
+
+FramePlan planProbeFaces(const Scene& scene, int probe_object, unsigned faces) {
+    FramePlan plan;
+    const Object& object = scene.objects.at(static_cast<std::size_t>(probe_object));
+    const Probe& probe = *object.probe;
+    for (int face = 0; face < 6; ++face) {
+        if (!(faces & (1u << face))) continue;
+        View v = cubeFaceView(scene.worldCentre(object), face, probe.resolution, probe.near, probe.far);
+        v.hidden_object = probe_object;  // a probe never sees its own object
+        planView(plan, scene, scene.render, NodeKind::ProbeFace, v, {PlanTarget::Kind::ProbeFace, probe_object, face});
+    }
+    return plan;
+}
+
+std::vector<glm::vec3> worldTriangles(const Scene& scene, const Object& object) {
+    std::vector<glm::vec3> out;
+    const glm::mat4 model = object.modelMatrix();
+    for (const MeshPart& part : object.parts) {
+        const Mesh& mesh = scene.meshes.at(part.mesh);
+        const glm::mat4 m = model * part.local;
+        for (std::uint32_t i : mesh.indices) out.push_back(glm::vec3(m * glm::vec4(mesh.vertices[i].position, 1.0f)));
+    }
+    return out;
+}
+
+}  // namespace speculum

@@ -1,0 +1,147 @@
+// The frame plan without pixels: which reflections a frame draws, at which levels, in which
+// order, and what a probe face leaves out. Scenes are parsed from JSON (no GL).
+#include "render/frame_plan.hpp"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "speculum/scene_loader.hpp"
+
+namespace speculum {
+namespace {
+
+// Two mirrors 4 apart facing each other along x; the camera between them looks at the left
+// one, the right one behind it: the camera sees left, left's image sees right, and so on.
+Scene facingMirrors(int max_depth, const std::string& extra_objects = "") {
+    const std::string text = R"({
+      "camera": {"position": [0.5, 1, 0], "target": [-2, 1, 0], "fov_y": 60},
+      "objects": [
+        {"name": "left", "shape": "quad", "size": [8, 3], "transform": {"translate": [-2, 1, 0], "rotate": [0, 90, 0]},
+         "mirror": {}},
+        {"name": "right", "shape": "quad", "size": [8, 3], "transform": {"translate": [2, 1, 0], "rotate": [0, -90, 0]},
+         "mirror": {}})" + extra_objects + R"(
+      ],
+      "render": {"max_depth": )" + std::to_string(max_depth) + "}}";
+    return parseScene(text, "facing.json", ".");
+}
+
+int countKind(const FramePlan& plan, NodeKind kind) {
+    int n = 0;
+    for (const PlanNode& node : plan.nodes) n += node.kind == kind;
+    return n;
+}
+
+// Index of the first step with `op` on `node`, or -1.
+int stepOf(const FramePlan& plan, PlanStep::Op op, int node) {
+    for (std::size_t i = 0; i < plan.steps.size(); ++i)
+        if (plan.steps[i].op == op && plan.steps[i].node == node) return static_cast<int>(i);
+    return -1;
+}
+
+TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
+    for (int depth = 0; depth <= 6; ++depth) {
+        const FramePlan plan = planCamera(facingMirrors(depth), 320, 180);
+        ASSERT_EQ(plan.nodes.front().kind, NodeKind::Camera);
+        EXPECT_EQ(countKind(plan, NodeKind::StencilMirror), depth) << "max_depth " << depth;
+        // One chain: level k is seen through level k − 1, the mirrors alternating left, right, ...
+        for (std::size_t i = 1; i < plan.nodes.size(); ++i) {
+            const PlanNode& node = plan.nodes[i];
+            EXPECT_EQ(node.view.level, static_cast<int>(i));
+            EXPECT_EQ(node.parent, static_cast<int>(i) - 1);
+            EXPECT_EQ(node.mirror, (i % 2 == 1) ? 0 : 1) << "level " << i;
+            EXPECT_EQ(node.view.hidden_object, node.mirror);
+        }
+        EXPECT_EQ(plan.reflectionCount(), depth);
+        EXPECT_EQ(plan.passCount(), 3 * depth + depth + 1);
+    }
+}
+
+TEST(FramePlan, StepsDrawTheDeepestReflectionFirstAndEachViewAfterItsMirrors) {
+    const FramePlan plan = planCamera(facingMirrors(3), 320, 180);
+    ASSERT_EQ(plan.nodes.size(), 4u);
+    EXPECT_EQ(plan.steps.front().op, PlanStep::Op::BeginTarget);
+    EXPECT_EQ(plan.steps.front().node, 0);
+    // Mark 1, mark 2, mark 3, view 3, surface 3, view 2, surface 2, view 1, surface 1, view 0.
+    for (int node = 1; node <= 3; ++node) {
+        const int mark = stepOf(plan, PlanStep::Op::MarkMirror, node);
+        const int view = stepOf(plan, PlanStep::Op::DrawView, node);
+        const int surface = stepOf(plan, PlanStep::Op::MirrorSurface, node);
+        const int parent_view = stepOf(plan, PlanStep::Op::DrawView, node - 1);
+        ASSERT_GE(mark, 0);
+        EXPECT_LT(mark, view);
+        EXPECT_LT(view, surface);
+        EXPECT_LT(surface, parent_view);  // the parent's objects cover its mirror where in front
+        if (node < 3) EXPECT_LT(mark, stepOf(plan, PlanStep::Op::MarkMirror, node + 1));
+    }
+    EXPECT_EQ(plan.steps.back().op, PlanStep::Op::DrawView);
+    EXPECT_EQ(plan.steps.back().node, 0);
+    // The camera's scene pass skips the left mirror (its surface pass drew it), not the right.
+    const std::vector<bool> drawn = plan.mirrorsDrawnBy(0, 2);
+    EXPECT_TRUE(drawn[0]);
+    EXPECT_FALSE(drawn[1]);
+}
+
+TEST(FramePlan, MirrorsOutOfViewOrSeenFromBehindGiveNoNode) {
+    // The camera turned away from both mirrors, along the corridor: neither is in its frustum.
+    Scene along = facingMirrors(4);
+    along.camera.target = {0.5f, 1.0f, -5.0f};
+    along.camera.fov_y_deg = 20.0f;
+    EXPECT_EQ(planCamera(along, 320, 180).nodes.size(), 1u);
+    along.render.cull = false;  // not culled, but off screen: still no reflection
+    EXPECT_EQ(planCamera(along, 320, 180).nodes.size(), 1u);
+
+    // Behind a one-sided mirror: the camera sees no reflection in it (it is drawn as its base
+    // material). The right mirror's image sees the left one from the front, so level 2 does.
+    Scene behind = facingMirrors(4);
+    behind.camera.position = {-3.0f, 1.0f, 0.5f};
+    behind.camera.target = {0.0f, 1.0f, 0.0f};
+    const FramePlan plan = planCamera(behind, 320, 180);
+    ASSERT_EQ(plan.nodes.front().children.size(), 1u);
+    EXPECT_EQ(plan.nodes[static_cast<std::size_t>(plan.nodes.front().children[0])].mirror, 1);
+    for (const PlanNode& node : plan.nodes)
+        if (node.parent == 0) EXPECT_NE(node.mirror, 0) << "the left mirror seen from behind";
+
+    Scene off = facingMirrors(4);
+    off.render.reflections = false;
+    EXPECT_EQ(planCamera(off, 320, 180).nodes.size(), 1u);
+}
+
+TEST(FramePlan, WithoutTheStencilAReflectionCoversItsWholeParentView) {
+    Scene scene = facingMirrors(1);
+    scene.render.stencil = false;
+    const FramePlan plan = planCamera(scene, 320, 180);
+    ASSERT_EQ(plan.nodes.size(), 2u);
+    EXPECT_EQ(plan.nodes[1].rect.width(), 320);
+    EXPECT_EQ(plan.nodes[1].rect.height(), 180);
+}
+
+TEST(FramePlan, AProbeFaceLeavesOutTheProbesObject) {
+    // A mirror that is also a probe, between the facing mirrors.
+    Scene scene = facingMirrors(2, R"(,
+        {"name": "probe_mirror", "shape": "quad", "size": [1, 1], "transform": {"translate": [0, 1, 0], "rotate": [0, 90, 0]},
+         "mirror": {"two_sided": true}, "probe": {"resolution": 16}})");
+    const FramePlan plan = planProbeFaces(scene, 2, 0x3F);
+    EXPECT_EQ(countKind(plan, NodeKind::ProbeFace), 6);
+    int roots = 0;
+    for (const PlanNode& node : plan.nodes) {
+        // The faces never look through the probe's own object; reflections of the faces may
+        // show it (a chrome ball sees itself in a wall mirror).
+        if (node.parent >= 0 && plan.nodes[static_cast<std::size_t>(node.parent)].kind == NodeKind::ProbeFace)
+            EXPECT_NE(node.mirror, 2) << "a probe face reflected through the probe's own object";
+        if (node.kind != NodeKind::ProbeFace) continue;
+        EXPECT_EQ(node.view.hidden_object, 2);
+        EXPECT_EQ(node.target.kind, PlanTarget::Kind::ProbeFace);
+        EXPECT_EQ(node.target.probe_object, 2);
+        EXPECT_EQ(node.target.face, roots++);
+    }
+    // The ±X faces look at the facing mirrors and see reflections; the probe's own mirror none.
+    EXPECT_GT(countKind(plan, NodeKind::StencilMirror), 0);
+    // One face alone (round robin): one root.
+    const FramePlan one = planProbeFaces(scene, 2, 1u << 3);
+    EXPECT_EQ(countKind(one, NodeKind::ProbeFace), 1);
+    EXPECT_EQ(one.nodes.front().target.face, 3);
+}
+
+}  // namespace
+}  // namespace speculum
