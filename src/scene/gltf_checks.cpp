@@ -9,6 +9,7 @@
 #include <cstring>
 #include <optional>
 #include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -60,7 +61,7 @@ GlbChunks checkGlbLayout(const std::vector<std::uint8_t>& bytes, const std::stri
     const std::uint32_t length = readU32(bytes, 8);
     if (length != size)
         fail("file is " + withThousands(size) + " bytes, header says " + withThousands(length) +
-             (length > size ? " (truncated?)" : ""));
+             (length > size ? " (truncated?)" : " (data after the end)"));
     if (size < 20) fail("file is " + withThousands(size) + " bytes, too short for the JSON chunk (truncated?)");
     const std::uint64_t json_length = readU32(bytes, 12);
     if (readU32(bytes, 16) != kChunkJson) fail("the first chunk is not of type JSON");
@@ -207,6 +208,7 @@ public:
         checkNodes();
         forEach("scenes", [&](const json& o, const std::string& key, std::size_t) { checkScene(o, key); });
         optIndex(doc_, "scene", "", "scenes", "scene");
+        checkBufferFiles();
     }
 
 private:
@@ -407,8 +409,8 @@ private:
             return;
         }
         if (uri->rfind("data:", 0) != 0) {
-            if (!fileExists(resolvePath(base_dir_, decodeUri(*uri))))
-                fail(child(key, "uri"), "'" + *uri + "' not found");
+            // Checked last (checkBufferFiles), so that the file's own errors come first.
+            external_buffers_.push_back({child(key, "uri"), *uri});
         } else {
             const std::size_t comma = uri->find(',');
             const std::string header = uri->substr(0, comma);
@@ -425,6 +427,11 @@ private:
                 fail(child(key, "byteLength"), withThousands(std::uint64_t(length)) + " bytes, but the data URI holds " +
                                                    withThousands(decoded));
         }
+    }
+
+    void checkBufferFiles() const {
+        for (const auto& [key, uri] : external_buffers_)
+            if (!fileExists(resolvePath(base_dir_, decodeUri(uri)))) fail(key, "'" + uri + "' not found");
     }
 
     // §3.6.2 Buffer views lie inside their buffer.
@@ -762,6 +769,7 @@ private:
     const std::string& file_;
     const std::string& base_dir_;
     std::vector<std::uint64_t> buffer_lengths_;
+    std::vector<std::pair<std::string, std::string>> external_buffers_;  // key, uri
     std::vector<ViewInfo> views_;
     std::vector<AccessorInfo> accessors_;
     std::vector<std::int64_t> parents_;

@@ -609,7 +609,8 @@ TEST_F(ModelImportHardening, ObjMaterialFactorsOutOfRangeAreRefused) {
 TEST(ModelImportRegressions, CorpusFilesFailCleanly) {
     const fs::path corpus = fs::path(SPECULUM_ASSET_DIR) / ".." / "tests" / "fuzz" / "corpus";
     int files = 0;
-    for (const char* kind : {"gltf", "obj"}) {
+    for (const char* kind : {"gltf", "glb", "obj"}) {
+        if (!fs::is_directory(corpus / kind)) continue;
         for (const auto& entry : fs::directory_iterator(corpus / kind)) {
             const std::string name = entry.path().filename().string();
             if (name.rfind("regress-", 0) != 0) continue;
