@@ -97,6 +97,10 @@ std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int w
         const std::size_t start = 18 + id + palette;
         return bytes[2] >= 9 ? tgaRunLengthEnd(bytes, start, pixels, pixel) : start + pixels * pixel;
     }
+    // JPEG (ITU T.81): every 8 x 8 block of the full-resolution component codes its DC value with
+    // a Huffman code of at least one bit, in baseline and progressive files alike; stb_image
+    // decodes a shorter file's missing blocks as zeros, taking seconds for a large header.
+    if (format == Format::Jpeg) return pixels / 512;
     return 0;
 }
 
@@ -136,6 +140,17 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
                                       " image; 8-bit images must be PNG, JPEG, BMP or TGA");
     }
     const std::string corrupt = std::string("corrupt or truncated ") + nameOf(format) + " image";
+    // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type";
+    // the size is read from the IHDR chunk here to say what is wrong.
+    if (format == Format::Png && bytes.size() >= 24 && std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) == "IHDR") {
+        const auto bigEndian = [&](std::size_t at) {
+            return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
+                   (std::uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
+        };
+        const std::uint32_t w = bigEndian(16), h = bigEndian(20);
+        if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
+            checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);
+    }
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
         throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");
@@ -143,7 +158,7 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
     const std::size_t least = leastBytes(format, bytes, width, height);
     if (bytes.size() < least || (format == Format::Jpeg && !jpegIsComplete(bytes)))
         throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " +
-                                  (least ? std::to_string(bytes.size()) + " bytes, a " + std::to_string(width) + "x" +
+                                  (bytes.size() < least ? std::to_string(bytes.size()) + " bytes, a " + std::to_string(width) + "x" +
                                                std::to_string(height) + " image needs at least " + std::to_string(least)
                                          : std::string("no end-of-image marker after the last scan")));
 

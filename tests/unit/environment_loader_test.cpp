@@ -154,5 +154,23 @@ TEST_F(EnvironmentLoader, AnimationsMoveObjectsFromTheirRestPose) {
               "objects[0].animate.orbit.axis");
 }
 
+TEST_F(EnvironmentLoader, TruncatedOrLyingEnvironmentFilesNameTheirKey) {
+    // A panorama cut in half: the decoder used to spin forever on it.
+    std::ifstream in(kAssets + "/environments/venice_sunset_1k.hdr", std::ios::binary);
+    const std::string whole{std::istreambuf_iterator<char>(in), {}};
+    std::ofstream(dir_ / "half.hdr", std::ios::binary) << whole.substr(0, whole.size() / 2);
+    EXPECT_EQ(errorKey(R"({"objects": [], "environment": {"equirect": "half.hdr"}})", "truncated: scanline"),
+              "environment.equirect");
+    // A face whose PNG header claims 20000 x 20000 pixels.
+    std::vector<std::string> faces;
+    for (int i = 0; i < 6; ++i) faces.push_back("f" + std::to_string(i) + ".png"), png(faces.back(), 8, 8, {9, 9, 9});
+    std::fstream face(dir_ / "f4.png", std::ios::binary | std::ios::in | std::ios::out);
+    face.seekp(16);
+    face.write("\0\0\x4e\x20\0\0\x4e\x20", 8);  // IHDR width and height, big-endian
+    face.close();
+    EXPECT_EQ(errorKey(cubemapScene(faces), "20000x20000, larger than the limit of 16384 pixels a side"),
+              "environment.cubemap[4]");
+}
+
 }  // namespace
 }  // namespace speculum

@@ -296,6 +296,19 @@ TEST_F(SceneLimits, ImageHeadersClaimingHugeSizesAreRefusedBeforeDecoding) {
     // 72 Mpixel, each side within its bound.
     const std::string many = write("many.png", png);
     EXPECT_TRUE(throwsError([&] { readImage(many); }, many, {"9000x8000", "64 Mpixel"}));
+
+    // A JPEG whose frame header claims 8192 x 8192 (within the bounds) over a few hundred bytes:
+    // each of its 2^20 blocks needs at least a bit, so it needs 128 KiB at least.
+    Bytes jpg = encoded("jpg");
+    std::size_t frame = 0;
+    while (frame + 9 < jpg.size() && !(jpg[frame] == 0xff && jpg[frame + 1] == 0xc0)) ++frame;
+    ASSERT_LT(frame + 9, jpg.size()) << "no baseline frame header";
+    for (std::size_t at : {frame + 5, frame + 7}) jpg[at] = 0x20, jpg[at + 1] = 0x00;  // 8192, big-endian
+    const std::string big_jpeg = write("big.jpg", jpg);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(throwsError([&] { readImage(big_jpeg); }, big_jpeg,
+                            {"truncated JPEG", "8192x8192", std::to_string(8192 * 8192 / 512).c_str()}));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
 // ---- Reading files -----------------------------------------------------------------------------
