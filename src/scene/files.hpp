@@ -11,8 +11,9 @@ namespace speculum {
 inline constexpr const char* kBuiltinPrefix = "builtin:/";
 
 // The most bytes read from one file (docs/scene-format.md, "Resource bounds"). A scene is text a
-// person writes; models and images carry geometry and pixels, and are bounded by memory.
-inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(64) << 20;  // 64 MiB
+// person writes (4,096 objects with every key are about 2.5 MiB), and its JSON document takes
+// up to 20 times the text in memory; models and images carry geometry and pixels.
+inline constexpr std::size_t kMaxSceneFileBytes = std::size_t(8) << 20;   // 8 MiB
 inline constexpr std::size_t kMaxDataFileBytes = std::size_t(1) << 30;    // 1 GiB
 // Images: 64 Mpixel uncompressed (the largest allowed) is 256 MiB of RGBA8, twice that is room.
 inline constexpr std::size_t kMaxImageFileBytes = std::size_t(512) << 20;  // 512 MiB

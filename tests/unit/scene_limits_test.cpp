@@ -328,11 +328,11 @@ TEST_F(SceneLimits, FilesLargerThanTheirLimitAreRefused) {
     EXPECT_EQ(readFileBytes(exact, 100).size(), 100u);
     const std::string over = write("over.bin", std::string(101, 'x'));
     EXPECT_TRUE(throwsError([&] { readFileBytes(over, 100); }, over, {"larger than the 100 bytes limit"}));
-    // A sparse scene one byte over 64 MiB: refused by its size, nothing read.
+    // A sparse scene one byte over 8 MiB: refused by its size, nothing read.
     const std::string big = (dir_ / "big.json").string();
     std::ofstream(big).put(' ');
     fs::resize_file(big, kMaxSceneFileBytes + 1);
-    EXPECT_TRUE(throwsError([&] { loadScene(big); }, big, {"64 MiB"}));
+    EXPECT_TRUE(throwsError([&] { loadScene(big); }, big, {"8 MiB"}));
     // Files whose size the system does not know (procfs says 0) are read to their end.
     EXPECT_FALSE(readFileText("/proc/self/status").empty());
 }
