@@ -328,8 +328,10 @@ private:
         const std::int64_t n = integer(v, key);
         const std::size_t size = count(array);
         if (n < 0 || std::uint64_t(n) >= size)
-            fail(key, std::string(what) + " " + std::to_string(n) + " does not exist (the file has " +
-                          withThousands(size) + " " + array + ")");
+            fail(key, std::string(what) + " " + std::to_string(n) + " does not exist (" +
+                          (size == 0 ? std::string("the file has no ") + array
+                                     : "the file has " + withThousands(size) + " " + (size == 1 ? what : array)) +
+                          ")");
         return std::size_t(n);
     }
     std::optional<std::size_t> optIndex(const json& o, const char* name, const std::string& key,

@@ -163,6 +163,21 @@ public:
     GltfImporter(const std::string& path, Scene& scene) : path_(path), scene_(scene) {}
 
     std::vector<MeshPart> run() {
+        load();
+        visit(rootNodes());
+        if (parts_.empty()) {
+            if (!skipped_primitive_.empty())
+                throw Error(path_, skipped_primitive_, "mode " + std::to_string(skipped_mode_) + " (" +
+                                                           modeName(skipped_mode_) + ") draws no triangles");
+            throw Error(path_, "", "the model holds no triangles");
+        }
+        return parts_;
+    }
+
+private:
+    // Checks the file (gltf_checks), then has tinygltf read it, through files.hpp, keeping
+    // images encoded until a material uses them.
+    void load() {
         tinygltf::TinyGLTF loader;
         tinygltf::FsCallbacks fs{};
         fs.FileExists = [](const std::string& p, void*) { return fileExists(p); };
@@ -203,7 +218,9 @@ public:
                                             static_cast<unsigned>(bytes.size()), base);
         }
         if (!ok) throw Error(path_, "", "cannot load glTF: " + tinygltfMessage(err.empty() ? warn : err));
+    }
 
+    std::vector<int> rootNodes() const {
         if (model_.scenes.empty()) {
             // No scene: every node that is nobody's child is a root.
             std::vector<bool> is_child(model_.nodes.size(), false);
@@ -213,22 +230,13 @@ public:
             std::vector<int> roots;
             for (std::size_t n = 0; n < model_.nodes.size(); ++n)
                 if (!is_child[n]) roots.push_back(static_cast<int>(n));
-            visit(roots);
-        } else {
-            const std::size_t scene = model_.defaultScene >= 0 ? std::size_t(model_.defaultScene) : 0;
-            if (scene >= model_.scenes.size()) throw Error(path_, "scene", "scene " + std::to_string(scene) + " does not exist");
-            visit(model_.scenes[scene].nodes);
+            return roots;
         }
-        if (parts_.empty()) {
-            if (!skipped_primitive_.empty())
-                throw Error(path_, skipped_primitive_, "mode " + std::to_string(skipped_mode_) + " (" +
-                                                           modeName(skipped_mode_) + ") draws no triangles");
-            throw Error(path_, "", "the model holds no triangles");
-        }
-        return parts_;
+        const std::size_t scene = model_.defaultScene >= 0 ? std::size_t(model_.defaultScene) : 0;
+        if (scene >= model_.scenes.size()) throw Error(path_, "scene", "scene " + std::to_string(scene) + " does not exist");
+        return model_.scenes[scene].nodes;
     }
 
-private:
     static glm::mat4 nodeMatrix(const tinygltf::Node& node) {
         if (node.matrix.size() == 16) {
             glm::dmat4 m = glm::make_mat4(node.matrix.data());
