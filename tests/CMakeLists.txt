@@ -52,6 +52,10 @@ add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FI
          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
 set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 
+# The code's structure: the renderer calls GL only through src/gl's wrappers.
+add_test(NAME structure.no_raw_gl_in_render COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -P ${CMAKE_CURRENT_SOURCE_DIR}/structure/no_raw_gl.cmake)
+
 # A short soak: every frame of an animated scene with probes and nested mirrors leaves the live
 # GL objects and the heap where the first frames put them (benchmarks/soak.cpp; 10,000 frames
 # there, a few hundred here).

@@ -23,7 +23,9 @@ public:
     bool enabled() const { return enabled_; }
 
     // Names the work that follows until popGroup(), in the callback's messages and in GL
-    // debuggers (glPushDebugGroup). No GL call when disabled.
+    // debuggers (glPushDebugGroup). No GL call when disabled. Enabled, popGroup() also checks
+    // that the group left the GL state that no PipelineState sets (pixel store alignment,
+    // sRGB writes, primitive restart, ...) as it found it, and records an error otherwise.
     void pushGroup(const char* name);
     void popGroup();
 
@@ -33,8 +35,13 @@ public:
 private:
     static void GLAPIENTRY onMessage(GLenum source, GLenum type, GLuint id, GLenum severity, GLsizei length,
                                      const GLchar* message, const void* self);
+    struct Group {
+        std::string name;
+        std::vector<int> ambient;  // the state no pass sets, when the group began
+    };
+    std::string path() const;
     bool enabled_ = false;
-    std::vector<std::string> groups_;
+    std::vector<Group> groups_;
     std::vector<std::string> errors_;
 };
 

@@ -7,10 +7,6 @@
 
 namespace speculum::gl {
 
-bool framebufferComplete(GLuint framebuffer) {
-    return glCheckNamedFramebufferStatus(framebuffer, GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
-}
-
 void checkFramebufferComplete(GLuint framebuffer, const std::string& what) {
     const GLenum status = glCheckNamedFramebufferStatus(framebuffer, GL_DRAW_FRAMEBUFFER);
     if (status == GL_FRAMEBUFFER_COMPLETE) return;

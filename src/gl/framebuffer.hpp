@@ -9,6 +9,5 @@ namespace speculum::gl {
 
 // Throws speculum::Error("", what, "framebuffer is incomplete (status 0x...)").
 void checkFramebufferComplete(GLuint framebuffer, const std::string& what);
-bool framebufferComplete(GLuint framebuffer);
 
 }  // namespace speculum::gl

@@ -5,6 +5,8 @@
 #include <epoxy/gl.h>
 
 #include <atomic>
+#include <cstddef>
+#include <cstdint>
 #include <utility>
 
 namespace speculum::gl {
@@ -82,13 +84,110 @@ struct ProgramTraits {
     static void destroy(GLuint id) { glDeleteProgram(id); }
 };
 
-using Buffer = Object<BufferTraits>;
-using VertexArray = Object<VertexArrayTraits>;
-using Texture = Object<TextureTraits>;          // Texture(GL_TEXTURE_2D)
-using Renderbuffer = Object<RenderbufferTraits>;
-using Framebuffer = Object<FramebufferTraits>;
-using Query = Object<QueryTraits>;              // Query(GL_TIME_ELAPSED)
-using Shader = Object<ShaderTraits>;            // Shader(GL_VERTEX_SHADER)
 using ProgramHandle = Object<ProgramTraits>;
+using Shader = Object<ShaderTraits>;  // Shader(GL_VERTEX_SHADER)
+
+// The typed objects: ownership from Object, and the few operations the renderer uses, so that
+// rendering code makes no raw GL call. Each is a thin, named DSA call.
+
+class Buffer : public Object<BufferTraits> {
+public:
+    Buffer() = default;
+    static Buffer create() { return Buffer(Object::create()); }
+    // Immutable storage filled from `data` (glNamedBufferStorage).
+    void storage(std::size_t bytes, const void* data);
+    // Mutable storage of `bytes`, contents undefined; calling it again orphans the old storage
+    // so that draws still reading it need not be waited for.
+    void allocateDynamic(std::size_t bytes);
+    void write(std::size_t offset, std::size_t bytes, const void* data);
+    void bindUniformRange(GLuint binding, std::size_t offset, std::size_t bytes) const;
+
+private:
+    explicit Buffer(Object&& o) : Object(std::move(o)) {}
+};
+
+class VertexArray : public Object<VertexArrayTraits> {
+public:
+    VertexArray() = default;
+    static VertexArray create() { return VertexArray(Object::create()); }
+    // Float attribute `location` with `components` floats at `offset` in vertex buffer binding 0.
+    void floatAttribute(GLuint location, GLint components, std::size_t offset);
+    void vertexBuffer(const Buffer& buffer, GLsizei stride);
+    void elementBuffer(const Buffer& buffer);
+    void bind() const;
+
+private:
+    explicit VertexArray(Object&& o) : Object(std::move(o)) {}
+};
+
+class Texture : public Object<TextureTraits> {
+public:
+    Texture() = default;
+    explicit Texture(GLenum target) : Object(target) {}  // GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
+    void storage(int levels, GLenum internal_format, int width, int height);
+    // Texels of level 0 (of cube face `layer`, or of a 2D texture for layer −1), rows tightly
+    // packed (unpack alignment 1, put back to GL's default of 4 afterwards).
+    void upload(int layer, int width, int height, GLenum format, GLenum type, const void* pixels);
+    void generateMipmaps();
+    void setFilter(GLenum min_filter, GLenum mag_filter);
+    void setWrap(GLenum s, GLenum t, GLenum r = GL_REPEAT);
+    void setMaxLevel(int level);
+    void clearLevel(int level);  // to zero (RGBA floats)
+    // Level 0 of cube face `face` as RGBA floats.
+    void readFace(int face, int size, float* out, std::size_t bytes) const;
+    void bind(GLuint unit) const;
+    // Copies cube face `face` of level 0 into level 0 of `to` (same size and format).
+    void copyFaceTo(const Texture& to, int face, int size) const;
+};
+
+// Binds texture `texture` (0: none) to `unit`: for ids held in a pass's inputs.
+void bindTextureUnit(GLuint unit, GLuint texture);
+
+class Renderbuffer : public Object<RenderbufferTraits> {
+public:
+    Renderbuffer() = default;
+    static Renderbuffer create() { return Renderbuffer(Object::create()); }
+    void storage(GLenum internal_format, int width, int height, int samples = 0);
+
+private:
+    explicit Renderbuffer(Object&& o) : Object(std::move(o)) {}
+};
+
+class Framebuffer : public Object<FramebufferTraits> {
+public:
+    Framebuffer() = default;
+    static Framebuffer create() { return Framebuffer(Object::create()); }
+    void attach(GLenum attachment, const Renderbuffer& renderbuffer);
+    // A texture's level (a cube map: all six faces, layered); `layer` ≥ 0: one cube face.
+    void attach(GLenum attachment, const Texture& texture, int level, int layer = -1);
+    bool complete() const;
+    // Binds it for drawing with the viewport [0, width) × [0, height).
+    void bindForDrawing(int width, int height) const;
+    // Copies colour into `to` (0: the default framebuffer), nearest, the scissor off.
+    void blitColorTo(GLuint to, int width, int height) const;
+    // RGBA8 pixels of colour attachment 0, bottom row first, rows tightly packed.
+    void readColor(int width, int height, std::uint8_t* out) const;
+
+private:
+    explicit Framebuffer(Object&& o) : Object(std::move(o)) {}
+};
+
+class Query : public Object<QueryTraits> {
+public:
+    Query() = default;
+    explicit Query(GLenum target) : Object(target) {}  // GL_TIME_ELAPSED
+    void begin() const { glBeginQuery(GL_TIME_ELAPSED, id()); }
+    static void end() { glEndQuery(GL_TIME_ELAPSED); }
+    // Waits for the result.
+    std::uint64_t nanoseconds() const;
+};
+
+// Draw calls: the bound program and vertex array.
+void drawFullscreenTriangle(GLuint empty_vertex_array);
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count);
+void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);
+// Waits until the GL has finished all work submitted so far.
+void finish();
+GLint getInteger(GLenum name);
 
 }  // namespace speculum::gl

@@ -38,6 +38,10 @@ void apply(const PipelineState& s) {
     if (s.scissor.enabled) glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);
 }
 
+void enableSeamlessCubeMaps() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }
+
+bool hasCurrentContext() { return glGetString(GL_VERSION) != nullptr; }
+
 void clearAll(glm::vec3 color) {
     PipelineState open;
     open.stencil.write_mask = 0xFF;

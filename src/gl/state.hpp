@@ -52,6 +52,11 @@ void apply(const PipelineState& state);
 // masks and scissor were: glClear honours them, so they are opened first.
 void clearAll(glm::vec3 color);
 
+// Cube maps filtered across face edges (every cube map the renderer samples).
+void enableSeamlessCubeMaps();
+// False when no GL context is current on this thread (glvnd then answers nothing).
+bool hasCurrentContext();
+
 // Per-draw changes inside a pass: winding depends on each part's transform, culling on its
 // material (double-sided) and on whether it is a mirror.
 inline void setFrontFaceClockwise(bool clockwise) { glFrontFace(clockwise ? GL_CW : GL_CCW); }

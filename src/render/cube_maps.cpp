@@ -15,13 +15,11 @@ namespace speculum {
 
 gl::Texture makeCubeTexture(int size, int levels, GLenum internal_format) {
     gl::Texture tex(GL_TEXTURE_CUBE_MAP);
-    glTextureStorage2D(tex.id(), levels, internal_format, size, size);
+    tex.storage(levels, internal_format, size, size);
     gl::checkAllocation("cube map (" + std::to_string(size) + " pixels a face, " + std::to_string(levels) + " levels)");
-    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR);
-    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    for (GLenum wrap : {GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R})
-        glTextureParameteri(tex.id(), wrap, GL_CLAMP_TO_EDGE);
-    glTextureParameteri(tex.id(), GL_TEXTURE_MAX_LEVEL, levels - 1);
+    tex.setFilter(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
+    tex.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
+    tex.setMaxLevel(levels - 1);
     return tex;
 }
 
@@ -39,9 +37,7 @@ RadianceCube makeRadianceCube(int size) {
     cube.prefiltered = makeCubeTexture(size, cube.levels, GL_RGBA16F);
     // Levels a material never samples are not prefiltered; they still must not hold NaNs, which
     // a zero weight (a metal's diffuse term) would not cancel.
-    const float zero[4] = {0, 0, 0, 0};
-    for (int level = 0; level < cube.levels; ++level)
-        glClearTexImage(cube.prefiltered.id(), level, GL_RGBA, GL_FLOAT, zero);
+    for (int level = 0; level < cube.levels; ++level) cube.prefiltered.clearLevel(level);
     return cube;
 }
 
@@ -55,9 +51,9 @@ int environmentCubeSize(const Environment& environment) {
     return 0;
 }
 
-void CubePasses::bindEmptyVertexArray() {
+GLuint CubePasses::emptyVertexArray() {
     if (!empty_) empty_ = gl::VertexArray::create();
-    glBindVertexArray(empty_.id());
+    return empty_.id();
 }
 
 namespace {
@@ -83,20 +79,17 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
         const int n = environment.faces[0].width;
         source_cube = makeCubeTexture(n, 1, GL_RGBA8);
         for (int face = 0; face < 6; ++face)
-            glTextureSubImage3D(source_cube.id(), 0, 0, 0, face, n, n, 1, GL_RGBA, GL_UNSIGNED_BYTE,
-                                environment.faces[face].rgba.data());
-        glBindTextureUnit(gpu::kSourceUnit, source_cube.id());
+            source_cube.upload(face, n, n, GL_RGBA, GL_UNSIGNED_BYTE, environment.faces[face].rgba.data());
+        source_cube.bind(gpu::kSourceUnit);
     } else {
         const HdrImage& e = environment.equirect;
         source_equirect = gl::Texture(GL_TEXTURE_2D);
-        glTextureStorage2D(source_equirect.id(), 1, GL_RGB32F, e.width, e.height);
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-        glTextureSubImage2D(source_equirect.id(), 0, 0, 0, e.width, e.height, GL_RGB, GL_FLOAT, e.rgb.data());
-        glTextureParameteri(source_equirect.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTextureParameteri(source_equirect.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTextureParameteri(source_equirect.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-        glTextureParameteri(source_equirect.id(), GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-        glBindTextureUnit(gpu::kSourceUnit + 1, source_equirect.id());
+        source_equirect.storage(1, GL_RGB32F, e.width, e.height);
+        gl::checkAllocation("environment panorama (" + std::to_string(e.width) + "x" + std::to_string(e.height) + ")");
+        source_equirect.upload(-1, e.width, e.height, GL_RGB, GL_FLOAT, e.rgb.data());
+        source_equirect.setFilter(GL_LINEAR, GL_LINEAR);
+        source_equirect.setWrap(GL_REPEAT, GL_CLAMP_TO_EDGE);
+        source_equirect.bind(gpu::kSourceUnit + 1);
         source = 1;
     }
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
@@ -104,47 +97,42 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     program.use();
     program.set("u_source", source);
     fullscreenState();
-    bindEmptyVertexArray();
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glViewport(0, 0, cube.size, cube.size);
+    framebuffer_.bindForDrawing(cube.size, cube.size);
     for (int face = 0; face < 6; ++face) {
-        glNamedFramebufferTextureLayer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, cube.radiance.id(), 0, face);
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, 0, face);
         gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
         program.set("u_face", face);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        gl::drawFullscreenTriangle(emptyVertexArray());
     }
 }
 
 void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels) {
-    glGenerateTextureMipmap(cube.radiance.id());
+    cube.radiance.generateMipmaps();
     // Level 0 is the mirror-sharp one: a copy.
     for (int face = 0; face < 6; ++face)
         if (faces & (1u << face) && levels & 1u)
-            glCopyImageSubData(cube.radiance.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.prefiltered.id(),
-                               GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, cube.size, cube.size, 1);
+            cube.radiance.copyFaceTo(cube.prefiltered, face, cube.size);
     if (cube.levels < 2) return;
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
     const gl::Program& program = programs.get(ProgramId::Prefilter);
     program.use();
     program.set("u_source_size", static_cast<float>(cube.size));
-    glBindTextureUnit(gpu::kSourceUnit, cube.radiance.id());
+    cube.radiance.bind(gpu::kSourceUnit);
     fullscreenState();
-    bindEmptyVertexArray();
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
     for (int level = 1; level < cube.levels; ++level) {
         if (!(levels & (1u << level))) continue;
         const int size = std::max(1, cube.size >> level);
-        glViewport(0, 0, size, size);
+        framebuffer_.bindForDrawing(size, size);
         program.set("u_roughness", static_cast<float>(level) / static_cast<float>(cube.levels - 1));
         // The first level is the largest and its lobe the narrowest: filtered importance
         // sampling needs fewer samples there.
         program.set("u_sample_count", level == 1 ? std::max(samples / 2, 4) : samples);
         for (int face = 0; face < 6; ++face) {
             if (!(faces & (1u << face))) continue;
-            glNamedFramebufferTextureLayer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, cube.prefiltered.id(), level, face);
+            framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level, face);
             gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
             program.set("u_face", face);
-            glDrawArrays(GL_TRIANGLES, 0, 3);
+            gl::drawFullscreenTriangle(emptyVertexArray());
         }
     }
 }
@@ -153,8 +141,7 @@ std::array<Image, 6> CubePasses::readFaces(const gl::Texture& cube, int size) co
     std::array<Image, 6> faces;
     std::vector<float> rgba(std::size_t(size) * size * 4);
     for (int face = 0; face < 6; ++face) {
-        glGetTextureSubImage(cube.id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT,
-                             static_cast<GLsizei>(rgba.size() * sizeof(float)), rgba.data());
+        cube.readFace(face, size, rgba.data(), rgba.size() * sizeof(float));
         Image& img = faces[face];
         img.width = img.height = size;
         img.rgba.resize(std::size_t(size) * size * 4);

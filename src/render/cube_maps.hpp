@@ -41,7 +41,8 @@ public:
                    unsigned levels = ~0u);
     // Level 0 of a cube's six faces as display images (row 0 is texel row t = 0).
     std::array<Image, 6> readFaces(const gl::Texture& cube, int size) const;
-    void bindEmptyVertexArray();
+    // A vertex array with no attributes, for full-screen triangles (made on first use).
+    GLuint emptyVertexArray();
 
 private:
     gl::Framebuffer framebuffer_;

@@ -27,7 +27,6 @@ void runStencilLevelsPass(const DrawContext& ctx, int max_level) {
     const gl::Program& program = ctx.programs.get(ProgramId::DebugColor);
     program.use();
     program.set("u_weight", kDebugOverlayWeight);
-    glBindVertexArray(ctx.empty_vertex_array);
     for (int level = 1; level <= max_level; ++level) {
         gl::PipelineState s;
         s.depth_test = false;
@@ -37,7 +36,7 @@ void runStencilLevelsPass(const DrawContext& ctx, int max_level) {
         s.blend = gl::BlendMode::DualSourceOver;
         gl::apply(s);
         program.set("u_color", stencilLevelColor(level));
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        gl::drawFullscreenTriangle(ctx.empty_vertex_array);
         ctx.stats.draw_calls += 1;
     }
     ctx.stats.passes += 1;
@@ -83,17 +82,13 @@ void ReflectedFrustaPass::run(const DrawContext& ctx, const View& camera, const 
     if (lines.empty()) return;
     if (!vertex_array_) {
         vertex_array_ = gl::VertexArray::create();
-        glEnableVertexArrayAttrib(vertex_array_.id(), 0);
-        glVertexArrayAttribFormat(vertex_array_.id(), 0, 3, GL_FLOAT, GL_FALSE, 0);
-        glVertexArrayAttribBinding(vertex_array_.id(), 0, 0);
-        glEnableVertexArrayAttrib(vertex_array_.id(), 1);
-        glVertexArrayAttribFormat(vertex_array_.id(), 1, 3, GL_FLOAT, GL_FALSE, sizeof(glm::vec3));
-        glVertexArrayAttribBinding(vertex_array_.id(), 1, 0);
+        vertex_array_.floatAttribute(0, 3, 0);
+        vertex_array_.floatAttribute(1, 3, sizeof(glm::vec3));
     }
     // A new buffer each frame: the previous frame's may still be read.
     vertices_ = gl::Buffer::create();
-    glNamedBufferStorage(vertices_.id(), static_cast<GLsizeiptr>(lines.size() * sizeof(LineVertex)), lines.data(), 0);
-    glVertexArrayVertexBuffer(vertex_array_.id(), 0, vertices_.id(), 0, sizeof(LineVertex));
+    vertices_.storage(lines.size() * sizeof(LineVertex), lines.data());
+    vertex_array_.vertexBuffer(vertices_, sizeof(LineVertex));
 
     gl::PipelineState s;
     s.depth_func = GL_LEQUAL;
@@ -102,8 +97,7 @@ void ReflectedFrustaPass::run(const DrawContext& ctx, const View& camera, const 
     gl::apply(s);
     ctx.uniforms.bind(camera, ctx.scene, ctx.options);
     ctx.programs.get(ProgramId::DebugLines).use();
-    glBindVertexArray(vertex_array_.id());
-    glDrawArrays(GL_LINES, 0, static_cast<GLsizei>(lines.size()));
+    gl::drawLines(vertex_array_, static_cast<GLsizei>(lines.size()));
     ctx.stats.draw_calls += 1;
     ctx.stats.passes += 1;
 }

@@ -9,7 +9,7 @@
 namespace speculum {
 
 void ViewUniforms::beginFrame() {
-    if (!buffer_) glGetIntegerv(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT, &alignment_);
+    if (!buffer_) alignment_ = gl::getInteger(GL_UNIFORM_BUFFER_OFFSET_ALIGNMENT);
     next_ = 0;
 }
 
@@ -19,11 +19,11 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
         // Grow (rare): a new buffer, so that slots already bound to queued draws stay intact.
         capacity_ = std::max(64, capacity_ * 2);
         buffer_ = gl::Buffer::create();
-        glNamedBufferData(buffer_.id(), static_cast<GLsizeiptr>(stride) * capacity_, nullptr, GL_DYNAMIC_DRAW);
+        buffer_.allocateDynamic(std::size_t(stride) * std::size_t(capacity_));
         next_ = 0;
     } else if (next_ == 0) {
         // A new frame: orphan the storage instead of waiting for last frame's draws.
-        glNamedBufferData(buffer_.id(), static_cast<GLsizeiptr>(stride) * capacity_, nullptr, GL_DYNAMIC_DRAW);
+        buffer_.allocateDynamic(std::size_t(stride) * std::size_t(capacity_));
     }
 
     gpu::ViewBlock block{};
@@ -49,9 +49,9 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
     }
     block.counts = {light_count, plane_count, 0, 0};
 
-    const GLintptr offset = static_cast<GLintptr>(stride) * next_++;
-    glNamedBufferSubData(buffer_.id(), offset, sizeof block, &block);
-    glBindBufferRange(GL_UNIFORM_BUFFER, gpu::kViewBlockBinding, buffer_.id(), offset, sizeof block);
+    const std::size_t offset = std::size_t(stride) * std::size_t(next_++);
+    buffer_.write(offset, sizeof block, &block);
+    buffer_.bindUniformRange(gpu::kViewBlockBinding, offset, sizeof block);
 }
 
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env) {
@@ -66,7 +66,7 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     program.set("u_probe_position", env.probe_position);
     // Unbind for uniform environments too: a texture left bound costs every later draw on
     // software rasterisers, which set up each bound sampler per draw.
-    glBindTextureUnit(gpu::kEnvironmentUnit, env.cube);
+    gl::bindTextureUnit(gpu::kEnvironmentUnit, env.cube);
 }
 
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
@@ -93,15 +93,14 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
             program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
             program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
             // Unbound where unused: see bindEnvironment.
-            glBindTextureUnit(gpu::kBaseColorUnit,
-                              mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
-            glBindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
-                                                               ? ctx.gpu.texture(mat.metallic_roughness_texture)
-                                                               : 0);
+            gl::bindTextureUnit(gpu::kBaseColorUnit,
+                                mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
+            gl::bindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
+                                                                 ? ctx.gpu.texture(mat.metallic_roughness_texture)
+                                                                 : 0);
         }
         const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
-        glBindVertexArray(mesh.vertex_array.id());
-        glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+        gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
         ctx.stats.draw_calls += 1;
         ctx.stats.triangles += mesh.index_count / 3;
     }

@@ -17,25 +17,15 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     gpu.vertex_array = gl::VertexArray::create();
     gpu.vertices = gl::Buffer::create();
     gpu.indices = gl::Buffer::create();
-    glNamedBufferStorage(gpu.vertices.id(), static_cast<GLsizeiptr>(mesh.vertices.size() * sizeof(Vertex)),
-                         mesh.vertices.data(), 0);
-    glNamedBufferStorage(gpu.indices.id(), static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
-                         mesh.indices.data(), 0);
+    gpu.vertices.storage(mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data());
+    gpu.indices.storage(mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data());
     gl::checkAllocation("meshes[" + std::to_string(index) + "] (" + std::to_string(mesh.vertices.size()) +
                         " vertices, " + std::to_string(mesh.indices.size() / 3) + " triangles)");
-    const GLuint vao = gpu.vertex_array.id();
-    glVertexArrayVertexBuffer(vao, 0, gpu.vertices.id(), 0, sizeof(Vertex));
-    glVertexArrayElementBuffer(vao, gpu.indices.id());
-    const struct {
-        GLuint location;
-        GLint size;
-        std::size_t offset;
-    } attributes[] = {{0, 3, offsetof(Vertex, position)}, {1, 3, offsetof(Vertex, normal)}, {2, 2, offsetof(Vertex, uv)}};
-    for (const auto& a : attributes) {
-        glEnableVertexArrayAttrib(vao, a.location);
-        glVertexArrayAttribFormat(vao, a.location, a.size, GL_FLOAT, GL_FALSE, static_cast<GLuint>(a.offset));
-        glVertexArrayAttribBinding(vao, a.location, 0);
-    }
+    gpu.vertex_array.vertexBuffer(gpu.vertices, sizeof(Vertex));
+    gpu.vertex_array.elementBuffer(gpu.indices);
+    gpu.vertex_array.floatAttribute(0, 3, offsetof(Vertex, position));
+    gpu.vertex_array.floatAttribute(1, 3, offsetof(Vertex, normal));
+    gpu.vertex_array.floatAttribute(2, 2, offsetof(Vertex, uv));
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     return gpu;
 }
@@ -43,21 +33,18 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
 gl::Texture uploadTexture(const ImageData& image, bool srgb, std::size_t index) {
     const std::string what = "textures[" + std::to_string(index) + "] (" + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + ")";
-    GLint max_size = 0;
-    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+    const GLint max_size = gl::getInteger(GL_MAX_TEXTURE_SIZE);
     if (image.width > max_size || image.height > max_size)
         throw Error("", what, "exceeds this GL driver's limit of " + std::to_string(max_size) + " pixels a side");
     gl::Texture tex(GL_TEXTURE_2D);
     const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
-    glTextureStorage2D(tex.id(), levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height);
+    tex.storage(levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height);
     gl::checkAllocation(what);
     // Image rows run top to bottom and glTF's v runs down the image: upload as is, v = 0 is row 0.
-    glTextureSubImage2D(tex.id(), 0, 0, 0, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-    glGenerateTextureMipmap(tex.id());
-    glTextureParameteri(tex.id(), GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTextureParameteri(tex.id(), GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_S, GL_REPEAT);
-    glTextureParameteri(tex.id(), GL_TEXTURE_WRAP_T, GL_REPEAT);
+    tex.upload(-1, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    tex.generateMipmaps();
+    tex.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
+    tex.setWrap(GL_REPEAT, GL_REPEAT);
     return tex;
 }
 

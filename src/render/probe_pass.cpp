@@ -64,7 +64,7 @@ void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene) {
         s.resolution = o.probe->resolution;
         s.cube = makeRadianceCube(s.resolution);
         s.depth = gl::Renderbuffer::create();
-        glNamedRenderbufferStorage(s.depth.id(), GL_DEPTH24_STENCIL8, s.resolution, s.resolution);
+        s.depth.storage(GL_DEPTH24_STENCIL8, s.resolution, s.resolution);
         gl::checkAllocation("probe depth buffer of " + o.name);
         s.framebuffer = gl::Framebuffer::create();
         next.push_back(std::move(s));
@@ -77,11 +77,10 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     const Object& probe_object = ctx.scene.objects.at(static_cast<std::size_t>(in.state.object));
     if (!in.state.depth_cube) in.state.depth_cube = makeCubeTexture(in.state.resolution, 1, GL_DEPTH24_STENCIL8);
     const GLuint fbo = in.state.framebuffer.id();
-    glNamedFramebufferTexture(fbo, GL_COLOR_ATTACHMENT0, in.state.cube.radiance.id(), 0);
-    glNamedFramebufferTexture(fbo, GL_DEPTH_STENCIL_ATTACHMENT, in.state.depth_cube.id(), 0);
+    in.state.framebuffer.attach(GL_COLOR_ATTACHMENT0, in.state.cube.radiance, 0);
+    in.state.framebuffer.attach(GL_DEPTH_STENCIL_ATTACHMENT, in.state.depth_cube, 0);
     gl::checkFramebufferComplete(fbo, "objects." + probe_object.name + ".probe");
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, in.state.resolution, in.state.resolution);
+    in.state.framebuffer.bindForDrawing(in.state.resolution, in.state.resolution);
     gl::clearAll(in.clear_radiance);
 
     View faces[6];
@@ -95,8 +94,7 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     ctx.uniforms.bind(faces[0], ctx.scene, ctx.options);  // eye and lights; each face's matrix below
     const gl::Program& program = ctx.programs.get(ProgramId::SurfaceLayered);
     program.use();
-    glProgramUniformMatrix4fv(program.id(), program.location("u_face_view_projection[0]"), 6, GL_FALSE,
-                              &face_view_projection[0][0][0]);
+    program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         if (static_cast<int>(i) == in.state.object) continue;
         const Object& object = ctx.scene.objects[i];
@@ -122,21 +120,18 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
         gl::apply(sky);
         const gl::Program& sky_program = ctx.programs.get(ProgramId::SkyboxLayered);
         sky_program.use();
-        glProgramUniformMatrix4fv(sky_program.id(), sky_program.location("u_face_sky_from_clip[0]"), 6, GL_FALSE,
-                                  &face_sky_from_clip[0][0][0]);
-        glBindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
-        glBindVertexArray(ctx.empty_vertex_array);
-        glDrawArrays(GL_TRIANGLES, 0, 3);
+        sky_program.set("u_face_sky_from_clip[0]", std::span<const glm::mat4>(face_sky_from_clip));
+        gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
+        gl::drawFullscreenTriangle(ctx.empty_vertex_array);
     }
 }
 
-void bindProbeFace(const ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
-    const GLuint fbo = state.framebuffer.id();
-    glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, state.depth.id());
-    glNamedFramebufferTextureLayer(fbo, GL_COLOR_ATTACHMENT0, state.cube.radiance.id(), 0, face);
-    gl::checkFramebufferComplete(fbo, "objects." + object_name + ".probe");
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, state.resolution, state.resolution);
+void bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
+    gl::Framebuffer& fbo = state.framebuffer;
+    fbo.attach(GL_DEPTH_STENCIL_ATTACHMENT, state.depth);
+    fbo.attach(GL_COLOR_ATTACHMENT0, state.cube.radiance, 0, face);
+    gl::checkFramebufferComplete(fbo.id(), "objects." + object_name + ".probe");
+    fbo.bindForDrawing(state.resolution, state.resolution);
     gl::clearAll(clear_radiance);
 }
 

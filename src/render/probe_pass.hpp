@@ -51,6 +51,6 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in);
 // Six-pass capture, one face at a time: binds the probe's framebuffer with face `face` (+X, −X,
 // +Y, −Y, +Z, −Z) as its colour target and clears it. The face's plan (planProbeFaces) is then
 // drawn into it like any view, planar mirrors included.
-void bindProbeFace(const ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
+void bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
 
 }  // namespace speculum

@@ -15,9 +15,9 @@ void Profiler::begin(const char* name) {
     Sample s{name, {}, 0.0};
     if (kind_ == TimerKind::Gpu) {
         s.query = gl::Query(GL_TIME_ELAPSED);
-        glBeginQuery(GL_TIME_ELAPSED, s.query.id());
+        s.query.begin();
     } else {
-        glFinish();  // the work queued before this pass is not its cost
+        gl::finish();  // the work queued before this pass is not its cost
         started_ = std::chrono::steady_clock::now();
     }
     samples_.push_back(std::move(s));
@@ -29,9 +29,9 @@ void Profiler::end() {
     assert(depth_ > 0 && "end() without begin()");
     if (--depth_ > 0) return;
     if (kind_ == TimerKind::Gpu) {
-        glEndQuery(GL_TIME_ELAPSED);
+        gl::Query::end();
     } else {
-        glFinish();
+        gl::finish();
         samples_.back().wall_ms =
             std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - started_).count();
     }
@@ -42,9 +42,7 @@ std::vector<PassTime> Profiler::endFrame() {
     for (Sample& s : samples_) {
         double ms = s.wall_ms;
         if (kind_ == TimerKind::Gpu) {
-            GLuint64 ns = 0;
-            glGetQueryObjectui64v(s.query.id(), GL_QUERY_RESULT, &ns);
-            ms = static_cast<double>(ns) * 1e-6;
+            ms = static_cast<double>(s.query.nanoseconds()) * 1e-6;
         }
         auto it = std::find_if(out.begin(), out.end(), [&](const PassTime& p) { return p.name == s.name; });
         if (it == out.end()) out.push_back({s.name, ms});

@@ -34,11 +34,9 @@ std::uint64_t availableMemory() {
 }  // namespace
 
 void RenderTarget::ensure(int width, int height, int samples) {
-    GLint max_samples = 1, max_size = 0, max_fb_width = 0, max_fb_height = 0;
-    glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_WIDTH, &max_fb_width);
-    glGetIntegerv(GL_MAX_FRAMEBUFFER_HEIGHT, &max_fb_height);
+    const GLint max_samples = gl::getInteger(GL_MAX_SAMPLES), max_size = gl::getInteger(GL_MAX_RENDERBUFFER_SIZE),
+                max_fb_width = gl::getInteger(GL_MAX_FRAMEBUFFER_WIDTH),
+                max_fb_height = gl::getInteger(GL_MAX_FRAMEBUFFER_HEIGHT);
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width > std::min(max_size, max_fb_width) || height > std::min(max_size, max_fb_height))
         throw Error("", "", "image size " + size + " exceeds this GL driver's limit of " +
@@ -64,43 +62,34 @@ void RenderTarget::ensure(int width, int height, int samples) {
     const GLsizei s = samples > 1 ? samples : 0;
     color_ = gl::Renderbuffer::create();
     depth_stencil_ = gl::Renderbuffer::create();
-    glNamedRenderbufferStorageMultisample(color_.id(), s, GL_RGBA8, width, height);
-    glNamedRenderbufferStorageMultisample(depth_stencil_.id(), s, GL_DEPTH24_STENCIL8, width, height);
+    color_.storage(GL_RGBA8, width, height, s);
+    depth_stencil_.storage(GL_DEPTH24_STENCIL8, width, height, s);
     gl::checkAllocation("render target " + what);
     framebuffer_ = gl::Framebuffer::create();
-    glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_.id());
-    glNamedFramebufferRenderbuffer(framebuffer_.id(), GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, depth_stencil_.id());
+    framebuffer_.attach(GL_COLOR_ATTACHMENT0, color_);
+    framebuffer_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
     const auto incomplete = [&](const char* which) {
         framebuffer_.reset();  // the next frame tries again rather than drawing into nothing
         throw Error("", "", "the GL driver could not make a " + what + " " + which + " (" + gib(bytes) +
                                 " in all): use a smaller --size or render.msaa");
     };
-    if (!gl::framebufferComplete(framebuffer_.id())) incomplete("render target");
+    if (!framebuffer_.complete()) incomplete("render target");
 
     resolved_color_ = gl::Renderbuffer::create();
-    glNamedRenderbufferStorage(resolved_color_.id(), GL_RGBA8, width, height);
+    resolved_color_.storage(GL_RGBA8, width, height);
     gl::checkAllocation("resolve target " + size);
     resolved_ = gl::Framebuffer::create();
-    glNamedFramebufferRenderbuffer(resolved_.id(), GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, resolved_color_.id());
-    if (!gl::framebufferComplete(resolved_.id())) incomplete("resolve target");
+    resolved_.attach(GL_COLOR_ATTACHMENT0, resolved_color_);
+    if (!resolved_.complete()) incomplete("resolve target");
 }
 
-void RenderTarget::bind() const {
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.id());
-    glViewport(0, 0, width_, height_);
-}
+void RenderTarget::bind() const { framebuffer_.bindForDrawing(width_, height_); }
 
-void RenderTarget::blitTo(GLuint framebuffer) const {
-    glDisable(GL_SCISSOR_TEST);
-    glBlitNamedFramebuffer(framebuffer_.id(), framebuffer, 0, 0, width_, height_, 0, 0, width_, height_,
-                           GL_COLOR_BUFFER_BIT, GL_NEAREST);
-}
+void RenderTarget::blitTo(GLuint framebuffer) const { framebuffer_.blitColorTo(framebuffer, width_, height_); }
 
 Image RenderTarget::readResolved() const {
     Image image{width_, height_, std::vector<std::uint8_t>(std::size_t(width_) * height_ * 4)};
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, resolved_.id());
-    glPixelStorei(GL_PACK_ALIGNMENT, 1);
-    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
+    resolved_.readColor(width_, height_, image.rgba.data());
     // GL's row 0 is the bottom one; images start at the top.
     const std::size_t row = std::size_t(width_) * 4;
     std::vector<std::uint8_t> tmp(row);

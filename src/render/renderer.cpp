@@ -37,12 +37,12 @@ struct Renderer::Impl {
     bool uploaded = false;
 
     Impl() {
-        glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS);
-        profiler.debugOutput().setEnabled(glDebugWanted());
+        gl::enableSeamlessCubeMaps();
+        profiler.debugOutput().setEnabled(debugOutputWanted());
     }
 
     // Debug builds record GL errors by default; SPECULUM_GL_DEBUG=0 or 1 overrides.
-    static bool glDebugWanted() {
+    static bool debugOutputWanted() {
         if (const char* env = std::getenv("SPECULUM_GL_DEBUG")) return std::string(env) != "0";
 #ifdef NDEBUG
         return false;
@@ -67,20 +67,18 @@ struct Renderer::Impl {
         stats = {};
         profiler.beginFrame();
         uniforms.beginFrame();
-        cube_passes.bindEmptyVertexArray();
-        GLint empty_vao = 0;
-        glGetIntegerv(GL_VERTEX_ARRAY_BINDING, &empty_vao);
+        const GLuint empty_vao = cube_passes.emptyVertexArray();
 
         chooseEnvironments(scene);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         if (options.reflections && options.probes) {
             DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
-                                  Output::Linear, environments, sky, static_cast<GLuint>(empty_vao)};
+                                  Output::Linear, environments, sky, empty_vao};
             updateProbes(probe_ctx);
         }
 
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
-                        Output::Display, environments, sky, static_cast<GLuint>(empty_vao)};
+                        Output::Display, environments, sky, empty_vao};
         const FramePlan plan = planCamera(scene, width, height);
         target.ensure(width, height, options.msaa);
         execute(ctx, plan);
@@ -172,7 +170,7 @@ struct Renderer::Impl {
 
     // The executor: one loop over the plan's steps, each a pass with its explicit input. Probe
     // faces draw into `probe`'s cube map, cleared to `clear`; the image into the render target.
-    void execute(const DrawContext& ctx, const FramePlan& plan, const ProbeState* probe = nullptr,
+    void execute(const DrawContext& ctx, const FramePlan& plan, ProbeState* probe = nullptr,
                  glm::vec3 clear = glm::vec3(0.0f)) {
         const Scene& scene = ctx.scene;
         for (const PlanStep& step : plan.steps) {
@@ -243,12 +241,10 @@ struct Renderer::Impl {
 
 Renderer::Renderer() {
     // Without a current context GL answers nothing (glvnd's dispatch returns null).
-    if (!glGetString(GL_VERSION))
+    if (!gl::hasCurrentContext())
         throw Error("", "", "no OpenGL context is current on this thread: create a speculum::HeadlessContext, or "
                             "make your window's OpenGL 4.5 core context current, before creating a Renderer");
-    GLint major = 0, minor = 0;
-    glGetIntegerv(GL_MAJOR_VERSION, &major);
-    glGetIntegerv(GL_MINOR_VERSION, &minor);
+    const GLint major = gl::getInteger(GL_MAJOR_VERSION), minor = gl::getInteger(GL_MINOR_VERSION);
     if (major * 10 + minor < 45)
         throw Error("", "", "OpenGL 4.5 core is needed, the current context has " + currentGlVersion());
     impl_ = std::make_unique<Impl>();
@@ -285,7 +281,7 @@ FrameStats Renderer::renderToFramebuffer(const Scene& scene, unsigned framebuffe
     return impl_->stats;
 }
 
-void Renderer::finish() { glFinish(); }
+void Renderer::finish() { gl::finish(); }
 
 std::vector<ProbeImages> Renderer::probeImages() {
     std::vector<ProbeImages> out;

@@ -56,9 +56,8 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     gl::apply(state);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
     ctx.programs.skybox(ctx.output).use();
-    glBindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
-    glBindVertexArray(ctx.empty_vertex_array);
-    glDrawArrays(GL_TRIANGLES, 0, 3);
+    gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
+    gl::drawFullscreenTriangle(ctx.empty_vertex_array);
     ctx.stats.draw_calls += 1;
 }
 

@@ -34,6 +34,29 @@ TEST(GlDebug, AnErrorIsReportedInsideItsPass) {
     test::sharedRenderer().setGlDebug(true);
 }
 
+TEST(GlDebug, APassThatLeavesStateChangedIsReported) {
+    test::sharedRenderer().setGlDebug(false);
+    {
+        gl::DebugOutput debug;
+        debug.setEnabled(true);
+        debug.pushGroup("tidy_pass");
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);  // put back: nothing to report
+        debug.popGroup();
+        EXPECT_TRUE(debug.takeErrors().empty());
+        debug.pushGroup("untidy_pass");
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+        debug.popGroup();
+        const std::vector<std::string> errors = debug.takeErrors();
+        ASSERT_EQ(errors.size(), 1u);
+        EXPECT_NE(errors[0].find("in untidy_pass: the pass left GL_UNPACK_ALIGNMENT changed (4 before, 1 after)"),
+                  std::string::npos)
+            << errors[0];
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    }
+    test::sharedRenderer().setGlDebug(true);
+}
+
 TEST(GlDebug, OutOfMemoryNamesTheAllocation) {
     gl::Buffer buffer = gl::Buffer::create();
     // A terabyte: more than any machine that runs these tests has.

@@ -1,0 +1,148 @@
+// The typed GL objects' operations: one DSA call each (objects.hpp).
+#include "gl/objects.hpp"
+
+namespace speculum::gl {
+
+void Buffer::storage(std::size_t bytes, const void* data) {
+    glNamedBufferStorage(id(), static_cast<GLsizeiptr>(bytes), data, 0);
+}
+
+void Buffer::allocateDynamic(std::size_t bytes) {
+    glNamedBufferData(id(), static_cast<GLsizeiptr>(bytes), nullptr, GL_DYNAMIC_DRAW);
+}
+
+void Buffer::write(std::size_t offset, std::size_t bytes, const void* data) {
+    glNamedBufferSubData(id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes), data);
+}
+
+void Buffer::bindUniformRange(GLuint binding, std::size_t offset, std::size_t bytes) const {
+    glBindBufferRange(GL_UNIFORM_BUFFER, binding, id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
+}
+
+void VertexArray::floatAttribute(GLuint location, GLint components, std::size_t offset) {
+    glEnableVertexArrayAttrib(id(), location);
+    glVertexArrayAttribFormat(id(), location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
+    glVertexArrayAttribBinding(id(), location, 0);
+}
+
+void VertexArray::vertexBuffer(const Buffer& buffer, GLsizei stride) {
+    glVertexArrayVertexBuffer(id(), 0, buffer.id(), 0, stride);
+}
+
+void VertexArray::elementBuffer(const Buffer& buffer) { glVertexArrayElementBuffer(id(), buffer.id()); }
+
+void VertexArray::bind() const { glBindVertexArray(id()); }
+
+void Texture::storage(int levels, GLenum internal_format, int width, int height) {
+    glTextureStorage2D(id(), levels, internal_format, width, height);
+}
+
+void Texture::upload(int layer, int width, int height, GLenum format, GLenum type, const void* pixels) {
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    if (layer < 0)
+        glTextureSubImage2D(id(), 0, 0, 0, width, height, format, type, pixels);
+    else
+        glTextureSubImage3D(id(), 0, 0, 0, layer, width, height, 1, format, type, pixels);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+}
+
+void Texture::generateMipmaps() { glGenerateTextureMipmap(id()); }
+
+void Texture::setFilter(GLenum min_filter, GLenum mag_filter) {
+    glTextureParameteri(id(), GL_TEXTURE_MIN_FILTER, static_cast<GLint>(min_filter));
+    glTextureParameteri(id(), GL_TEXTURE_MAG_FILTER, static_cast<GLint>(mag_filter));
+}
+
+void Texture::setWrap(GLenum s, GLenum t, GLenum r) {
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_S, static_cast<GLint>(s));
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_T, static_cast<GLint>(t));
+    glTextureParameteri(id(), GL_TEXTURE_WRAP_R, static_cast<GLint>(r));
+}
+
+void Texture::setMaxLevel(int level) { glTextureParameteri(id(), GL_TEXTURE_MAX_LEVEL, level); }
+
+void Texture::clearLevel(int level) {
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    glClearTexImage(id(), level, GL_RGBA, GL_FLOAT, zero);
+}
+
+void Texture::readFace(int face, int size, float* out, std::size_t bytes) const {
+    glGetTextureSubImage(id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), out);
+}
+
+void Texture::bind(GLuint unit) const { glBindTextureUnit(unit, id()); }
+
+void Texture::copyFaceTo(const Texture& to, int face, int size) const {
+    glCopyImageSubData(id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, to.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, size,
+                       size, 1);
+}
+
+void bindTextureUnit(GLuint unit, GLuint texture) { glBindTextureUnit(unit, texture); }
+
+void Renderbuffer::storage(GLenum internal_format, int width, int height, int samples) {
+    glNamedRenderbufferStorageMultisample(id(), samples, internal_format, width, height);
+}
+
+void Framebuffer::attach(GLenum attachment, const Renderbuffer& renderbuffer) {
+    glNamedFramebufferRenderbuffer(id(), attachment, GL_RENDERBUFFER, renderbuffer.id());
+}
+
+void Framebuffer::attach(GLenum attachment, const Texture& texture, int level, int layer) {
+    if (layer < 0)
+        glNamedFramebufferTexture(id(), attachment, texture.id(), level);
+    else
+        glNamedFramebufferTextureLayer(id(), attachment, texture.id(), level, layer);
+}
+
+bool Framebuffer::complete() const {
+    return glCheckNamedFramebufferStatus(id(), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void Framebuffer::bindForDrawing(int width, int height) const {
+    glBindFramebuffer(GL_FRAMEBUFFER, id());
+    glViewport(0, 0, width, height);
+}
+
+void Framebuffer::blitColorTo(GLuint to, int width, int height) const {
+    // A blit honours the scissor: opened here, and every pass sets its own when it begins.
+    glDisable(GL_SCISSOR_TEST);
+    glBlitNamedFramebuffer(id(), to, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void Framebuffer::readColor(int width, int height, std::uint8_t* out) const {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, id());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+}
+
+std::uint64_t Query::nanoseconds() const {
+    GLuint64 ns = 0;
+    glGetQueryObjectui64v(id(), GL_QUERY_RESULT, &ns);
+    return ns;
+}
+
+void drawFullscreenTriangle(GLuint empty_vertex_array) {
+    glBindVertexArray(empty_vertex_array);
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+}
+
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count) {
+    vertex_array.bind();
+    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+}
+
+void drawLines(const VertexArray& vertex_array, GLsizei vertex_count) {
+    vertex_array.bind();
+    glDrawArrays(GL_LINES, 0, vertex_count);
+}
+
+void finish() { glFinish(); }
+
+GLint getInteger(GLenum name) {
+    GLint value = 0;
+    glGetIntegerv(name, &value);
+    return value;
+}
+
+}  // namespace speculum::gl
