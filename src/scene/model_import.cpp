@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <regex>
 #include <string_view>
 
 #include <stb_image.h>
@@ -122,8 +123,14 @@ bool keepEncodedImage(tinygltf::Image* image, const int, std::string*, std::stri
     return true;
 }
 
-// Strips the newlines tinygltf ends its messages with.
+// tinygltf's own messages, for what gltf_checks cannot see: cryptic ones made clear, the
+// newlines it ends them with stripped.
 std::string tinygltfMessage(std::string message) {
+    static const std::regex size_mismatch("File size mismatch : (.*), requestedBytes ([0-9]+), but got ([0-9]+)");
+    std::smatch m;
+    if (std::regex_search(message, m, size_mismatch))
+        return "buffer file '" + m[1].str() + "' holds " + gltf::withThousands(std::stoull(m[3].str())) +
+               " bytes, but its byteLength says " + gltf::withThousands(std::stoull(m[2].str()));
     while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
     for (char& c : message)
         if (c == '\n') c = ';';

@@ -331,6 +331,9 @@ TEST_F(ModelImportHardening, ExternalBuffersMustExist) {
     EXPECT_NO_THROW(importModel(writeGltf(doc), scene));
     doc["buffers"][0]["uri"] = "gone.bin";
     EXPECT_TRUE(gltfFailsWith(doc, "buffers[0].uri", {"'gone.bin'", "not found"}));
+    write("short.bin", std::vector<std::uint8_t>(bytes.begin(), bytes.begin() + 50));
+    doc["buffers"][0]["uri"] = "short.bin";
+    EXPECT_TRUE(gltfFailsWith(doc, "", {"short.bin", "holds 50 bytes", "byteLength says 104"}));
 }
 
 TEST_F(ModelImportHardening, DracoPrimitivesSaySo) {
