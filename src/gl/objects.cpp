@@ -98,11 +98,6 @@ bool Framebuffer::complete() const {
     return glCheckNamedFramebufferStatus(id(), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
-void Framebuffer::bindForDrawing(int width, int height) const {
-    glBindFramebuffer(GL_FRAMEBUFFER, id());
-    glViewport(0, 0, width, height);
-}
-
 void Framebuffer::blitColorTo(GLuint to, int width, int height) const {
     // A blit honours the scissor: opened here, and every pass sets its own when it begins.
     glDisable(GL_SCISSOR_TEST);

@@ -161,8 +161,6 @@ public:
     // A texture's level (a cube map: all six faces, layered); `layer` ≥ 0: one cube face.
     void attach(GLenum attachment, const Texture& texture, int level, int layer = -1);
     bool complete() const;
-    // Binds it for drawing with the viewport [0, width) × [0, height).
-    void bindForDrawing(int width, int height) const;
     // Copies colour into `to` (0: the default framebuffer), nearest, the scissor off.
     void blitColorTo(GLuint to, int width, int height) const;
     // RGBA8 pixels of colour attachment 0, bottom row first, rows tightly packed.

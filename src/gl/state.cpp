@@ -6,12 +6,33 @@ namespace speculum::gl {
 namespace {
 void enable(GLenum cap, bool on) { on ? glEnable(cap) : glDisable(cap); }
 constexpr int kMaxClipDistances = 8;
+
+GLenum compareEnum(Compare c) {
+    switch (c) {
+        case Compare::Less: return GL_LESS;
+        case Compare::LessEqual: return GL_LEQUAL;
+        case Compare::Equal: return GL_EQUAL;
+        case Compare::Always: return GL_ALWAYS;
+    }
+    return GL_ALWAYS;
+}
+
+GLenum stencilOpEnum(StencilOp op) {
+    switch (op) {
+        case StencilOp::Keep: return GL_KEEP;
+        case StencilOp::Increment: return GL_INCR;
+        case StencilOp::Decrement: return GL_DECR;
+    }
+    return GL_KEEP;
+}
 }  // namespace
 
 void apply(const PipelineState& s) {
-    enable(GL_DEPTH_TEST, s.depth_test);
-    glDepthFunc(s.depth_func);
-    glDepthMask(s.depth_write ? GL_TRUE : GL_FALSE);
+    glBindFramebuffer(GL_FRAMEBUFFER, s.target.framebuffer);
+    glViewport(0, 0, s.target.width, s.target.height);
+    enable(GL_DEPTH_TEST, s.depth.test);
+    glDepthFunc(compareEnum(s.depth.compare));
+    glDepthMask(s.depth.write ? GL_TRUE : GL_FALSE);
     const GLboolean c = s.color_write ? GL_TRUE : GL_FALSE;
     glColorMask(c, c, c, c);
     enable(GL_CULL_FACE, s.cull_back_faces);
@@ -20,9 +41,9 @@ void apply(const PipelineState& s) {
     for (int i = 0; i < kMaxClipDistances; ++i) enable(GL_CLIP_DISTANCE0 + i, i < s.clip_distances);
 
     enable(GL_STENCIL_TEST, s.stencil.test);
-    glStencilFunc(s.stencil.func, s.stencil.ref, s.stencil.read_mask);
+    glStencilFunc(compareEnum(s.stencil.compare), s.stencil.ref, 0xFF);
     glStencilMask(s.stencil.write_mask);
-    glStencilOp(s.stencil.stencil_fail, s.stencil.depth_fail, s.stencil.depth_pass);
+    glStencilOp(GL_KEEP, GL_KEEP, stencilOpEnum(s.stencil.on_pass));
 
     switch (s.blend) {
         case BlendMode::Off:
@@ -42,8 +63,8 @@ void enableSeamlessCubeMaps() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }
 
 bool hasCurrentContext() { return glGetString(GL_VERSION) != nullptr; }
 
-void clearAll(glm::vec3 color) {
-    PipelineState open;
+void clearAll(TargetState target, glm::vec3 color) {
+    PipelineState open = presets::opaque(target);
     open.stencil.write_mask = 0xFF;
     apply(open);
     glClearColor(color.r, color.g, color.b, 1.0f);

@@ -4,19 +4,34 @@
 
 #include <epoxy/gl.h>
 
+#include <cstdint>
+
 #include <glm/glm.hpp>
 
 namespace speculum::gl {
 
+enum class Compare { Less, LessEqual, Equal, Always };
+
+enum class StencilOp {
+    Keep,
+    Increment,  // level L → L + 1 (a mirror marked)
+    Decrement,  // level L + 1 → L (a mirror's surface drawn over its reflection)
+};
+
+struct DepthState {
+    bool test = true;
+    Compare compare = Compare::Less;
+    bool write = true;
+};
+
+// Pixels pass where `ref compare stencil` (all 8 bits read); those that also pass the depth
+// test apply `on_pass`; the others keep their value.
 struct StencilState {
     bool test = false;
-    GLenum func = GL_ALWAYS;
-    GLint ref = 0;
-    GLuint read_mask = 0xFF;
-    GLuint write_mask = 0x00;
-    GLenum stencil_fail = GL_KEEP;
-    GLenum depth_fail = GL_KEEP;
-    GLenum depth_pass = GL_KEEP;
+    Compare compare = Compare::Always;
+    int ref = 0;
+    std::uint8_t write_mask = 0x00;
+    StencilOp on_pass = StencilOp::Keep;
 };
 
 enum class BlendMode {
@@ -32,10 +47,15 @@ struct ScissorState {
     GLsizei width = 0, height = 0;
 };
 
+// The framebuffer a pass draws into and its viewport [0, width) × [0, height).
+struct TargetState {
+    GLuint framebuffer = 0;
+    int width = 0, height = 0;
+};
+
 struct PipelineState {
-    bool depth_test = true;
-    GLenum depth_func = GL_LESS;
-    bool depth_write = true;
+    TargetState target;
+    DepthState depth;
     bool color_write = true;
     bool cull_back_faces = true;
     bool front_face_clockwise = false;  // reflected geometry: det < 0 reverses the winding
@@ -45,12 +65,38 @@ struct PipelineState {
     ScissorState scissor;
 };
 
+// The states the passes start from, each named for what it draws into `target`.
+namespace presets {
+// Opaque geometry: depth test LESS with writes, back faces culled, no stencil, no blending.
+inline PipelineState opaque(TargetState target) { return {.target = target}; }
+// The sky behind everything: where the depth is still at the far plane, no depth writes.
+inline PipelineState sky(TargetState target) {
+    return {.target = target, .depth = {.test = true, .compare = Compare::LessEqual, .write = false},
+            .cull_back_faces = false};
+}
+// A full-screen triangle over everything (cube face conversion and prefiltering).
+inline PipelineState fullscreen(TargetState target) {
+    return {.target = target, .depth = {.test = false, .write = false}, .cull_back_faces = false};
+}
+// A full-screen overlay blended where the stencil holds `level` (the stencil-levels view).
+inline PipelineState overlayAtLevel(TargetState target, int level) {
+    return {.target = target, .depth = {.test = false, .write = false}, .cull_back_faces = false,
+            .stencil = {.test = true, .compare = Compare::Equal, .ref = level},
+            .blend = BlendMode::DualSourceOver};
+}
+// Lines over the image, depth-tested against it (the reflected-frusta view).
+inline PipelineState lines(TargetState target) {
+    return {.target = target, .depth = {.test = true, .compare = Compare::LessEqual, .write = false},
+            .cull_back_faces = false};
+}
+}  // namespace presets
+
 // Sets every field of `state`.
 void apply(const PipelineState& state);
 
-// Clears colour, depth (to 1) and stencil (to 0) of the bound framebuffer, whatever the write
-// masks and scissor were: glClear honours them, so they are opened first.
-void clearAll(glm::vec3 color);
+// Clears colour, depth (to 1) and stencil (to 0) of `target`, whatever the write masks and
+// scissor were: glClear honours them, so they are opened first.
+void clearAll(TargetState target, glm::vec3 color);
 
 // Cube maps filtered across face edges (every cube map the renderer samples).
 void enableSeamlessCubeMaps();

@@ -58,14 +58,6 @@ GLuint CubePasses::emptyVertexArray() {
 
 namespace {
 
-// Full-screen triangles into cube faces: no depth, no culling, no stencil, no blending.
-void fullscreenState() {
-    gl::PipelineState s;
-    s.depth_test = false;
-    s.depth_write = false;
-    s.cull_back_faces = false;
-    gl::apply(s);
-}
 
 
 }  // namespace
@@ -96,8 +88,7 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     const gl::Program& program = programs.get(ProgramId::CubeConvert);
     program.use();
     program.set("u_source", source);
-    fullscreenState();
-    framebuffer_.bindForDrawing(cube.size, cube.size);
+    gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size, cube.size}));
     for (int face = 0; face < 6; ++face) {
         framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, 0, face);
         gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
@@ -118,11 +109,10 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     program.use();
     program.set("u_source_size", static_cast<float>(cube.size));
     cube.radiance.bind(gpu::kSourceUnit);
-    fullscreenState();
     for (int level = 1; level < cube.levels; ++level) {
         if (!(levels & (1u << level))) continue;
         const int size = std::max(1, cube.size >> level);
-        framebuffer_.bindForDrawing(size, size);
+        gl::apply(gl::presets::fullscreen({framebuffer_.id(), size, size}));
         program.set("u_roughness", static_cast<float>(level) / static_cast<float>(cube.levels - 1));
         // The first level is the largest and its lobe the narrowest: filtered importance
         // sampling needs fewer samples there.

@@ -28,13 +28,7 @@ void runStencilLevelsPass(const DrawContext& ctx, int max_level) {
     program.use();
     program.set("u_weight", kDebugOverlayWeight);
     for (int level = 1; level <= max_level; ++level) {
-        gl::PipelineState s;
-        s.depth_test = false;
-        s.depth_write = false;
-        s.cull_back_faces = false;
-        s.stencil = {true, GL_EQUAL, level, 0xFF, 0x00, GL_KEEP, GL_KEEP, GL_KEEP};
-        s.blend = gl::BlendMode::DualSourceOver;
-        gl::apply(s);
+        gl::apply(gl::presets::overlayAtLevel(ctx.target, level));
         program.set("u_color", stencilLevelColor(level));
         gl::drawFullscreenTriangle(ctx.empty_vertex_array);
         ctx.stats.draw_calls += 1;
@@ -90,11 +84,7 @@ void ReflectedFrustaPass::run(const DrawContext& ctx, const View& camera, const 
     vertices_.storage(lines.size() * sizeof(LineVertex), lines.data());
     vertex_array_.vertexBuffer(vertices_, sizeof(LineVertex));
 
-    gl::PipelineState s;
-    s.depth_func = GL_LEQUAL;
-    s.depth_write = false;
-    s.cull_back_faces = false;
-    gl::apply(s);
+    gl::apply(gl::presets::lines(ctx.target));
     ctx.uniforms.bind(camera, ctx.scene, ctx.options);
     ctx.programs.get(ProgramId::DebugLines).use();
     gl::drawLines(vertex_array_, static_cast<GLsizei>(lines.size()));

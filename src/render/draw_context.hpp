@@ -53,6 +53,7 @@ struct DrawContext {
     const std::vector<EnvironmentSource>& environments;  // per object
     GLuint sky_cube = 0;                                 // the environment's radiance cube; 0: a colour
     GLuint empty_vertex_array = 0;                       // for full-screen triangles
+    gl::TargetState target{};                            // where this view's passes draw
 };
 
 // Draws every part of an object with `program` (uniforms for the material set by the caller for

@@ -8,7 +8,7 @@ namespace speculum {
 namespace {
 
 gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
-    gl::PipelineState s;
+    gl::PipelineState s = gl::presets::opaque(ctx.target);
     s.cull_back_faces = false;  // the mirror's front is decided by the eye's side, not the winding
     s.clip_distances = static_cast<int>(in.view.clipDistancePlanes().size());
     if (ctx.options.scissor && ctx.options.stencil)
@@ -21,10 +21,10 @@ gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
 void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     if (!ctx.options.stencil) return;  // nothing confines the reflection
     gl::PipelineState s = baseState(ctx, in);
-    s.depth_func = GL_LESS;
-    s.depth_write = false;
+    s.depth = {.test = true, .compare = gl::Compare::Less, .write = false};
     s.color_write = false;
-    s.stencil = {true, GL_EQUAL, in.stencil_level, 0xFF, 0xFF, GL_KEEP, GL_KEEP, GL_INCR};
+    s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level, .write_mask = 0xFF,
+                 .on_pass = gl::StencilOp::Increment};
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
@@ -37,9 +37,9 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     // against the depth already there, as the textbook's first attempt does.
     if (!ctx.options.stencil) return;
     gl::PipelineState s = baseState(ctx, in);
-    s.depth_func = GL_ALWAYS;
+    s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
     s.color_write = false;
-    s.stencil = {true, GL_EQUAL, in.stencil_level + 1, 0xFF, 0x00, GL_KEEP, GL_KEEP, GL_KEEP};
+    s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1};
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
@@ -57,9 +57,12 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
         // surface is drawn where the stencil is L+1 or more (GL_LEQUAL: ref ≤ stencil), as it
         // would be over levels returned to L+1.
         const bool keep_level = keepsStencilLevels(ctx);
-        s.depth_func = GL_ALWAYS;
-        s.stencil = {true, keep_level ? GLenum(GL_LEQUAL) : GLenum(GL_EQUAL), in.stencil_level + 1, 0xFF, 0xFF,
-                     GL_KEEP, GL_KEEP, keep_level ? GLenum(GL_KEEP) : GLenum(GL_DECR)};
+        s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
+        s.stencil = {.test = true,
+                     .compare = keep_level ? gl::Compare::LessEqual : gl::Compare::Equal,
+                     .ref = in.stencil_level + 1,
+                     .write_mask = 0xFF,
+                     .on_pass = keep_level ? gl::StencilOp::Keep : gl::StencilOp::Decrement};
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);

@@ -80,8 +80,8 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     in.state.framebuffer.attach(GL_COLOR_ATTACHMENT0, in.state.cube.radiance, 0);
     in.state.framebuffer.attach(GL_DEPTH_STENCIL_ATTACHMENT, in.state.depth_cube, 0);
     gl::checkFramebufferComplete(fbo, "objects." + probe_object.name + ".probe");
-    in.state.framebuffer.bindForDrawing(in.state.resolution, in.state.resolution);
-    gl::clearAll(in.clear_radiance);
+    const gl::TargetState target{fbo, in.state.resolution, in.state.resolution};
+    gl::clearAll(target, in.clear_radiance);
 
     View faces[6];
     glm::mat4 face_view_projection[6], face_sky_from_clip[6];
@@ -90,7 +90,7 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
         face_view_projection[f] = faces[f].worldToClip();
         face_sky_from_clip[f] = faces[f].skyFromClip();
     }
-    gl::apply(gl::PipelineState{});
+    gl::apply(gl::presets::opaque(target));
     ctx.uniforms.bind(faces[0], ctx.scene, ctx.options);  // eye and lights; each face's matrix below
     const gl::Program& program = ctx.programs.get(ProgramId::SurfaceLayered);
     program.use();
@@ -113,11 +113,7 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
         drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true);
     }
     if (ctx.sky_cube) {
-        gl::PipelineState sky;
-        sky.depth_func = GL_LEQUAL;
-        sky.depth_write = false;
-        sky.cull_back_faces = false;
-        gl::apply(sky);
+        gl::apply(gl::presets::sky(target));
         const gl::Program& sky_program = ctx.programs.get(ProgramId::SkyboxLayered);
         sky_program.use();
         sky_program.set("u_face_sky_from_clip[0]", std::span<const glm::mat4>(face_sky_from_clip));
@@ -126,13 +122,14 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     }
 }
 
-void bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
+gl::TargetState bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
     gl::Framebuffer& fbo = state.framebuffer;
     fbo.attach(GL_DEPTH_STENCIL_ATTACHMENT, state.depth);
     fbo.attach(GL_COLOR_ATTACHMENT0, state.cube.radiance, 0, face);
     gl::checkFramebufferComplete(fbo.id(), "objects." + object_name + ".probe");
-    fbo.bindForDrawing(state.resolution, state.resolution);
-    gl::clearAll(clear_radiance);
+    const gl::TargetState target{fbo.id(), state.resolution, state.resolution};
+    gl::clearAll(target, clear_radiance);
+    return target;
 }
 
 }  // namespace speculum

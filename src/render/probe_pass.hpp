@@ -48,9 +48,9 @@ struct ProbeCaptureInput {
 // mask. Planar mirrors are drawn as their base surfaces (their stencil passes are per face).
 void runProbeCaptureLayered(const ProbeCaptureInput& in);
 
-// Six-pass capture, one face at a time: binds the probe's framebuffer with face `face` (+X, −X,
-// +Y, −Y, +Z, −Z) as its colour target and clears it. The face's plan (planProbeFaces) is then
-// drawn into it like any view, planar mirrors included.
-void bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
+// Six-pass capture, one face at a time: attaches face `face` (+X, −X, +Y, −Y, +Z, −Z) as the
+// probe framebuffer's colour target, clears it and returns it. The face's plan (planProbeFaces)
+// is then drawn into it like any view, planar mirrors included.
+gl::TargetState bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
 
 }  // namespace speculum

@@ -83,8 +83,6 @@ void RenderTarget::ensure(int width, int height, int samples) {
     if (!resolved_.complete()) incomplete("resolve target");
 }
 
-void RenderTarget::bind() const { framebuffer_.bindForDrawing(width_, height_); }
-
 void RenderTarget::blitTo(GLuint framebuffer) const { framebuffer_.blitColorTo(framebuffer, width_, height_); }
 
 Image RenderTarget::readResolved() const {

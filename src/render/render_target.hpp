@@ -3,6 +3,7 @@
 #pragma once
 
 #include "gl/objects.hpp"
+#include "gl/state.hpp"
 #include "speculum/image.hpp"
 
 namespace speculum {
@@ -12,7 +13,8 @@ public:
     // Recreates the attachments when the size or sample count changes. Throws speculum::Error
     // when the framebuffer is incomplete (e.g. the size exceeds GL_MAX_RENDERBUFFER_SIZE).
     void ensure(int width, int height, int samples);
-    void bind() const;
+    // The multisampled framebuffer as the passes' target.
+    gl::TargetState drawTarget() const { return {framebuffer_.id(), width_, height_}; }
     // Resolves the samples into `framebuffer` (0: the default one).
     void blitTo(GLuint framebuffer) const;
     // Resolves the samples into the single-sampled copy.

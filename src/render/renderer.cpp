@@ -81,6 +81,7 @@ struct Renderer::Impl {
                         Output::Display, environments, sky, empty_vao};
         const FramePlan plan = planCamera(scene, width, height);
         target.ensure(width, height, options.msaa);
+        ctx.target = target.drawTarget();
         execute(ctx, plan);
         const View& camera = plan.nodes.front().view;
         if (options.debug_view == DebugView::ReflectedFrusta) {
@@ -170,20 +171,22 @@ struct Renderer::Impl {
 
     // The executor: one loop over the plan's steps, each a pass with its explicit input. Probe
     // faces draw into `probe`'s cube map, cleared to `clear`; the image into the render target.
-    void execute(const DrawContext& ctx, const FramePlan& plan, ProbeState* probe = nullptr,
+    void execute(const DrawContext& frame_ctx, const FramePlan& plan, ProbeState* probe = nullptr,
                  glm::vec3 clear = glm::vec3(0.0f)) {
-        const Scene& scene = ctx.scene;
+        const Scene& scene = frame_ctx.scene;
+        DrawContext ctx = frame_ctx;  // its target follows the root being drawn
         for (const PlanStep& step : plan.steps) {
             const PlanNode& node = plan.nodes[static_cast<std::size_t>(step.node)];
             switch (step.op) {
                 case PlanStep::Op::BeginTarget:
                     if (node.target.kind == PlanTarget::Kind::ProbeFace) {
-                        bindProbeFace(*probe, node.target.face, clear,
-                                      scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
+                        ctx.target = bindProbeFace(
+                            *probe, node.target.face, clear,
+                            scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
                     } else {
-                        target.bind();
+                        ctx.target = frame_ctx.target;
                         ScopedPass pass(profiler, "clear");
-                        gl::clearAll(scene.environment.color);
+                        gl::clearAll(ctx.target, scene.environment.color);
                     }
                     break;
                 case PlanStep::Op::MarkMirror: {

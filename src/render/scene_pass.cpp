@@ -9,18 +9,16 @@ namespace speculum {
 namespace {
 // When mirrors keep their stencil levels (debug view), a view's passes draw where the stencil is
 // at least its level: the deeper mirrors inside it then count as the usual EQUAL after DECR does.
-GLenum levelTest(const DrawContext& ctx) { return keepsStencilLevels(ctx) ? GL_LEQUAL : GL_EQUAL; }
+gl::Compare levelTest(const DrawContext& ctx) {
+    return keepsStencilLevels(ctx) ? gl::Compare::LessEqual : gl::Compare::Equal;
+}
 }  // namespace
 
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
-    gl::PipelineState state;  // depth LESS with writes, colour on, back faces culled
+    gl::PipelineState state = gl::presets::opaque(ctx.target);
     state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
-    if (ctx.options.stencil) {
-        state.stencil.test = true;
-        state.stencil.func = levelTest(ctx);
-        state.stencil.ref = in.stencil_level;
-    }
+    if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bind(view, ctx.scene, ctx.options);
@@ -43,15 +41,8 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
 void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     if (!ctx.sky_cube) return;  // a colour environment is the clear colour
     // Behind everything: where the depth is still at the far plane.
-    gl::PipelineState state;
-    state.depth_func = GL_LEQUAL;
-    state.depth_write = false;
-    state.cull_back_faces = false;
-    if (ctx.options.stencil) {
-        state.stencil.test = true;
-        state.stencil.func = levelTest(ctx);
-        state.stencil.ref = in.stencil_level;
-    }
+    gl::PipelineState state = gl::presets::sky(ctx.target);
+    if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
     state.scissor = scissorFor(in.view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
