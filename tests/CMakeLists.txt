@@ -13,7 +13,8 @@ add_executable(speculum_unit_tests
     unit/probe_levels_test.cpp
     unit/debug_view_test.cpp
     unit/model_import_hardening_test.cpp
-    unit/scene_limits_test.cpp)
+    unit/scene_limits_test.cpp
+    unit/assert_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)

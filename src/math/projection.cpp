@@ -7,6 +7,8 @@
 
 #include <glm/gtc/matrix_access.hpp>
 
+#include "util/assert.hpp"
+
 namespace speculum {
 
 namespace {
@@ -17,6 +19,8 @@ glm::mat4 obliqueProjection(const glm::mat4& projection, const glm::vec4& c) {
     // Lengyel 2005, with M[row][col] written as glm's m[col][row]. q is the clip-space corner
     // opposite the plane, taken back to view space; the third row becomes c·(2/(c·q)) − row 4.
     glm::mat4 m = projection;
+    SPECULUM_ASSERT(m[2][3] == -1.0f && m[3][2] != 0.0f && m[3][3] == 0.0f,
+                    "obliqueProjection takes an OpenGL perspective projection (glm::perspective)");
     glm::vec4 q;
     q.x = (sign(c.x) + m[2][0]) / m[0][0];
     q.y = (sign(c.y) + m[2][1]) / m[1][1];
@@ -65,6 +69,8 @@ ScreenRect projectedBounds(const glm::vec3* points, int count, const glm::mat4& 
 }
 
 glm::mat4 subRectProjection(const ScreenRect& rect, int viewport_width, int viewport_height) {
+    SPECULUM_ASSERT(!rect.empty() && viewport_width > 0 && viewport_height > 0,
+                    "the frustum through an empty rectangle is degenerate: cull empty mirrors first");
     const float x0 = 2.0f * rect.x0 / viewport_width - 1.0f;
     const float x1 = 2.0f * rect.x1 / viewport_width - 1.0f;
     const float y0 = 2.0f * rect.y0 / viewport_height - 1.0f;

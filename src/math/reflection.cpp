@@ -5,9 +5,13 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "util/assert.hpp"
+
 namespace speculum {
 
 glm::mat4 reflectionMatrix(const Plane& plane) {
+    // Plane's contract; its equation(), which the clip planes use beside this matrix, needs it.
+    SPECULUM_ASSERT(std::abs(glm::length(plane.normal) - 1.0f) < 1e-3f, "a reflection plane's normal is unit length");
     const glm::vec3 n = glm::normalize(plane.normal);
     const float pn = glm::dot(plane.point, n);
     // glm is column-major: m[column][row].

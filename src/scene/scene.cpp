@@ -3,6 +3,7 @@
 
 #include "math/plane.hpp"
 #include "speculum/scene.hpp"
+#include "util/assert.hpp"
 
 namespace speculum {
 
@@ -17,6 +18,7 @@ glm::mat4 Transform::matrix() const {
 }
 
 Plane Object::worldMirrorPlane() const {
+    SPECULUM_ASSERT(mirror.has_value(), "worldMirrorPlane() of an object that is not a mirror");
     return transformPlane(mirror.value().local_plane, modelMatrix());
 }
 
