@@ -49,16 +49,26 @@ if(SPECULUM_BUILD_FUZZERS)
     add_subdirectory(tests/fuzz)
 endif()
 
-# find_package(speculum) for programs that embed the library.
+# find_package(speculum) for programs that embed the library. These rules form the install
+# component "library" (`cmake --install <dir> --component library`), which needs the speculum
+# target alone built: scripts/test.sh installs the static preset that way.
 include(CMakePackageConfigHelpers)
 install(TARGETS speculum EXPORT speculumTargets
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT library
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT library
         INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(DIRECTORY include/speculum DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(DIRECTORY include/speculum DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
 install(EXPORT speculumTargets NAMESPACE speculum::
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/speculum)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/speculum COMPONENT library)
+# A static libspeculum brings its private dependencies along as link dependencies; the package
+# config then has to find them too (cmake/speculumConfig.cmake.in).
+get_target_property(speculum_type speculum TYPE)
+if(speculum_type STREQUAL "STATIC_LIBRARY")
+    set(SPECULUM_STATIC_LIBRARY ON)
+else()
+    set(SPECULUM_STATIC_LIBRARY OFF)
+endif()
 configure_package_config_file(cmake/speculumConfig.cmake.in
         "${CMAKE_CURRENT_BINARY_DIR}/speculumConfig.cmake"
         INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/speculum)
@@ -66,4 +76,4 @@ write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/speculumConfigVers
         COMPATIBILITY SameMinorVersion)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/speculumConfig.cmake"
               "${CMAKE_CURRENT_BINARY_DIR}/speculumConfigVersion.cmake"
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/speculum)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/speculum COMPONENT library)

@@ -34,3 +34,18 @@ for bin in "$prefix/bin/speculum" "$moved/bin/speculum"; do
   env -u LD_LIBRARY_PATH "$bin" render --size 32x18 -o "$moved/installed.png" 2>/dev/null
 done
 echo "installed speculum: ok"
+
+# The same against a static install (the library target alone built and installed): the package
+# config finds every dependency the static library brings, and the program needs no libspeculum.so.
+cmake --workflow --preset static
+static_prefix=$(mktemp -d)
+trap 'rm -rf "$prefix" "$moved" "$static_prefix"' EXIT
+cmake --install build/static --prefix "$static_prefix" --component library >/dev/null
+cmake -S examples/embed -B "$static_prefix/build" -G Ninja -DCMAKE_PREFIX_PATH="$static_prefix" >/dev/null
+cmake --build "$static_prefix/build" >/dev/null
+if readelf -d "$static_prefix/build/embed_example" | grep -q 'libspeculum'; then
+  echo "embed example (static): linked against a shared libspeculum" >&2
+  exit 1
+fi
+"$static_prefix/build/embed_example" "$static_prefix/embed.png"
+echo "embed example (static): ok"
