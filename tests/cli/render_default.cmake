@@ -25,4 +25,9 @@ string(JSON scene_ms GET "${json}" passes scene)
 if(NOT frames EQUAL 2 OR NOT timer MATCHES "^(gpu|wall)$" OR median LESS_EQUAL 0)
     message(FATAL_ERROR "unexpected bench output: ${json}")
 endif()
+# The scene pass was timed: a positive number of milliseconds (not 0, null or a string). No upper
+# bound: pass times come from frames of their own, timed around each pass (commands.cpp).
+if(NOT scene_ms MATCHES "^[0-9]+(\\.[0-9]+)?([eE][-+]?[0-9]+)?$" OR scene_ms LESS_EQUAL 0)
+    message(FATAL_ERROR "passes.scene is not a positive time: '${scene_ms}' in ${json}")
+endif()
 message(STATUS "bench: ${json}")

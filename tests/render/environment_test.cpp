@@ -373,16 +373,22 @@ TEST(Probes, UpdateModesFollowAMovingObjectAsTheySay) {
     const std::vector<Image> every = sequence("every_frame", 6);
     const std::vector<Image> once = sequence("once", 6);
     const std::vector<Image> robin = sequence("round_robin", 6);
+    // Every mode renders all six faces the first time: frame 0 is the same image in each.
+    EXPECT_EQ(once[0].rgba, every[0].rgba) << "once starts complete";
+    EXPECT_EQ(robin[0].rgba, every[0].rgba) << "round_robin starts complete";
     // The move shows in the ball at once with every_frame.
     ASSERT_GT(meanDifference(every[0], every[1], mask), 1.0);
     for (int i = 1; i <= 6; ++i) {
-        EXPECT_LT(meanDifference(once[i], once[0], mask), 0.05) << "once must not follow, frame " << i;
+        EXPECT_LT(meanDifference(once[i], every[0], mask), 0.05) << "once must not follow, frame " << i;
         EXPECT_LT(meanDifference(every[i], every[1], mask), 0.05) << "every_frame is current, frame " << i;
     }
-    // Round robin renders one face a frame: not current right after the move, current after six.
+    // Round robin renders one face a frame: not current right after the move, each frame no
+    // further from current than the one before, current after six.
     EXPECT_GT(meanDifference(robin[1], every[1], mask), 0.3);
+    for (int i = 2; i <= 6; ++i)
+        EXPECT_LE(meanDifference(robin[i], every[1], mask), meanDifference(robin[i - 1], every[1], mask) + 0.05)
+            << "round_robin moves towards current, frame " << i;
     EXPECT_LT(meanDifference(robin[6], every[1], mask), 0.05);
-    for (int i = 0; i < 6; ++i) EXPECT_EQ(robin[0].rgba, every[0].rgba) << "all modes start complete";
 }
 
 TEST(Probes, SixPassAndLayeredCapturesGiveTheSameImage) {

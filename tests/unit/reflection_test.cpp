@@ -63,13 +63,19 @@ TEST(Reflection, NormalMapsToMinusNormal) {
 }
 
 TEST(Reflection, PointMovesToTheMirroredDistance) {
-    // A point at distance d in front lands at distance d behind, on the same normal line.
+    // A point at distance d in front lands at distance d behind, on the same normal line: built
+    // as foot + d·n with its foot off the plane's point, it must land on foot − d·n.
     const Plane p{{1, 2, 3}, glm::normalize(glm::vec3(1, -2, 0.5f))};
-    const glm::vec3 q = p.point + 1.75f * p.normal + glm::vec3(0.3f, 0.1f, 0.0f) - 0.0f * p.normal;
-    const float d = p.signedDistance(q);
+    const glm::vec3 offset{0.3f, 0.1f, 0.0f};
+    const glm::vec3 foot = p.point + offset - glm::dot(offset, p.normal) * p.normal;  // on the plane
+    ASSERT_NEAR(p.signedDistance(foot), 0.0f, 1e-6f);
+    ASSERT_GT(glm::distance(foot, p.point), 0.1f);
+    const float d = 1.75f;
+    const glm::vec3 q = foot + d * p.normal;
+    ASSERT_NEAR(p.signedDistance(q), d, 1e-5f);
     const glm::vec3 image = glm::vec3(reflectionMatrix(p) * glm::vec4(q, 1.0f));
     EXPECT_NEAR(p.signedDistance(image), -d, 1e-5f);
-    EXPECT_NEAR(glm::distance(image + 2.0f * d * p.normal, q), 0.0f, 1e-5f);
+    EXPECT_NEAR(glm::distance(image, foot - d * p.normal), 0.0f, 1e-5f);
 }
 
 TEST(Reflection, FloorMirrorFlipsHeight) {
