@@ -1,5 +1,7 @@
 // The build the tests run in checks assertions: assert and SPECULUM_ASSERT are on (the ci and
-// ci-sanitize presets keep them in an optimised build; CMakePresets.json "assertions").
+// ci-sanitize presets keep them in an optimised build; CMakePresets.json "assertions"). In a
+// build with NDEBUG (the release preset) Build.AssertionsAreOn fails on purpose and the death
+// tests are skipped: there is nothing to die of.
 #include <gtest/gtest.h>
 
 #include <cassert>
@@ -18,22 +20,34 @@ TEST(Build, AssertionsAreOn) {
 }
 
 TEST(BuildDeathTest, SpeculumAssertAbortsWithFileLineConditionAndMessage) {
+#ifdef NDEBUG
+    GTEST_SKIP() << "NDEBUG: SPECULUM_ASSERT is compiled out";
+#else
     GTEST_FLAG_SET(death_test_style, "threadsafe");
     const int mirrors = 2;
     EXPECT_DEATH(SPECULUM_ASSERT(mirrors == 3, "three mirrors expected"),
                  "assert_test\\.cpp:[0-9]+: assertion failed: mirrors == 3: three mirrors expected");
+#endif
 }
 
 TEST(BuildDeathTest, StandardAssertAborts) {
+#ifdef NDEBUG
+    GTEST_SKIP() << "NDEBUG: assert is compiled out";
+#else
     GTEST_FLAG_SET(death_test_style, "threadsafe");
     const bool invariant = false;
     EXPECT_DEATH(assert(invariant), "invariant");
+#endif
 }
 
-TEST(Build, SpeculumAssertThatHoldsDoesNothing) {
+TEST(Build, SpeculumAssertEvaluatesItsConditionOnlyWhenOn) {
     int evaluated = 0;
     SPECULUM_ASSERT(++evaluated == 1, "evaluated once");
+#ifdef NDEBUG
+    EXPECT_EQ(evaluated, 0);
+#else
     EXPECT_EQ(evaluated, 1);
+#endif
 }
 
 }  // namespace
