@@ -54,6 +54,7 @@ add_library(speculum
     image/radiance_hdr.cpp
     image/image_write.cpp
     image/output_file.cpp
+    gl/objects.cpp
     gl/program.cpp
     gl/state.cpp
     gl/framebuffer.cpp
