@@ -48,6 +48,9 @@ add_library(speculum
     scene/shapes.cpp
     scene/model_import.cpp
     scene/gltf_checks.cpp
+    scene/json_document.cpp
+    scene/overrides.cpp
+    scene/scene_reader.cpp
     scene/scene_loader.cpp
     image/image_io.cpp
     image/image_decode.cpp
