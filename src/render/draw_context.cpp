@@ -2,6 +2,9 @@
 #include "render/draw_context.hpp"
 
 #include <algorithm>
+#include <cstring>
+
+#include "render/frame_plan.hpp"
 
 #include "shaders/common.glsl"
 #include "gl/state.hpp"
@@ -13,19 +16,9 @@ void ViewUniforms::beginFrame() {
     next_ = 0;
 }
 
-void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOptions& options) {
-    const GLint stride = (static_cast<GLint>(sizeof(gpu::ViewBlock)) + alignment_ - 1) / alignment_ * alignment_;
-    if (next_ >= capacity_) {
-        // Grow (rare): a new buffer, so that slots already bound to queued draws stay intact.
-        capacity_ = std::max(64, capacity_ * 2);
-        buffer_ = gl::Buffer::create();
-        buffer_.allocateDynamic(std::size_t(stride) * std::size_t(capacity_));
-        next_ = 0;
-    } else if (next_ == 0) {
-        // A new frame: orphan the storage instead of waiting for last frame's draws.
-        buffer_.allocateDynamic(std::size_t(stride) * std::size_t(capacity_));
-    }
+namespace {
 
+gpu::ViewBlock viewBlock(const View& view, const Scene& scene, const RenderOptions& options) {
     gpu::ViewBlock block{};
     block.view_projection = view.projection * view.view;
     block.reflection = view.reflection;
@@ -48,10 +41,52 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
         block.light_color[i] = glm::vec4(l.color * l.intensity, 0.0f);
     }
     block.counts = {light_count, plane_count, 0, 0};
+    return block;
+}
 
-    const std::size_t offset = std::size_t(stride) * std::size_t(next_++);
-    buffer_.write(offset, sizeof block, &block);
-    buffer_.bindUniformRange(gpu::kViewBlockBinding, offset, sizeof block);
+}  // namespace
+
+GLint ViewUniforms::stride() const {
+    return (static_cast<GLint>(sizeof(gpu::ViewBlock)) + alignment_ - 1) / alignment_ * alignment_;
+}
+
+int ViewUniforms::reserve(int count) {
+    if (next_ + count > capacity_) {
+        // Grow (rare): a new buffer, so that slots already bound to queued draws stay intact.
+        capacity_ = std::max({64, capacity_ * 2, count});
+        buffer_ = gl::Buffer::create();
+        buffer_.allocateDynamic(std::size_t(stride()) * std::size_t(capacity_));
+        next_ = 0;
+    } else if (next_ == 0) {
+        // A new frame: orphan the storage instead of waiting for last frame's draws.
+        buffer_.allocateDynamic(std::size_t(stride()) * std::size_t(capacity_));
+    }
+    const int first = next_;
+    next_ += count;
+    return first;
+}
+
+void ViewUniforms::bindSlot(int slot) const {
+    buffer_.bindUniformRange(gpu::kViewBlockBinding, std::size_t(stride()) * std::size_t(slot), sizeof(gpu::ViewBlock));
+}
+
+int ViewUniforms::writePlan(const FramePlan& plan, const Scene& scene, const RenderOptions& options) {
+    const int count = static_cast<int>(plan.nodes.size());
+    const int first = reserve(count);
+    std::vector<std::uint8_t> bytes(std::size_t(stride()) * std::size_t(count));
+    for (int i = 0; i < count; ++i) {
+        const gpu::ViewBlock block = viewBlock(plan.nodes[static_cast<std::size_t>(i)].view, scene, options);
+        std::memcpy(bytes.data() + std::size_t(stride()) * std::size_t(i), &block, sizeof block);
+    }
+    buffer_.write(std::size_t(stride()) * std::size_t(first), bytes.size(), bytes.data());
+    return first;
+}
+
+void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOptions& options) {
+    const int slot = reserve(1);
+    const gpu::ViewBlock block = viewBlock(view, scene, options);
+    buffer_.write(std::size_t(stride()) * std::size_t(slot), sizeof block, &block);
+    bindSlot(slot);
 }
 
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env) {

@@ -27,14 +27,23 @@ struct EnvironmentSource {
     glm::vec3 probe_position{0.0f};
 };
 
+struct FramePlan;
+
 // The per-view uniform block, one slot per view and frame so that no write waits for a draw.
 class ViewUniforms {
 public:
     void beginFrame();
-    // Writes the block for `view` into a fresh slot and binds it.
+    // Writes one block per node of `plan` in one upload; node i's block is slot first + i.
+    int writePlan(const FramePlan& plan, const Scene& scene, const RenderOptions& options);
+    void bindSlot(int slot) const;
+    // Writes the block for a view outside any plan into a fresh slot and binds it.
     void bind(const View& view, const Scene& scene, const RenderOptions& options);
 
 private:
+    // `count` consecutive fresh slots; the first one's index.
+    int reserve(int count);
+    GLint stride() const;
+
     gl::Buffer buffer_;
     GLint alignment_ = 256;
     int capacity_ = 0;

@@ -30,7 +30,7 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     return gpu;
 }
 
-gl::Texture uploadTexture(const ImageData& image, bool srgb, std::size_t index) {
+gl::Texture uploadTexture(const Image& image, bool srgb, std::size_t index) {
     const std::string what = "textures[" + std::to_string(index) + "] (" + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + ")";
     const GLint max_size = gl::getInteger(GL_MAX_TEXTURE_SIZE);

@@ -26,7 +26,7 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level, .write_mask = 0xFF,
                  .on_pass = gl::StencilOp::Increment};
     gl::apply(s);
-    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
     program.use();
     drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
@@ -41,7 +41,7 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     s.color_write = false;
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1};
     gl::apply(s);
-    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
     program.use();
     drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
@@ -65,7 +65,7 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
                      .on_pass = keep_level ? gl::StencilOp::Keep : gl::StencilOp::Decrement};
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
-    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.mirrorSurface(ctx.output);
     program.use();
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;

@@ -14,6 +14,7 @@ struct MirrorPassInput {
     int mirror;            // the mirror's object index
     int stencil_level;     // L: the level of `view`
     const ScreenRect& rect;  // the mirror's screen rectangle in `view`
+    int view_block;          // the uniform slot holding `view` (ViewUniforms::writePlan)
 };
 
 void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in);

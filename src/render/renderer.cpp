@@ -175,6 +175,7 @@ struct Renderer::Impl {
                  glm::vec3 clear = glm::vec3(0.0f)) {
         const Scene& scene = frame_ctx.scene;
         DrawContext ctx = frame_ctx;  // its target follows the root being drawn
+        const int first_block = uniforms.writePlan(plan, scene, ctx.options);
         for (const PlanStep& step : plan.steps) {
             const PlanNode& node = plan.nodes[static_cast<std::size_t>(step.node)];
             switch (step.op) {
@@ -191,7 +192,7 @@ struct Renderer::Impl {
                     break;
                 case PlanStep::Op::MarkMirror: {
                     const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
-                    const MirrorPassInput in{parent, node.mirror, parent.level, node.rect};
+                    const MirrorPassInput in{parent, node.mirror, parent.level, node.rect, first_block + node.parent};
                     ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorMark(ctx, in);
                     runMirrorDepthReset(ctx, in);
@@ -200,7 +201,7 @@ struct Renderer::Impl {
                 case PlanStep::Op::DrawView: {
                     ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
                     const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
-                    const ScenePassInput in{node.view, node.view.level, drawn_elsewhere};
+                    const ScenePassInput in{node.view, node.view.level, drawn_elsewhere, first_block + step.node};
                     runScenePass(ctx, in);
                     runSkyboxPass(ctx, in);
                     break;
@@ -208,7 +209,7 @@ struct Renderer::Impl {
                 case PlanStep::Op::MirrorSurface: {
                     const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
                     ScopedPass pass(profiler, "mirror_surface");
-                    runMirrorSurface(ctx, {parent, node.mirror, parent.level, node.rect});
+                    runMirrorSurface(ctx, {parent, node.mirror, parent.level, node.rect, first_block + node.parent});
                     break;
                 }
             }

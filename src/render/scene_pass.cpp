@@ -21,7 +21,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
-    ctx.uniforms.bind(view, ctx.scene, ctx.options);
+    ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.surface(ctx.output);
     program.use();
 
@@ -45,7 +45,7 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
     state.scissor = scissorFor(in.view, ctx.options);
     gl::apply(state);
-    ctx.uniforms.bind(in.view, ctx.scene, ctx.options);
+    ctx.uniforms.bindSlot(in.view_block);
     ctx.programs.skybox(ctx.output).use();
     gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
     gl::drawFullscreenTriangle(ctx.empty_vertex_array);

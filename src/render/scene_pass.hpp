@@ -11,6 +11,7 @@ struct ScenePassInput {
     const View& view;
     int stencil_level;                       // draw where stencil == level (with the stencil on)
     const std::vector<bool>& drawn_elsewhere;  // mirrors whose surface their own pass drew
+    int view_block;                          // the uniform slot holding `view` (ViewUniforms::writePlan)
 };
 
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in);
