@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "speculum/geometry.hpp"
 #include "speculum/image.hpp"
 #include "speculum/options.hpp"
 
@@ -52,16 +53,6 @@ struct Vertex {
     glm::vec2 uv;
 };
 
-struct Aabb {
-    glm::vec3 min{1e30f};
-    glm::vec3 max{-1e30f};
-    bool empty() const { return min.x > max.x; }
-    void extend(glm::vec3 p) {
-        min = glm::min(min, p);
-        max = glm::max(max, p);
-    }
-};
-
 struct Mesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // triangles, counter-clockwise front faces
@@ -86,15 +77,6 @@ struct Environment {
     glm::vec3 color{0.05f, 0.05f, 0.07f};  // Color: background, written exactly as given
     std::vector<ImageData> faces;          // Cubemap: the six faces, square, of one size
     HdrImage equirect;                     // Equirect
-};
-
-// A plane through `point` with unit `normal`; the normal side is the front.
-struct Plane {
-    glm::vec3 point{0.0f};
-    glm::vec3 normal{0.0f, 1.0f, 0.0f};
-    float signedDistance(glm::vec3 x) const { return glm::dot(normal, x - point); }
-    // (N, -N·P): dot with (x, 1) gives the signed distance.
-    glm::vec4 equation() const { return {normal, -glm::dot(normal, point)}; }
 };
 
 struct Mirror {

@@ -3,6 +3,7 @@
 
 #include "speculum/context.hpp"
 #include "speculum/error.hpp"
+#include "speculum/geometry.hpp"
 #include "speculum/image.hpp"
 #include "speculum/options.hpp"
 #include "speculum/renderer.hpp"

@@ -3,7 +3,7 @@
 
 #include <glm/glm.hpp>
 
-#include "speculum/scene.hpp"
+#include "speculum/geometry.hpp"
 
 namespace speculum {
 

@@ -3,12 +3,11 @@
 
 #include <glm/glm.hpp>
 
-#include "speculum/scene.hpp"
+#include "speculum/geometry.hpp"
 
 namespace speculum {
 
-// Closed form (Householder): R = [[I - 2 N Nᵀ, 2 (P·N) N], [0, 1]].
-glm::mat4 reflectionMatrix(const Plane& plane);
+// reflectionMatrix(const Plane&), the closed form, is declared in speculum/geometry.hpp.
 
 // The textbook construction, step by step: translate P to the origin, rotate N onto +z,
 // mirror z with S(1, 1, -1), then undo the rotation and the translation:
