@@ -59,12 +59,6 @@ struct Mesh {
     Aabb bounds;
 };
 
-struct ImageData {
-    int width = 0;
-    int height = 0;
-    std::vector<std::uint8_t> rgba;  // row 0 is the top row
-};
-
 enum class EnvironmentKind {
     Color,     // a uniform colour
     Cubemap,   // six LDR images, +X −X +Y −Y +Z −Z, display-referred (shown exactly as stored)
@@ -75,7 +69,7 @@ enum class EnvironmentKind {
 struct Environment {
     EnvironmentKind kind = EnvironmentKind::Color;
     glm::vec3 color{0.05f, 0.05f, 0.07f};  // Color: background, written exactly as given
-    std::vector<ImageData> faces;          // Cubemap: the six faces, square, of one size
+    std::vector<Image> faces;              // Cubemap: the six faces, square, of one size
     HdrImage equirect;                     // Equirect
 };
 
@@ -150,7 +144,7 @@ struct Scene {
     std::vector<Light> lights;
     std::vector<Object> objects;
     std::vector<Mesh> meshes;
-    std::vector<ImageData> textures;
+    std::vector<Image> textures;
     RenderOptions render;
     std::string source;  // the file it came from, for messages
 

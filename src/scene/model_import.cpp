@@ -66,8 +66,8 @@ std::string imageSignature(const std::vector<std::uint8_t>& bytes) {
 // hostile header cannot make a huge allocation. `png_or_jpeg_only`: glTF allows no other format
 // (glTF 2.0 §3.8.1); an OBJ's textures may be anything stb reads. `budget` is what the model may
 // still decode, in bytes.
-ImageData decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& file, const std::string& key,
-                      bool png_or_jpeg_only, std::size_t& budget) {
+Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& file, const std::string& key,
+                  bool png_or_jpeg_only, std::size_t& budget) {
     const std::string format = imageSignature(bytes);
     if (bytes.empty()) throw Error(file, key, "the image is empty");
     if (png_or_jpeg_only && format.empty()) throw Error(file, key, "not a PNG or JPEG image");
@@ -109,7 +109,7 @@ ImageData decodeImage(const std::vector<std::uint8_t>& bytes, const std::string&
                                    " data is corrupt or truncated (" + why + ")");
     }
     budget -= decoded;
-    ImageData image{w, h, std::vector<std::uint8_t>(pixels, pixels + decoded)};
+    Image image{w, h, std::vector<std::uint8_t>(pixels, pixels + decoded)};
     stbi_image_free(pixels);
     return image;
 }

@@ -127,7 +127,7 @@ void Session::addModel(const std::string& path) {
     // Merge: meshes and textures appended, the parts' indices moved along.
     const int mesh_base = int(scene_.meshes.size()), texture_base = int(scene_.textures.size());
     for (Mesh& m : dropped.meshes) scene_.meshes.push_back(std::move(m));
-    for (ImageData& t : dropped.textures) scene_.textures.push_back(std::move(t));
+    for (Image& t : dropped.textures) scene_.textures.push_back(std::move(t));
     Object object = std::move(dropped.objects.front());
     for (MeshPart& part : object.parts) {
         part.mesh += mesh_base;
