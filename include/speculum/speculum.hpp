@@ -9,3 +9,4 @@
 #include "speculum/renderer.hpp"
 #include "speculum/scene.hpp"
 #include "speculum/scene_loader.hpp"
+#include "speculum/shapes.hpp"

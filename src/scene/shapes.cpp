@@ -1,10 +1,14 @@
-// Built-in shapes and the plane fit that decides whether an object can be a mirror.
+// Built-in shapes, the plane fit that decides whether an object can be a mirror, and building
+// objects and mirrors in code.
 #include "scene/shapes.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <glm/gtc/constants.hpp>
+
+#include "speculum/error.hpp"
 
 namespace speculum {
 
@@ -118,6 +122,42 @@ std::optional<Plane> fitPlane(const Scene& scene, const Object& object, PlaneFit
             if (!(std::abs(plane.signedDistance(glm::vec3(part.local * glm::vec4(v.position, 1.0f)))) <= tolerance))
                 return failed(PlaneFitFailure::NotPlanar);
     return plane;
+}
+
+}  // namespace speculum
+
+namespace speculum {
+
+Object& addObject(Scene& scene, std::string name, Mesh mesh, const Material& material,
+                  const Transform& transform) {
+    scene.meshes.push_back(std::move(mesh));
+    Object object;
+    object.name = std::move(name);
+    object.shape = "mesh";  // built in code: the loader's shape names do not apply
+    object.transform = transform;
+    object.rest_transform = transform;
+    MeshPart part;
+    part.mesh = static_cast<int>(scene.meshes.size() - 1);
+    part.material = material;
+    object.parts.push_back(part);
+    scene.objects.push_back(std::move(object));
+    return scene.objects.back();
+}
+
+void makeMirror(const Scene& scene, Object& object, Mirror mirror) {
+    PlaneFitFailure why{};
+    const std::optional<Plane> plane = fitPlane(scene, object, &why);
+    // Same wording as the scene loader's, without a file and a key to name.
+    if (!plane && why == PlaneFitFailure::NoArea)
+        throw Error("", "", "mirror '" + object.name +
+                                "' is degenerate (its geometry has zero area): a mirror needs flat "
+                                "geometry with an area");
+    if (!plane)
+        throw Error("", "", "mirror '" + object.name +
+                                "' is not planar: a mirror needs flat geometry, a quad or a mesh "
+                                "whose triangles all lie in one plane");
+    mirror.local_plane = *plane;
+    object.mirror = mirror;
 }
 
 }  // namespace speculum

@@ -1,9 +1,12 @@
-// Built-in shapes face outwards, and only planar geometry fits a mirror plane.
+// Built-in shapes face outwards, only planar geometry fits a mirror plane, and a mirror built in
+// code gets the plane its geometry has.
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 
-#include "scene/shapes.hpp"
+#include "speculum/error.hpp"
+#include "speculum/scene_loader.hpp"
+#include "speculum/shapes.hpp"
 
 namespace speculum {
 namespace {
@@ -78,6 +81,61 @@ TEST(FitPlane, CurvedAndSolidShapesAreNotPlanar) {
     EXPECT_FALSE(fitPlane(box, box.objects[0]));
     Scene flat = sceneWith(makeBox({1, 1, 0}));  // a box of zero depth has no consistent front
     EXPECT_FALSE(fitPlane(flat, flat.objects[0]));
+}
+
+// A floor mirror built in code, as examples/embed builds one: a quad turned to face +Y, raised.
+TEST(SceneInCode, MirrorPlaneIsTheGeometrysPlane) {
+    Scene scene;
+    Transform floor;
+    floor.rotate_deg = {-90, 0, 0};
+    floor.translate = {0, 0.25f, 0};
+    Object& object = addObject(scene, "floor", makeQuad({3, 2}), {}, floor);
+    Mirror settings;
+    settings.reflectivity = 0.6f;
+    makeMirror(scene, object, settings);
+
+    ASSERT_TRUE(object.mirror);
+    EXPECT_EQ(object.mirror->reflectivity, 0.6f);  // the caller's settings are kept
+    const Plane world = object.worldMirrorPlane();
+    EXPECT_NEAR(glm::distance(world.normal, glm::vec3(0, 1, 0)), 0.0f, 1e-5f);
+    // Every vertex of the geometry, in world space, lies on the plane.
+    const Mesh& mesh = scene.meshes[object.parts[0].mesh];
+    for (const Vertex& v : mesh.vertices)
+        EXPECT_NEAR(world.signedDistance(glm::vec3(object.modelMatrix() * glm::vec4(v.position, 1))), 0.0f, 1e-5f);
+    EXPECT_NEAR(world.signedDistance({0, 0, 0}), -0.25f, 1e-5f);
+
+    // The same mirror read from a scene file has the same plane.
+    const Scene loaded = parseScene(R"({"objects": [{"name": "floor", "shape": "quad", "size": [3, 2],
+        "transform": {"rotate": [-90, 0, 0], "translate": [0, 0.25, 0]}, "mirror": {}}]})",
+                                    "test", ".");
+    const Plane from_file = loaded.objects[0].mirror->local_plane;
+    EXPECT_NEAR(glm::distance(object.mirror->local_plane.normal, from_file.normal), 0.0f, 1e-6f);
+    EXPECT_NEAR(from_file.signedDistance(object.mirror->local_plane.point), 0.0f, 1e-6f);
+}
+
+TEST(SceneInCode, NonPlanarMirrorIsAnErrorNamingIt) {
+    Scene scene;
+    Object& object = addObject(scene, "crate", makeBox({1, 1, 1}));
+    try {
+        makeMirror(scene, object);
+        FAIL() << "a box became a mirror";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("'crate' is not planar"), std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(object.mirror);  // left unchanged
+}
+
+TEST(SceneInCode, AddObjectAppendsItsMeshAndMaterial) {
+    Scene scene;
+    scene.meshes.push_back(makeQuad({1, 1}));
+    Material red;
+    red.color = {1, 0, 0};
+    const Object& ball = addObject(scene, "ball", makeSphere(0.5f), red);
+    ASSERT_EQ(scene.meshes.size(), 2u);
+    ASSERT_EQ(ball.parts.size(), 1u);
+    EXPECT_EQ(ball.parts[0].mesh, 1);
+    EXPECT_EQ(ball.parts[0].material.color, glm::vec3(1, 0, 0));
+    EXPECT_EQ(scene.find("ball"), &ball);
 }
 
 }  // namespace
