@@ -52,6 +52,7 @@ add_library(speculum
     scene/overrides.cpp
     scene/scene_reader.cpp
     scene/scene_loader.cpp
+    scene/schema.cpp
     image/image_io.cpp
     image/image_decode.cpp
     image/radiance_hdr.cpp

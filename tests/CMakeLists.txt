@@ -9,6 +9,7 @@ add_executable(speculum_unit_tests
     unit/frame_plan_test.cpp
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp
+    unit/schema_test.cpp
     unit/environment_loader_test.cpp
     unit/probe_levels_test.cpp
     unit/debug_view_test.cpp

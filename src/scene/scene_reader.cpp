@@ -11,7 +11,9 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <span>
 #include <string_view>
+#include <variant>
 #include <vector>
 
 #include "scene/files.hpp"
@@ -21,6 +23,7 @@
 #include "shaders/common.glsl"
 #include "speculum/error.hpp"
 #include "speculum/image.hpp"
+#include "speculum/schema.hpp"
 
 namespace speculum {
 namespace {
@@ -148,6 +151,10 @@ class SceneReader {
     // Unknown keys are errors, so that a typo is not silently ignored.
     void checkKeys(const json& object, const std::string& path,
                    std::initializer_list<std::string_view> known) const {
+        checkKeys(object, path, std::span<const std::string_view>(known.begin(), known.size()));
+    }
+
+    void checkKeys(const json& object, const std::string& path, std::span<const std::string_view> known) const {
         for (const auto& [key, value] : object.items()) {
             if (std::find(known.begin(), known.end(), key) != known.end()) continue;
             std::string known_list;
@@ -226,20 +233,26 @@ class SceneReader {
         return value.get<bool>();
     }
 
-    // One of a fixed set of names: "unknown <what> "x"; expected "a", "b" or "c"" otherwise.
+    // One of an enum's names (speculum/schema.hpp): "unknown <what> "x"; expected "a", "b" or "c"".
     template <typename Enum>
-    Enum choice(const json& value, const std::string& key, const std::string& what,
-                std::initializer_list<std::pair<const char*, Enum>> names) const {
+    Enum choice(const json& value, const std::string& key) const {
+        const schema::EnumSchema<Enum>& names = schema::enumSchema(Enum{});
         const std::string given = string(value, key);
-        std::string expected;
-        std::size_t i = 0;
-        for (const auto& [name, e] : names) {
-            if (given == name) return e;
-            if (i > 0) expected += i + 1 == names.size() ? " or " : ", ";
-            expected += inQuotes(name);
-            ++i;
+        for (const auto& n : names.names)
+            if (given == n.name) return n.value;
+        std::vector<std::string> quoted;
+        for (const auto& n : names.names) quoted.push_back(inQuotes(n.name));
+        fail(key, "unknown " + std::string(names.what) + " " + inQuotes(given) + "; expected " + listWithOr(quoted));
+    }
+
+    // "a", "a or b", "a, b or c".
+    static std::string listWithOr(const std::vector<std::string>& items) {
+        std::string out;
+        for (std::size_t i = 0; i < items.size(); ++i) {
+            if (i > 0) out += i + 1 == items.size() ? " or " : ", ";
+            out += items[i];
         }
-        fail(key, "unknown " + what + " " + inQuotes(given) + "; expected " + expected);
+        return out;
     }
 
     std::string string(const json& value, const std::string& key) const {
@@ -400,10 +413,7 @@ class SceneReader {
                                                       std::to_string(probe.resolution));
         }
         if (const json* v = find(j, "update"))
-            probe.update = choice<ProbeUpdate>(*v, childKey(key, "update"), "update mode",
-                                               {{"every_frame", ProbeUpdate::EveryFrame},
-                                                {"once", ProbeUpdate::Once},
-                                                {"round_robin", ProbeUpdate::RoundRobin}});
+            probe.update = choice<ProbeUpdate>(*v, childKey(key, "update"));
         if (const json* v = find(j, "near")) probe.near = positiveNumber(*v, childKey(key, "near"));
         if (const json* v = find(j, "far")) probe.far = number(*v, childKey(key, "far"));
         checkDepthRange(probe.near, probe.far, key);
@@ -647,47 +657,40 @@ class SceneReader {
         return mirror;
     }
 
+    // Each key and its kind, range and names come from the schema (speculum/schema.hpp).
     RenderOptions readRender(const json& j, const std::string& key) const {
         expectObject(j, key);
-        checkKeys(j, key,
-                  {"reflections", "stencil", "clip_plane", "flip_winding", "blend",
-                   "reflect_lights", "cull", "scissor", "clip_mode", "max_depth", "msaa", "probes",
-                   "probe_mode", "fresnel", "debug_view"});
+        std::vector<std::string_view> known;
+        for (const schema::RenderSwitch& s : schema::renderSwitches()) known.push_back(s.key);
+        checkKeys(j, key, known);
         RenderOptions r;
-        const std::pair<const char*, bool*> switches[] = {{"reflections", &r.reflections},
-                                                          {"stencil", &r.stencil},
-                                                          {"clip_plane", &r.clip_plane},
-                                                          {"flip_winding", &r.flip_winding},
-                                                          {"blend", &r.blend},
-                                                          {"reflect_lights", &r.reflect_lights},
-                                                          {"cull", &r.cull},
-                                                          {"scissor", &r.scissor},
-                                                          {"probes", &r.probes},
-                                                          {"fresnel", &r.fresnel}};
-        for (const auto& [name, field] : switches)
-            if (const json* v = find(j, name)) *field = boolean(*v, childKey(key, name));
-        if (const json* v = find(j, "clip_mode"))
-            r.clip_mode = choice<ClipMode>(*v, childKey(key, "clip_mode"), "clip mode",
-                                           {{"clip_distance", ClipMode::ClipDistance}, {"oblique", ClipMode::Oblique}});
-        if (const json* v = find(j, "probe_mode"))
-            r.probe_mode = choice<ProbeMode>(*v, childKey(key, "probe_mode"), "probe mode",
-                                             {{"six_pass", ProbeMode::SixPass}, {"layered", ProbeMode::Layered}});
-        if (const json* v = find(j, "debug_view"))
-            r.debug_view = choice<DebugView>(*v, childKey(key, "debug_view"), "debug view",
-                                             {{"none", DebugView::None},
-                                              {"stencil_levels", DebugView::StencilLevels},
-                                              {"reflected_frusta", DebugView::ReflectedFrusta}});
-        if (const json* v = find(j, "max_depth")) {
-            r.max_depth = integer(*v, childKey(key, "max_depth"));
-            if (r.max_depth < 0 || r.max_depth > 8)
-                fail(childKey(key, "max_depth"), "expected an integer from 0 to 8");
-        }
-        if (const json* v = find(j, "msaa")) {
-            r.msaa = integer(*v, childKey(key, "msaa"));
-            if (r.msaa != 1 && r.msaa != 2 && r.msaa != 4 && r.msaa != 8)
-                fail(childKey(key, "msaa"), "expected 1, 2, 4 or 8 samples per pixel");
+        for (const schema::RenderSwitch& s : schema::renderSwitches()) {
+            const json* v = find(j, std::string(s.key).c_str());
+            if (!v) continue;
+            const std::string switch_key = childKey(key, s.key);
+            std::visit([&](auto field) { readSwitch(s, *v, switch_key, r.*field); }, s.field);
         }
         return r;
+    }
+
+    void readSwitch(const schema::RenderSwitch&, const json& v, const std::string& key, bool& out) const {
+        out = boolean(v, key);
+    }
+
+    void readSwitch(const schema::RenderSwitch& s, const json& v, const std::string& key, int& out) const {
+        const int x = integer(v, key);
+        if (s.kind == schema::SwitchKind::IntRange && (x < s.min || x > s.max))
+            fail(key, "expected an integer from " + std::to_string(s.min) + " to " + std::to_string(s.max));
+        if (s.kind == schema::SwitchKind::IntChoice &&
+            std::none_of(s.int_values.begin(), s.int_values.end(), [x](const auto& n) { return n.value == x; })) {
+            fail(key, "expected " + schema::allowedValues(s));
+        }
+        out = x;
+    }
+
+    template <typename Enum>
+    void readSwitch(const schema::RenderSwitch&, const json& v, const std::string& key, Enum& out) const {
+        out = choice<Enum>(v, key);
     }
 
     std::string source_;

@@ -2,7 +2,10 @@
 // debug render switches, and enum choices. No GL: built into speculum_viewer_unit_tests.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "speculum/error.hpp"
+#include "speculum/schema.hpp"
 #include "speculum/scene_loader.hpp"
 #include "viewer/settings.hpp"
 
@@ -119,6 +122,43 @@ TEST(RenderChoiceSettings, ChoicesListTheSceneFileNames) {
             EXPECT_EQ(choiceIndex(s), -1);
         }
     }
+}
+
+// The panel's render settings are the library's schema: the same keys in the same order, each
+// enum with the schema's names, each range and value list as the loader enforces it.
+TEST(RenderSettings, FollowTheSchema) {
+    Scene scene = probeScene();
+    const std::vector<Setting> settings = renderSettings(scene.render);
+    const auto switches = schema::renderSwitches();
+    ASSERT_EQ(settings.size(), switches.size());
+    for (std::size_t i = 0; i < settings.size(); ++i) {
+        const schema::RenderSwitch& sw = switches[i];
+        EXPECT_EQ(settings[i].key, "render." + std::string(sw.key));
+        EXPECT_EQ(renderSwitch(settings[i]), &sw);
+        EXPECT_EQ(settings[i].widget == Widget::Check, sw.kind == schema::SwitchKind::Bool) << settings[i].key;
+        if (sw.kind == schema::SwitchKind::IntRange) {
+            EXPECT_EQ(settings[i].min, float(sw.min));
+            EXPECT_EQ(settings[i].max, float(sw.max));
+            setSetting(scene, settings[i].key, sw.max);
+            EXPECT_THROW(setSetting(scene, settings[i].key, sw.max + 1), Error);
+        }
+        if (sw.kind == schema::SwitchKind::IntChoice) {
+            ASSERT_EQ(intChoices(settings[i]).size(), sw.int_values.size());
+            for (const schema::IntValue& v : sw.int_values) setSetting(scene, settings[i].key, v.value);
+            // Every unlisted value inside the slider's range is refused too (msaa 3, 5, 6, 7).
+            for (int x = sw.int_values.front().value; x <= sw.int_values.back().value; ++x)
+                if (std::none_of(sw.int_values.begin(), sw.int_values.end(), [x](const auto& v) { return v.value == x; }))
+                    EXPECT_THROW(setSetting(scene, settings[i].key, x), Error) << x;
+        } else {
+            EXPECT_TRUE(intChoices(settings[i]).empty()) << settings[i].key;
+        }
+    }
+    EXPECT_THROW(setSetting(scene, "render.msaa", 3), Error);
+    EXPECT_EQ(scene.render.msaa, schema::findRenderSwitch("msaa")->int_values.back().value);
+    std::vector<std::string> updates;
+    for (const auto& n : schema::enumSchema(ProbeUpdate{}).names) updates.emplace_back(n.name);
+    for (const Setting& s : probeSettings(*scene.find("ball.chrome")->probe, "objects.ball.chrome.probe"))
+        if (s.key.ends_with(".update")) EXPECT_EQ(choiceNames(s), updates);
 }
 
 }  // namespace

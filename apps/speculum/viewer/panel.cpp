@@ -4,7 +4,10 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <span>
+#include <string>
 #include <utility>
+#include <vector>
 
 #include <epoxy/gl.h>
 #include <imgui.h>
@@ -26,14 +29,18 @@ bool widget(const Setting& s) {
     const char* label = s.label.c_str();
     if (auto* b = std::get_if<bool*>(&s.value)) return ImGui::Checkbox(label, *b);
     if (auto* i = std::get_if<int*>(&s.value)) {
-        if (s.key == "render.msaa") {
-            static const int samples[] = {1, 2, 4, 8};
-            static const char* names[] = {"off", "2x", "4x", "8x"};
+        if (const std::span<const schema::IntValue> values = intChoices(s); !values.empty()) {
+            // A fixed set of values (msaa), labelled as the schema names them.
+            std::vector<std::string> names;
+            std::vector<const char*> items;
             int current = 0;
-            for (int k = 0; k < 4; ++k)
-                if (samples[k] == **i) current = k;
-            if (!ImGui::Combo(label, &current, names, 4)) return false;
-            **i = samples[current];
+            for (std::size_t k = 0; k < values.size(); ++k) {
+                names.emplace_back(values[k].label);
+                if (values[k].value == **i) current = int(k);
+            }
+            for (const std::string& n : names) items.push_back(n.c_str());
+            if (!ImGui::Combo(label, &current, items.data(), int(items.size()))) return false;
+            **i = values[std::size_t(current)].value;
             return true;
         }
         if (s.widget == Widget::Choice) {

@@ -1,9 +1,11 @@
 // The viewer's editable values and the one function that changes them.
 #include "viewer/settings.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <span>
+#include <string_view>
 #include <type_traits>
 
 #include "speculum/error.hpp"
@@ -15,27 +17,13 @@ namespace {
 
 using nlohmann::json;
 
-// The named values of each enum setting: scene-file name, panel label.
+constexpr std::string_view kRenderPrefix = "render.";
+
+// The named values of each enum setting, from the library's schema.
 template <class E>
-struct Choice {
-    E value;
-    const char* name;
-    const char* label;
-};
-constexpr Choice<ClipMode> kClipModes[] = {{ClipMode::ClipDistance, "clip_distance", "clip distance"},
-                                           {ClipMode::Oblique, "oblique", "oblique near plane"}};
-constexpr Choice<ProbeMode> kProbeModes[] = {{ProbeMode::SixPass, "six_pass", "six passes"},
-                                             {ProbeMode::Layered, "layered", "layered (one pass)"}};
-constexpr Choice<ProbeUpdate> kProbeUpdates[] = {{ProbeUpdate::EveryFrame, "every_frame", "every frame"},
-                                                 {ProbeUpdate::Once, "once", "once"},
-                                                 {ProbeUpdate::RoundRobin, "round_robin", "round robin (a face a frame)"}};
-constexpr Choice<DebugView> kDebugViews[] = {{DebugView::None, "none", "none"},
-                                             {DebugView::StencilLevels, "stencil_levels", "stencil levels"},
-                                             {DebugView::ReflectedFrusta, "reflected_frusta", "reflected frusta"}};
-std::span<const Choice<ClipMode>> choices(ClipMode*) { return kClipModes; }
-std::span<const Choice<ProbeMode>> choices(ProbeMode*) { return kProbeModes; }
-std::span<const Choice<ProbeUpdate>> choices(ProbeUpdate*) { return kProbeUpdates; }
-std::span<const Choice<DebugView>> choices(DebugView*) { return kDebugViews; }
+std::span<const schema::EnumName<E>> choices(E*) {
+    return schema::enumSchema(E{}).names;
+}
 
 template <class T>
 constexpr bool kIsChoice = std::is_enum_v<std::remove_pointer_t<T>>;
@@ -84,8 +72,9 @@ void assign(const Setting& s, const json& v) {
         if (!v.is_number_integer()) throw Error("", s.key, "expected an integer, got " + v.dump());
         const int x = v.get<int>();
         checkRange(s, float(x));
-        if (s.key == "render.msaa" && x != 1 && x != 2 && x != 4 && x != 8)
-            throw Error("", s.key, "expected 1, 2, 4 or 8 samples per pixel");
+        const std::span<const schema::IntValue> allowed = intChoices(s);
+        if (!allowed.empty() && std::none_of(allowed.begin(), allowed.end(), [x](const auto& n) { return n.value == x; }))
+            throw Error("", s.key, "expected " + schema::allowedValues(*renderSwitch(s)));
         **i = x;
     } else if (auto* f = std::get_if<float*>(&s.value)) {
         const float x = number(v, s.key);
@@ -99,11 +88,11 @@ void assign(const Setting& s, const json& v) {
         visitChoice(s, [&](auto* e, auto table) {
             std::string expected;
             for (const auto& option : table) {
-                if (v == option.name) {
+                if (v == std::string(option.name)) {
                     *e = option.value;
                     return;
                 }
-                expected += std::string(expected.empty() ? "" : " or ") + "\"" + option.name + "\"";
+                expected += std::string(expected.empty() ? "" : " or ") + "\"" + std::string(option.name) + "\"";
             }
             throw Error("", s.key, "expected " + expected + ", got " + v.dump());
         });
@@ -163,24 +152,35 @@ std::string str(glm::vec3 v) { return "[" + str(v.x) + ", " + str(v.y) + ", " + 
 }  // namespace
 
 std::vector<Setting> renderSettings(RenderOptions& o) {
-    const std::string p = "render.";
-    return {
-        {p + "reflections", "reflections", &o.reflections, Widget::Check},
-        {p + "stencil", "stencil", &o.stencil, Widget::Check},
-        {p + "clip_plane", "clip plane", &o.clip_plane, Widget::Check},
-        {p + "clip_mode", "clip mode", &o.clip_mode, Widget::Choice},
-        {p + "flip_winding", "flip winding", &o.flip_winding, Widget::Check},
-        {p + "blend", "blend", &o.blend, Widget::Check},
-        {p + "reflect_lights", "reflect lights", &o.reflect_lights, Widget::Check},
-        {p + "cull", "cull", &o.cull, Widget::Check},
-        {p + "scissor", "scissor", &o.scissor, Widget::Check},
-        {p + "max_depth", "max depth", &o.max_depth, Widget::Slider, 0.0f, 8.0f},
-        {p + "msaa", "msaa", &o.msaa, Widget::Choice, 1.0f, 8.0f},
-        {p + "probes", "probes", &o.probes, Widget::Check},
-        {p + "probe_mode", "probe mode", &o.probe_mode, Widget::Choice},
-        {p + "fresnel", "fresnel (environment)", &o.fresnel, Widget::Check},
-        {p + "debug_view", "debug view", &o.debug_view, Widget::Choice},
-    };
+    std::vector<Setting> out;
+    for (const schema::RenderSwitch& sw : schema::renderSwitches()) {
+        Setting s{std::string(kRenderPrefix) + std::string(sw.key), std::string(sw.label), {}, Widget::Check};
+        std::visit([&](auto field) { s.value = &(o.*field); }, sw.field);
+        if (sw.kind == schema::SwitchKind::IntRange) {
+            s.widget = Widget::Slider;
+            s.min = float(sw.min);
+            s.max = float(sw.max);
+        } else if (sw.kind == schema::SwitchKind::IntChoice) {
+            s.widget = Widget::Choice;
+            s.min = float(sw.int_values.front().value);
+            s.max = float(sw.int_values.back().value);
+        } else if (sw.kind == schema::SwitchKind::Enum) {
+            s.widget = Widget::Choice;
+        }
+        out.push_back(std::move(s));
+    }
+    return out;
+}
+
+const schema::RenderSwitch* renderSwitch(const Setting& s) {
+    if (!s.key.starts_with(kRenderPrefix)) return nullptr;
+    return schema::findRenderSwitch(std::string_view(s.key).substr(kRenderPrefix.size()));
+}
+
+std::span<const schema::IntValue> intChoices(const Setting& s) {
+    const schema::RenderSwitch* sw = renderSwitch(s);
+    if (!sw || sw->kind != schema::SwitchKind::IntChoice) return {};
+    return sw->int_values;
 }
 
 std::vector<Setting> mirrorSettings(Mirror& m, const std::string& prefix) {
@@ -275,7 +275,7 @@ json settingValue(const Setting& s) {
     json out;
     visitChoice(s, [&](auto* e, auto table) {
         for (const auto& c : table)
-            if (c.value == *e) out = c.name;
+            if (c.value == *e) out = std::string(c.name);
     });
     return out;
 }
@@ -283,7 +283,7 @@ json settingValue(const Setting& s) {
 std::vector<std::string> choiceNames(const Setting& s) {
     std::vector<std::string> out;
     visitChoice(s, [&](auto*, auto table) {
-        for (const auto& c : table) out.push_back(c.name);
+        for (const auto& c : table) out.emplace_back(c.name);
     });
     return out;
 }
@@ -291,7 +291,7 @@ std::vector<std::string> choiceNames(const Setting& s) {
 std::vector<std::string> choiceLabels(const Setting& s) {
     std::vector<std::string> out;
     visitChoice(s, [&](auto*, auto table) {
-        for (const auto& c : table) out.push_back(c.label);
+        for (const auto& c : table) out.emplace_back(c.label);
     });
     return out;
 }

@@ -5,6 +5,7 @@
 // exercises exactly what a click in the panel does. No GL, no ImGui.
 #pragma once
 
+#include <span>
 #include <string>
 #include <variant>
 #include <vector>
@@ -13,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "speculum/scene.hpp"
+#include "speculum/schema.hpp"
 
 namespace speculum::viewer {
 
@@ -26,8 +28,13 @@ struct Setting {
     float min = 0.0f, max = 0.0f;  // for sliders and drags; min == max: unbounded
 };
 
-// Every field of RenderOptions, in panel order.
+// Every field of RenderOptions, from the library's schema (speculum/schema.hpp), in its order.
 std::vector<Setting> renderSettings(RenderOptions& options);
+// The schema entry of a "render.*" setting; null for any other.
+const schema::RenderSwitch* renderSwitch(const Setting& setting);
+// The values an integer setting is limited to (render.msaa: 1, 2, 4, 8), with panel labels;
+// empty when it takes a range.
+std::span<const schema::IntValue> intChoices(const Setting& setting);
 // A mirror's reflectivity, tint, two_sided, fresnel; `prefix` is "objects.NAME.mirror".
 std::vector<Setting> mirrorSettings(Mirror& mirror, const std::string& prefix);
 // A probe's resolution, update mode, near, far, box projection on/off and the box's corners
