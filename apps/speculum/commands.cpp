@@ -86,12 +86,12 @@ void checkProbeDirectory(const std::string& dir) {
         throw Error("--dump-probes", "", dir + " exists and is not a directory");
 }
 
-void dumpProbes(Renderer& renderer, const std::string& dir) {
+void dumpProbes(Renderer& renderer, const Scene& scene, const std::string& dir) {
     std::error_code ec;
     std::filesystem::create_directories(dir, ec);
     if (ec) throw Error("--dump-probes", "", "cannot create the directory " + dir + ": " + ec.message());
     static const char* kFaceNames[6] = {"px", "nx", "py", "ny", "pz", "nz"};
-    const auto probes = renderer.probeImages();
+    const auto probes = renderer.probeImages(scene);
     for (const ProbeImages& p : probes) {
         const std::string base = (std::filesystem::path(dir) / p.object).string();
         for (int f = 0; f < 6; ++f) writePng(p.faces[f], base + "_" + kFaceNames[f] + ".png");
@@ -131,7 +131,7 @@ int runRender(const RenderArgs& args) {
         writeImage(image, args.frames > 1 ? frameFileName(args.output, frame) : args.output);
         if (args.frames > 1) showProgress(frame + 1, args.frames);
     }
-    if (!args.dump_probes.empty()) dumpProbes(renderer, args.dump_probes);
+    if (!args.dump_probes.empty()) dumpProbes(renderer, scene, args.dump_probes);
     std::fprintf(stderr, "speculum: wrote %s (%d frame%s, %dx%d, %s)\n", args.output.c_str(), args.frames,
                  args.frames > 1 ? "s" : "", width, height, context.renderer().c_str());
     return 0;

@@ -47,8 +47,11 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Uploads the scene's meshes and textures. Call again when they change; transforms,
-    // materials, camera and options are read at every frame and need no upload.
+    // Uploads the scene's meshes and textures. The one upload policy: call it before the first
+    // frame and again whenever meshes or textures are added, removed or edited; transforms,
+    // materials, lights, camera and options are read at every frame and need none. A frame
+    // whose scene holds a different number of meshes or textures than the last upload throws
+    // speculum::Error instead of drawing stale geometry (or silently uploading again).
     void upload(const Scene& scene);
 
     // Renders a frame into the renderer's own target (multisampled, then resolved).
@@ -62,8 +65,9 @@ public:
     // [0, width) × [0, height).
     FrameStats renderToFramebuffer(const Scene& scene, unsigned framebuffer, int width, int height);
 
-    // Each probe's current cube map (after render()).
-    std::vector<ProbeImages> probeImages();
+    // Each probe's current cube map, named by its object in `scene`: the scene last rendered.
+    // Throws speculum::Error when `scene` does not hold the probes that frame rendered.
+    std::vector<ProbeImages> probeImages(const Scene& scene);
 
     // Waits until the GL has finished every frame rendered so far.
     void finish();
@@ -75,7 +79,6 @@ public:
     // throws speculum::Error naming the pass and the driver's message. On by default in debug
     // builds; SPECULUM_GL_DEBUG=1 (or 0) in the environment overrides the default.
     void setGlDebug(bool enabled);
-    const FrameStats& lastFrameStats() const;
 
 private:
     struct Impl;

@@ -20,8 +20,6 @@ public:
     void upload(const Scene& scene);
     const GpuMesh& mesh(int index) const { return meshes_.at(index); }
     GLuint texture(int index) const { return textures_.at(index).id(); }
-    std::size_t meshCount() const { return meshes_.size(); }
-    std::size_t textureCount() const { return textures_.size(); }
 
 private:
     std::vector<GpuMesh> meshes_;

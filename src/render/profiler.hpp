@@ -16,7 +16,6 @@ namespace speculum {
 class Profiler {
 public:
     void setKind(TimerKind kind) { kind_ = kind; }
-    TimerKind kind() const { return kind_; }
     void beginFrame();
     // Times are summed by name over the frame. A scope opened inside another is part of the
     // outer one's time (probe captures draw whole views, whose passes count as "probes").

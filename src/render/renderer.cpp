@@ -31,7 +31,6 @@ struct Renderer::Impl {
     glm::vec3 environment_radiance{0.0f};          // a colour environment as radiance
     std::vector<ProbeState> probes;
     std::vector<EnvironmentSource> environments;   // per object, this frame
-    std::vector<std::string> probe_names;          // object names of the last frame's scene
     ReflectedFrustaPass frusta_pass;
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
@@ -61,8 +60,13 @@ struct Renderer::Impl {
 
     void frame(const Scene& scene, int width, int height) {
         if (width <= 0 || height <= 0) throw Error("", "", "the image size must be positive");
-        if (!uploaded || uploaded_meshes != scene.meshes.size() || uploaded_textures != scene.textures.size())
-            upload(scene);
+        if (!uploaded)
+            throw Error("", "", "Renderer::upload(scene) must be called before the first frame");
+        if (uploaded_meshes != scene.meshes.size() || uploaded_textures != scene.textures.size())
+            throw Error("", "", "the scene has " + std::to_string(scene.meshes.size()) + " meshes and " +
+                                    std::to_string(scene.textures.size()) + " textures, the last upload " +
+                                    std::to_string(uploaded_meshes) + " and " + std::to_string(uploaded_textures) +
+                                    ": call Renderer::upload(scene) after changing them");
         const RenderOptions& options = scene.render;
         stats = {};
         profiler.beginFrame();
@@ -113,8 +117,6 @@ struct Renderer::Impl {
             scene_env.max_lod = environment_cube->maxLod();
         }
         environments.assign(scene.objects.size(), scene_env);
-        probe_names.clear();
-        for (const Object& o : scene.objects) probe_names.push_back(o.name);
         syncProbeStates(probes, scene);
         if (!scene.render.reflections || !scene.render.probes) return;
         for (const ProbeState& p : probes)
@@ -287,13 +289,15 @@ FrameStats Renderer::renderToFramebuffer(const Scene& scene, unsigned framebuffe
 
 void Renderer::finish() { gl::finish(); }
 
-std::vector<ProbeImages> Renderer::probeImages() {
+std::vector<ProbeImages> Renderer::probeImages(const Scene& scene) {
     std::vector<ProbeImages> out;
     for (const ProbeState& p : impl_->probes) {
         if (!p.valid) continue;
-        // The scene the probe belongs to is the last one rendered: its object names are needed.
-        out.push_back({impl_->probe_names.at(static_cast<std::size_t>(p.object)),
-                       impl_->cube_passes.readFaces(p.cube.radiance, p.resolution)});
+        const auto index = static_cast<std::size_t>(p.object);
+        if (index >= scene.objects.size() || !scene.objects[index].probe)
+            throw Error("", "", "probeImages: the scene given is not the one last rendered (object " +
+                                    std::to_string(p.object) + " has no probe in it)");
+        out.push_back({scene.objects[index].name, impl_->cube_passes.readFaces(p.cube.radiance, p.resolution)});
     }
     return out;
 }
@@ -302,6 +306,5 @@ void Renderer::setTimer(TimerKind kind) { impl_->profiler.setKind(kind); }
 
 void Renderer::setGlDebug(bool enabled) { impl_->profiler.debugOutput().setEnabled(enabled); }
 
-const FrameStats& Renderer::lastFrameStats() const { return impl_->stats; }
 
 }  // namespace speculum

@@ -156,7 +156,7 @@ private:
     void refreshDebugImages(glm::ivec2 fb) {
         if (panel_->show_probe_maps && due(last_probe_refresh_)) {
             debug_images_.probes.resize(0);
-            for (ProbeImages& p : renderer_->probeImages()) {
+            for (ProbeImages& p : renderer_->probeImages(session_.scene())) {
                 DebugImages::Probe shown;
                 shown.object = p.object;
                 shown.resolution = p.faces[0].width;
