@@ -3,7 +3,6 @@
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 
 #include "speculum/error.hpp"
@@ -12,22 +11,10 @@ namespace speculum::viewer {
 
 namespace {
 
-struct Arity {
-    int min, max;  // max -1: the rest of the line as one argument
-};
-
-const std::map<std::string, Arity>& commands() {
-    static const std::map<std::string, Arity> table = {
-        {"frames", {1, 1}},       {"orbit", {2, 2}},        {"pan", {2, 2}},
-        {"look", {2, 2}},         {"zoom", {1, 1}},         {"key", {1, 1}},
-        {"hold", {2, 2}},         {"click", {2, 2}},        {"select", {1, 1}},
-        {"set", {1, -1}},         {"drop", {1, 1}},         {"screenshot", {1, 1}},
-        {"window-screenshot", {1, 1}}, {"camera-json", {1, 1}}, {"touch", {1, 1}},
-        {"signal", {1, 1}},       {"wait-reload", {0, 1}},  {"expect-error", {0, -1}},
-        {"expect-ok", {0, 0}},    {"echo", {0, -1}},        {"quit", {0, 0}},
-        {"debug", {2, 2}},
-    };
-    return table;
+const ScriptCommandSpec* findCommand(std::string_view name) {
+    for (const ScriptCommandSpec& spec : kScriptCommands)
+        if (spec.name == name) return &spec;
+    return nullptr;
 }
 
 std::string trim(const std::string& s) {
@@ -53,18 +40,18 @@ std::vector<ScriptCommand> parseScript(const std::string& text, const std::strin
         const auto space = line.find_first_of(" \t");
         c.name = line.substr(0, space);
         const std::string rest = space == std::string::npos ? "" : trim(line.substr(space));
-        const auto it = commands().find(c.name);
-        if (it == commands().end()) throw Error(source, where, "unknown command \"" + c.name + "\"");
-        if (it->second.max < 0) {
+        const ScriptCommandSpec* spec = findCommand(c.name);
+        if (!spec) throw Error(source, where, "unknown command \"" + c.name + "\"");
+        if (spec->max_args < 0) {
             if (!rest.empty()) c.args.push_back(rest);
         } else {
             std::istringstream words(rest);
             for (std::string w; words >> w;) c.args.push_back(w);
         }
         const int n = static_cast<int>(c.args.size());
-        if (n < it->second.min || (it->second.max >= 0 && n > it->second.max))
-            throw Error(source, where, c.name + " takes " + std::to_string(it->second.min) +
-                                           (it->second.max == it->second.min ? "" : " or more") + " argument(s), got " +
+        if (n < spec->min_args || (spec->max_args >= 0 && n > spec->max_args))
+            throw Error(source, where, c.name + " takes " + std::to_string(spec->min_args) +
+                                           (spec->max_args == spec->min_args ? "" : " or more") + " argument(s), got " +
                                            std::to_string(n));
         out.push_back(std::move(c));
     }

@@ -27,6 +27,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace speculum::viewer {
@@ -35,6 +36,21 @@ struct ScriptCommand {
     std::string name;               // "orbit", "set", ...
     std::vector<std::string> args;  // split on white space; the rest of the line for set, echo
     int line = 0;                   // 1-based, for messages
+};
+
+// Every command and how many arguments it takes; the viewer's handler table is checked against
+// this one at compile time (viewer.cpp), so that a command cannot parse without running.
+struct ScriptCommandSpec {
+    std::string_view name;
+    int min_args, max_args;  // max_args -1: the rest of the line as one argument
+};
+inline constexpr ScriptCommandSpec kScriptCommands[] = {
+    {"frames", 1, 1},       {"orbit", 2, 2},         {"pan", 2, 2},          {"look", 2, 2},
+    {"zoom", 1, 1},         {"key", 1, 1},           {"hold", 2, 2},         {"click", 2, 2},
+    {"select", 1, 1},       {"set", 1, -1},          {"drop", 1, 1},         {"screenshot", 1, 1},
+    {"window-screenshot", 1, 1}, {"camera-json", 1, 1}, {"touch", 1, 1},     {"signal", 1, 1},
+    {"wait-reload", 0, 1},  {"expect-error", 0, -1}, {"expect-ok", 0, 0},    {"echo", 0, -1},
+    {"quit", 0, 0},         {"debug", 2, 2},
 };
 
 // Parses the text of a script, checking each command's name and argument count. Throws

@@ -6,8 +6,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
+#include <string_view>
 
 #include "speculum/speculum.hpp"
 #include "viewer/controls.hpp"
@@ -219,6 +221,36 @@ private:
     // Script: runs commands until one waits for frames. False when the script has ended.
     bool stepScript();
     bool runCommand(const ScriptCommand& c);  // true: continue with the next line this frame
+
+    // One handler per script command (script.hpp lists them); each returns as runCommand does.
+    using CommandHandler = bool (Viewer::*)(const ScriptCommand&);
+    struct CommandEntry {
+        std::string_view name;
+        CommandHandler run;
+    };
+    static const CommandEntry kCommands[];
+    static constexpr bool handlesEveryScriptCommand();
+
+    bool runFrames(const ScriptCommand& c);
+    bool runDrag(const ScriptCommand& c);  // orbit, look, pan
+    bool runZoom(const ScriptCommand& c);
+    bool runKey(const ScriptCommand& c);  // key, hold
+    bool runClick(const ScriptCommand& c);
+    bool runSelect(const ScriptCommand& c);
+    bool runSet(const ScriptCommand& c);
+    bool runDebug(const ScriptCommand& c);
+    bool runDrop(const ScriptCommand& c);
+    bool runScreenshot(const ScriptCommand& c);
+    bool runWindowScreenshot(const ScriptCommand& c);
+    bool runCameraJson(const ScriptCommand& c);
+    bool runTouch(const ScriptCommand& c);
+    bool runSignal(const ScriptCommand& c);
+    bool runWaitReload(const ScriptCommand& c);
+    bool runExpectError(const ScriptCommand& c);
+    bool runExpectOk(const ScriptCommand& c);
+    bool runEcho(const ScriptCommand& c);
+    bool runQuit(const ScriptCommand& c);
+    float numberArg(const ScriptCommand& c, std::size_t i) const { return scriptFloat(c, i, script_source_); }
     [[noreturn]] void scriptFail(const ScriptCommand& c, const std::string& reason) const {
         throw Error(script_source_, "line " + std::to_string(c.line), c.name + ": " + reason);
     }
@@ -275,142 +307,197 @@ bool Viewer::stepScript() {
     return false;
 }
 
+constexpr Viewer::CommandEntry Viewer::kCommands[] = {
+    {"frames", &Viewer::runFrames},
+    {"orbit", &Viewer::runDrag},
+    {"pan", &Viewer::runDrag},
+    {"look", &Viewer::runDrag},
+    {"zoom", &Viewer::runZoom},
+    {"key", &Viewer::runKey},
+    {"hold", &Viewer::runKey},
+    {"click", &Viewer::runClick},
+    {"select", &Viewer::runSelect},
+    {"set", &Viewer::runSet},
+    {"drop", &Viewer::runDrop},
+    {"screenshot", &Viewer::runScreenshot},
+    {"window-screenshot", &Viewer::runWindowScreenshot},
+    {"camera-json", &Viewer::runCameraJson},
+    {"touch", &Viewer::runTouch},
+    {"signal", &Viewer::runSignal},
+    {"wait-reload", &Viewer::runWaitReload},
+    {"expect-error", &Viewer::runExpectError},
+    {"expect-ok", &Viewer::runExpectOk},
+    {"echo", &Viewer::runEcho},
+    {"quit", &Viewer::runQuit},
+    {"debug", &Viewer::runDebug},
+};
+
+// The parser's table (kScriptCommands) and this one name the same commands, each once.
+constexpr bool Viewer::handlesEveryScriptCommand() {
+    if (std::size(kCommands) != std::size(kScriptCommands)) return false;
+    for (const ScriptCommandSpec& spec : kScriptCommands)
+        if (std::count_if(std::begin(kCommands), std::end(kCommands),
+                          [&](const CommandEntry& e) { return e.name == spec.name; }) != 1)
+            return false;
+    return true;
+}
+
 bool Viewer::runCommand(const ScriptCommand& c) {
-    const auto num = [&](std::size_t i) { return scriptFloat(c, i, script_source_); };
-    const float height = float(window_.framebufferSize().y);
-    if (c.name == "frames") {
-        wait_frames_ = scriptInt(c, 0, script_source_);
-        return wait_frames_ == 0;
-    }
-    if (c.name == "orbit" || c.name == "look" || c.name == "pan") {
-        // A drag from the view's centre, through the same controls as the mouse.
-        const MouseButton button = c.name == "pan" ? MouseButton::Right : MouseButton::Left;
-        const glm::vec2 from = viewCentre(), to = from + glm::vec2(num(0), num(1));
-        controls_.mouseButton(button, true, from);
-        controls_.cursorMoved(to, height);
-        controls_.mouseButton(button, false, to);
-        return true;
-    }
-    if (c.name == "zoom") {
-        controls_.scroll(num(0));
-        return true;
-    }
-    if (c.name == "key" || c.name == "hold") {
-        const Key key = keyFromName(c.args[0]);
-        if (key == Key::Unknown) scriptFail(c, "unknown key \"" + c.args[0] + "\"");
-        controls_.key(key, true);
-        if (c.name == "key") {
-            controls_.key(key, false);
-            return true;
-        }
-        held_key_ = key;
-        wait_frames_ = scriptInt(c, 1, script_source_);
-        return wait_frames_ == 0;
-    }
-    if (c.name == "click") {
-        const glm::vec2 at(num(0), num(1));
-        controls_.mouseButton(MouseButton::Left, true, at);
-        controls_.mouseButton(MouseButton::Left, false, at);
-        return true;
-    }
-    if (c.name == "select") {
-        try {
-            session_.select(c.args[0]);
-        } catch (const Error& e) {
-            scriptFail(c, e.what());
-        }
-        return true;
-    }
-    if (c.name == "set") {
-        // "set KEY VALUE" or "set KEY=VALUE"; VALUE is JSON, or a bare word taken as a string.
-        const std::string& text = c.args.empty() ? std::string() : c.args[0];
-        const std::size_t split = text.find_first_of(" \t=");
-        if (split == std::string::npos) scriptFail(c, "expected KEY VALUE");
-        const std::string key = text.substr(0, split);
-        const std::string raw = text.substr(text.find_first_not_of(" \t=", split));
-        nlohmann::json value = nlohmann::json::parse(raw, nullptr, /* allow_exceptions= */ false);
-        if (value.is_discarded()) value = raw;
-        try {
-            session_.set(key, value);
-        } catch (const Error& e) {
-            scriptFail(c, e.what());
-        }
-        return true;
-    }
-    if (c.name == "debug") {
-        // "debug probe_maps|clip_plane|stencil_levels on|off": as the panel's Debug section.
-        const std::string& view = c.args[0];
-        const std::string& state = c.args[1];
-        if (state != "on" && state != "off") scriptFail(c, "expected on or off, got \"" + state + "\"");
-        const bool on = state == "on";
-        if (view == "probe_maps") panel_->show_probe_maps = on;
-        else if (view == "clip_plane") panel_->show_clip_compare = on;
-        else if (view == "stencil_levels") session_.set("render.debug_view", on ? "stencil_levels" : "none");
-        else scriptFail(c, "unknown debug view \"" + view + "\" (probe_maps, clip_plane, stencil_levels)");
-        return true;
-    }
-    if (c.name == "drop") {
-        // A window reports a failed drop and goes on; a script that drops a bad file fails.
-        try {
-            session_.addModel(c.args[0]);
-        } catch (const Error& e) {
-            scriptFail(c, std::string("cannot add the dropped file: ") + e.what());
-        }
-        return true;
-    }
-    if (c.name == "screenshot") {
-        writeViewScreenshot(c.args[0]);
-        return true;
-    }
-    if (c.name == "window-screenshot") {
-        window_screenshot_ = c.args[0];  // after this frame's panel; the next line waits for it
-        wait_frames_ = 1;
-        return false;
-    }
-    if (c.name == "camera-json") {
-        std::ofstream out(c.args[0]);
-        out << "{" << cameraJson(session_.camera().camera()) << "}\n";
-        if (!out) scriptFail(c, "cannot write " + c.args[0]);
-        return true;
-    }
-    if (c.name == "touch") {
-        std::error_code ec;
-        fs::last_write_time(c.args[0], fs::file_time_type::clock::now(), ec);
-        if (ec) scriptFail(c, "cannot touch " + c.args[0] + ": " + ec.message());
-        return true;
-    }
-    if (c.name == "signal") {
-        std::ofstream out(c.args[0]);
-        if (!out) scriptFail(c, "cannot write " + c.args[0]);
-        return true;
-    }
-    if (c.name == "wait-reload") {
-        const float seconds = c.args.empty() ? 30.0f : num(0);
-        reload_baseline_ = session_.reloadAttempts();
-        reload_deadline_ = Clock::now() + std::chrono::milliseconds(int(seconds * 1000.0f));
-        return false;
-    }
-    if (c.name == "expect-error") {
-        if (session_.loadError().empty()) scriptFail(c, "the scene loaded without an error");
-        if (!c.args.empty() && session_.loadError().find(c.args[0]) == std::string::npos)
-            scriptFail(c, "the error does not mention \"" + c.args[0] + "\": " + session_.loadError());
-        std::fprintf(stdout, "speculum view: expected error shown: %s\n", session_.loadError().c_str());
-        return true;
-    }
-    if (c.name == "expect-ok") {
-        if (!session_.loadError().empty()) scriptFail(c, "the scene failed to load: " + session_.loadError());
-        return true;
-    }
-    if (c.name == "echo") {
-        std::fprintf(stdout, "%s\n", c.args.empty() ? "" : c.args[0].c_str());
-        std::fflush(stdout);
-        return true;
-    }
-    if (c.name == "quit") {
-        quit_ = true;
-        return false;
-    }
+    static_assert(handlesEveryScriptCommand(), "every command script.hpp parses needs one handler here");
+    for (const CommandEntry& entry : kCommands)
+        if (entry.name == c.name) return (this->*entry.run)(c);
     scriptFail(c, "not implemented");
+}
+
+bool Viewer::runFrames(const ScriptCommand& c) {
+    wait_frames_ = scriptInt(c, 0, script_source_);
+    return wait_frames_ == 0;
+}
+
+bool Viewer::runDrag(const ScriptCommand& c) {
+    // A drag from the view's centre, through the same controls as the mouse.
+    const MouseButton button = c.name == "pan" ? MouseButton::Right : MouseButton::Left;
+    const glm::vec2 from = viewCentre(), to = from + glm::vec2(numberArg(c, 0), numberArg(c, 1));
+    controls_.mouseButton(button, true, from);
+    controls_.cursorMoved(to, float(window_.framebufferSize().y));
+    controls_.mouseButton(button, false, to);
+    return true;
+}
+
+bool Viewer::runZoom(const ScriptCommand& c) {
+    controls_.scroll(numberArg(c, 0));
+    return true;
+}
+
+bool Viewer::runKey(const ScriptCommand& c) {
+    const Key key = keyFromName(c.args[0]);
+    if (key == Key::Unknown) scriptFail(c, "unknown key \"" + c.args[0] + "\"");
+    controls_.key(key, true);
+    if (c.name == "key") {
+        controls_.key(key, false);
+        return true;
+    }
+    held_key_ = key;  // "hold": released when its frames have passed
+    wait_frames_ = scriptInt(c, 1, script_source_);
+    return wait_frames_ == 0;
+}
+
+bool Viewer::runClick(const ScriptCommand& c) {
+    const glm::vec2 at(numberArg(c, 0), numberArg(c, 1));
+    controls_.mouseButton(MouseButton::Left, true, at);
+    controls_.mouseButton(MouseButton::Left, false, at);
+    return true;
+}
+
+bool Viewer::runSelect(const ScriptCommand& c) {
+    try {
+        session_.select(c.args[0]);
+    } catch (const Error& e) {
+        scriptFail(c, e.what());
+    }
+    return true;
+}
+
+bool Viewer::runSet(const ScriptCommand& c) {
+    // "set KEY VALUE" or "set KEY=VALUE"; VALUE is JSON, or a bare word taken as a string.
+    const std::string& text = c.args.empty() ? std::string() : c.args[0];
+    const std::size_t split = text.find_first_of(" \t=");
+    if (split == std::string::npos) scriptFail(c, "expected KEY VALUE");
+    const std::string key = text.substr(0, split);
+    const std::string raw = text.substr(text.find_first_not_of(" \t=", split));
+    nlohmann::json value = nlohmann::json::parse(raw, nullptr, /* allow_exceptions= */ false);
+    if (value.is_discarded()) value = raw;
+    try {
+        session_.set(key, value);
+    } catch (const Error& e) {
+        scriptFail(c, e.what());
+    }
+    return true;
+}
+
+bool Viewer::runDebug(const ScriptCommand& c) {
+    // "debug probe_maps|clip_plane|stencil_levels on|off": as the panel's Debug section.
+    const std::string& view = c.args[0];
+    const std::string& state = c.args[1];
+    if (state != "on" && state != "off") scriptFail(c, "expected on or off, got \"" + state + "\"");
+    const bool on = state == "on";
+    if (view == "probe_maps") panel_->show_probe_maps = on;
+    else if (view == "clip_plane") panel_->show_clip_compare = on;
+    else if (view == "stencil_levels") session_.set("render.debug_view", on ? "stencil_levels" : "none");
+    else scriptFail(c, "unknown debug view \"" + view + "\" (probe_maps, clip_plane, stencil_levels)");
+    return true;
+}
+
+bool Viewer::runDrop(const ScriptCommand& c) {
+    // A window reports a failed drop and goes on; a script that drops a bad file fails.
+    try {
+        session_.addModel(c.args[0]);
+    } catch (const Error& e) {
+        scriptFail(c, std::string("cannot add the dropped file: ") + e.what());
+    }
+    return true;
+}
+
+bool Viewer::runScreenshot(const ScriptCommand& c) {
+    writeViewScreenshot(c.args[0]);
+    return true;
+}
+
+bool Viewer::runWindowScreenshot(const ScriptCommand& c) {
+    window_screenshot_ = c.args[0];  // after this frame's panel; the next line waits for it
+    wait_frames_ = 1;
+    return false;
+}
+
+bool Viewer::runCameraJson(const ScriptCommand& c) {
+    std::ofstream out(c.args[0]);
+    out << "{" << cameraJson(session_.camera().camera()) << "}\n";
+    if (!out) scriptFail(c, "cannot write " + c.args[0]);
+    return true;
+}
+
+bool Viewer::runTouch(const ScriptCommand& c) {
+    std::error_code ec;
+    fs::last_write_time(c.args[0], fs::file_time_type::clock::now(), ec);
+    if (ec) scriptFail(c, "cannot touch " + c.args[0] + ": " + ec.message());
+    return true;
+}
+
+bool Viewer::runSignal(const ScriptCommand& c) {
+    std::ofstream out(c.args[0]);
+    if (!out) scriptFail(c, "cannot write " + c.args[0]);
+    return true;
+}
+
+bool Viewer::runWaitReload(const ScriptCommand& c) {
+    const float seconds = c.args.empty() ? 30.0f : numberArg(c, 0);
+    reload_baseline_ = session_.reloadAttempts();
+    reload_deadline_ = Clock::now() + std::chrono::milliseconds(int(seconds * 1000.0f));
+    return false;
+}
+
+bool Viewer::runExpectError(const ScriptCommand& c) {
+    if (session_.loadError().empty()) scriptFail(c, "the scene loaded without an error");
+    if (!c.args.empty() && session_.loadError().find(c.args[0]) == std::string::npos)
+        scriptFail(c, "the error does not mention \"" + c.args[0] + "\": " + session_.loadError());
+    std::fprintf(stdout, "speculum view: expected error shown: %s\n", session_.loadError().c_str());
+    return true;
+}
+
+bool Viewer::runExpectOk(const ScriptCommand& c) {
+    if (!session_.loadError().empty()) scriptFail(c, "the scene failed to load: " + session_.loadError());
+    return true;
+}
+
+bool Viewer::runEcho(const ScriptCommand& c) {
+    std::fprintf(stdout, "%s\n", c.args.empty() ? "" : c.args[0].c_str());
+    std::fflush(stdout);
+    return true;
+}
+
+bool Viewer::runQuit(const ScriptCommand&) {
+    quit_ = true;
+    return false;
 }
 
 }  // namespace
