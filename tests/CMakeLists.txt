@@ -17,6 +17,10 @@ add_executable(speculum_unit_tests
     unit/scene_limits_test.cpp
     unit/assert_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+# The ci presets promise assertions: there, a build with NDEBUG fails Build.AssertionsAreOn.
+if(SPECULUM_REQUIRE_ASSERTIONS)
+    target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_REQUIRE_ASSERTIONS)
+endif()
 target_link_libraries(speculum_unit_tests PRIVATE speculum::speculum GTest::gtest_main nlohmann_json::nlohmann_json PkgConfig::STB)
 target_include_directories(speculum_unit_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 gtest_discover_tests(speculum_unit_tests DISCOVERY_TIMEOUT 60)

@@ -1,7 +1,7 @@
 // The build the tests run in checks assertions: assert and SPECULUM_ASSERT are on (the ci and
 // ci-sanitize presets keep them in an optimised build; CMakePresets.json "assertions"). In a
-// build with NDEBUG (the release preset) Build.AssertionsAreOn fails on purpose and the death
-// tests are skipped: there is nothing to die of.
+// build that promises assertions (SPECULUM_REQUIRE_ASSERTIONS, set by those presets) but defines
+// NDEBUG, Build.AssertionsAreOn fails; in the release preset it and the death tests are skipped.
 #include <gtest/gtest.h>
 
 #include <cassert>
@@ -12,8 +12,10 @@ namespace speculum {
 namespace {
 
 TEST(Build, AssertionsAreOn) {
-#ifdef NDEBUG
+#if defined(NDEBUG) && defined(SPECULUM_REQUIRE_ASSERTIONS)
     FAIL() << "NDEBUG is defined: assert and SPECULUM_ASSERT are compiled out in this build";
+#elif defined(NDEBUG)
+    GTEST_SKIP() << "a release build: assertions are off by design";
 #else
     SUCCEED();
 #endif
