@@ -48,6 +48,7 @@ add_library(speculum
     scene/shapes.cpp
     scene/model_import.cpp
     scene/gltf_checks.cpp
+    scene/strict_json.cpp
     scene/json_document.cpp
     scene/overrides.cpp
     scene/scene_reader.cpp

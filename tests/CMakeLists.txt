@@ -14,6 +14,7 @@ add_executable(speculum_unit_tests
     unit/probe_levels_test.cpp
     unit/debug_view_test.cpp
     unit/model_import_hardening_test.cpp
+    unit/strict_json_test.cpp
     unit/scene_limits_test.cpp
     unit/assert_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

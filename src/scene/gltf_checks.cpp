@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "scene/files.hpp"
+#include "scene/strict_json.hpp"
 #include "speculum/error.hpp"
 
 namespace speculum::gltf {
@@ -779,38 +780,13 @@ private:
     std::uint64_t total_triangles_ = 0;
 };
 
-// Line and column of a byte offset, for JSON syntax errors.
-std::string position(std::string_view text, std::size_t byte) {
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < byte && i < text.size(); ++i) {
-        if (text[i] == '\n') {
-            ++line;
-            column = 1;
-        } else {
-            ++column;
-        }
-    }
-    return "line " + std::to_string(line) + ", column " + std::to_string(column);
-}
-
+// Linear in the text: refuses duplicate keys and overflowing numbers by key path, syntax errors
+// by line and column, and nesting past kMaxJsonDepth (nlohmann's callback parser was quadratic
+// in an array of objects: 100,000 empty nodes took about a minute).
 json parseJson(std::string_view text, const std::string& file) {
-    // Nesting is bounded before the parser builds anything deep.
-    const json::parser_callback_t limit_depth = [&](int depth, json::parse_event_t, json&) {
-        if (std::size_t(depth) > kMaxJsonDepth)
-            throw Error(file, "", "JSON nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-        return true;
-    };
-    try {
-        return json::parse(text.begin(), text.end(), limit_depth);
-    } catch (const json::parse_error& e) {
-        // e.what() is "[json.exception.parse_error.101] parse error at line 1, column 2: reason".
-        std::string reason = e.what();
-        const std::size_t colon = reason.find(": ", reason.find("column"));
-        reason = colon == std::string::npos ? "syntax error" : reason.substr(colon + 2);
-        throw Error(file, "", "invalid JSON at " + position(text, e.byte ? e.byte - 1 : 0) + ": " + reason);
-    } catch (const json::exception&) {
-        throw Error(file, "", "invalid JSON");
-    }
+    StrictJsonOptions options;
+    options.max_depth = kMaxJsonDepth;
+    return parseStrictJson(text, file, options);
 }
 
 }  // namespace

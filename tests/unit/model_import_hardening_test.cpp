@@ -493,6 +493,28 @@ TEST_F(ModelImportHardening, BadJsonIsReportedWithoutLibraryInternals) {
                           {"nested deeper than"}));
 }
 
+// nlohmann's callback parser rescanned "nodes" each time a node ended: 100,000 empty nodes took
+// about a minute. The answer (success or an Error) comes in linear time.
+TEST_F(ModelImportHardening, HundredThousandEmptyNodesAreDecidedQuickly) {
+    json doc = triangleGltf();
+    doc["nodes"] = json::array();
+    for (int i = 0; i < 100000; ++i) doc["nodes"].push_back(json::object());
+    doc["scenes"] = json::array({json{{"nodes", json::array({0})}}});
+    const std::string path = writeGltf(doc, "many_nodes.gltf");
+    const auto start = std::chrono::steady_clock::now();
+    Scene scene;
+    try {
+        importModel(path, scene);
+    } catch (const Error& e) {
+        EXPECT_EQ(e.file(), path) << e.what();
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+    // And a duplicate key is still caught, by path.
+    std::string text = doc.dump();
+    text.replace(text.find("{\"nodes\":[0]}"), 12, "{\"nodes\":[0],\"nodes\":[0]}");
+    EXPECT_TRUE(failsWith(write("dup.gltf", text), "scenes[0].nodes", {"duplicate key"}));
+}
+
 TEST_F(ModelImportHardening, GlbHeaderIsCheckedAgainstTheFile) {
     const std::vector<std::uint8_t> box = readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Box.glb");
     ASSERT_GT(box.size(), 100u);
