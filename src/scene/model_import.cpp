@@ -7,6 +7,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <set>
 #include <regex>
 #include <string_view>
 
@@ -515,6 +516,9 @@ private:
 // The most vertices one OBJ face may have: tinyobjloader's triangulation is quadratic or worse
 // in the face size, so one 100,000-vertex face would take minutes.
 constexpr std::size_t kMaxObjFaceVertices = 1024;
+// mtllib lines in one OBJ, and the bytes of all its material libraries together.
+constexpr std::size_t kMaxObjMtllibLines = 64;
+constexpr std::size_t kMaxObjMtlBytes = std::size_t(64) << 20;  // 64 MiB
 // And over the whole file, the sum of n² for the faces of n > 4 vertices (the ones that take
 // real work): 2^26 is 64 faces of 1024 vertices, under a second.
 constexpr std::size_t kMaxObjPolygonWork = std::size_t(1) << 26;
@@ -637,17 +641,34 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
     const std::string base = parentDirectory(path);
     // tinyobjloader reads material libraries from disk by itself; read ours through files.hpp so
     // that embedded models work, then hand over the text.
+    // Each distinct library is read once; the number of mtllib lines and the bytes of all the
+    // libraries together are bounded (a line repeated 100,000 times read its file each time).
     std::string mtl_text;
+    std::set<std::string> read_libraries;
+    std::size_t mtllib_lines = 0, line = 1, counted_to = 0;
     for (std::size_t pos = obj_text.find("mtllib"); pos != std::string::npos;
          pos = obj_text.find("mtllib", pos + 6)) {
         if (pos != 0 && obj_text[pos - 1] != '\n') continue;
+        line += static_cast<std::size_t>(std::count(obj_text.begin() + std::ptrdiff_t(counted_to),
+                                                    obj_text.begin() + std::ptrdiff_t(pos), '\n'));
+        counted_to = pos;
+        const std::string line_key = "line " + std::to_string(line);
+        if (++mtllib_lines > kMaxObjMtllibLines)
+            throw Error(path, line_key, "more than " + std::to_string(kMaxObjMtllibLines) +
+                                            " mtllib lines (material libraries) are not supported");
         std::size_t end = obj_text.find_first_of("\r\n", pos);
         std::string name = obj_text.substr(pos + 6, end == std::string::npos ? std::string::npos : end - pos - 6);
         name.erase(0, name.find_first_not_of(" \t"));
         name.erase(name.find_last_not_of(" \t") + 1);
         const std::string mtl_path = resolvePath(base, name);
-        if (!fileExists(mtl_path)) throw Error(path, "mtllib", "material library not found: " + mtl_path);
-        mtl_text += readFileText(mtl_path) + "\n";
+        if (!read_libraries.insert(mtl_path).second) continue;
+        if (!fileExists(mtl_path)) throw Error(path, line_key, "material library not found: " + mtl_path);
+        const std::size_t budget = kMaxObjMtlBytes - std::min(kMaxObjMtlBytes, mtl_text.size());
+        try {
+            mtl_text += readFileText(mtl_path, budget) + "\n";
+        } catch (const Error& e) {
+            throw Error(path, line_key, "material library " + mtl_path + ": " + e.reason() + " (all of a model's material libraries together may hold " + describeBytes(kMaxObjMtlBytes) + ")");
+        }
     }
     prescanObj(obj_text, path);
     tinyobj::ObjReaderConfig config;

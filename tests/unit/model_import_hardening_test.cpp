@@ -597,6 +597,27 @@ TEST_F(ModelImportHardening, ObjReferencesMustExist) {
     EXPECT_TRUE(failsWith(write("zero.obj", v + "f 0 1 2\n"), "line 4", {"start at 1"}));
 }
 
+// Each mtllib line read and appended its library again: 100,000 lines naming one 1 MiB file
+// read 100 GiB. A library is read once, and the lines and bytes are bounded.
+TEST_F(ModelImportHardening, ObjMaterialLibrariesAreReadOnceAndBounded) {
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+    write("red.mtl", "newmtl red\nKd 1 0 0\n");
+    std::string repeated;
+    for (int i = 0; i < 64; ++i) repeated += "mtllib red.mtl\n";
+    Scene scene;
+    EXPECT_NO_THROW(importModel(write("repeated.obj", repeated + triangle), scene));
+    // The 65th line (line 66 here) is refused, even naming the same file.
+    EXPECT_TRUE(failsWith(write("too_many.obj", "# lines\n" + repeated + "mtllib red.mtl\n" + triangle), "line 66",
+                          {"more than 64 mtllib lines"}));
+    // The libraries together hold at most 64 MiB: two of 40 MiB do not fit.
+    const std::string padding(40u << 20, '#');
+    write("big1.mtl", "newmtl red\nKd 1 0 0\n" + padding);
+    write("big2.mtl", padding);
+    EXPECT_TRUE(failsWith(write("big.obj", "mtllib big1.mtl\nmtllib big2.mtl\n" + triangle), "line 2",
+                          {"big2.mtl", "64 MiB"}));
+    EXPECT_TRUE(failsWith(write("missing.obj", "v 0 0 0\nmtllib none.mtl\n" + triangle), "line 2", {"not found"}));
+}
+
 TEST_F(ModelImportHardening, ObjNonFiniteNumbersAreRefused) {
     EXPECT_TRUE(failsWith(write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"), "line 2", {"v", "'nan'", "not a finite"}));
     EXPECT_TRUE(failsWith(write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e999\nf 1//1 2//1 3//1\n"), "line 4",
