@@ -198,6 +198,9 @@ public:
         if (count("nodes") > kMaxNodes)
             fail("nodes", withThousands(count("nodes")) + " nodes; at most " + withThousands(kMaxNodes) +
                               " are supported");
+        if (count("buffers") > kMaxBuffers)
+            fail("buffers", withThousands(count("buffers")) + " buffers; at most " + withThousands(kMaxBuffers) +
+                                " are supported");
         forEach("buffers", [&](const json& o, const std::string& key, std::size_t i) { checkBuffer(o, key, i); });
         forEach("bufferViews", [&](const json& o, const std::string& key, std::size_t) { checkBufferView(o, key); });
         forEach("accessors", [&](const json& o, const std::string& key, std::size_t) { checkAccessor(o, key); });
@@ -401,6 +404,9 @@ private:
     void checkBuffer(const json& o, const std::string& key, std::size_t i) {
         const std::int64_t length = requiredInteger(o, "byteLength", key, 1);
         buffer_lengths_.push_back(std::uint64_t(length));
+        if ((buffer_bytes_ += std::uint64_t(length)) > kMaxBufferBytes)
+            fail(child(key, "byteLength"), "the buffers hold more than " + withThousands(kMaxBufferBytes) +
+                                               " bytes (2 GiB) together, the most supported");
         const std::optional<std::string> uri = optString(o, "uri", key);
         if (!uri) {
             if (!glb_ || i != 0) fail(key, "has no uri (only the first buffer of a .glb lives in its BIN chunk)");
@@ -772,6 +778,7 @@ private:
     const std::string& file_;
     const std::string& base_dir_;
     std::vector<std::uint64_t> buffer_lengths_;
+    std::uint64_t buffer_bytes_ = 0;
     std::vector<std::pair<std::string, std::string>> external_buffers_;  // key, uri
     std::vector<ViewInfo> views_;
     std::vector<AccessorInfo> accessors_;

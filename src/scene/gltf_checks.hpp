@@ -21,6 +21,11 @@ inline constexpr std::size_t kMaxTriangles = 1u << 24;     // 16,777,216 over a 
 inline constexpr int kMaxTextureSide = 16384;              // pixels, width and height
 inline constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA, per model
 inline constexpr std::size_t kMaxJsonDepth = 256;          // nesting of arrays and objects
+inline constexpr std::size_t kMaxBuffers = 4096;           // buffers[] entries
+inline constexpr std::uint64_t kMaxBufferBytes = std::uint64_t(2) << 30;  // byteLength of all buffers together
+// Bytes of external files (buffers and images) handed to tinygltf in one import, a file named
+// twice counted twice (it is read from disk once).
+inline constexpr std::uint64_t kMaxExternalFileBytes = std::uint64_t(4) << 30;
 
 // The parts of a .glb file (glTF 2.0 §4.4, "Binary glTF Layout").
 struct GlbChunks {

@@ -190,16 +190,28 @@ private:
         tinygltf::FsCallbacks fs{};
         fs.FileExists = [](const std::string& p, void*) { return fileExists(p); };
         fs.ExpandFilePath = [](const std::string& p, void*) { return p; };
+        // External files (buffers, images) are read once each, and what is handed over in all,
+        // a file named by several buffers counted each time, is bounded.
         fs.ReadWholeFile = [](std::vector<unsigned char>* out, std::string* err, const std::string& p,
-                              void*) {
+                              void* user) {
+            ExternalFiles& files = *static_cast<ExternalFiles*>(user);
             try {
-                *out = readFileBytes(p);
+                auto found = files.read.find(p);
+                if (found == files.read.end()) {
+                    const std::uint64_t left = gltf::kMaxExternalFileBytes - std::min(gltf::kMaxExternalFileBytes, files.handed_out);
+                    found = files.read.emplace(p, readFileBytes(p, std::size_t(std::min<std::uint64_t>(left, kMaxDataFileBytes)))).first;
+                }
+                if ((files.handed_out += found->second.size()) > gltf::kMaxExternalFileBytes)
+                    throw Error(p, "", "the model's external files hold more than " +
+                                           gltf::withThousands(gltf::kMaxExternalFileBytes) + " bytes together (each use counted)");
+                *out = found->second;
                 return true;
             } catch (const Error& e) {
                 *err += e.what();
                 return false;
             }
         };
+        fs.user_data = &external_files_;
         fs.WriteWholeFile = [](std::string* err, const std::string&, const std::vector<unsigned char>&,
                                void*) {
             *err = "writing is not supported";
@@ -507,6 +519,11 @@ private:
     std::map<std::pair<int, int>, int> meshes_;
     std::map<int, int> images_;
     std::size_t texture_budget_ = gltf::kMaxTextureBytes;
+    struct ExternalFiles {
+        std::map<std::string, std::vector<std::uint8_t>> read;  // by path, within this import
+        std::uint64_t handed_out = 0;
+    };
+    ExternalFiles external_files_;
     std::string skipped_primitive_;  // the first primitive of points or lines, for the message
     int skipped_mode_ = 0;
 };

@@ -515,6 +515,28 @@ TEST_F(ModelImportHardening, HundredThousandEmptyNodesAreDecidedQuickly) {
     EXPECT_TRUE(failsWith(write("dup.gltf", text), "scenes[0].nodes", {"duplicate key"}));
 }
 
+// Buffers naming one external file read it once each; their number and bytes are bounded.
+TEST_F(ModelImportHardening, GltfBuffersAreBoundedAndSharedFilesWork) {
+    const std::vector<std::uint8_t> bytes = triangleBuffer();
+    write("tri.bin", bytes);
+    json shared = triangleGltf();
+    const json external = {{"byteLength", bytes.size()}, {"uri", "tri.bin"}};
+    shared["buffers"] = json::array({external, external, external, external});
+    for (int v = 0; v < 4; ++v) shared["bufferViews"][v]["buffer"] = v;
+    Scene scene;
+    ASSERT_NO_THROW(importModel(writeGltf(shared), scene));
+    EXPECT_EQ(scene.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2}));
+
+    json many = triangleGltf();
+    for (int i = 0; i < 4096; ++i) many["buffers"].push_back(external);
+    EXPECT_TRUE(gltfFailsWith(many, "buffers", {"4,097 buffers", "at most 4,096"}));
+
+    json big = triangleGltf();
+    const json huge = {{"byteLength", std::uint64_t(3) << 29}, {"uri", "tri.bin"}};  // 1.5 GiB each
+    big["buffers"] = json::array({huge, huge});
+    EXPECT_TRUE(gltfFailsWith(big, "buffers[1].byteLength", {"more than 2,147,483,648 bytes"}));
+}
+
 TEST_F(ModelImportHardening, GlbHeaderIsCheckedAgainstTheFile) {
     const std::vector<std::uint8_t> box = readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Box.glb");
     ASSERT_GT(box.size(), 100u);
