@@ -74,9 +74,30 @@ std::vector<std::uint8_t> readFileBytes(const std::string& path, std::size_t max
         throw Error(path, "", "is not a regular file");
     if (static_cast<std::uintmax_t>(info.st_size) > max_bytes) tooLarge(path, max_bytes);
 
-    // Read in chunks up to one byte past the limit: st_size may be 0 (/proc) or the file may grow.
+    // A regular file of known size is read straight into a buffer of st_size + 1 bytes (one more
+    // shows whether it grew); reading ends at end of file.
     std::vector<std::uint8_t> bytes;
-    bytes.reserve(static_cast<std::size_t>(info.st_size));
+    if (info.st_size > 0) {
+        const std::size_t expected = static_cast<std::size_t>(info.st_size);
+        bytes.resize(expected + 1);
+        std::size_t filled = 0;
+        while (filled < bytes.size()) {
+            const ssize_t got = ::read(file.fd, bytes.data() + filled, bytes.size() - filled);
+            if (got < 0) {
+                if (errno == EINTR) continue;
+                throw Error(path, "", std::string("read failed: ") + std::strerror(errno));
+            }
+            if (got == 0) {
+                bytes.resize(filled);
+                return bytes;
+            }
+            filled += static_cast<std::size_t>(got);
+        }
+        // It grew while being read: go on in chunks, bounded as below.
+        if (bytes.size() > max_bytes) tooLarge(path, max_bytes);
+    }
+
+    // Otherwise in chunks up to one byte past the limit: st_size may be 0 (/proc) or the file may grow.
     constexpr std::size_t kChunk = std::size_t(1) << 20;
     for (;;) {
         const std::size_t old_size = bytes.size();

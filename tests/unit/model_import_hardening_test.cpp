@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "scene/files.hpp"
 #include "scene/gltf_checks.hpp"
 #include "scene/model_import.hpp"
 #include "speculum/error.hpp"
@@ -535,6 +536,22 @@ TEST_F(ModelImportHardening, GltfBuffersAreBoundedAndSharedFilesWork) {
     const json huge = {{"byteLength", std::uint64_t(3) << 29}, {"uri", "tri.bin"}};  // 1.5 GiB each
     big["buffers"] = json::array({huge, huge});
     EXPECT_TRUE(gltfFailsWith(big, "buffers[1].byteLength", {"more than 2,147,483,648 bytes"}));
+}
+
+// readFileBytes reads a regular file straight into one buffer of its size: every byte, no more,
+// the limit still exact; files of unknown size (/proc) still read in chunks.
+TEST_F(ModelImportHardening, FilesAreReadWholeAndExactly) {
+    std::string pattern(3u << 20 | 7, '\0');
+    for (std::size_t i = 0; i < pattern.size(); ++i) pattern[i] = char(i * 131 % 251);
+    const std::string path = write("pattern.bin", pattern);
+    const std::vector<std::uint8_t> bytes = readFileBytes(path);
+    ASSERT_EQ(bytes.size(), pattern.size());
+    EXPECT_TRUE(std::equal(bytes.begin(), bytes.end(), pattern.begin(),
+                           [](std::uint8_t a, char b) { return a == std::uint8_t(b); }));
+    EXPECT_EQ(readFileBytes(path, pattern.size()).size(), pattern.size());
+    EXPECT_THROW(readFileBytes(path, pattern.size() - 1), Error);
+    EXPECT_TRUE(readFileBytes(write("empty.bin", std::string())).empty());
+    EXPECT_NE(readFileText("/proc/self/status").find("Name:"), std::string::npos);
 }
 
 TEST_F(ModelImportHardening, GlbHeaderIsCheckedAgainstTheFile) {
