@@ -357,6 +357,20 @@ TEST_F(SceneLimits, DeepNestingIsRefusedBeforeParsingWithItsPosition) {
     EXPECT_TRUE(sceneFails(R"({"objects": [], "x": ")" + std::string(1000, '[') + "\"}", "x", {"unknown key"}));
 }
 
+TEST_F(SceneLimits, ALongArrayOfObjectsParsesInLinearTime) {
+    // nlohmann's callback parser rescans the enclosing array at each object's end: 100,000 "{}"
+    // (300 KB) took a minute. The strict parser is linear; the scene is then refused for its size.
+    std::string text = R"({"objects": [)";
+    for (int i = 0; i < 100000; ++i) text += i ? ",{}" : "{}";
+    text += "]}";
+    const std::string path = write("many.json", text);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(throwsError([&] { loadScene(path); }, path, {"100000 objects", "4096"}, "objects"));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));
+    // Duplicate keys are still found, at their key path.
+    EXPECT_TRUE(sceneFails(R"({"objects": [], "camera": {"fov_y": 40, "fov_y": 50}})", "camera.fov_y", {"duplicate key"}));
+}
+
 TEST(SceneLimitsJson, ParseErrorsLeakNoLibraryInternals) {
     for (const std::string text : {"", "{", "{\"objects\": [1,]}", "\xff\xfe", "{\"objects\": [], \"a\": \"\xc3\"}"}) {
         try {
