@@ -40,34 +40,10 @@ constexpr std::size_t kMaxNestingDepth = 256;
 }  // namespace
 
 void checkNestingDepth(std::string_view text, const std::string& source, const std::string& key) {
-    std::size_t depth = 0;
-    bool in_string = false, escaped = false;
-    for (std::size_t i = 0; i < text.size(); ++i) {
-        const char c = text[i];
-        if (in_string) {
-            if (escaped) escaped = false;
-            else if (c == '\\') escaped = true;
-            else if (c == '"') in_string = false;
-        } else if (c == '"') {
-            in_string = true;
-        } else if (c == '[' || c == '{') {
-            if (++depth > kMaxNestingDepth)
-                throw Error(source, key, "nested deeper than " + std::to_string(kMaxNestingDepth) + " levels at " +
-                                             jsonPositionOf(text, i) + " (a scene needs a few)");
-        } else if ((c == ']' || c == '}') && depth > 0) {
-            --depth;
-        }
-    }
+    checkJsonNestingDepth(text, source, key, {kMaxNestingDepth, " (a scene needs a few)"});
 }
 
-// What nlohmann's message says went wrong, without its "[json.exception.parse_error.101] parse
-// error at line 1, column 5: " prefix (the position is given in our own words).
-std::string parseProblem(const json::parse_error& e) {
-    std::string what = e.what();
-    const std::size_t tag_end = what.find("] ");
-    const std::size_t colon = what.find(": ", tag_end == std::string::npos ? 0 : tag_end);
-    return colon == std::string::npos ? what : what.substr(colon + 2);
-}
+std::string parseProblem(const json::parse_error& e) { return jsonParseProblem(e.what()); }
 
 json parseDocument(const std::string& text, const std::string& source) {
     return parseStrictJson(text, source, {kMaxNestingDepth, " (a scene needs a few)"});

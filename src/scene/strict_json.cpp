@@ -19,11 +19,10 @@ std::string jsonPositionOf(std::string_view text, std::size_t offset) {
     return "line " + std::to_string(line) + ", column " + std::to_string(before.size() - line_start + 1);
 }
 
-namespace {
-
 // Counts brackets outside strings; throws at the first one past the bound, before any parser
 // builds or recurses into anything deep.
-void checkDepth(std::string_view text, const std::string& source, const StrictJsonOptions& options) {
+void checkJsonNestingDepth(std::string_view text, const std::string& source, const std::string& key,
+                           const StrictJsonOptions& options) {
     std::size_t depth = 0;
     bool in_string = false, escaped = false;
     for (std::size_t i = 0; i < text.size(); ++i) {
@@ -36,7 +35,7 @@ void checkDepth(std::string_view text, const std::string& source, const StrictJs
             in_string = true;
         } else if (c == '[' || c == '{') {
             if (++depth > options.max_depth)
-                throw Error(source, "",
+                throw Error(source, key,
                             "nested deeper than " + std::to_string(options.max_depth) + " levels at " +
                                 jsonPositionOf(text, i) + options.depth_hint);
         } else if ((c == ']' || c == '}') && depth > 0) {
@@ -47,11 +46,14 @@ void checkDepth(std::string_view text, const std::string& source, const StrictJs
 
 // What nlohmann's message says went wrong, without its "[json.exception.parse_error.101] parse
 // error at line 1, column 5: " prefix (the position is given in our own words).
-std::string problemOf(const std::string& what) {
+std::string jsonParseProblem(const std::string& what) {
     const std::size_t tag_end = what.find("] ");
     const std::size_t colon = what.find(": ", tag_end == std::string::npos ? 0 : tag_end);
     return colon == std::string::npos ? what : what.substr(colon + 2);
 }
+
+namespace {
+
 
 // Checks without building: each open container is a frame holding its own position only (not
 // its path), so time and memory grow with the text and the depth; paths are built for messages.
@@ -85,7 +87,7 @@ class Checker : public nlohmann::json_sax<json> {
         // The position counts the character the parser failed on (one past the end at EOF).
         throw Error(source_, "",
                     "invalid JSON at " + jsonPositionOf(text_, position == 0 ? 0 : position - 1) + ": " +
-                        problemOf(e.what()));
+                        jsonParseProblem(e.what()));
     }
 
   private:
@@ -134,14 +136,14 @@ class Checker : public nlohmann::json_sax<json> {
 }  // namespace
 
 json parseStrictJson(std::string_view text, const std::string& source, const StrictJsonOptions& options) {
-    checkDepth(text, source, options);
+    checkJsonNestingDepth(text, source, "", options);
     Checker checker(text, source);
     json::sax_parse(text.begin(), text.end(), &checker);
     try {
         return json::parse(text.begin(), text.end());
     } catch (const json::exception& e) {
         // The check above refuses everything the parser refuses; this is a backstop.
-        throw Error(source, "", "invalid JSON: " + problemOf(e.what()));
+        throw Error(source, "", "invalid JSON: " + jsonParseProblem(e.what()));
     }
 }
 

@@ -26,6 +26,15 @@ struct StrictJsonOptions {
 nlohmann::json parseStrictJson(std::string_view text, const std::string& source,
                                const StrictJsonOptions& options = {});
 
+// The nesting check alone (parseStrictJson's first step), for text parsed elsewhere: throws
+// speculum::Error(source, key, "nested deeper than ... at line L, column C" + depth_hint).
+void checkJsonNestingDepth(std::string_view text, const std::string& source, const std::string& key,
+                           const StrictJsonOptions& options = {});
+
+// What went wrong, from an nlohmann parse_error's what(), without its "[json.exception...] parse
+// error at line 1, column 5: " prefix (positions are given in our own words).
+std::string jsonParseProblem(const std::string& what);
+
 // "line 3, column 7" (both from 1; the column counts bytes) of the byte at `offset`.
 std::string jsonPositionOf(std::string_view text, std::size_t offset);
 
