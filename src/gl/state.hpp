@@ -65,30 +65,38 @@ struct PipelineState {
     ScissorState scissor;
 };
 
-// The states the passes start from, each named for what it draws into `target`.
+// The states the passes start from, each named for what it draws into `target`. (Built field by
+// field: GCC's -Wextra warns about designated initialisers that leave members to their defaults.)
 namespace presets {
 // Opaque geometry: depth test LESS with writes, back faces culled, no stencil, no blending.
-inline PipelineState opaque(TargetState target) { return {.target = target}; }
+inline PipelineState opaque(TargetState target) {
+    PipelineState s;
+    s.target = target;
+    return s;
+}
 // The sky behind everything: where the depth is still at the far plane, no depth writes.
 inline PipelineState sky(TargetState target) {
-    return {.target = target, .depth = {.test = true, .compare = Compare::LessEqual, .write = false},
-            .cull_back_faces = false};
+    PipelineState s = opaque(target);
+    s.depth = {.test = true, .compare = Compare::LessEqual, .write = false};
+    s.cull_back_faces = false;
+    return s;
 }
 // A full-screen triangle over everything (cube face conversion and prefiltering).
 inline PipelineState fullscreen(TargetState target) {
-    return {.target = target, .depth = {.test = false, .write = false}, .cull_back_faces = false};
+    PipelineState s = opaque(target);
+    s.depth = {.test = false, .compare = Compare::Always, .write = false};
+    s.cull_back_faces = false;
+    return s;
 }
 // A full-screen overlay blended where the stencil holds `level` (the stencil-levels view).
 inline PipelineState overlayAtLevel(TargetState target, int level) {
-    return {.target = target, .depth = {.test = false, .write = false}, .cull_back_faces = false,
-            .stencil = {.test = true, .compare = Compare::Equal, .ref = level},
-            .blend = BlendMode::DualSourceOver};
+    PipelineState s = fullscreen(target);
+    s.stencil = {.test = true, .compare = Compare::Equal, .ref = level, .write_mask = 0x00, .on_pass = StencilOp::Keep};
+    s.blend = BlendMode::DualSourceOver;
+    return s;
 }
 // Lines over the image, depth-tested against it (the reflected-frusta view).
-inline PipelineState lines(TargetState target) {
-    return {.target = target, .depth = {.test = true, .compare = Compare::LessEqual, .write = false},
-            .cull_back_faces = false};
-}
+inline PipelineState lines(TargetState target) { return sky(target); }
 }  // namespace presets
 
 // Sets every field of `state`.

@@ -39,7 +39,8 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     gl::PipelineState s = baseState(ctx, in);
     s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
     s.color_write = false;
-    s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1};
+    s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1, .write_mask = 0x00,
+                 .on_pass = gl::StencilOp::Keep};
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);

@@ -18,7 +18,9 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
     gl::PipelineState state = gl::presets::opaque(ctx.target);
     state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
-    if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
+    if (ctx.options.stencil)
+        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
+                         .on_pass = gl::StencilOp::Keep};
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);
@@ -42,7 +44,9 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     if (!ctx.sky_cube) return;  // a colour environment is the clear colour
     // Behind everything: where the depth is still at the far plane.
     gl::PipelineState state = gl::presets::sky(ctx.target);
-    if (ctx.options.stencil) state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level};
+    if (ctx.options.stencil)
+        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
+                         .on_pass = gl::StencilOp::Keep};
     state.scissor = scissorFor(in.view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);

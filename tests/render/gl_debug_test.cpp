@@ -58,6 +58,8 @@ TEST(GlDebug, APassThatLeavesStateChangedIsReported) {
 }
 
 TEST(GlDebug, OutOfMemoryNamesTheAllocation) {
+    // The error is made on purpose: the shared renderer's recorder must not see it.
+    test::sharedRenderer().setGlDebug(false);
     gl::Buffer buffer = gl::Buffer::create();
     // A terabyte: more than any machine that runs these tests has.
     glNamedBufferStorage(buffer.id(), GLsizeiptr(1) << 40, nullptr, 0);
@@ -69,6 +71,7 @@ TEST(GlDebug, OutOfMemoryNamesTheAllocation) {
         EXPECT_NE(e.reason().find("GL_OUT_OF_MEMORY"), std::string::npos) << e.what();
     }
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+    test::sharedRenderer().setGlDebug(true);
 }
 
 }  // namespace
