@@ -29,6 +29,10 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(TinyGLTF CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# The reference ray tracer (src/trace): Embree 3 for rays, oneTBB for tiles, tinyexr for EXR output.
+find_package(embree 3 CONFIG REQUIRED)
+find_package(TBB CONFIG REQUIRED)
+find_package(tinyexr CONFIG REQUIRED)
 
 set(SPECULUM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)
 

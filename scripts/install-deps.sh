@@ -12,8 +12,12 @@ packages=(
   libglfw3-dev libimgui-dev libglm-dev libstb-dev
   # model formats, JSON, command line
   libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
+  # the reference ray tracer: rays, parallel tiles, OpenEXR output
+  libembree-dev libtbb-dev libtinyexr-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the independent tracer the reference tracer is timed against (benchmarks/povray)
+  povray
   # fuzzing (scripts/fuzz.sh): clang with libFuzzer and the sanitizer runtimes
   clang libclang-rt-14-dev
   # viewer under a virtual display

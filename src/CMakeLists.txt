@@ -78,6 +78,10 @@ add_library(speculum
     render/mirror_pass.cpp
     render/debug_pass.cpp
     render/renderer.cpp
+    # ---- reference tracer (src/trace): begin
+    # ---- reference tracer: end
+    # ---- comparison and metrics (src/compare): begin
+    # ---- comparison and metrics: end
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_resources.cpp)
 add_library(speculum::speculum ALIAS speculum)
 if(TARGET speculum_shader_check)
@@ -90,7 +94,7 @@ target_include_directories(speculum
 target_link_libraries(speculum
     PUBLIC glm::glm
     PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB nlohmann_json::nlohmann_json
-            TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader)
+            TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree TBB::tbb tinyexr::tinyexr)
 target_compile_options(speculum PRIVATE ${SPECULUM_WARNINGS})
 set_target_properties(speculum PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           POSITION_INDEPENDENT_CODE ON)

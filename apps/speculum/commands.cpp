@@ -19,14 +19,14 @@
 
 namespace speculum::cli {
 
+Scene loadFromArgs(const SceneArgs& args) {
+    return args.scene_file.empty() ? loadDefaultScene(args.overrides) : loadScene(args.scene_file, args.overrides);
+}
+
 namespace {
 
 constexpr int kMaxSide = 16384;
 constexpr int kMaxFrames = 100000;
-
-Scene loadFromArgs(const SceneArgs& args) {
-    return args.scene_file.empty() ? loadDefaultScene(args.overrides) : loadScene(args.scene_file, args.overrides);
-}
 
 double percentile(std::vector<double> v, double p) {
     std::sort(v.begin(), v.end());
@@ -100,6 +100,8 @@ void dumpProbes(Renderer& renderer, const Scene& scene, const std::string& dir) 
     std::fprintf(stderr, "speculum: wrote %zu probe cube map(s) to %s\n", probes.size(), dir.c_str());
 }
 
+}  // namespace
+
 // Every output path of a command is checked before the scene is loaded: a typo in -o fails in
 // a moment, not after a long render.
 void checkOutput(const std::string& option, const std::string& path) {
@@ -107,13 +109,11 @@ void checkOutput(const std::string& option, const std::string& path) {
     checkImageOutput(path);
 }
 
-void checkCount(const char* option, int value, int lo, int hi) {
+void checkCount(const char* option, long long value, long long lo, long long hi) {
     if (value < lo || value > hi)
         throw Error(option, "", "expected " + std::to_string(lo) + " to " + std::to_string(hi) + ", got " +
                                     std::to_string(value));
 }
-
-}  // namespace
 
 int runRender(const RenderArgs& args) {
     const auto [width, height] = parseSize(args.size);

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "speculum/scene.hpp"
+
 namespace speculum::cli {
 
 struct SceneArgs {
@@ -32,10 +34,40 @@ struct ViewArgs : SceneArgs {
     bool no_vsync = false;
 };
 
+struct TraceArgs : SceneArgs {
+    std::string output = "reference.png";  // .png (display-transformed) or .exr (linear)
+    int spp = 16;                          // samples per pixel
+    long long seed = 0;
+    int max_depth = -1;                    // -1: the scene's render.max_depth
+    int threads = 0;                       // 0: every core
+    bool exr_float = false;                // .exr in 32-bit float instead of half
+};
+
+struct CompareArgs : SceneArgs {
+    std::string output = "compare";         // the directory written
+    std::vector<std::string> variants;      // NAME:KEY=VALUE, repeatable; a NAME again adds keys
+    int spp = 16;
+    long long seed = 0;
+    int frames = 5;                         // raster frames timed per variant (median)
+};
+
 int runRender(const RenderArgs& args);
+// The reference ray tracer (src/trace): trace_command.cpp.
+int runTrace(const TraceArgs& args);
+// Reference once, rasterizer per variant, metrics and pictures: compare_command.cpp.
+int runCompare(const CompareArgs& args);
 int runBench(const BenchArgs& args);
 // The windowed viewer (apps/speculum/viewer/); says so and fails when built without it.
 int runView(const ViewArgs& args);
+
+// The scene a command names (or the built-in default), with its --set overrides applied.
+Scene loadFromArgs(const SceneArgs& args);
+
+// Throws speculum::Error(option, ...) unless lo <= value <= hi.
+void checkCount(const char* option, long long value, long long lo, long long hi);
+
+// Throws speculum::Error(option, ...) unless `path` names an image file that can be written.
+void checkOutput(const std::string& option, const std::string& path);
 
 // "1280x720" → {1280, 720}; throws speculum::Error("--size", ...) for anything else or for an
 // absurd size.

@@ -10,3 +10,5 @@
 #include "speculum/scene.hpp"
 #include "speculum/scene_loader.hpp"
 #include "speculum/shapes.hpp"
+#include "speculum/trace.hpp"
+#include "speculum/compare.hpp"
