@@ -81,6 +81,9 @@ add_library(speculum
     # ---- reference tracer (src/trace): begin
     # ---- reference tracer: end
     # ---- comparison and metrics (src/compare): begin
+    compare/metrics.cpp
+    compare/pictures.cpp
+    compare/report.cpp
     # ---- comparison and metrics: end
     ${CMAKE_CURRENT_BINARY_DIR}/embedded_resources.cpp)
 add_library(speculum::speculum ALIAS speculum)

@@ -16,6 +16,7 @@ add_executable(speculum_unit_tests
     unit/model_import_hardening_test.cpp
     unit/strict_json_test.cpp
     unit/scene_limits_test.cpp
+    unit/metrics_test.cpp
     unit/assert_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The ci presets promise assertions: there, a build with NDEBUG fails Build.AssertionsAreOn.
