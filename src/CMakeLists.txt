@@ -13,7 +13,8 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/display.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
 # The default scene and the model it shows travel inside the library.

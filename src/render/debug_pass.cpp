@@ -29,7 +29,7 @@ void runStencilLevelsPass(const DrawContext& ctx, int max_level) {
     program.set("u_weight", kDebugOverlayWeight);
     for (int level = 1; level <= max_level; ++level) {
         gl::apply(gl::presets::overlayAtLevel(ctx.target, level));
-        program.set("u_color", stencilLevelColor(level));
+        program.set("u_color", fromDisplay(stencilLevelColor(level)));  // radiance, like the image
         gl::drawFullscreenTriangle(ctx.empty_vertex_array);
         ctx.stats.draw_calls += 1;
     }

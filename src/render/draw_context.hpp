@@ -58,7 +58,7 @@ struct DrawContext {
     ViewUniforms& uniforms;
     Profiler& profiler;
     FrameStats& stats;
-    Output output;                                       // display (the image) or radiance (probes)
+    Output output;                                       // the image, or a probe's cube face
     const std::vector<EnvironmentSource>& environments;  // per object
     GLuint sky_cube = 0;                                 // the environment's radiance cube; 0: a colour
     GLuint empty_vertex_array = 0;                       // for full-screen triangles
@@ -78,7 +78,7 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
 // The stencil-levels debug view keeps each mirror's level after its surface pass (final image
 // only, not probe faces), so that the levels survive to the end of the frame for display.
 inline bool keepsStencilLevels(const DrawContext& ctx) {
-    return ctx.options.debug_view == DebugView::StencilLevels && ctx.output == Output::Display;
+    return ctx.options.debug_view == DebugView::StencilLevels && ctx.output == Output::Image;
 }
 
 // The scissor box of a reflected view: its mirror's screen rectangle (none for the camera).

@@ -67,7 +67,7 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.mirrorSurface(ctx.output);
+    const gl::Program& program = ctx.programs.get(ProgramId::MirrorSurface);
     program.use();
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;
     program.set("u_reflectivity", mirror.reflectivity);

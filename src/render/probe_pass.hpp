@@ -36,7 +36,7 @@ unsigned levelsNeeded(const Object& object, int levels);
 void syncProbeStates(std::vector<ProbeState>& states, const Scene& scene);
 
 struct ProbeCaptureInput {
-    const DrawContext& ctx;          // with Output::Linear
+    const DrawContext& ctx;          // with Output::ProbeFace
     ProbeState& state;
     const Probe& probe;
     glm::vec3 centre;

@@ -16,18 +16,13 @@ gl::Program build(ProgramId id) {
     const ShaderSource skybox_geom{GL_GEOMETRY_SHADER, "shaders/skybox_layered.geom"};
     switch (id) {
         case ProgramId::Surface: return gl::Program({mesh_vert, mesh_frag});
-        case ProgramId::SurfaceLinear: return gl::Program({mesh_vert, mesh_frag}, {"LINEAR_OUTPUT"});
-        case ProgramId::SurfaceLayered:
-            return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"LINEAR_OUTPUT", "LAYERED"});
+        case ProgramId::SurfaceLayered: return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"LAYERED"});
         case ProgramId::MirrorSurface: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE"});
-        case ProgramId::MirrorSurfaceLinear:
-            return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE", "LINEAR_OUTPUT"});
         case ProgramId::DepthOnly: return gl::Program({mesh_vert, depth_frag});
         case ProgramId::DepthFar: return gl::Program({mesh_vert, depth_frag}, {"FAR_DEPTH"});
         case ProgramId::Skybox: return gl::Program({fullscreen, skybox_frag});
-        case ProgramId::SkyboxLinear: return gl::Program({fullscreen, skybox_frag}, {"LINEAR_OUTPUT"});
-        case ProgramId::SkyboxLayered:
-            return gl::Program({fullscreen, skybox_geom, skybox_frag}, {"LINEAR_OUTPUT", "LAYERED"});
+        case ProgramId::SkyboxLayered: return gl::Program({fullscreen, skybox_geom, skybox_frag}, {"LAYERED"});
+        case ProgramId::Display: return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/display.frag"}});
         case ProgramId::CubeConvert:
             return gl::Program({fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}});
         case ProgramId::Prefilter:

@@ -8,21 +8,19 @@
 
 namespace speculum {
 
-// What a pass writes: display values (the final image, RGBA8) or radiance (probe cube maps,
-// RGBA16F), which are blended and filtered linearly before they are displayed.
-enum class Output { Display, Linear };
+// Where a pass draws. Every pass writes linear radiance (RGBA16F), blended and filtered
+// linearly; the image gets the display transform once, at the end (shaders/display.frag).
+enum class Output { Image, ProbeFace };
 
 enum class ProgramId {
     Surface,
-    SurfaceLinear,
-    SurfaceLayered,        // single-pass cube capture (linear)
+    SurfaceLayered,        // single-pass cube capture
     MirrorSurface,
-    MirrorSurfaceLinear,
     DepthOnly,
     DepthFar,
     Skybox,
-    SkyboxLinear,
     SkyboxLayered,
+    Display,               // the resolved radiance through the display transform
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
     DebugColor,            // a flat colour blended over the image (debug views)
@@ -33,11 +31,6 @@ enum class ProgramId {
 class Programs {
 public:
     const gl::Program& get(ProgramId id);
-    const gl::Program& surface(Output o) { return get(o == Output::Linear ? ProgramId::SurfaceLinear : ProgramId::Surface); }
-    const gl::Program& mirrorSurface(Output o) {
-        return get(o == Output::Linear ? ProgramId::MirrorSurfaceLinear : ProgramId::MirrorSurface);
-    }
-    const gl::Program& skybox(Output o) { return get(o == Output::Linear ? ProgramId::SkyboxLinear : ProgramId::Skybox); }
 
 private:
     std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)> programs_;

@@ -3,6 +3,7 @@
 
 #include "gl/debug.hpp"
 #include "gl/framebuffer.hpp"
+#include "shaders/common.glsl"
 #include "speculum/context.hpp"
 
 #include <algorithm>
@@ -45,10 +46,11 @@ void RenderTarget::ensure(int width, int height, int samples) {
     samples = std::clamp(samples, 1, std::max(max_samples, 1));
     if (width == width_ && height == height_ && samples == samples_ && framebuffer_) return;
 
-    // Colour (RGBA8) and depth-stencil (D24S8) per sample, the resolved colour, and the image
-    // read back: refused up front where a software rasteriser could not hold them in memory.
+    // Radiance (RGBA16F) and depth-stencil (D24S8) per sample, the resolved radiance, the
+    // displayed image and the image read back: refused up front where a software rasteriser
+    // could not hold them in memory.
     const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
-    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * 8 + 4 + 4);
+    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * 12 + 8 + 4 + 4);
     const std::string what = size + " with " + std::to_string(samples) + "x MSAA";
     if (currentRendererIsSoftware()) {
         const std::uint64_t available = availableMemory();
@@ -62,7 +64,7 @@ void RenderTarget::ensure(int width, int height, int samples) {
     const GLsizei s = samples > 1 ? samples : 0;
     color_ = gl::Renderbuffer::create();
     depth_stencil_ = gl::Renderbuffer::create();
-    color_.storage(GL_RGBA8, width, height, s);
+    color_.storage(GL_RGBA16F, width, height, s);
     depth_stencil_.storage(GL_DEPTH24_STENCIL8, width, height, s);
     gl::checkAllocation("render target " + what);
     framebuffer_ = gl::Framebuffer::create();
@@ -75,19 +77,36 @@ void RenderTarget::ensure(int width, int height, int samples) {
     };
     if (!framebuffer_.complete()) incomplete("render target");
 
-    resolved_color_ = gl::Renderbuffer::create();
-    resolved_color_.storage(GL_RGBA8, width, height);
+    resolved_radiance_ = gl::Texture(GL_TEXTURE_2D);
+    resolved_radiance_.storage(1, GL_RGBA16F, width, height);
+    resolved_radiance_.setFilter(GL_NEAREST, GL_NEAREST);
     gl::checkAllocation("resolve target " + size);
     resolved_ = gl::Framebuffer::create();
-    resolved_.attach(GL_COLOR_ATTACHMENT0, resolved_color_);
+    resolved_.attach(GL_COLOR_ATTACHMENT0, resolved_radiance_, 0);
     if (!resolved_.complete()) incomplete("resolve target");
+
+    displayed_color_ = gl::Renderbuffer::create();
+    displayed_color_.storage(GL_RGBA8, width, height);
+    gl::checkAllocation("display target " + size);
+    displayed_ = gl::Framebuffer::create();
+    displayed_.attach(GL_COLOR_ATTACHMENT0, displayed_color_);
+    if (!displayed_.complete()) incomplete("display target");
 }
 
-void RenderTarget::blitTo(GLuint framebuffer) const { framebuffer_.blitColorTo(framebuffer, width_, height_); }
+void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {
+    framebuffer_.blitColorTo(resolved_.id(), width_, height_);
+    gl::apply(gl::presets::fullscreen({displayed_.id(), width_, height_}));
+    display.use();
+    resolved_radiance_.bind(gpu::kSourceUnit);
+    gl::drawFullscreenTriangle(empty_vertex_array);
+    gl::bindTextureUnit(gpu::kSourceUnit, 0);
+}
+
+void RenderTarget::blitTo(GLuint framebuffer) const { displayed_.blitColorTo(framebuffer, width_, height_); }
 
 Image RenderTarget::readResolved() const {
     Image image{width_, height_, std::vector<std::uint8_t>(std::size_t(width_) * height_ * 4)};
-    resolved_.readColor(width_, height_, image.rgba.data());
+    displayed_.readColor(width_, height_, image.rgba.data());
     // GL's row 0 is the bottom one; images start at the top.
     const std::size_t row = std::size_t(width_) * 4;
     std::vector<std::uint8_t> tmp(row);

@@ -1,8 +1,9 @@
-// The renderer's own framebuffer: multisampled colour (RGBA8) with depth and an 8-bit stencil,
-// and a single-sampled copy to read back.
+// The renderer's own framebuffer: multisampled radiance (RGBA16F) with depth and an 8-bit
+// stencil; its resolve (single-sampled radiance), and the displayed image (RGBA8) made from it.
 #pragma once
 
 #include "gl/objects.hpp"
+#include "gl/program.hpp"
 #include "gl/state.hpp"
 #include "speculum/image.hpp"
 
@@ -15,11 +16,12 @@ public:
     void ensure(int width, int height, int samples);
     // The multisampled framebuffer as the passes' target.
     gl::TargetState drawTarget() const { return {framebuffer_.id(), width_, height_}; }
-    // Resolves the samples into `framebuffer` (0: the default one).
+    // Averages the samples' radiance, then applies the display transform (`display`: the
+    // Display program) into the displayed image: light is averaged, then tone mapped.
+    void resolve(const gl::Program& display, GLuint empty_vertex_array) const;
+    // Copies the displayed image (after resolve) into `framebuffer` (0: the default one).
     void blitTo(GLuint framebuffer) const;
-    // Resolves the samples into the single-sampled copy.
-    void resolve() const { blitTo(resolved_.id()); }
-    // Reads the resolved copy back; row 0 of the image is the top row.
+    // Reads the displayed image back; row 0 of the image is the top row.
     Image readResolved() const;
     int width() const { return width_; }
     int height() const { return height_; }
@@ -28,8 +30,10 @@ private:
     int width_ = 0, height_ = 0, samples_ = 0;
     gl::Framebuffer framebuffer_;
     gl::Renderbuffer color_, depth_stencil_;
-    gl::Framebuffer resolved_;
-    gl::Renderbuffer resolved_color_;
+    gl::Framebuffer resolved_;        // the samples averaged: radiance
+    gl::Texture resolved_radiance_;
+    gl::Framebuffer displayed_;       // the display transform applied: RGBA8
+    gl::Renderbuffer displayed_color_;
 };
 
 }  // namespace speculum

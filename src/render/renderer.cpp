@@ -77,12 +77,12 @@ struct Renderer::Impl {
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         if (options.reflections && options.probes) {
             DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
-                                  Output::Linear, environments, sky, empty_vao};
+                                  Output::ProbeFace, environments, sky, empty_vao};
             updateProbes(probe_ctx);
         }
 
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
-                        Output::Display, environments, sky, empty_vao};
+                        Output::Image, environments, sky, empty_vao};
         const FramePlan plan = planCamera(scene, width, height);
         target.ensure(width, height, options.msaa);
         ctx.target = target.drawTarget();
@@ -101,6 +101,12 @@ struct Renderer::Impl {
             ScopedPass pass(profiler, "debug_stencil_levels");
             runStencilLevelsPass(ctx, options.max_depth);
         }
+    }
+
+    // The samples averaged as radiance, then the display transform: the image's one tone map.
+    void resolve() {
+        ScopedPass pass(profiler, "resolve");
+        target.resolve(programs.get(ProgramId::Display), cube_passes.emptyVertexArray());
     }
 
     void finishFrame() {
@@ -189,7 +195,8 @@ struct Renderer::Impl {
                     } else {
                         ctx.target = frame_ctx.target;
                         ScopedPass pass(profiler, "clear");
-                        gl::clearAll(ctx.target, scene.environment.color);
+                        // Radiance that displays as exactly the colour given.
+                        gl::clearAll(ctx.target, fromDisplay(scene.environment.color));
                     }
                     break;
                 case PlanStep::Op::MarkMirror: {
@@ -262,10 +269,7 @@ void Renderer::upload(const Scene& scene) { impl_->upload(scene); }
 
 FrameStats Renderer::render(const Scene& scene, int width, int height) {
     impl_->frame(scene, width, height);
-    {
-        ScopedPass pass(impl_->profiler, "resolve");
-        impl_->target.resolve();
-    }
+    impl_->resolve();
     impl_->finishFrame();
     return impl_->stats;
 }
@@ -279,8 +283,9 @@ Image Renderer::renderImage(const Scene& scene, int width, int height) {
 
 FrameStats Renderer::renderToFramebuffer(const Scene& scene, unsigned framebuffer, int width, int height) {
     impl_->frame(scene, width, height);
+    impl_->resolve();
     {
-        ScopedPass pass(impl_->profiler, "resolve");
+        ScopedPass pass(impl_->profiler, "present");
         impl_->target.blitTo(framebuffer);
     }
     impl_->finishFrame();

@@ -24,7 +24,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.surface(ctx.output);
+    const gl::Program& program = ctx.programs.get(ProgramId::Surface);
     program.use();
 
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
@@ -50,7 +50,7 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     state.scissor = scissorFor(in.view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);
-    ctx.programs.skybox(ctx.output).use();
+    ctx.programs.get(ProgramId::Skybox).use();
     gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
     gl::drawFullscreenTriangle(ctx.empty_vertex_array);
     ctx.stats.draw_calls += 1;

@@ -1,6 +1,7 @@
 // One flat colour laid over the image at a fixed weight, through dual-source blending
-// (dst = src0 + src1 · dst): debug overlays such as the stencil levels view.
-uniform vec3 u_color;
+// (dst = src0 + src1 · dst): debug overlays such as the stencil levels view. Blended in radiance,
+// like everything before the display transform.
+uniform vec3 u_color;  // radiance
 uniform float u_weight;  // share of u_color in the result, 0..1
 
 layout(location = 0, index = 0) out vec4 o_color;

@@ -1,5 +1,5 @@
-// Debug lines: their colour (radiance) through the display transform.
+// Debug lines: their colour, as radiance (the display transform comes at the end of the frame).
 in vec3 v_color;
 layout(location = 0) out vec4 o_color;
 
-void main() { o_color = vec4(toDisplay(v_color), 1.0); }
+void main() { o_color = vec4(v_color, 1.0); }

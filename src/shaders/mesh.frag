@@ -2,7 +2,7 @@
 // and the environment (a prefiltered radiance cube: the scene's, or the object's own probe),
 // or unlit. With MIRROR_SURFACE, the mirror's own surface laid over its reflection through
 // dual-source blending: result = surface · (1 − F) + reflection · F · tint.
-// LINEAR_OUTPUT writes radiance (probe captures) instead of display values.
+// Every variant writes radiance: the display transform comes once, at the end (display.frag).
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -141,11 +141,7 @@ void main() {
         }
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0)) + u_emissive;
     }
-#ifdef LINEAR_OUTPUT
     vec3 surface = radiance;
-#else
-    vec3 surface = u_unlit != 0 ? base : toDisplay(radiance);
-#endif
 
 #ifdef MIRROR_SURFACE
     float weight = u_reflectivity;

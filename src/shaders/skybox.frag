@@ -15,9 +15,5 @@ void main() {
     vec3 direction = (view_block.sky_from_clip * vec4(v_clip, 1.0, 1.0)).xyz;
 #endif
     vec3 radiance = textureLod(u_environment, direction, 0.0).rgb;
-#ifdef LINEAR_OUTPUT
     o_color = vec4(radiance, 1.0);
-#else
-    o_color = vec4(toDisplay(radiance), 1.0);
-#endif
 }

@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "render/debug_pass.hpp"
+#include "render/display.hpp"
 #include "render_fixture.hpp"
 
 namespace speculum::test {
@@ -31,12 +32,15 @@ json facingMirrors() {
                                 {"material", unlit({0, 0, 0})},
                                 {"mirror", {{"reflectivity", 0.8}}}});
     s["objects"].push_back({{"name", "ball"}, {"shape", "sphere"}, {"radius", 0.25},
-                            {"transform", {{"translate", {0.5, 0, 0}}}}, {"material", unlit({1, 0, 0})}});
+                            {"transform", {{"translate", {0.5, 0, 0}}}}, {"material", unlit({0.5, 0, 0})}});
     return s;
 }
 
+// The overlay is blended in radiance, like everything before the display transform.
 glm::vec3 blended(glm::vec3 color, glm::u8vec4 under) {
-    return kDebugOverlayWeight * 255.0f * color + (1.0f - kDebugOverlayWeight) * glm::vec3(under);
+    const glm::vec3 radiance = kDebugOverlayWeight * fromDisplay(color) +
+                               (1.0f - kDebugOverlayWeight) * fromDisplay(glm::vec3(under) / 255.0f);
+    return 255.0f * toDisplay(radiance);
 }
 
 TEST(DebugView, StencilLevelsColourEachImageOfTheNestAtItsLevel) {

@@ -2,6 +2,7 @@
 // stencil lets the reflection touch, what the clip plane removes, and how deep mirrors nest.
 #include <nlohmann/json.hpp>
 
+#include "render/display.hpp"
 #include "render_fixture.hpp"
 
 namespace speculum::test {
@@ -58,10 +59,20 @@ std::vector<glm::vec2> projectAll(const Scene& s, const std::vector<glm::vec3>& 
     return out;
 }
 
-// The red sphere's colour through a half-reflective blue mirror: 0.5·blue + 0.5·red.
+// What a mirror pixel shows: its surface and the reflection blended in radiance at weight w,
+// then displayed, where both are given as display colours (unlit, displayed exactly as given):
+// toDisplay((1 − w) · fromDisplay(surface) + w · fromDisplay(reflected)).
+glm::u8vec3 seenInMirror(glm::vec3 surface, glm::vec3 reflected, float w) {
+    const glm::vec3 display = toDisplay((1.0f - w) * fromDisplay(surface) + w * fromDisplay(reflected));
+    return glm::u8vec3(glm::round(glm::clamp(display, 0.0f, 1.0f) * 255.0f));
+}
+
+// The red sphere's colour through a half-reflective blue mirror, and the mirror over black.
+const glm::vec3 kBlue{0, 0, 1};
 const glm::u8vec3 kRed{255, 0, 0};
-const glm::u8vec3 kRedInMirror{128, 0, 128};
-const glm::u8vec3 kMirrorOverBlack{0, 0, 128};
+const glm::u8vec3 kRedInMirror = seenInMirror(kBlue, {1, 0, 0}, 0.5f);
+const glm::u8vec3 kGreenInMirror = seenInMirror(kBlue, {0, 1, 0}, 0.5f);
+const glm::u8vec3 kMirrorOverBlack = seenInMirror(kBlue, {0, 0, 0}, 0.5f);
 
 json tiltedMirrorScene() {
     json s = baseScene({0, 0, 4}, {0, 0, 0});
@@ -160,7 +171,7 @@ void expectBehindMirrorClipped(const std::string& clip_mode) {
     const Image clipped = render(s.dump(), kW, kH, {mode});
     const Image unclipped = render(s.dump(), kW, kH, {mode, "render.clip_plane=false"});
     EXPECT_LE(maxChannelDifference(pixelAt(clipped, at), kMirrorOverBlack), 3) << clip_mode;
-    EXPECT_LE(maxChannelDifference(pixelAt(unclipped, at), {0, 128, 128}), 3) << clip_mode;
+    EXPECT_LE(maxChannelDifference(pixelAt(unclipped, at), kGreenInMirror), 3) << clip_mode;
     // Either way the box itself stays hidden behind the mirror: no pure green anywhere.
     EXPECT_EQ(findColor(clipped, {0, 255, 0}, 10).count, 0);
 }
@@ -203,7 +214,7 @@ TEST(PlanarMirror, OneSidedMirrorFromBehindShowsItsBaseMaterial) {
     EXPECT_EQ(maxChannelDifference(pixelAt(img, project(scene.camera, kW, kH, {0, 0, 0})), {0, 0, 255}), 0);
     const glm::vec2 back_image = project(scene.camera, kW, kH, {-0.4f, -0.2f, 1.2f});
     EXPECT_EQ(maxChannelDifference(pixelAt(img, back_image), {0, 0, 255}), 0);
-    EXPECT_EQ(findColor(img, {0, 128, 128}, 40).count, 0);
+    EXPECT_EQ(findColor(img, kGreenInMirror, 40).count, 0);
 }
 
 TEST(PlanarMirror, TwoSidedMirrorReflectsOnBothSides) {
@@ -212,7 +223,7 @@ TEST(PlanarMirror, TwoSidedMirrorReflectsOnBothSides) {
     const Scene back = parse(backViewScene(true).dump());
     const Image from_back = render(back, kW, kH);
     const glm::vec2 back_image = project(back.camera, kW, kH, {-0.4f, -0.2f, 1.2f});
-    const Blob green = findColor(from_back, {0, 128, 128}, 40);
+    const Blob green = findColor(from_back, kGreenInMirror, 40);
     ASSERT_GT(green.count, 20);
     EXPECT_LT(glm::distance(green.centroid, back_image), 2.0f);
     EXPECT_EQ(findColor(from_back, kRedInMirror, 40).count, 0) << "the front ball must not show from the back";
@@ -226,7 +237,7 @@ TEST(PlanarMirror, TwoSidedMirrorReflectsOnBothSides) {
     const Blob red = findColor(from_front, kRedInMirror, 40);
     ASSERT_GT(red.count, 20);
     EXPECT_LT(glm::distance(red.centroid, project(front.camera, kW, kH, {0.3f, 0.3f, -1.0f})), 2.0f);
-    EXPECT_EQ(findColor(from_front, {0, 128, 128}, 40).count, 0);
+    EXPECT_EQ(findColor(from_front, kGreenInMirror, 40).count, 0);
 }
 
 TEST(PlanarMirror, WithoutClipPlaneTheBackViewShowsTheSlicedFrontObject) {
@@ -238,7 +249,8 @@ TEST(PlanarMirror, WithoutClipPlaneTheBackViewShowsTheSlicedFrontObject) {
 }
 
 // Two mirrors facing each other across x, a red ball between them, the camera looking at the
-// left one: image k of the ball lies at a known x and is dimmed by reflectivity^k.
+// left one: image k of the ball lies at a known x and its radiance is dimmed by reflectivity^k
+// (a mid red, so that the dimming shows through the display transform).
 json facingMirrorsScene() {
     json s = baseScene({1.8f, 0.3f, 2.5f}, {-2, 0, 0});
     json left = mirrorQuad("left", {-2, 0, 0}, {0, 90, 0}, {6, 3}, 0.8f);
@@ -247,7 +259,7 @@ json facingMirrorsScene() {
     right["material"] = unlit({0, 0, 0});
     s["objects"].push_back(left);
     s["objects"].push_back(right);
-    s["objects"].push_back(sphere("ball", {0.5f, 0, 0}, 0.25f, {1, 0, 0}));
+    s["objects"].push_back(sphere("ball", {0.5f, 0, 0}, 0.25f, {0.5f, 0, 0}));
     return s;
 }
 
@@ -257,9 +269,10 @@ TEST(PlanarMirror, FacingMirrorsNestExactlyMaxDepthLevels) {
     for (int depth = 1; depth <= 3; ++depth) {
         const Scene scene = parse(facingMirrorsScene().dump(), {"render.max_depth=" + std::to_string(depth)});
         const Image img = render(scene, kW, kH);
-        float expected = 255.0f;
+        float weight = 1.0f;
         for (int level = 1; level <= 4; ++level) {
-            expected *= 0.8f;
+            weight *= 0.8f;
+            const float expected = float(seenInMirror({0, 0, 0}, {0.5f, 0, 0}, weight).r);
             const glm::vec4 px = glm::vec4(pixelAt(img, project(scene.camera, kW, kH, {image_x[level - 1], 0, 0})));
             if (level <= depth) {
                 EXPECT_NEAR(px.r, expected, 4.0f) << "max_depth " << depth << ", image " << level;
@@ -281,7 +294,7 @@ TEST(PlanarMirror, FlipWindingKeepsOneSidedSurfacesVisibleInTheReflection) {
     const Scene scene = parse(s.dump());
     const glm::vec2 at = project(scene.camera, kW, kH, {0.4f, 0.3f, -1.5f});
     const Image flipped = render(scene, kW, kH);
-    EXPECT_LE(maxChannelDifference(pixelAt(flipped, at), {128, 128, 128}), 3);
+    EXPECT_LE(maxChannelDifference(pixelAt(flipped, at), seenInMirror(kBlue, {1, 1, 0}, 0.5f)), 3);
     const Image inside_out = render(s.dump(), kW, kH, {"render.flip_winding=false"});
     EXPECT_LE(maxChannelDifference(pixelAt(inside_out, at), kMirrorOverBlack), 3);
     // Directly, the card shows its back, which is culled either way.
@@ -299,7 +312,7 @@ TEST(PlanarMirror, NegativeScaleObjectsKeepTheirFacesInTheReflection) {
     const Scene scene = parse(s.dump());
     const Image img = render(scene, kW, kH);
     const Blob direct = findColor(img, {255, 255, 0}, 3);
-    const Blob reflected = findColor(img, {128, 128, 128}, 3);
+    const Blob reflected = findColor(img, seenInMirror(kBlue, {1, 1, 0}, 0.5f), 3);
     EXPECT_GT(direct.count, 100) << "seen directly";
     EXPECT_GT(reflected.count, 50) << "seen in the mirror";
     EXPECT_LT(glm::distance(reflected.centroid, project(scene.camera, kW, kH, {0.3f, -0.5f, 0.5f})), 3.0f);
@@ -341,21 +354,22 @@ TEST(PlanarMirror, ReflectionsOffShowsOpaqueMirrors) {
 
 TEST(PlanarMirror, FresnelReflectsMoreAtGrazingAngles) {
     // The same mirror seen head-on and at a grazing angle: with Fresnel, the grazing view is
-    // closer to the reflected colour (white wall) than the head-on view.
+    // closer to the reflected colour (a grey sky) than the head-on view.
     auto scene_at = [](glm::vec3 eye, bool fresnel) {
         json s = baseScene(eye, {0, 0, 0});
         json m = mirrorQuad("mirror", {0, 0, 0}, {-90, 0, 0}, {20, 20}, 0.2f);
         m["mirror"]["fresnel"] = fresnel;
         m["material"] = unlit({0, 0, 0});
         s["objects"].push_back(m);
-        s["environment"]["color"] = {1, 1, 1};
+        s["environment"]["color"] = {0.5, 0.5, 0.5};
         return s.dump();
     };
     const float grazing = render(scene_at({0, 0.3f, 6}, true), kW, kH).at(kW / 2, kH / 2).r;
     const float head_on = render(scene_at({0, 6, 1.5f}, true), kW, kH).at(kW / 2, kH / 2).r;
     const float constant = render(scene_at({0, 0.3f, 6}, false), kW, kH).at(kW / 2, kH / 2).r;
-    EXPECT_NEAR(head_on, 0.2f * 255.0f, 6.0f);
-    EXPECT_NEAR(constant, 0.2f * 255.0f, 2.0f);
+    const float weighted = float(seenInMirror({0, 0, 0}, {0.5f, 0.5f, 0.5f}, 0.2f).r);
+    EXPECT_NEAR(head_on, weighted, 6.0f);
+    EXPECT_NEAR(constant, weighted, 2.0f);
     EXPECT_GT(grazing, head_on + 40.0f);
 }
 
