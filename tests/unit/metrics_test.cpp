@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <tuple>
 
 #include "speculum/compare.hpp"
 #include "speculum/error.hpp"
@@ -193,6 +194,34 @@ TEST(Ssim, MoreNoiseScoresLower) {
     EXPECT_GT(light, 0.9);
     EXPECT_LT(heavy, light - 0.1);
     EXPECT_GT(heavy, 0.0);
+}
+
+// One pixel raised by d in a constant grey image c, scored at that pixel alone: its window has
+// μx = c, σx = σxy = 0, μy = c + w d and σy² = w d² − (w d)² = w (1 − w) d², where w is the
+// window's weight at its centre, 1 / S² for the separable Gaussian with S = Σ exp(−i² / (2 · 1.5²))
+// over the taps i = −5..5. At a corner the window keeps its in-image taps, i = 0..5 in each
+// direction, renormalised. Both follow equation 13 of Wang et al. 2004 by hand.
+TEST(Ssim, ImpulseFollowsTheGaussianWindow) {
+    const double c = 100.0, d = 60.0, C1 = 6.5025, C2 = 58.5225;
+    auto expected = [&](double w) {
+        const double mu_y = c + w * d, var_y = w * (1.0 - w) * d * d;
+        return ((2.0 * c * mu_y + C1) * C2) / ((c * c + mu_y * mu_y + C1) * (var_y + C2));
+    };
+    double full = 0.0, half = 0.0;
+    for (int i = -5; i <= 5; ++i) full += std::exp(-i * i / (2.0 * 1.5 * 1.5));
+    for (int i = 0; i <= 5; ++i) half += std::exp(-i * i / (2.0 * 1.5 * 1.5));
+
+    const int w = 21, h = 21;
+    const Image grey = solid(w, h, {100, 100, 100});
+    for (const auto [x, y, taps] : {std::tuple{10, 10, full}, std::tuple{0, 0, half}}) {
+        Image raised = grey;
+        for (int ch = 0; ch < 3; ++ch) raised.rgba[(std::size_t(y) * w + x) * 4 + ch] = 160;
+        std::vector<std::uint8_t> only(std::size_t(w) * h, 0);
+        only[std::size_t(y) * w + x] = 1;
+        const double ssim = compareImages(grey, raised, only).ssim;
+        EXPECT_NEAR(ssim, expected(1.0 / (taps * taps)), 1e-9) << "at (" << x << ", " << y << ")";
+        EXPECT_LT(ssim, 0.9);
+    }
 }
 
 // Luma weighs green most: the same offset in green moves SSIM more than in blue.
