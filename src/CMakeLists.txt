@@ -80,6 +80,10 @@ add_library(speculum
     render/debug_pass.cpp
     render/renderer.cpp
     # ---- reference tracer (src/trace): begin
+    trace/embree_scene.cpp
+    trace/environment.cpp
+    trace/tracer.cpp
+    image/exr_write.cpp
     # ---- reference tracer: end
     # ---- comparison and metrics (src/compare): begin
     compare/metrics.cpp

@@ -17,7 +17,8 @@ add_executable(speculum_unit_tests
     unit/strict_json_test.cpp
     unit/scene_limits_test.cpp
     unit/metrics_test.cpp
-    unit/assert_test.cpp)
+    unit/assert_test.cpp
+    unit/trace_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The ci presets promise assertions: there, a build with NDEBUG fails Build.AssertionsAreOn.
 if(SPECULUM_REQUIRE_ASSERTIONS)
@@ -51,7 +52,7 @@ add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:specu
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
 set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 # Hostile input and output paths: each case file includes cli/common.cmake.
-foreach(name IN ITEMS hostile_models hostile_scenes output compare)
+foreach(name IN ITEMS hostile_models hostile_scenes output trace compare)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
              -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-${name}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.cmake)

@@ -59,4 +59,15 @@ struct HdrImage {
 // Reads a Radiance HDR (.hdr) image; anything else is an error.
 HdrImage readHdrImage(const std::string& path);
 
+// Linear RGB OpenEXR (tinyexr): half floats by default, 32-bit floats with half = false; written
+// completely or not at all, like writeImage. Throws speculum::Error naming `path` on failure.
+void writeExr(const HdrImage& image, const std::string& path, bool half = true);
+
+// Checks, before any work, that writeExr(…, path) can succeed as far as the path goes: the
+// extension .exr (any case) and a writable place (as checkImageOutput). Writes nothing.
+void checkExrOutput(const std::string& path);
+
+// Reads an OpenEXR image's RGB channels as linear floats. Throws speculum::Error on failure.
+HdrImage readExr(const std::string& path);
+
 }  // namespace speculum

@@ -31,6 +31,7 @@ struct TraceResult {
     std::vector<float> reflection;
     long long rays = 0;     // rays traced, all kinds
     double seconds = 0.0;   // wall time of the trace, scene build included
+    int threads = 0;        // worker threads it ran on
 };
 
 // Traces `scene` as its camera sees it at width × height. Throws speculum::Error on bad

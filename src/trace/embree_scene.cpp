@@ -1,0 +1,146 @@
+// Embree device and scene for the reference tracer (see embree_scene.hpp).
+#include "trace/embree_scene.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "speculum/error.hpp"
+
+namespace speculum::trace {
+
+namespace {
+
+// Back faces of culled parts are invisible, as GL_CULL_FACE makes them: reject such hits. The
+// front face is counter-clockwise (glFrontFace(GL_CCW)), so its normal (v1 − v0) × (v2 − v0)
+// faces the viewer: a front-face hit has dot(that normal, ray direction) < 0.
+void cullBackFaces(const RTCFilterFunctionNArguments* args) {
+    const auto* part = static_cast<const WorldPart*>(args->geometryUserPtr);
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const std::uint32_t tri = RTCHitN_primID(args->hit, args->N, i);
+        const glm::vec3& a = part->positions[part->indices[3 * tri]];
+        const glm::vec3& b = part->positions[part->indices[3 * tri + 1]];
+        const glm::vec3& c = part->positions[part->indices[3 * tri + 2]];
+        const glm::vec3 d{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
+                          RTCRayN_dir_z(args->ray, args->N, i)};
+        if (glm::dot(glm::cross(b - a, c - a), d) >= 0.0f) args->valid[i] = 0;
+    }
+}
+
+// Embree reports errors through this callback; the last message is kept for check().
+void onDeviceError(void* user, RTCError, const char* message) {
+    *static_cast<std::string*>(user) = message ? message : "unknown Embree error";
+}
+
+}  // namespace
+
+void EmbreeScene::check(const char* what) const {
+    const RTCError code = rtcGetDeviceError(device_);
+    if (code != RTC_ERROR_NONE)
+        throw Error("", "", std::string("Embree could not ") + what + ": " + last_error_);
+}
+
+EmbreeScene::EmbreeScene(const Scene& scene) {
+    device_ = rtcNewDevice(nullptr);
+    if (!device_) throw Error("", "", "Embree could not create a device (rtcNewDevice)");
+    rtcSetDeviceErrorFunction(device_, onDeviceError, &last_error_);
+    try {
+        scene_ = rtcNewScene(device_);
+        check("create a scene");
+        rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_NONE);
+        rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
+
+        float extent = 1.0f;
+        for (std::size_t o = 0; o < scene.objects.size(); ++o) {
+            const Object& object = scene.objects[o];
+            const glm::mat4 model = object.modelMatrix();
+            for (std::size_t p = 0; p < object.parts.size(); ++p) {
+                const MeshPart& mesh_part = object.parts[p];
+                const Mesh& mesh = scene.meshes.at(std::size_t(mesh_part.mesh));
+                if (mesh.indices.size() < 3 || mesh.vertices.empty()) continue;
+                auto part = std::make_unique<WorldPart>();
+                part->object = int(o);
+                part->part = int(p);
+                part->indices = mesh.indices.data();
+                part->back_faces_visible = object.mirror.has_value() || mesh_part.material.double_sided;
+                // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
+                const glm::mat4 m = model * mesh_part.local;
+                const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
+                part->positions.reserve(mesh.vertices.size());
+                for (const Vertex& vertex : mesh.vertices) {
+                    const glm::vec3 position{m * glm::vec4(vertex.position, 1.0f)};
+                    part->positions.push_back(position);
+                    part->normals.push_back(normal_matrix * vertex.normal);
+                    part->uvs.push_back(vertex.uv);
+                    extent = std::max(extent, glm::max(std::abs(position.x), std::max(std::abs(position.y), std::abs(position.z))));
+                }
+
+                RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+                check("create a triangle geometry");
+                auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+                    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), part->positions.size()));
+                auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+                    geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.indices.size() / 3));
+                if (!vertices || !indices) {
+                    rtcReleaseGeometry(geometry);
+                    check("allocate a geometry buffer");
+                    throw Error("", "", "Embree could not allocate a geometry buffer");
+                }
+                for (std::size_t i = 0; i < part->positions.size(); ++i)
+                    for (int c = 0; c < 3; ++c) vertices[3 * i + std::size_t(c)] = part->positions[i][c];
+                std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(mesh.indices.size() / 3 * 3), indices);
+                rtcSetGeometryUserData(geometry, part.get());
+                if (!part->back_faces_visible) rtcSetGeometryIntersectFilterFunction(geometry, cullBackFaces);
+                rtcCommitGeometry(geometry);
+                const unsigned id = rtcAttachGeometry(scene_, geometry);
+                rtcReleaseGeometry(geometry);
+                check("add a geometry");
+                if (id != parts_.size()) throw Error("", "", "Embree gave geometry ids out of order");
+                parts_.push_back(std::move(part));
+            }
+        }
+        rtcCommitScene(scene_);
+        check("build the scene's BVH");
+        extent_ = extent;
+    } catch (...) {
+        if (scene_) rtcReleaseScene(scene_);
+        rtcReleaseDevice(device_);
+        throw;
+    }
+}
+
+EmbreeScene::~EmbreeScene() {
+    if (scene_) rtcReleaseScene(scene_);
+    if (device_) rtcReleaseDevice(device_);
+}
+
+bool EmbreeScene::intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far, Hit& hit) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit ray_hit;
+    ray_hit.ray.org_x = origin.x;
+    ray_hit.ray.org_y = origin.y;
+    ray_hit.ray.org_z = origin.z;
+    ray_hit.ray.dir_x = direction.x;
+    ray_hit.ray.dir_y = direction.y;
+    ray_hit.ray.dir_z = direction.z;
+    ray_hit.ray.tnear = t_near;
+    ray_hit.ray.tfar = t_far;
+    ray_hit.ray.time = 0.0f;
+    ray_hit.ray.mask = ~0u;
+    ray_hit.ray.id = 0;
+    ray_hit.ray.flags = 0;
+    ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &ray_hit);
+    if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return false;
+    hit.t = ray_hit.ray.tfar;
+    hit.part = parts_[ray_hit.hit.geomID].get();
+    hit.triangle = ray_hit.hit.primID;
+    hit.u = ray_hit.hit.u;
+    hit.v = ray_hit.hit.v;
+    return true;
+}
+
+}  // namespace speculum::trace

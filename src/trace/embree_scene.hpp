@@ -1,0 +1,60 @@
+// The scene's triangles in world space for the reference tracer: one Embree triangle geometry
+// per mesh part (exactly the triangles the rasterizer draws, placed by object.modelMatrix() ·
+// part.local as worldTriangles() does), owned by move-only RAII handles.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <embree3/rtcore.h>
+#include <glm/glm.hpp>
+
+#include "speculum/scene.hpp"
+
+namespace speculum::trace {
+
+// One part's geometry in world space, what shading needs after a hit.
+struct WorldPart {
+    int object = -1;
+    int part = -1;
+    std::vector<glm::vec3> positions;
+    std::vector<glm::vec3> normals;  // by the inverse transpose of the model matrix, unnormalised
+    std::vector<glm::vec2> uvs;
+    const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
+    // The rasterizer culls back faces unless the object is a mirror or the material is double-sided.
+    bool back_faces_visible = true;
+};
+
+struct Hit {
+    float t = 0.0f;
+    const WorldPart* part = nullptr;
+    std::uint32_t triangle = 0;
+    float u = 0.0f, v = 0.0f;  // Embree's barycentrics: p = (1 − u − v) v0 + u v1 + v v2
+};
+
+class EmbreeScene {
+public:
+    // Throws speculum::Error when Embree fails (the device's message included).
+    explicit EmbreeScene(const Scene& scene);
+    ~EmbreeScene();
+    EmbreeScene(const EmbreeScene&) = delete;
+    EmbreeScene& operator=(const EmbreeScene&) = delete;
+
+    // The closest visible hit of the ray o + t·d with t in (t_near, t_far); false on a miss.
+    bool intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far, Hit& hit) const;
+    // Bounds of every vertex, for a scale-aware ray offset.
+    float sceneExtent() const { return extent_; }
+
+private:
+    void check(const char* what) const;
+
+    RTCDevice device_ = nullptr;
+    RTCScene scene_ = nullptr;
+    std::vector<std::unique_ptr<WorldPart>> parts_;  // indexed by Embree geometry id
+    float extent_ = 1.0f;
+    std::string last_error_;  // the device's last message (its error callback writes it)
+};
+
+}  // namespace speculum::trace

@@ -1,0 +1,116 @@
+// Environment lookups for the reference tracer (see environment.hpp).
+#include "trace/environment.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "render/display.hpp"
+#include "trace/sampling.hpp"
+
+namespace speculum::trace {
+
+EnvironmentLookup::EnvironmentLookup(const Environment& environment) : env_(environment) {
+    uniform_ = fromDisplay(environment.color);
+}
+
+int cubeFace(glm::vec3 d, glm::vec2& st) {
+    const glm::vec3 a = glm::abs(d);
+    int face;
+    float sc, tc, ma;
+    if (a.x >= a.y && a.x >= a.z) {
+        face = d.x >= 0.0f ? 0 : 1;
+        sc = d.x >= 0.0f ? -d.z : d.z;
+        tc = -d.y;
+        ma = a.x;
+    } else if (a.y >= a.z) {
+        face = d.y >= 0.0f ? 2 : 3;
+        sc = d.x;
+        tc = d.y >= 0.0f ? d.z : -d.z;
+        ma = a.y;
+    } else {
+        face = d.z >= 0.0f ? 4 : 5;
+        sc = d.z >= 0.0f ? d.x : -d.x;
+        tc = -d.y;
+        ma = a.z;
+    }
+    st = {0.5f * (sc / ma + 1.0f), 0.5f * (tc / ma + 1.0f)};
+    return face;
+}
+
+const float* srgbDecodeTable() {
+    static const std::array<float, 256> table = [] {
+        std::array<float, 256> t{};
+        for (int i = 0; i < 256; ++i) {
+            const float c = float(i) / 255.0f;
+            t[std::size_t(i)] = c < 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+        }
+        return t;
+    }();
+    return table.data();
+}
+
+glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode) {
+    const int w = image.width, h = image.height;
+    const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
+    const float fx = std::floor(x), fy = std::floor(y);
+    const float ax = x - fx, ay = y - fy;
+    const auto wrap = [repeat](int i, int n) {
+        if (repeat) {
+            i %= n;
+            return i < 0 ? i + n : i;
+        }
+        return std::clamp(i, 0, n - 1);
+    };
+    const int x0 = wrap(int(fx), w), x1 = wrap(int(fx) + 1, w), y0 = wrap(int(fy), h), y1 = wrap(int(fy) + 1, h);
+    const auto texel = [&](int tx, int ty) {
+        const std::uint8_t* p = &image.rgba[(std::size_t(ty) * std::size_t(w) + std::size_t(tx)) * 4];
+        if (decode) return glm::vec3(decode[p[0]], decode[p[1]], decode[p[2]]);
+        return glm::vec3(p[0], p[1], p[2]) * (1.0f / 255.0f);
+    };
+    return glm::mix(glm::mix(texel(x0, y0), texel(x1, y0), ax), glm::mix(texel(x0, y1), texel(x1, y1), ax), ay);
+}
+
+namespace {
+
+// GL_LINEAR on the RGB32F panorama: repeat in u, clamp to edge in v (cube_maps.cpp).
+glm::vec3 bilinearHdr(const HdrImage& image, glm::vec2 uv) {
+    const int w = image.width, h = image.height;
+    const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
+    const float fx = std::floor(x), fy = std::floor(y);
+    const float ax = x - fx, ay = y - fy;
+    const auto wrap_u = [w](int i) {
+        i %= w;
+        return i < 0 ? i + w : i;
+    };
+    const int x0 = wrap_u(int(fx)), x1 = wrap_u(int(fx) + 1);
+    const int y0 = std::clamp(int(fy), 0, h - 1), y1 = std::clamp(int(fy) + 1, 0, h - 1);
+    const auto texel = [&](int tx, int ty) {
+        const float* p = &image.rgb[(std::size_t(ty) * std::size_t(w) + std::size_t(tx)) * 3];
+        return glm::vec3(p[0], p[1], p[2]);
+    };
+    return glm::mix(glm::mix(texel(x0, y0), texel(x1, y0), ax), glm::mix(texel(x0, y1), texel(x1, y1), ax), ay);
+}
+
+}  // namespace
+
+glm::vec3 EnvironmentLookup::radiance(glm::vec3 d) const {
+    switch (env_.kind) {
+        case EnvironmentKind::Color: return uniform_;
+        case EnvironmentKind::Cubemap: {
+            // The faces are display-referred: filtered as stored, then turned into radiance.
+            glm::vec2 st;
+            const int face = cubeFace(d, st);
+            return fromDisplay(bilinearRgb8(env_.faces[std::size_t(face)], st, /*repeat=*/false));
+        }
+        case EnvironmentKind::Equirect: {
+            // Row 0 is straight up (+y); the centre column looks along −z, longitude towards +x.
+            d = glm::normalize(d);
+            const glm::vec2 uv{0.5f + std::atan2(d.x, -d.z) / (2.0f * kPi), std::acos(std::clamp(d.y, -1.0f, 1.0f)) / kPi};
+            return bilinearHdr(env_.equirect, uv);
+        }
+    }
+    return uniform_;
+}
+
+}  // namespace speculum::trace

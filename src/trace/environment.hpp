@@ -1,0 +1,36 @@
+// The environment as the reference sees it: radiance along a world direction, from the six LDR
+// cube faces or the HDR panorama at full resolution (bilinear, level 0), or the uniform colour.
+// The same conversions as src/shaders/cube_convert.frag and src/render/cube_maps.cpp.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include "speculum/scene.hpp"
+
+namespace speculum::trace {
+
+class EnvironmentLookup {
+public:
+    explicit EnvironmentLookup(const Environment& environment);
+    glm::vec3 radiance(glm::vec3 direction) const;
+    // Only Color environments: the radiance that displays as environment.color.
+    glm::vec3 uniformRadiance() const { return uniform_; }
+
+private:
+    const Environment& env_;
+    glm::vec3 uniform_{0.0f};
+};
+
+// Where a direction meets the cube, by the OpenGL specification's face selection table
+// (4.5 core, table 8.19): face index (+X −X +Y −Y +Z −Z) and (s, t) in [0,1]², t = 0 being the
+// first row uploaded (row 0 of the face image).
+int cubeFace(glm::vec3 d, glm::vec2& st);
+
+// Bilinear at level 0 of an RGBA8 image's RGB as floats in [0, 1] (GL_LINEAR, unnormalised
+// texel centres at i + ½); `repeat` wraps both axes, otherwise clamps to the edge texels.
+glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode = nullptr);
+
+// The sRGB transfer function's inverse as a table of the 256 byte values (GL_SRGB8_ALPHA8).
+const float* srgbDecodeTable();
+
+}  // namespace speculum::trace

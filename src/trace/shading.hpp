@@ -1,0 +1,74 @@
+// The terms of src/shaders/mesh.frag on the CPU, one function per GLSL function, so that the
+// reference shades exactly as the rasterizer does (same constants, same clamps), and the
+// estimators of the environment integral that the rasterizer's prefiltered lookup approximates.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+#include "trace/sampling.hpp"
+
+namespace speculum::trace {
+
+inline float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+// Trowbridge-Reitz / GGX normal distribution, alpha = roughness² (Karis 2013): mesh.frag.
+inline float distributionGgx(float n_dot_h, float alpha) {
+    const float a2 = alpha * alpha;
+    const float d = n_dot_h * n_dot_h * (a2 - 1.0f) + 1.0f;
+    return a2 / (kPi * d * d);
+}
+
+// Smith-Schlick with a given k: k = (r + 1)² / 8 for analytic lights, α / 2 for image-based
+// lighting (Karis 2013, "Real Shading in Unreal Engine 4", p. 3).
+inline float geometrySmithK(float n_dot_v, float n_dot_l, float k) {
+    return (n_dot_v / (n_dot_v * (1.0f - k) + k)) * (n_dot_l / (n_dot_l * (1.0f - k) + k));
+}
+
+inline glm::vec3 fresnelSchlick(glm::vec3 f0, float cos_theta) {
+    return f0 + (1.0f - f0) * std::pow(1.0f - std::clamp(cos_theta, 0.0f, 1.0f), 5.0f);
+}
+
+// The split-sum's roughness-aware Schlick term of mesh.frag (Fdez-Agüera's form of Karis 2013),
+// always with Fresnel: the reference ignores render.fresnel.
+inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness) {
+    return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * std::pow(1.0f - n_dot_v, 5.0f);
+}
+
+// One light's contribution, the body of mesh.frag's light loop. `to_light` unnormalised for
+// point lights (its length gives the 1/d² falloff), a direction for directional ones.
+inline glm::vec3 directLight(glm::vec3 n, glm::vec3 v, glm::vec3 base, float metallic, float roughness,
+                             glm::vec3 to_light, bool point, glm::vec3 light_color) {
+    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
+    const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+    // Point lights have no size: a floor on roughness keeps their highlights finite.
+    const float light_roughness = std::max(roughness, 0.03f);
+    const float alpha = light_roughness * light_roughness;
+    const float falloff = point ? 1.0f / std::max(glm::dot(to_light, to_light), 1e-4f) : 1.0f;
+    const glm::vec3 l = glm::normalize(to_light);
+    const float n_dot_l = glm::dot(n, l);
+    if (n_dot_l <= 0.0f) return glm::vec3(0.0f);
+    const glm::vec3 h = glm::normalize(l + v);
+    const glm::vec3 f = fresnelSchlick(f0, glm::dot(h, v));
+    const float k = (light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f;
+    const glm::vec3 specular = distributionGgx(std::max(glm::dot(n, h), 0.0f), alpha) *
+                               geometrySmithK(n_dot_v, n_dot_l, k) * f / (4.0f * n_dot_v * n_dot_l);
+    const glm::vec3 diffuse = (1.0f - f) * (1.0f - metallic) * base / kPi;
+    return (diffuse + specular) * light_color * falloff * n_dot_l;
+}
+
+// The weight of one GGX-sampled direction l = reflect(−v, h) in the estimate of
+// ∫ f_spec L cos dl: with h drawn from D(h)(n·h), pdf(l) = D (n·h) / (4 v·h), so
+// f cos / pdf = F(v·h) G(l, v) (v·h) / ((n·h)(n·v)) (Karis 2013, the IBL sample code).
+// Zero for directions below the surface.
+inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec3 l, glm::vec3 f0, float alpha) {
+    const float n_dot_l = glm::dot(n, l), n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+    const float n_dot_h = glm::dot(n, h), v_dot_h = glm::dot(v, h);
+    if (n_dot_l <= 0.0f || n_dot_h <= 0.0f || v_dot_h <= 0.0f) return glm::vec3(0.0f);
+    const float g = geometrySmithK(n_dot_v, n_dot_l, alpha / 2.0f);
+    return fresnelSchlick(f0, v_dot_h) * (g * v_dot_h / (n_dot_h * n_dot_v));
+}
+
+}  // namespace speculum::trace

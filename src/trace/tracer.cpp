@@ -1,0 +1,367 @@
+// speculum::traceImage: the reference. Speculum's shading model (src/shaders/mesh.frag) with
+// every reflection computed by rays: planar mirrors by one reflected ray, the environment term of
+// lit surfaces by the integral that the rasterizer's prefiltered lookup approximates. Camera
+// rays through the rasterizer's pixel grid, tiles in parallel, numbers from a counter-based hash.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <mutex>
+#include <string>
+
+#include <unistd.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include "render/display.hpp"
+#include "shaders/common.glsl"
+#include "speculum/error.hpp"
+#include "speculum/trace.hpp"
+#include "trace/embree_scene.hpp"
+#include "trace/environment.hpp"
+#include "trace/sampling.hpp"
+#include "trace/shading.hpp"
+
+namespace speculum {
+
+namespace {
+
+using namespace trace;
+
+constexpr int kTileSize = 16;
+// A lit pixel counts as depending on a reflection when its environment term is at least this
+// share of its outgoing radiance (luminance): below 2 % a change in the reflection stays under
+// about one 8-bit display step over most of the tone curve, so no technique can be told apart.
+constexpr float kReflectionShare = 0.02f;
+// Below this luminance a term's weight is skipped: it could not change an 8-bit pixel.
+constexpr float kNegligibleWeight = 1e-4f;
+// Roughness under which the specular lobe is a single reflected ray (the GGX sampler's
+// cos²θ formula loses precision as α² → 0).
+constexpr float kMirrorRoughness = 1e-3f;
+
+struct TraceLight {
+    glm::vec3 position_or_direction;  // point: position; directional: towards the light
+    glm::vec3 color;                  // colour × intensity
+    bool point = true;
+};
+
+// What a ray hit, in world space, as mesh.frag sees a fragment.
+struct SurfacePoint {
+    glm::vec3 position;
+    glm::vec3 geometric_normal;  // unit, on the side the ray came from
+    glm::vec3 normal;            // shading normal: interpolated, unit, negated on a back face
+    glm::vec2 uv;
+    const Object* object;
+    const Material* material;
+};
+
+class Tracer {
+public:
+    Tracer(const Scene& scene, const EmbreeScene& rays, int max_depth)
+        : scene_(scene), rays_(rays), environment_(scene.environment), max_depth_(max_depth) {
+        // The rasterizer passes at most kMaxLights lights (draw_context.cpp).
+        const std::size_t count = std::min<std::size_t>(scene.lights.size(), gpu::kMaxLights);
+        for (std::size_t i = 0; i < count; ++i) {
+            const Light& l = scene.lights[i];
+            lights_.push_back({l.type == LightType::Point ? l.position : -l.direction, l.color * l.intensity,
+                               l.type == LightType::Point});
+        }
+    }
+
+    const EnvironmentLookup& environment() const { return environment_; }
+
+    // Radiance arriving at the ray's origin from direction d. `reflection`, where given, is set
+    // when the value depends on a reflection (for TraceResult::reflection).
+    glm::vec3 radiance(glm::vec3 origin, glm::vec3 d, float t_near, float t_far, int depth, SampleRng& rng,
+                       long long& ray_count, bool* reflection) const {
+        ++ray_count;
+        Hit hit;
+        if (!rays_.intersect(origin, d, t_near, t_far, hit)) return environment_.radiance(d);
+        const SurfacePoint sp = surfaceAt(hit, origin, d);
+        const glm::vec3 v = -d;
+
+        if (sp.object->mirror) {
+            const Mirror& mirror = *sp.object->mirror;
+            const Plane plane = sp.object->worldMirrorPlane();
+            // reflectThrough: the mirror reflects towards its front, or either side when two-sided.
+            const bool from_front = glm::dot(d, plane.normal) < 0.0f;
+            if (depth < max_depth_ && (from_front || mirror.two_sided)) {
+                if (reflection) *reflection = true;
+                float weight = mirror.reflectivity;
+                if (mirror.fresnel) weight = fresnelSchlick(glm::vec3(mirror.reflectivity), glm::dot(sp.normal, v)).r;
+                // The mirror's own surface costs one environment sample: it is the smaller share.
+                const glm::vec3 surface = shade(sp, v, depth, /*one_sample=*/true, rng, ray_count, nullptr);
+                const glm::vec3 r = d - 2.0f * glm::dot(d, plane.normal) * plane.normal;
+                const glm::vec3 reflected =
+                    radiance(offsetOrigin(sp, r), r, 0.0f, std::numeric_limits<float>::infinity(), depth + 1, rng,
+                             ray_count, nullptr);
+                // Blended in linear radiance: result = surface · (1 − w) + reflection · w · tint.
+                return surface * (1.0f - weight) + mirror.tint * weight * reflected;
+            }
+            // Seen from behind, or past the last level: its base material (frame_plan.cpp).
+        }
+        return shade(sp, v, depth, /*one_sample=*/depth > 0, rng, ray_count, reflection);
+    }
+
+private:
+    SurfacePoint surfaceAt(const Hit& hit, glm::vec3 origin, glm::vec3 d) const {
+        const WorldPart& part = *hit.part;
+        const std::uint32_t i0 = part.indices[3 * hit.triangle], i1 = part.indices[3 * hit.triangle + 1],
+                            i2 = part.indices[3 * hit.triangle + 2];
+        const float w0 = 1.0f - hit.u - hit.v, w1 = hit.u, w2 = hit.v;
+        SurfacePoint sp;
+        sp.object = &scene_.objects[std::size_t(part.object)];
+        sp.material = &sp.object->parts[std::size_t(part.part)].material;
+        sp.position = origin + hit.t * d;
+        const glm::vec3 face = glm::cross(part.positions[i1] - part.positions[i0], part.positions[i2] - part.positions[i0]);
+        const bool front = glm::dot(face, d) < 0.0f;  // counter-clockwise seen from the ray
+        const float face_length = glm::length(face);
+        sp.geometric_normal = face_length > 0.0f ? face / face_length : -d;
+        if (!front) sp.geometric_normal = -sp.geometric_normal;
+        glm::vec3 n = w0 * part.normals[i0] + w1 * part.normals[i1] + w2 * part.normals[i2];
+        const float n_length = glm::length(n);
+        n = n_length > 0.0f ? n / n_length : sp.geometric_normal;
+        sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
+        sp.uv = w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2];
+        return sp;
+    }
+
+    // A secondary ray leaves from just off the surface, on the side it travels to, by an amount
+    // that grows with the coordinates' size (float spacing is relative).
+    static glm::vec3 offsetOrigin(const SurfacePoint& sp, glm::vec3 direction) {
+        const glm::vec3 a = glm::abs(sp.position);
+        const float epsilon = 2e-5f * (1.0f + std::max(a.x, std::max(a.y, a.z)));
+        const float side = glm::dot(sp.geometric_normal, direction) >= 0.0f ? 1.0f : -1.0f;
+        return sp.position + sp.geometric_normal * (side * epsilon);
+    }
+
+    // mesh.frag main() and shade(), with the environment term traced. `one_sample`: estimate the
+    // environment term with one ray (specular or diffuse, chosen by weight) instead of one each.
+    glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, bool one_sample, SampleRng& rng,
+                    long long& ray_count, bool* reflection) const {
+        const Material& material = *sp.material;
+        glm::vec3 base = material.color;
+        // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
+        if (material.base_color_texture >= 0)
+            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)], sp.uv, /*repeat=*/true,
+                                 srgbDecodeTable());
+        if (material.unlit) return fromDisplay(base);  // displays exactly as given
+
+        float metallic = material.metallic, roughness = material.roughness;
+        if (material.metallic_roughness_texture >= 0) {
+            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)], sp.uv,
+                                              /*repeat=*/true);
+            roughness *= mr.g;
+            metallic *= mr.b;
+        }
+        roughness = std::clamp(roughness, 0.0f, 1.0f);
+        const glm::vec3 n = sp.normal;
+
+        glm::vec3 direct(0.0f);
+        for (const TraceLight& light : lights_) {
+            const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
+            direct += directLight(n, v, base, metallic, roughness, to_light, light.point, light.color);
+        }
+
+        // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, with
+        // both lookups replaced by the integrals they approximate.
+        const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
+        const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+        const glm::vec3 f_env = environmentFresnel(f0, n_dot_v, roughness);
+        const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
+        const float specular_lum = luminance(f_env), diffuse_lum = luminance(diffuse_weight);
+        bool trace_specular = specular_lum > kNegligibleWeight, trace_diffuse = diffuse_lum > kNegligibleWeight;
+        float specular_scale = 1.0f, diffuse_scale = 1.0f;
+        if (one_sample && trace_specular && trace_diffuse) {
+            // One ray, its term chosen with probability proportional to its weight (then divided
+            // by that probability: the estimate stays unbiased).
+            const float p_specular = specular_lum / (specular_lum + diffuse_lum);
+            if (rng.next() < p_specular) {
+                trace_diffuse = false;
+                specular_scale = 1.0f / p_specular;
+            } else {
+                trace_specular = false;
+                diffuse_scale = 1.0f / (1.0f - p_specular);
+            }
+        }
+
+        glm::vec3 environment_term(0.0f);
+        if (trace_specular) {
+            glm::vec3 l, weight;
+            if (roughness < kMirrorRoughness) {
+                l = glm::reflect(-v, n);  // a perfect mirror: one direction, weighted as mesh.frag
+                weight = f_env;
+            } else {
+                const float alpha = roughness * roughness;
+                const glm::vec3 h = sampleGgxHalfVector(n, alpha, rng.next2());
+                l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
+                weight = ggxSampleWeight(n, v, h, l, f0, alpha);
+            }
+            if (luminance(weight) > 0.0f) environment_term += specular_scale * weight * incoming(sp, l, depth, rng, ray_count);
+        }
+        if (trace_diffuse) {
+            const glm::vec3 l = sampleCosine(n, rng.next2());  // pdf cos/π cancels the Lambert cos/π
+            environment_term += diffuse_scale * diffuse_weight * incoming(sp, l, depth, rng, ray_count);
+        }
+
+        const glm::vec3 out = direct + environment_term + material.emissive;
+        if (reflection && luminance(environment_term) >= kReflectionShare * luminance(out)) *reflection = true;
+        return out;
+    }
+
+    // L(l): traced, or, at the last level, the environment itself (as an object at the
+    // rasterizer's last level reflects only its environment map).
+    glm::vec3 incoming(const SurfacePoint& sp, glm::vec3 l, int depth, SampleRng& rng, long long& ray_count) const {
+        if (depth >= max_depth_) return environment_.radiance(l);
+        return radiance(offsetOrigin(sp, l), l, 0.0f, std::numeric_limits<float>::infinity(), depth + 1, rng,
+                        ray_count, nullptr);
+    }
+
+    const Scene& scene_;
+    const EmbreeScene& rays_;
+    EnvironmentLookup environment_;
+    int max_depth_;
+    std::vector<TraceLight> lights_;
+};
+
+std::uint64_t availableMemory() {
+    const long pages = ::sysconf(_SC_AVPHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
+    return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
+}
+
+std::string gib(std::uint64_t bytes) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f GiB", double(bytes) / double(1ull << 30));
+    return text;
+}
+
+void checkOptions(int width, int height, const TraceOptions& options) {
+    if (width <= 0 || height <= 0)
+        throw Error("", "size", "expected a width and height above 0, got " + std::to_string(width) + "x" +
+                                    std::to_string(height));
+    if (options.samples_per_pixel < 1 || options.samples_per_pixel > kMaxTraceSamples)
+        throw Error("", "samples_per_pixel", "expected 1 to " + std::to_string(kMaxTraceSamples) + ", got " +
+                                                 std::to_string(options.samples_per_pixel));
+    if (options.threads < 0 || options.threads > 1024)
+        throw Error("", "threads", "expected 0 (every core) to 1024, got " + std::to_string(options.threads));
+    if (options.max_depth < -1 || options.max_depth > 16)
+        throw Error("", "max_depth", "expected -1 (the scene's) to 16, got " + std::to_string(options.max_depth));
+    // The radiance (12 bytes), the mask (4) and the displayed image (4) per pixel.
+    const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * 20;
+    const std::uint64_t available = availableMemory();
+    if (available && bytes > available / 2)
+        throw Error("", "size", "a " + std::to_string(width) + "x" + std::to_string(height) + " reference needs " +
+                                    gib(bytes) + ", more than half of the " + gib(available) +
+                                    " of memory available: use a smaller --size");
+}
+
+}  // namespace
+
+TraceResult traceImage(const Scene& scene, int width, int height, const TraceOptions& options) {
+    checkOptions(width, height, options);
+    const auto start = std::chrono::steady_clock::now();
+    const int max_depth = options.max_depth >= 0 ? options.max_depth : scene.render.max_depth;
+    const int spp = options.samples_per_pixel;
+
+    TraceResult result;
+    result.radiance.width = width;
+    result.radiance.height = height;
+    result.radiance.rgb.assign(std::size_t(width) * std::size_t(height) * 3, 0.0f);
+    result.reflection.assign(std::size_t(width) * std::size_t(height), 0.0f);
+
+    // cameraView (src/render/view.cpp): glm::lookAt and glm::perspective. Unprojected in double:
+    // inverse(P · V) is ill-conditioned in float for far / near = 1000.
+    const Camera& camera = scene.camera;
+    const glm::dmat4 view = glm::lookAt(glm::dvec3(camera.position), glm::dvec3(camera.target), glm::dvec3(camera.up));
+    const glm::dmat4 projection = glm::perspective(glm::radians(double(camera.fov_y_deg)), double(width) / double(height),
+                                                   double(camera.near), double(camera.far));
+    const glm::dmat4 clip_to_world = glm::inverse(projection * view);
+    const auto unproject = [&](double x, double y, double z) {
+        const glm::dvec4 p = clip_to_world * glm::dvec4(x, y, z, 1.0);
+        return glm::dvec3(p) / p.w;
+    };
+
+    const int tiles_x = (width + kTileSize - 1) / kTileSize, tiles_y = (height + kTileSize - 1) / kTileSize;
+    const long long total_pixels = (long long)width * height;
+    std::atomic<long long> rays{0}, done_pixels{0};
+    std::mutex progress_mutex;
+
+    tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
+    arena.execute([&] {
+        const EmbreeScene embree(scene);  // its BVH build runs in this arena too
+        const Tracer tracer(scene, embree, max_depth);
+        tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+            for (int tile = range.begin(); tile != range.end(); ++tile) {
+                long long tile_rays = 0;
+                const int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+                const int x1 = std::min(x0 + kTileSize, width), y1 = std::min(y0 + kTileSize, height);
+                for (int y = y0; y < y1; ++y) {
+                    for (int x = x0; x < x1; ++x) {
+                        const std::uint64_t pixel = std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
+                        // The per-pixel Cranley-Patterson shift (sample index past any real one).
+                        const glm::vec2 rotation{hashUniform(options.seed, pixel, ~0ull >> 24, 0),
+                                                 hashUniform(options.seed, pixel, ~0ull >> 24, 1)};
+                        glm::vec3 sum(0.0f);
+                        int reflecting = 0;
+                        for (int s = 0; s < spp; ++s) {
+                            SampleRng rng{options.seed, pixel, std::uint64_t(s), 0};
+                            const glm::vec2 offset = pixelOffset(s, spp, rng.next2(), rotation);
+                            // Row 0 at the top: NDC y grows upwards.
+                            const double ndc_x = 2.0 * (x + double(offset.x)) / width - 1.0;
+                            const double ndc_y = 1.0 - 2.0 * (y + double(offset.y)) / height;
+                            const glm::dvec3 near_point = unproject(ndc_x, ndc_y, -1.0);
+                            const glm::dvec3 far_point = unproject(ndc_x, ndc_y, 1.0);
+                            const glm::dvec3 span = far_point - near_point;
+                            const double length = glm::length(span);
+                            // From the near plane to the far plane, as the depth range clips.
+                            bool reflection = false;
+                            const glm::vec3 value =
+                                tracer.radiance(glm::vec3(near_point), glm::vec3(span / length), 0.0f, float(length),
+                                                0, rng, tile_rays, &reflection);
+                            // A NaN or infinity from a degenerate triangle must not spoil the pixel.
+                            if (std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z)) sum += value;
+                            reflecting += reflection ? 1 : 0;
+                        }
+                        const glm::vec3 mean = sum / float(spp);  // the box filter
+                        for (int c = 0; c < 3; ++c) result.radiance.rgb[pixel * 3 + std::size_t(c)] = mean[c];
+                        result.reflection[pixel] = float(reflecting) / float(spp);
+                    }
+                }
+                rays += tile_rays;
+                const long long done = done_pixels += (long long)(x1 - x0) * (y1 - y0);
+                if (options.progress) {
+                    const std::lock_guard<std::mutex> lock(progress_mutex);
+                    options.progress(done, total_pixels);
+                }
+            }
+        });
+    });
+
+    result.rays = rays.load();
+    result.threads = arena.max_concurrency();
+    result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return result;
+}
+
+Image displayImage(const HdrImage& radiance) {
+    Image image;
+    image.width = radiance.width;
+    image.height = radiance.height;
+    const std::size_t pixels = std::size_t(radiance.width) * std::size_t(radiance.height);
+    image.rgba.resize(pixels * 4);
+    for (std::size_t i = 0; i < pixels; ++i) {
+        const glm::vec3 display =
+            toDisplay(glm::vec3(radiance.rgb[i * 3], radiance.rgb[i * 3 + 1], radiance.rgb[i * 3 + 2]));
+        // Rounded to nearest, as GL converts a float to a normalised 8-bit value.
+        for (int c = 0; c < 3; ++c)
+            image.rgba[i * 4 + std::size_t(c)] = std::uint8_t(std::lround(std::clamp(display[c], 0.0f, 1.0f) * 255.0f));
+        image.rgba[i * 4 + 3] = 255;
+    }
+    return image;
+}
+
+}  // namespace speculum

@@ -1,0 +1,299 @@
+// The reference tracer (speculum::traceImage), checked against numbers computed here from the
+// geometry and the formulas: where a sphere and its mirror image land, how many nested images two
+// facing mirrors give, white-furnace values of perfect and rough metal, exact display of unlit
+// colours and the background, determinism whatever the threads, and OpenEXR round trips.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <random>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "speculum/error.hpp"
+#include "speculum/image.hpp"
+#include "speculum/scene_loader.hpp"
+#include "speculum/shapes.hpp"
+#include "speculum/trace.hpp"
+
+namespace speculum {
+namespace {
+
+using nlohmann::json;
+
+json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
+json unlit(glm::vec3 c) { return {{"color", vec(c)}, {"unlit", true}}; }
+
+json baseScene(glm::vec3 eye, glm::vec3 target, glm::vec3 background = {0, 0, 0}) {
+    return {{"camera", {{"position", vec(eye)}, {"target", vec(target)}, {"fov_y", 50}, {"near", 0.1}, {"far", 100}}},
+            {"environment", {{"color", vec(background)}}},
+            {"lights", json::array()},
+            {"objects", json::array()}};
+}
+
+json sphere(const std::string& name, glm::vec3 at, float radius, const json& material) {
+    return {{"name", name}, {"shape", "sphere"}, {"radius", radius},
+            {"transform", {{"translate", vec(at)}}}, {"material", material}};
+}
+
+json mirrorQuad(const std::string& name, glm::vec3 at, glm::vec3 rotate, glm::vec2 size, float reflectivity,
+                glm::vec3 surface) {
+    return {{"name", name}, {"shape", "quad"}, {"size", {size.x, size.y}},
+            {"transform", {{"translate", vec(at)}, {"rotate", vec(rotate)}}},
+            {"material", unlit(surface)},
+            {"mirror", {{"reflectivity", reflectivity}}}};
+}
+
+Scene parse(const json& scene, const std::vector<std::string>& overrides = {}) {
+    return parseScene(scene.dump(), "trace_test", ".", overrides);
+}
+
+// Where a world point lands in an image with row 0 at the top, in pixel units (pixel (i, j)
+// covers [i, i+1] × [j, j+1]): the camera's lookAt and perspective, computed here.
+glm::vec2 projectToImage(const Camera& c, int w, int h, glm::vec3 p) {
+    const glm::mat4 view = glm::lookAt(c.position, c.target, c.up);
+    const glm::mat4 proj = glm::perspective(glm::radians(c.fov_y_deg), float(w) / float(h), c.near, c.far);
+    const glm::vec3 window = glm::project(p, view, proj, glm::vec4(0, 0, w, h));
+    return {window.x, float(h) - window.y};
+}
+
+glm::vec3 reflectPoint(glm::vec3 p, const Plane& plane) { return p - 2.0f * plane.signedDistance(p) * plane.normal; }
+
+// The centroid of the pixels within `radius` of `around` that `select` accepts, and their count.
+template <typename Select>
+std::pair<glm::vec2, int> centroid(const Image& img, glm::vec2 around, float radius, Select select) {
+    glm::vec2 sum(0.0f);
+    int count = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const glm::vec2 centre{x + 0.5f, y + 0.5f};
+            if (glm::distance(centre, around) > radius || !select(img.at(x, y))) continue;
+            sum += centre;
+            ++count;
+        }
+    return {count ? sum / float(count) : glm::vec2(-1e6f), count};
+}
+
+TraceOptions samples(int spp, int threads = 0, std::uint64_t seed = 0) {
+    TraceOptions o;
+    o.samples_per_pixel = spp;
+    o.threads = threads;
+    o.seed = seed;
+    return o;
+}
+
+TEST(Trace, SphereAppearsAtItsCentreAndAtItsMirroredCentre) {
+    constexpr int kW = 200, kH = 150;
+    json s = baseScene({0, 0, 4}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {10, 30, 0}, {2, 2}, 0.5f, {0, 0, 1}));
+    const glm::vec3 centre{0.6f, 0.3f, 0.8f};
+    s["objects"].push_back(sphere("ball", centre, 0.12f, unlit({1, 0, 0})));
+    const Scene scene = parse(s);
+    const Image img = displayImage(traceImage(scene, kW, kH, samples(16)).radiance);
+
+    const glm::vec2 direct = projectToImage(scene.camera, kW, kH, centre);
+    const glm::vec2 mirrored =
+        projectToImage(scene.camera, kW, kH, reflectPoint(centre, scene.find("mirror")->worldMirrorPlane()));
+    ASSERT_GT(glm::distance(direct, mirrored), 20.0f) << "the test needs the two images apart";
+    // Red over black or the blue mirror (neither has red): pixels at least half covered count.
+    // In the mirror the red is halved by the blend.
+    const auto [seen, n_seen] = centroid(img, direct, 12.0f, [](glm::u8vec4 p) { return p.r > 128; });
+    const auto [image, n_image] = centroid(img, mirrored, 12.0f, [](glm::u8vec4 p) { return p.r > 64; });
+    EXPECT_GT(n_seen, 30);
+    EXPECT_GT(n_image, 20);
+    EXPECT_LT(glm::distance(seen, direct), 1.0f) << seen.x << "," << seen.y << " vs " << direct.x << "," << direct.y;
+    EXPECT_LT(glm::distance(image, mirrored), 1.0f) << image.x << "," << image.y << " vs " << mirrored.x << ","
+                                                    << mirrored.y;
+}
+
+TEST(Trace, FacingMirrorsNestExactlyMaxDepthImages) {
+    constexpr int kW = 200, kH = 150;
+    // Mirrors at x = ±2 facing each other, black surfaces, reflectivity 0.8; a red ball at x = 0.5.
+    json s = baseScene({1.8f, 0.3f, 2.5f}, {-2, 0, 0});
+    s["objects"].push_back(mirrorQuad("left", {-2, 0, 0}, {0, 90, 0}, {6, 3}, 0.8f, {0, 0, 0}));
+    s["objects"].push_back(mirrorQuad("right", {2, 0, 0}, {0, -90, 0}, {6, 3}, 0.8f, {0, 0, 0}));
+    const glm::vec3 ball{0.5f, 0, 0};
+    s["objects"].push_back(sphere("ball", ball, 0.25f, unlit({1, 0, 0})));
+    for (int depth : {1, 3}) {
+        const Scene scene = parse(s, {"render.max_depth=" + std::to_string(depth)});
+        const Plane left = scene.find("left")->worldMirrorPlane(), right = scene.find("right")->worldMirrorPlane();
+        const Image img = displayImage(traceImage(scene, kW, kH, samples(4)).radiance);
+        // Image k of the ball: k reflections alternating between the mirrors, the last one in the
+        // left mirror (the one the camera looks at): L(ball), L(R(ball)), L(R(L(ball))), ...
+        // left_chain ends in L, right_chain in R; each grows from the other.
+        glm::vec3 left_chain = ball, right_chain = ball;
+        for (int level = 1; level <= 4; ++level) {
+            const glm::vec3 next_left = reflectPoint(right_chain, left), next_right = reflectPoint(left_chain, right);
+            left_chain = next_left;
+            right_chain = next_right;
+            const glm::vec2 at = projectToImage(scene.camera, kW, kH, left_chain);
+            const glm::u8vec4 px = img.at(int(at.x), int(at.y));
+            if (level <= depth) {
+                // Linear blend: 0.8^k of the ball's radiance through a black surface.
+                const float expected = 255.0f * std::pow(0.8f, float(level));
+                EXPECT_GT(px.r, 40) << "max_depth " << depth << ", image " << level << " (expected about "
+                                    << expected << " before the display transform)";
+                EXPECT_LE(px.g + px.b, 2) << "max_depth " << depth << ", image " << level;
+            } else {
+                EXPECT_LE(px.r, 2) << "max_depth " << depth << " must not show image " << level;
+            }
+        }
+    }
+}
+
+// The images' brightness follows reflectivity^k in linear radiance: the blend is physical.
+TEST(Trace, NestedImagesDimByReflectivityInLinearRadiance) {
+    constexpr int kW = 200, kH = 150;
+    json s = baseScene({1.8f, 0.3f, 2.5f}, {-2, 0, 0});
+    s["objects"].push_back(mirrorQuad("left", {-2, 0, 0}, {0, 90, 0}, {6, 3}, 0.8f, {0, 0, 0}));
+    s["objects"].push_back(mirrorQuad("right", {2, 0, 0}, {0, -90, 0}, {6, 3}, 0.8f, {0, 0, 0}));
+    s["objects"].push_back(sphere("ball", {0.5f, 0, 0}, 0.25f, unlit({1, 0, 0})));
+    const Scene scene = parse(s, {"render.max_depth=2"});
+    const Plane left = scene.find("left")->worldMirrorPlane(), right = scene.find("right")->worldMirrorPlane();
+    const HdrImage hdr = traceImage(scene, kW, kH, samples(1)).radiance;
+    const auto radianceAt = [&](glm::vec3 p) {
+        const glm::vec2 at = projectToImage(scene.camera, kW, kH, p);
+        return hdr.rgb[(std::size_t(at.y) * kW + std::size_t(at.x)) * 3];
+    };
+    const float ball = radianceAt({0.5f, 0, 0});
+    const glm::vec3 first = reflectPoint({0.5f, 0, 0}, left);
+    const glm::vec3 second = reflectPoint(reflectPoint({0.5f, 0, 0}, right), left);
+    // fromDisplay(1) = the positive root of 2.43x² + 0.59x + 0.14 = 2.51x² + 0.03x.
+    const float white = (0.56f + std::sqrt(0.56f * 0.56f + 4.0f * 0.08f * 0.14f)) / (2.0f * 0.08f);
+    EXPECT_NEAR(ball, white, 1e-3f * white);
+    EXPECT_NEAR(radianceAt(first), 0.8f * white, 1e-3f * white);
+    EXPECT_NEAR(radianceAt(second), 0.64f * white, 1e-3f * white);
+}
+
+TEST(Trace, PerfectMirrorSphereUnderAUniformEnvironmentShowsTheEnvironment) {
+    json s = baseScene({0, 0, 3}, {0, 0, 0}, {0.2f, 0.5f, 0.8f});
+    s["objects"].push_back(sphere("ball", {0, 0, 0}, 1.0f, {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0}}));
+    const Scene scene = parse(s);
+    const Image img = displayImage(traceImage(scene, 48, 32, samples(4)).radiance);
+    const glm::ivec3 expected{51, 128, 204};  // 0.2, 0.5, 0.8 of 255, rounded
+    int worst = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x)
+            for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(img.at(x, y)[c]) - expected[c]));
+    EXPECT_LE(worst, 1);
+}
+
+// ∫ D G (v = n) / (4 (n·v)(n·l)) (n·l) dl over the hemisphere, F = 1, Smith-Schlick k = α / 2:
+// the single-scattering albedo of a white GGX metal seen head-on, by a midpoint rule here.
+double ggxAlbedoHeadOn(double roughness) {
+    const double alpha = roughness * roughness, a2 = alpha * alpha, k = alpha / 2.0, pi = 3.14159265358979;
+    const int n = 2000;
+    double sum = 0.0;
+    for (int i = 0; i < n; ++i) {
+        const double theta = (i + 0.5) / n * (pi / 2.0);
+        const double n_dot_l = std::cos(theta);
+        const double n_dot_h = std::cos(theta / 2.0);  // h halfway between l and v = n
+        const double d = a2 / (pi * std::pow(n_dot_h * n_dot_h * (a2 - 1.0) + 1.0, 2.0));
+        const double g = (1.0 / (1.0 - k + k)) * (n_dot_l / (n_dot_l * (1.0 - k) + k));
+        sum += d * g / (4.0 * n_dot_l) * n_dot_l * std::sin(theta) * (pi / 2.0 / n) * 2.0 * pi;
+    }
+    return sum;
+}
+
+TEST(Trace, RoughMetalUnderAUniformEnvironmentReturnsItsGgxAlbedo) {
+    // A narrow view of the sphere's middle: the middle pixel of an odd size looks at it head-on.
+    json s = baseScene({0, 0, 3}, {0, 0, 0}, {0.5f, 0.5f, 0.5f});
+    s["camera"]["fov_y"] = 4;
+    s["objects"].push_back(sphere("ball", {0, 0, 0}, 1.0f, {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0.5}}));
+    constexpr int kW = 5, kH = 5;
+    const TraceResult r = traceImage(parse(s), kW, kH, samples(16384));
+    const float centre = r.radiance.rgb[(std::size_t(kH / 2) * kW + kW / 2) * 3];
+    s["objects"] = json::array();  // the environment's radiance: the background alone
+    const float env = traceImage(parse(s), 1, 1, samples(1)).radiance.rgb[0];
+    const double albedo = ggxAlbedoHeadOn(0.5);
+    ASSERT_GT(albedo, 0.5);
+    ASSERT_LT(albedo, 1.0);
+    EXPECT_LE(centre, env * 1.01f);
+    EXPECT_GT(centre, 0.5f * env);
+    EXPECT_NEAR(centre / env, albedo, 0.01) << "albedo by quadrature " << albedo;
+    EXPECT_GT(r.reflection[std::size_t(kH / 2) * kW + kW / 2], 0.99f);  // the environment is all it shows
+}
+
+TEST(Trace, BackgroundAndUnlitColoursDisplayExactlyAsGiven) {
+    const glm::vec3 background{51 / 255.0f, 102 / 255.0f, 153 / 255.0f};
+    const glm::vec3 colour{230 / 255.0f, 77 / 255.0f, 26 / 255.0f};
+    json s = baseScene({0, 0, 3}, {0, 0, 0}, background);
+    s["objects"].push_back(sphere("ball", {0, 0, 0}, 0.5f, unlit(colour)));
+    const Image img = displayImage(traceImage(parse(s), 64, 48, samples(4)).radiance);
+    EXPECT_EQ(img.at(0, 0), glm::u8vec4(51, 102, 153, 255));
+    EXPECT_EQ(img.at(63, 47), glm::u8vec4(51, 102, 153, 255));
+    EXPECT_EQ(img.at(32, 24), glm::u8vec4(230, 77, 26, 255));
+}
+
+TEST(Trace, BackFacesOfSingleSidedSurfacesAreInvisible) {
+    // A quad facing away from the camera (its front is +z rotated to −z): culled unless double-sided.
+    json s = baseScene({0, 0, 3}, {0, 0, 0});
+    json quad = {{"name", "card"}, {"shape", "quad"}, {"size", {2, 2}},
+                 {"transform", {{"rotate", {0, 180, 0}}}}, {"material", unlit({1, 1, 1})}};
+    s["objects"].push_back(quad);
+    EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(0, 0, 0, 255));
+    s["objects"][0]["material"]["double_sided"] = true;
+    EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(255, 255, 255, 255));
+}
+
+TEST(Trace, TheSameSeedGivesTheSameImageWhateverTheThreads) {
+    const Scene scene = loadDefaultScene();
+    const TraceResult one = traceImage(scene, 64, 36, samples(3, 1, 7));
+    const TraceResult two = traceImage(scene, 64, 36, samples(3, 2, 7));
+    EXPECT_EQ(one.radiance.rgb, two.radiance.rgb);
+    EXPECT_EQ(one.reflection, two.reflection);
+    EXPECT_EQ(one.rays, two.rays);
+    EXPECT_GT(one.rays, 64 * 36 * 3);
+    const TraceResult other = traceImage(scene, 64, 36, samples(3, 2, 8));
+    EXPECT_NE(one.radiance.rgb, other.radiance.rgb);
+}
+
+TEST(Trace, BadOptionsAreRefusedNamingThem) {
+    const Scene scene = loadDefaultScene();
+    const auto message = [&](int w, int h, TraceOptions o) {
+        try {
+            traceImage(scene, w, h, o);
+        } catch (const Error& e) {
+            return std::string(e.what());
+        }
+        return std::string("no error");
+    };
+    EXPECT_NE(message(0, 10, samples(1)).find("size"), std::string::npos);
+    EXPECT_NE(message(10, 10, samples(0)).find("samples_per_pixel"), std::string::npos);
+    EXPECT_NE(message(10, 10, samples(kMaxTraceSamples + 1)).find("samples_per_pixel"), std::string::npos);
+    EXPECT_NE(message(10, 10, samples(1, -1)).find("threads"), std::string::npos);
+    // Far more pixels than any machine holds in memory.
+    EXPECT_NE(message(1 << 30, 1 << 20, samples(1)).find("memory"), std::string::npos);
+}
+
+TEST(Trace, ExrRoundTripsWithinHalfPrecisionAndExactlyAsFloat) {
+    HdrImage image;
+    image.width = 7;
+    image.height = 5;
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> value(0.0f, 20.0f);
+    for (int i = 0; i < 7 * 5 * 3; ++i) image.rgb.push_back(value(rng));
+    image.rgb[0] = 0.0f;
+    image.rgb[4] = 1.0f / 3.0f;
+    const auto dir = std::filesystem::temp_directory_path() / ("speculum_trace_test_" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const std::string half_path = (dir / "half.exr").string(), float_path = (dir / "float.exr").string();
+    writeExr(image, half_path, /*half=*/true);
+    writeExr(image, float_path, /*half=*/false);
+    const HdrImage half = readExr(half_path), full = readExr(float_path);
+    ASSERT_EQ(half.width, 7);
+    ASSERT_EQ(half.height, 5);
+    ASSERT_EQ(half.rgb.size(), image.rgb.size());
+    for (std::size_t i = 0; i < image.rgb.size(); ++i)
+        EXPECT_NEAR(half.rgb[i], image.rgb[i], image.rgb[i] * (1.0f / 1024.0f)) << i;  // 10-bit mantissa
+    EXPECT_EQ(full.rgb, image.rgb);
+    EXPECT_GT(std::filesystem::file_size(float_path), std::filesystem::file_size(half_path));
+    EXPECT_THROW(checkExrOutput((dir / "x.png").string()), Error);
+    EXPECT_THROW(checkExrOutput((dir / "no" / "such" / "x.exr").string()), Error);
+    std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace speculum
