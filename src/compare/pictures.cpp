@@ -74,7 +74,9 @@ int textWidth(const std::string& text, int scale) {
 // Draws `text` with its top-left corner at (x, y), each font unit `scale` pixels.
 void drawText(Image& image, int x, int y, const std::string& text, Rgb color, int scale) {
     std::string copy = text;
-    std::vector<char> quads(copy.size() * 300 + 64);  // ~270 bytes a character (stb_easy_font.h)
+    // stb_easy_font.h says ~270 bytes a character on average, but '8' takes 10 quads of 64 bytes,
+    // and a short buffer silently drops strokes.
+    std::vector<char> quads(copy.size() * 1024 + 64);
     const int count = stb_easy_font_print(0.0f, 0.0f, copy.data(), nullptr, quads.data(), int(quads.size()));
     for (int q = 0; q < count; ++q) {
         // Four vertices of 16 bytes (x, y, z, rgba); the quads are axis-aligned rectangles.

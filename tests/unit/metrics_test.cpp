@@ -337,5 +337,28 @@ TEST(ErrorMap, KeepsTheImageAndAddsALegendBelow) {
     EXPECT_THROW(errorMapImage(map, w, h + 1), Error);
 }
 
+// Captions keep every stroke: "8" repeated eight times lights eight times the pixels of one "8"
+// (a short glyph buffer once dropped the later glyphs' strokes).
+TEST(CompareGrid, CaptionsDrawEveryGlyphWhole) {
+    auto lit = [](const std::string& caption) {
+        const Image grid = compareGrid({{{solid(200, 4, {0, 0, 0}), caption}}});
+        long long count = 0;
+        for (int y = 0; y < grid.height; ++y)
+            for (int x = 0; x < grid.width; ++x) count += grid.at(x, y).r > 200;
+        return count;
+    };
+    const long long one = lit("8");
+    EXPECT_GT(one, 10);
+    EXPECT_EQ(lit("88888888"), 8 * one);
+}
+
+TEST(CompareGrid, RowsAndColumnsFitTheirLargestImages) {
+    const Image grid = compareGrid({{{solid(40, 20, {255, 0, 0}), "a"}, {solid(30, 50, {0, 255, 0}), "b"}},
+                                    {{solid(60, 10, {0, 0, 255}), "c"}}});
+    EXPECT_GE(grid.width, 60 + 30);
+    EXPECT_GE(grid.height, 50 + 10);
+    EXPECT_THROW(compareGrid({}), Error);
+}
+
 }  // namespace
 }  // namespace speculum
