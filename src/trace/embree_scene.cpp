@@ -12,19 +12,16 @@ namespace speculum::trace {
 namespace {
 
 // Back faces of culled parts are invisible, as GL_CULL_FACE makes them: reject such hits. The
-// front face is counter-clockwise (glFrontFace(GL_CCW)), so its normal (v1 − v0) × (v2 − v0)
-// faces the viewer: a front-face hit has dot(that normal, ray direction) < 0.
+// front face is counter-clockwise (glFrontFace(GL_CCW)); Embree's Ng is (v1 − v0) × (v2 − v0),
+// so a front-face hit has dot(Ng, ray direction) < 0.
 void cullBackFaces(const RTCFilterFunctionNArguments* args) {
-    const auto* part = static_cast<const WorldPart*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
-        const std::uint32_t tri = RTCHitN_primID(args->hit, args->N, i);
-        const glm::vec3& a = part->positions[part->indices[3 * tri]];
-        const glm::vec3& b = part->positions[part->indices[3 * tri + 1]];
-        const glm::vec3& c = part->positions[part->indices[3 * tri + 2]];
+        const glm::vec3 ng{RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
+                           RTCHitN_Ng_z(args->hit, args->N, i)};
         const glm::vec3 d{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                           RTCRayN_dir_z(args->ray, args->N, i)};
-        if (glm::dot(glm::cross(b - a, c - a), d) >= 0.0f) args->valid[i] = 0;
+        if (glm::dot(ng, d) >= 0.0f) args->valid[i] = 0;
     }
 }
 
@@ -139,6 +136,7 @@ bool EmbreeScene::intersect(glm::vec3 origin, glm::vec3 direction, float t_near,
     hit.part = parts_[ray_hit.hit.geomID].get();
     hit.triangle = ray_hit.hit.primID;
     hit.u = ray_hit.hit.u;
+    hit.geometric_normal = {ray_hit.hit.Ng_x, ray_hit.hit.Ng_y, ray_hit.hit.Ng_z};
     hit.v = ray_hit.hit.v;
     return true;
 }

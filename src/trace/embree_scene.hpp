@@ -32,6 +32,7 @@ struct Hit {
     const WorldPart* part = nullptr;
     std::uint32_t triangle = 0;
     float u = 0.0f, v = 0.0f;  // Embree's barycentrics: p = (1 − u − v) v0 + u v1 + v v2
+    glm::vec3 geometric_normal{0.0f};  // (v1 − v0) × (v2 − v0), unnormalised
 };
 
 class EmbreeScene {

@@ -27,14 +27,20 @@ inline float geometrySmithK(float n_dot_v, float n_dot_l, float k) {
     return (n_dot_v / (n_dot_v * (1.0f - k) + k)) * (n_dot_l / (n_dot_l * (1.0f - k) + k));
 }
 
+// x⁵ by multiplication: powf is the costliest call of a shaded hit.
+inline float pow5(float x) {
+    const float x2 = x * x;
+    return x2 * x2 * x;
+}
+
 inline glm::vec3 fresnelSchlick(glm::vec3 f0, float cos_theta) {
-    return f0 + (1.0f - f0) * std::pow(1.0f - std::clamp(cos_theta, 0.0f, 1.0f), 5.0f);
+    return f0 + (1.0f - f0) * pow5(1.0f - std::clamp(cos_theta, 0.0f, 1.0f));
 }
 
 // The split-sum's roughness-aware Schlick term of mesh.frag (Fdez-Agüera's form of Karis 2013),
 // always with Fresnel: the reference ignores render.fresnel.
 inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness) {
-    return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * std::pow(1.0f - n_dot_v, 5.0f);
+    return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * pow5(1.0f - n_dot_v);
 }
 
 // One light's contribution, the body of mesh.frag's light loop. `to_light` unnormalised for

@@ -70,6 +70,9 @@ public:
             lights_.push_back({l.type == LightType::Point ? l.position : -l.direction, l.color * l.intensity,
                                l.type == LightType::Point});
         }
+        mirror_planes_.resize(scene.objects.size());
+        for (std::size_t i = 0; i < scene.objects.size(); ++i)
+            if (scene.objects[i].mirror) mirror_planes_[i] = scene.objects[i].worldMirrorPlane();
     }
 
     const EnvironmentLookup& environment() const { return environment_; }
@@ -86,7 +89,7 @@ public:
 
         if (sp.object->mirror) {
             const Mirror& mirror = *sp.object->mirror;
-            const Plane plane = sp.object->worldMirrorPlane();
+            const Plane& plane = mirror_planes_[std::size_t(sp.object - scene_.objects.data())];
             // reflectThrough: the mirror reflects towards its front, or either side when two-sided.
             const bool from_front = glm::dot(d, plane.normal) < 0.0f;
             if (depth < max_depth_ && (from_front || mirror.two_sided)) {
@@ -117,7 +120,7 @@ private:
         sp.object = &scene_.objects[std::size_t(part.object)];
         sp.material = &sp.object->parts[std::size_t(part.part)].material;
         sp.position = origin + hit.t * d;
-        const glm::vec3 face = glm::cross(part.positions[i1] - part.positions[i0], part.positions[i2] - part.positions[i0]);
+        const glm::vec3 face = hit.geometric_normal;
         const bool front = glm::dot(face, d) < 0.0f;  // counter-clockwise seen from the ray
         const float face_length = glm::length(face);
         sp.geometric_normal = face_length > 0.0f ? face / face_length : -d;
@@ -226,6 +229,7 @@ private:
     EnvironmentLookup environment_;
     int max_depth_;
     std::vector<TraceLight> lights_;
+    std::vector<Plane> mirror_planes_;  // per object, world space (where it is a mirror)
 };
 
 std::uint64_t availableMemory() {
