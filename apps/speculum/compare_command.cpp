@@ -9,6 +9,7 @@
 #include <functional>
 #include <iostream>
 #include <regex>
+#include <utility>
 
 #include <unistd.h>
 
@@ -184,6 +185,9 @@ int runCompare(const CompareArgs& args) {
         }
     }
 
+    // The GL context before the long trace: a machine without one fails in a moment.
+    HeadlessContext context;
+
     // The reference: the scene as given; probes and raster switches do not exist for it.
     TraceOptions options;
     options.samples_per_pixel = args.spp;
@@ -195,35 +199,34 @@ int runCompare(const CompareArgs& args) {
     for (std::size_t i = 0; i < mask.size(); ++i) mask[i] = trace.reflection[i] >= kMaskThreshold;
     const long long mask_pixels = std::count(mask.begin(), mask.end(), std::uint8_t(1));
 
+    // Every picture is made before the first is written: a failure on the way writes nothing.
+    std::vector<std::pair<std::string, Image>> pictures{{"reference.png", reference}};
     CompareReport report;
     report.reference = {args.spp, options.seed, trace.seconds, trace.rays, width, height};
     std::vector<std::vector<CaptionedImage>> grid;
     grid.push_back({{reference, "reference: " + std::to_string(args.spp) + " spp, " + fixed("%.1f", trace.seconds) + " s"},
                     {maskPicture(reference, mask), "reflection mask: " + std::to_string(mask_pixels) + " px"}});
-
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) throw Error("-o", "", "cannot create the directory " + args.output + ": " + ec.message());
-    writePng(reference, file("reference.png"));
-
-    HeadlessContext context;
     for (const Variant& v : variants) {
         const RasterResult raster = rasterize(v.scene, width, height, args.frames);
         const std::vector<float> delta_e = deltaEMap(reference, raster.image);
         VariantScore score{v.name, v.sets, raster.frame_ms, compareImages(reference, raster.image, delta_e, {}),
                            compareImages(reference, raster.image, delta_e, mask)};
-        const Image error = errorMapImage(delta_e, width, height);
-        writePng(raster.image, file("raster-" + v.name + ".png"));
-        writePng(error, file("error-" + v.name + ".png"));
+        Image error = errorMapImage(delta_e, width, height);
         const std::string label = v.sets.empty() ? v.name : v.name + " (" + joined(v.sets) + ")";
         grid.push_back({{raster.image, label + ": raster " + fixed("%.1f", raster.frame_ms) + " ms"},
                         {error, v.name + ": dE mean " + fixed("%.2f", score.image.delta_e_mean) + ", p99 " +
                                     fixed("%.1f", score.image.delta_e_p99) + ", PSNR " +
                                     fixed("%.1f", score.image.psnr) + " dB"}});
+        pictures.emplace_back("raster-" + v.name + ".png", raster.image);
+        pictures.emplace_back("error-" + v.name + ".png", std::move(error));
         report.variants.push_back(std::move(score));
     }
+    pictures.emplace_back("compare.png", compareGrid(grid));
 
-    writePng(compareGrid(grid), file("compare.png"));
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) throw Error("-o", "", "cannot create the directory " + args.output + ": " + ec.message());
+    for (const auto& [name, image] : pictures) writePng(image, file(name));
     writeTextFile(file("report.json"), reportJson(report));
     std::cout << reportMarkdown(report) << std::flush;
     std::fprintf(stderr, "speculum: wrote %s (reference %dx%d, %d spp, %.1f s; %zu variant%s; %s)\n",
