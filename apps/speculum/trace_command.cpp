@@ -84,7 +84,7 @@ int runTrace(const TraceArgs& args) {
     else
         writeImage(displayImage(result.radiance), args.output);
     const int threads = result.threads;
-    std::fprintf(stderr, "speculum: wrote %s (%dx%d, %d spp, %.1f M rays in %.1f s, %.1f M rays/s, %d thread%s)\n",
+    std::fprintf(stderr, "speculum: wrote %s (%dx%d, %d spp, %.3g M rays in %.3g s, %.3g M rays/s, %d thread%s)\n",
                  args.output.c_str(), width, height, args.spp, double(result.rays) / 1e6, result.seconds,
                  result.seconds > 0 ? double(result.rays) / 1e6 / result.seconds : 0.0, threads,
                  threads == 1 ? "" : "s");

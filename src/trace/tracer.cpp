@@ -8,12 +8,14 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include <unistd.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -179,7 +181,8 @@ private:
         const float specular_lum = luminance(f_env), diffuse_lum = luminance(diffuse_weight);
         bool trace_specular = specular_lum > kNegligibleWeight, trace_diffuse = diffuse_lum > kNegligibleWeight;
         float specular_scale = 1.0f, diffuse_scale = 1.0f;
-        if (one_sample && trace_specular && trace_diffuse) {
+        // At the last level both terms are lookups, no rays: evaluate both.
+        if (one_sample && depth < max_depth_ && trace_specular && trace_diffuse) {
             // One ray, its term chosen with probability proportional to its weight (then divided
             // by that probability: the estimate stays unbiased).
             const float p_specular = specular_lum / (specular_lum + diffuse_lum);
@@ -294,6 +297,10 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
     std::atomic<long long> rays{0}, done_pixels{0};
     std::mutex progress_mutex;
 
+    // The arena bounds the tiles' (and Embree's build's) threads; global_control lets a request
+    // above the core count have them.
+    std::optional<tbb::global_control> allow_threads;
+    if (options.threads > 0) allow_threads.emplace(tbb::global_control::max_allowed_parallelism, std::size_t(options.threads));
     tbb::task_arena arena(options.threads > 0 ? options.threads : tbb::task_arena::automatic);
     arena.execute([&] {
         const EmbreeScene embree(scene);  // its BVH build runs in this arena too
