@@ -202,7 +202,9 @@ int runCompare(const CompareArgs& args) {
     // Every picture is made before the first is written: a failure on the way writes nothing.
     std::vector<std::pair<std::string, Image>> pictures{{"reference.png", reference}};
     CompareReport report;
-    report.reference = {args.spp, options.seed, trace.seconds, trace.rays, width, height};
+    report.reference = {args.spp, options.seed, trace.seconds, trace.rays, width, height, trace.threads};
+    report.mask_threshold = kMaskThreshold;
+    report.renderer = context.renderer();
     std::vector<std::vector<CaptionedImage>> grid;
     grid.push_back({{reference, "reference: " + std::to_string(args.spp) + " spp, " + fixed("%.1f", trace.seconds) + " s"},
                     {maskPicture(reference, mask), "reflection mask: " + std::to_string(mask_pixels) + " px"}});

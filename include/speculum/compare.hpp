@@ -80,6 +80,7 @@ struct ReferenceInfo {
     long long rays = 0;
     int width = 0;
     int height = 0;
+    int threads = 0;
 };
 
 struct VariantScore {
@@ -92,11 +93,13 @@ struct VariantScore {
 
 struct CompareReport {
     ReferenceInfo reference;
+    double mask_threshold = 0.5;  // a pixel is in the reflection mask from this share of samples
+    std::string renderer;         // the GL renderer that drew the variants
     std::vector<VariantScore> variants;
 };
 
-// report.json: {"reference": {...}, "variants": [{"name", "sets", "frame_ms", "image": {...},
-// "reflection": {...}}]}. A figure that is not finite is written as null: the PSNR of identical
+// report.json: {"reference": {...}, "mask_threshold", "renderer", "variants": [{"name", "sets",
+// "frame_ms", "image": {...}, "reflection": {...}}]}. A figure that is not finite is written as null: the PSNR of identical
 // images (infinite), and every figure of an empty mask.
 std::string reportJson(const CompareReport& report);
 

@@ -59,7 +59,10 @@ std::string reportJson(const CompareReport& report) {
                         {"seconds", number(report.reference.seconds)},
                         {"rays", report.reference.rays},
                         {"width", report.reference.width},
-                        {"height", report.reference.height}};
+                        {"height", report.reference.height},
+                        {"threads", report.reference.threads}};
+    out["mask_threshold"] = report.mask_threshold;
+    out["renderer"] = report.renderer;
     Json variants = Json::array();
     for (const VariantScore& v : report.variants)
         variants.push_back({{"name", v.name},

@@ -3,6 +3,8 @@
 // SSIM of pairs whose values follow by hand from the definitions.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <random>
 #include <tuple>
@@ -358,6 +360,46 @@ TEST(CompareGrid, RowsAndColumnsFitTheirLargestImages) {
     EXPECT_GE(grid.width, 60 + 30);
     EXPECT_GE(grid.height, 50 + 10);
     EXPECT_THROW(compareGrid({}), Error);
+}
+
+// report.json keeps the documented shape, and JSON stays valid where a figure is not finite:
+// identical images' PSNR and an empty mask's figures are null.
+TEST(Report, JsonShapeWithNullForFiguresThatAreNotFinite) {
+    const Image a = solid(8, 8, {10, 20, 30});
+    CompareReport report;
+    report.reference = {16, 7, 2.5, 12345, 8, 8, 2};
+    report.renderer = "test";
+    report.variants.push_back({"scene", {}, 31.0, compareImages(a, a), compareImages(a, a, std::vector<std::uint8_t>(64, 0))});
+    report.variants.push_back({"off", {"render.stencil=false", "camera.position=[0,1,2]"}, 12.5,
+                               compareImages(a, solid(8, 8, {11, 20, 30})), compareImages(a, a)});
+    const auto json = nlohmann::json::parse(reportJson(report));
+    EXPECT_EQ(json["reference"]["spp"], 16);
+    EXPECT_EQ(json["reference"]["seconds"], 2.5);
+    EXPECT_EQ(json["reference"]["rays"], 12345);
+    EXPECT_EQ(json["reference"]["width"], 8);
+    ASSERT_EQ(json["variants"].size(), 2u);
+    const auto& scene = json["variants"][0];
+    EXPECT_EQ(scene["name"], "scene");
+    EXPECT_TRUE(scene["sets"].is_array() && scene["sets"].empty());
+    EXPECT_EQ(scene["frame_ms"], 31.0);
+    EXPECT_EQ(scene["image"]["pixels"], 64);
+    EXPECT_TRUE(scene["image"]["psnr"].is_null());  // identical: infinite
+    EXPECT_EQ(scene["image"]["ssim"], 1.0);
+    EXPECT_EQ(scene["image"]["over_jnd"], 0.0);
+    EXPECT_EQ(scene["reflection"]["pixels"], 0);
+    for (const char* key : {"psnr", "ssim", "delta_e_mean", "delta_e_p99", "over_jnd"})
+        EXPECT_TRUE(scene["reflection"][key].is_null()) << key;
+    const auto& off = json["variants"][1];
+    EXPECT_EQ(off["sets"][1], "camera.position=[0,1,2]");
+    EXPECT_NEAR(off["image"]["psnr"].get<double>(), 10.0 * std::log10(65025.0 * 3.0), 1e-9);  // MSE 1/3
+
+    // The table: a header, a rule and one row per variant; "inf" and "-" where JSON has null.
+    const std::string table = reportMarkdown(report);
+    EXPECT_EQ(std::count(table.begin(), table.end(), '\n'), 4);
+    EXPECT_NE(table.find("| scene | - | 31.00 | inf | 1.0000 |"), std::string::npos) << table;
+    EXPECT_NE(table.find("| 0 | - | - |"), std::string::npos) << table;
+    EXPECT_NE(table.find("| off | `render.stencil=false`, `camera.position=[0,1,2]` | 12.50 | 52.90 |"), std::string::npos)
+        << table;
 }
 
 }  // namespace
