@@ -43,25 +43,35 @@ inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness
     return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * pow5(1.0f - n_dot_v);
 }
 
+// What mesh.frag's shade() computes once before its light loop.
+struct SurfaceTerms {
+    glm::vec3 n, v, base;
+    float metallic;
+    glm::vec3 f0;           // mix(0.04, base, metallic)
+    float n_dot_v;          // max(n·v, 1e-4)
+    float light_roughness;  // max(roughness, 0.03): point lights have no size, highlights stay finite
+    float alpha;            // light_roughness²
+    float k;                // Smith-Schlick for analytic lights: (r + 1)² / 8
+
+    SurfaceTerms(glm::vec3 n_, glm::vec3 v_, glm::vec3 base_, float metallic_, float roughness)
+        : n(n_), v(v_), base(base_), metallic(metallic_), f0(glm::mix(glm::vec3(0.04f), base_, metallic_)),
+          n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), light_roughness(std::max(roughness, 0.03f)),
+          alpha(light_roughness * light_roughness), k((light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f) {}
+};
+
 // One light's contribution, the body of mesh.frag's light loop. `to_light` unnormalised for
 // point lights (its length gives the 1/d² falloff), a direction for directional ones.
-inline glm::vec3 directLight(glm::vec3 n, glm::vec3 v, glm::vec3 base, float metallic, float roughness,
-                             glm::vec3 to_light, bool point, glm::vec3 light_color) {
-    const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
-    const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
-    // Point lights have no size: a floor on roughness keeps their highlights finite.
-    const float light_roughness = std::max(roughness, 0.03f);
-    const float alpha = light_roughness * light_roughness;
-    const float falloff = point ? 1.0f / std::max(glm::dot(to_light, to_light), 1e-4f) : 1.0f;
-    const glm::vec3 l = glm::normalize(to_light);
-    const float n_dot_l = glm::dot(n, l);
+inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool point, glm::vec3 light_color) {
+    const float length2 = glm::dot(to_light, to_light);
+    const float falloff = point ? 1.0f / std::max(length2, 1e-4f) : 1.0f;
+    const glm::vec3 l = to_light * (1.0f / std::sqrt(length2));
+    const float n_dot_l = glm::dot(s.n, l);
     if (n_dot_l <= 0.0f) return glm::vec3(0.0f);
-    const glm::vec3 h = glm::normalize(l + v);
-    const glm::vec3 f = fresnelSchlick(f0, glm::dot(h, v));
-    const float k = (light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f;
-    const glm::vec3 specular = distributionGgx(std::max(glm::dot(n, h), 0.0f), alpha) *
-                               geometrySmithK(n_dot_v, n_dot_l, k) * f / (4.0f * n_dot_v * n_dot_l);
-    const glm::vec3 diffuse = (1.0f - f) * (1.0f - metallic) * base / kPi;
+    const glm::vec3 h = glm::normalize(l + s.v);
+    const glm::vec3 f = fresnelSchlick(s.f0, glm::dot(h, s.v));
+    const glm::vec3 specular = distributionGgx(std::max(glm::dot(s.n, h), 0.0f), s.alpha) *
+                               geometrySmithK(s.n_dot_v, n_dot_l, s.k) * f / (4.0f * s.n_dot_v * n_dot_l);
+    const glm::vec3 diffuse = (1.0f - f) * (1.0f - s.metallic) * s.base / kPi;
     return (diffuse + specular) * light_color * falloff * n_dot_l;
 }
 

@@ -166,17 +166,17 @@ private:
         roughness = std::clamp(roughness, 0.0f, 1.0f);
         const glm::vec3 n = sp.normal;
 
+        const SurfaceTerms terms(n, v, base, metallic, roughness);
         glm::vec3 direct(0.0f);
         for (const TraceLight& light : lights_) {
             const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
-            direct += directLight(n, v, base, metallic, roughness, to_light, light.point, light.color);
+            direct += directLight(terms, to_light, light.point, light.color);
         }
 
         // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, with
         // both lookups replaced by the integrals they approximate.
-        const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
-        const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
-        const glm::vec3 f_env = environmentFresnel(f0, n_dot_v, roughness);
+        const glm::vec3 f0 = terms.f0;
+        const glm::vec3 f_env = environmentFresnel(f0, terms.n_dot_v, roughness);
         const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
         const float specular_lum = luminance(f_env), diffuse_lum = luminance(diffuse_weight);
         bool trace_specular = specular_lum > kNegligibleWeight, trace_diffuse = diffuse_lum > kNegligibleWeight;
