@@ -34,6 +34,8 @@ expect_refused(no_setting "--variant: 'x:render\\.stencil': expected KEY=VALUE" 
 expect_refused(reserved_name "--variant: the name 'scene' is the scene as given" --variant scene:render.stencil=false)
 expect_refused(bad_name "--variant: the name 'a/b' may hold only" --variant a/b:render.stencil=false)
 expect_refused(unknown_set "render\\.stencl" --set render.stencl=false)
+expect_refused(seed_negative "--seed: expected a seed of 0 or more" --seed -1)
+expect_error(output_empty "(-o|--output)" compare "${scene}" -o "")
 
 # -o naming a regular file, or a path below one: refused, the file untouched.
 file(WRITE "${WORK_DIR}/plain.txt" "keep me")
@@ -114,6 +116,9 @@ if(EXISTS "${out}/report.json")
     string(JSON set10 GET "${report}" variants 1 sets 0)
     string(JSON set11 GET "${report}" variants 1 sets 1)
     check("scene without sets, got ${sets0}" sets0 EQUAL 0)
+    # The mirror is in view: the reflection mask holds some pixels, not all.
+    string(JSON mask_pixels GET "${report}" variants 0 reflection pixels)
+    check("a reflection mask of some of the 1296 pixels, got ${mask_pixels}" mask_pixels GREATER 0 AND mask_pixels LESS 1296)
     check("off with both keys in order, got ${sets1}: ${set10} ${set11}"
           sets1 EQUAL 2 AND set10 STREQUAL "render.stencil=false" AND set11 STREQUAL "camera.position=[0,1.5,4]")
 endif()
