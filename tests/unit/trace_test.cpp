@@ -17,6 +17,7 @@
 #include "speculum/scene_loader.hpp"
 #include "speculum/shapes.hpp"
 #include "speculum/trace.hpp"
+#include "trace/environment.hpp"
 
 namespace speculum {
 namespace {
@@ -236,6 +237,54 @@ TEST(Trace, BackFacesOfSingleSidedSurfacesAreInvisible) {
     EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(0, 0, 0, 255));
     s["objects"][0]["material"]["double_sided"] = true;
     EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(255, 255, 255, 255));
+}
+
+// The OpenGL specification's face selection (4.5 core, table 8.19) read backwards, as
+// common.glsl's cubeFaceDirection does: the lookup must land on the face and texel it came from.
+glm::vec3 glCubeFaceDirection(int face, glm::vec2 st) {
+    const glm::vec2 c = 2.0f * st - 1.0f;
+    switch (face) {
+        case 0: return {1.0f, -c.y, -c.x};
+        case 1: return {-1.0f, -c.y, c.x};
+        case 2: return {c.x, 1.0f, c.y};
+        case 3: return {c.x, -1.0f, -c.y};
+        case 4: return {c.x, -c.y, 1.0f};
+        default: return {-c.x, -c.y, -1.0f};
+    }
+}
+
+TEST(Trace, CubeFaceLookupInvertsTheGlFaceTable) {
+    for (int face = 0; face < 6; ++face)
+        for (glm::vec2 st : {glm::vec2(0.5f), glm::vec2(0.1f, 0.8f), glm::vec2(0.9f, 0.3f), glm::vec2(0.02f, 0.97f)}) {
+            glm::vec2 back;
+            EXPECT_EQ(trace::cubeFace(glm::normalize(glCubeFaceDirection(face, st)) * 3.0f, back), face);
+            EXPECT_NEAR(back.x, st.x, 1e-5f) << "face " << face;
+            EXPECT_NEAR(back.y, st.y, 1e-5f) << "face " << face;
+        }
+}
+
+TEST(Trace, EquirectBackgroundReadsThePanoramaWhereCubeConvertDoes) {
+    // Each texel holds its own (u, v) centre, so a bilinear lookup returns the uv it was asked
+    // for. cube_convert.frag: u = 0.5 + atan(x, −z) / 2π, v = acos(y) / π.
+    Scene scene;
+    scene.environment.kind = EnvironmentKind::Equirect;
+    HdrImage& pano = scene.environment.equirect;
+    pano.width = 16;
+    pano.height = 8;
+    for (int j = 0; j < 8; ++j)
+        for (int i = 0; i < 16; ++i) pano.rgb.insert(pano.rgb.end(), {(i + 0.5f) / 16.0f, (j + 0.5f) / 8.0f, 0.0f});
+    const trace::EnvironmentLookup env(scene.environment);
+    EXPECT_NEAR(env.radiance({0, 0, -1}).r, 0.5f, 1e-5f);   // −z: the centre column
+    EXPECT_NEAR(env.radiance({1, 0, 0}).r, 0.75f, 1e-5f);   // +x: a quarter turn on
+    EXPECT_NEAR(env.radiance({0, 0.38268343f, -0.9238795f}).g, 0.375f, 1e-5f);  // 22.5° up: v = 3/8
+    // Looking along −z through an odd image's middle pixel: the panorama's centre.
+    scene.camera.position = {0, 0, 0};
+    scene.camera.target = {0, 0, -1};
+    const HdrImage img = traceImage(scene, 9, 9, samples(16)).radiance;
+    EXPECT_NEAR(img.rgb[(4 * 9 + 4) * 3], 0.5f, 2e-3f);
+    EXPECT_NEAR(img.rgb[(4 * 9 + 4) * 3 + 1], 0.5f, 2e-3f);
+    // The top row looks up: v below a half.
+    EXPECT_LT(img.rgb[(0 * 9 + 4) * 3 + 1], 0.45f);
 }
 
 TEST(Trace, TheSameSeedGivesTheSameImageWhateverTheThreads) {
