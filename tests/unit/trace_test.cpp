@@ -287,6 +287,40 @@ TEST(Trace, EquirectBackgroundReadsThePanoramaWhereCubeConvertDoes) {
     EXPECT_LT(img.rgb[(0 * 9 + 4) * 3 + 1], 0.45f);
 }
 
+TEST(Trace, BaseColourTexturesAreSrgbWithVZeroAtRowZero) {
+    // A 2×2 texture, row 0 mid-grey red, row 1 green, on an unlit white quad facing the camera:
+    // the quad's v runs up from its bottom edge and v = 0 is row 0 (gpu_scene.cpp uploads rows
+    // as they are), so the lower half shows row 0. The sampler decodes sRGB before the shader:
+    // an unlit texel of 128 displays as its linear value.
+    Scene scene;
+    scene.environment.color = glm::vec3(0.0f);
+    scene.camera.position = {0, 0, 3};
+    scene.camera.target = {0, 0, 0};
+    Image texture;
+    texture.width = texture.height = 2;
+    texture.rgba = {128, 0, 0, 255, 128, 0, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255};
+    scene.textures.push_back(texture);
+    Material material;
+    material.color = glm::vec3(1.0f);
+    material.unlit = true;
+    material.base_color_texture = 0;
+    addObject(scene, "card", makeQuad({2, 2}), material);
+    const Image img = displayImage(traceImage(scene, 64, 64, samples(4)).radiance);
+    const double decoded = std::pow((128 / 255.0 + 0.055) / 1.055, 2.4);  // the sRGB curve
+    const glm::vec2 lower = projectToImage(scene.camera, 64, 64, {0, -0.5f, 0});
+    const glm::vec2 upper = projectToImage(scene.camera, 64, 64, {0, 0.5f, 0});
+    // Within 3: the pixel's samples spread about the texel centre, and bilinear filtering with
+    // repeat wrap mixes in a little of the other row.
+    const auto near = [](glm::u8vec4 got, glm::ivec3 want) {
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(got[c]) - want[c]) > 3) return false;
+        return true;
+    };
+    const glm::u8vec4 low = img.at(int(lower.x), int(lower.y)), high = img.at(int(upper.x), int(upper.y));
+    EXPECT_TRUE(near(low, {int(std::lround(decoded * 255)), 0, 0})) << int(low.r) << " " << int(low.g) << " " << int(low.b);
+    EXPECT_TRUE(near(high, {0, 255, 0})) << int(high.r) << " " << int(high.g) << " " << int(high.b);
+}
+
 TEST(Trace, TheSameSeedGivesTheSameImageWhateverTheThreads) {
     const Scene scene = loadDefaultScene();
     const TraceResult one = traceImage(scene, 64, 36, samples(3, 1, 7));
