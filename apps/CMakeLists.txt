@@ -1,4 +1,5 @@
-add_executable(speculum_cli speculum/main.cpp speculum/commands.cpp)
+add_executable(speculum_cli speculum/main.cpp speculum/commands.cpp speculum/trace_command.cpp
+               speculum/compare_command.cpp)
 set_target_properties(speculum_cli PROPERTIES OUTPUT_NAME speculum RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 target_link_libraries(speculum_cli PRIVATE speculum::speculum CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(speculum_cli PRIVATE ${SPECULUM_WARNINGS})

@@ -49,6 +49,36 @@ int main(int argc, char** argv) {
     view_cmd->add_option("--frames", view.frames, "Frames to render before --screenshot")->capture_default_str();
     view_cmd->add_flag("--no-vsync", view.no_vsync, "Render as fast as possible");
 
+    TraceArgs trace;
+    CLI::App* trace_cmd = app.add_subcommand("trace", "Ray trace the reference image of a scene on the CPU (exact reflections)");
+    trace_cmd->add_option("scene", trace.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    trace_cmd->add_option("-o,--output", trace.output, "Output file: .png (display) or .exr (linear radiance)")
+        ->capture_default_str();
+    trace_cmd->add_option("--size", trace.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    trace_cmd->add_option("--spp", trace.spp, "Samples per pixel (stratified)")->capture_default_str();
+    trace_cmd->add_option("--seed", trace.seed, "Random seed: the same seed gives the same image")->capture_default_str();
+    trace_cmd->add_option("--max-depth", trace.max_depth, "Levels of reflection (default: the scene's render.max_depth)");
+    trace_cmd->add_option("--threads", trace.threads, "Worker threads (0: every core)")->capture_default_str();
+    trace_cmd->add_flag("--exr-float", trace.exr_float, "Write .exr as 32-bit float (default: half)");
+    trace_cmd->add_option("--set", trace.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
+        ->allow_extra_args(false);
+
+    CompareArgs compare;
+    compare.size = "640x360";
+    CLI::App* compare_cmd = app.add_subcommand(
+        "compare", "Score the rasterizer against the reference tracer, per variant: images, report.json, a table");
+    compare_cmd->add_option("scene", compare.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    compare_cmd->add_option("-o,--output", compare.output, "Directory to write into")->capture_default_str();
+    compare_cmd->add_option("--size", compare.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    compare_cmd->add_option("--spp", compare.spp, "Reference samples per pixel")->capture_default_str();
+    compare_cmd->add_option("--seed", compare.seed, "Reference random seed")->capture_default_str();
+    compare_cmd->add_option("--frames", compare.frames, "Raster frames timed per variant")->capture_default_str();
+    compare_cmd->add_option("--set", compare.overrides, "Override a scene key for every variant: KEY.PATH=JSON (repeatable)")
+        ->allow_extra_args(false);
+    compare_cmd->add_option("--variant", compare.variants,
+                            "A variant: NAME:KEY.PATH=JSON (repeatable; the same NAME adds keys)")
+        ->allow_extra_args(false);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::Success& e) {  // --help, --version
@@ -64,6 +94,8 @@ int main(int argc, char** argv) {
         if (*render_cmd) return runRender(render);
         if (*bench_cmd) return runBench(bench);
         if (*view_cmd) return runView(view);
+        if (*trace_cmd) return runTrace(trace);
+        if (*compare_cmd) return runCompare(compare);
     } catch (const speculum::Error& e) {
         std::fprintf(stderr, "speculum: error: %s\n", e.what());
         return 1;
