@@ -321,6 +321,37 @@ TEST(Trace, BaseColourTexturesAreSrgbWithVZeroAtRowZero) {
     EXPECT_TRUE(near(high, {0, 255, 0})) << int(high.r) << " " << int(high.g) << " " << int(high.b);
 }
 
+TEST(Trace, MirrorFresnelAndTwoSidedMeanWhatTheyMeanForTheRasterizer) {
+    // A black unlit mirror quad in the z = 0 plane seen at 60° from its normal, the eye's
+    // reflected ray reaching only the uniform environment E: radiance = w·E, where w is the
+    // reflectivity, or Schlick's w + (1 − w)(1 − cos θ)⁵ with fresnel (mesh.frag).
+    const glm::vec3 background{0.6f, 0.6f, 0.6f};
+    const glm::vec3 eye{0, 0, 0};
+    const float theta = glm::radians(60.0f);
+    const glm::vec3 at{std::sin(theta) * 2.0f, 0, -std::cos(theta) * 2.0f};  // the eye 2 units from the quad's centre
+    json s = baseScene(eye, at, background);
+    s["camera"]["fov_y"] = 2;  // a narrow view: every sample sees the quad at close to 60°
+    s["objects"].push_back({{"name", "mirror"}, {"shape", "quad"}, {"size", {3, 3}},
+                            {"transform", {{"translate", vec(at)}}}, {"material", unlit({0, 0, 0})},
+                            {"mirror", {{"reflectivity", 0.5}}}});
+    const auto centre = [&](const json& scene) {
+        const HdrImage img = traceImage(parse(scene), 9, 9, samples(1)).radiance;
+        return img.rgb[(4 * 9 + 4) * 3];
+    };
+    const float env = centre(baseScene(eye, at, background));
+    // Seen from the front: the quad's front (+z) faces the eye.
+    EXPECT_NEAR(centre(s), 0.5f * env, 1e-3f * env);
+    s["objects"][0]["mirror"]["fresnel"] = true;
+    const float schlick = 0.5f + 0.5f * std::pow(1.0f - std::cos(theta), 5.0f);
+    EXPECT_NEAR(centre(s), schlick * env, 2e-3f * env);
+    // Turned round, seen from behind: one-sided shows the base material (black); two-sided reflects.
+    s["objects"][0]["transform"]["rotate"] = {0, 180, 0};
+    s["objects"][0]["mirror"]["fresnel"] = false;
+    EXPECT_EQ(centre(s), 0.0f);
+    s["objects"][0]["mirror"]["two_sided"] = true;
+    EXPECT_NEAR(centre(s), 0.5f * env, 1e-3f * env);
+}
+
 TEST(Trace, TheSameSeedGivesTheSameImageWhateverTheThreads) {
     const Scene scene = loadDefaultScene();
     const TraceResult one = traceImage(scene, 64, 36, samples(3, 1, 7));
