@@ -3,6 +3,7 @@
 // the number of threads or the order in which tiles run. No state is shared between pixels.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 
@@ -30,28 +31,87 @@ inline float hashUniform(std::uint64_t seed, std::uint64_t pixel, std::uint64_t 
     return float(h >> 40) * (1.0f / 16777216.0f);
 }
 
-// One camera sample's stream of numbers: each call takes the next dimension.
+// Kensler's hash-based permutation of 0..n−1 selected by `pattern` (Kensler 2013, "Correlated
+// Multi-Jittered Sampling", listing 3): a bijection computed without storing it.
+inline std::uint32_t permute(std::uint32_t i, std::uint32_t n, std::uint32_t pattern) {
+    std::uint32_t w = n - 1;
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    do {  // cycle-walking: the mix is a bijection of 0..w, repeated until it lands below n
+        i ^= pattern;
+        i *= 0xe170893du;
+        i ^= pattern >> 16;
+        i ^= (i & w) >> 4;
+        i ^= pattern >> 8;
+        i *= 0x0929eb3fu;
+        i ^= pattern >> 23;
+        i ^= (i & w) >> 1;
+        i *= 1u | pattern >> 27;
+        i *= 0x6935fa69u;
+        i ^= (i & w) >> 11;
+        i *= 0x74dcb303u;
+        i ^= (i & w) >> 2;
+        i *= 0x9e501cc3u;
+        i ^= (i & w) >> 2;
+        i *= 0xc860a3dfu;
+        i &= w;
+        i ^= i >> 5;
+    } while (i >= n);
+    return (i + pattern) % n;
+}
+
+// Kensler's hashed float in [0, 1) (listing 4).
+inline float patternFloat(std::uint32_t i, std::uint32_t pattern) {
+    i ^= pattern;
+    i ^= i >> 17;
+    i ^= i >> 10;
+    i *= 0xb36534e5u;
+    i ^= i >> 12;
+    i ^= i >> 21;
+    i *= 0x93fc4795u;
+    i ^= 0xdf6e307fu;
+    i ^= i >> 17;
+    i *= 1u | pattern >> 18;
+    return std::min(float(i) * (1.0f / 4294967808.0f), 0x1.fffffep-1f);
+}
+
+// Sample s of n in [0,1)²: correlated multi-jittered (Kensler 2013, listing 5, any n): an
+// m × ⌈n/m⌉ jittered grid (m = ⌊√n⌋) whose points are also stratified in x and y alone, shuffled
+// by `pattern`. A square n gives the jittered √n × √n grid with n-rooks strata on top.
+inline glm::vec2 multiJittered(std::uint32_t s, std::uint32_t n, std::uint32_t pattern) {
+    const std::uint32_t m = std::max(1u, std::uint32_t(std::sqrt(double(n)))), rows = (n + m - 1) / m;
+    s = permute(s, n, pattern * 0x51633e2du);
+    const std::uint32_t sx = permute(s % m, m, pattern * 0x68bc21ebu);
+    const std::uint32_t sy = permute(s / m, rows, pattern * 0x02e5be93u);
+    const float jx = patternFloat(s, pattern * 0x967a889bu), jy = patternFloat(s, pattern * 0x368cc8b7u);
+    return {std::min((float(s % m) + (float(sy) + jx) / float(rows)) / float(m), 0x1.fffffep-1f),
+            std::min((float(s / m) + (float(sx) + jy) / float(m)) / float(rows), 0x1.fffffep-1f)};
+}
+
+// One camera sample's stream of numbers: each call takes the next dimension. The first
+// kStratifiedPairs 2D draws (the pixel position, then the first bounce's directions) are points
+// of a per-pixel multi-jittered set over the pixel's samples, each pair with its own shuffle so
+// that the dimensions stay independent; later draws are plain hashed numbers.
 struct SampleRng {
+    static constexpr std::uint32_t kStratifiedPairs = 3;
     std::uint64_t seed = 0, pixel = 0, sample = 0;
-    std::uint32_t dimension = 0;
+    std::uint32_t samples = 1;  // the pixel's sample count, the size of the stratified sets
+    std::uint32_t dimension = 0, pair = 0;
+
     float next() { return hashUniform(seed, pixel, sample, dimension++); }
     glm::vec2 next2() {
+        if (pair < kStratifiedPairs) {
+            const auto pattern = std::uint32_t(mix64(seed ^ mix64(pixel ^ (std::uint64_t(pair) << 48))));
+            ++pair;
+            return multiJittered(std::uint32_t(sample), samples, pattern);
+        }
         const float a = next();
         return {a, next()};
     }
 };
-
-// The offset in [0,1)² of sample i of n within its pixel. n a square: a jittered √n × √n grid
-// (stratified sampling). Otherwise Roberts' R2 sequence (the plastic number's generalised golden
-// ratio), Cranley-Patterson rotated by a per-pixel random shift so that neighbours differ.
-inline glm::vec2 pixelOffset(int i, int n, glm::vec2 jitter, glm::vec2 rotation) {
-    const int side = int(std::lround(std::sqrt(double(n))));
-    if (side * side == n) return {(float(i % side) + jitter.x) / float(side), (float(i / side) + jitter.y) / float(side)};
-    constexpr double g = 1.32471795724474602596;  // x³ = x + 1
-    const double r2x = std::fmod(0.5 + double(i) / g + rotation.x, 1.0);
-    const double r2y = std::fmod(0.5 + double(i) / (g * g) + rotation.y, 1.0);
-    return {float(r2x), float(r2y)};
-}
 
 // An orthonormal basis around unit n (Duff et al. 2017, "Building an orthonormal basis, revisited").
 inline void basisAround(glm::vec3 n, glm::vec3& t, glm::vec3& b) {
@@ -75,14 +135,35 @@ inline glm::vec3 sampleCosine(glm::vec3 n, glm::vec2 u) {
     return glm::normalize(toWorld(local, n));
 }
 
-// A GGX half vector about n, distributed as D(h)·(n·h) (Walter et al. 2007, eq. 35-36 with
-// alpha = roughness², Karis 2013): cos²θ = (1 − u) / (1 + (α² − 1) u).
-inline glm::vec3 sampleGgxHalfVector(glm::vec3 n, float alpha, glm::vec2 u) {
+// A GGX normal visible from v, about n (Heitz 2018, "Sampling the GGX Distribution of Visible
+// Normals", JCGT 7(4), listing 1, isotropic α = roughness²): pdf(h) = G1(v) max(v·h, 0) D(h) / (n·v).
+// Unlike sampling D(h)(n·h), the weight of the reflected direction stays bounded at grazing
+// views. v below the surface (a shading normal turned from the eye) is lifted to just above it.
+inline glm::vec3 sampleGgxVisibleNormal(glm::vec3 n, glm::vec3 v, float alpha, glm::vec2 u) {
+    glm::vec3 t, b;
+    basisAround(n, t, b);
+    const glm::vec3 v_local{glm::dot(v, t), glm::dot(v, b), std::max(glm::dot(v, n), 1e-4f)};
+    // The view in the hemisphere configuration, where the distribution is the unit sphere's.
+    const glm::vec3 vh = glm::normalize(glm::vec3(alpha * v_local.x, alpha * v_local.y, v_local.z));
+    const float lensq = vh.x * vh.x + vh.y * vh.y;
+    const glm::vec3 t1 = lensq > 0.0f ? glm::vec3(-vh.y, vh.x, 0.0f) / std::sqrt(lensq) : glm::vec3(1, 0, 0);
+    const glm::vec3 t2 = glm::cross(vh, t1);
+    // A point on the projected disk, its lower half squeezed towards the visible half.
+    const float r = std::sqrt(u.x), phi = 2.0f * kPi * u.y;
+    const float p1 = r * std::cos(phi);
+    const float s = 0.5f * (1.0f + vh.z);
+    const float p2 = (1.0f - s) * std::sqrt(std::max(0.0f, 1.0f - p1 * p1)) + s * r * std::sin(phi);
+    const glm::vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2)) * vh;
+    // Back to the ellipsoid configuration.
+    const glm::vec3 h_local = glm::normalize(glm::vec3(alpha * nh.x, alpha * nh.y, std::max(0.0f, nh.z)));
+    return glm::normalize(h_local.x * t + h_local.y * b + h_local.z * n);
+}
+
+// The exact Smith masking of GGX, G1(v) = 2 (n·v) / (n·v + sqrt(α² + (1 − α²)(n·v)²)) (Heitz
+// 2014, eq. 72 rewritten): the normalisation of the visible-normal distribution.
+inline float smithG1Ggx(float n_dot_v, float alpha) {
     const float a2 = alpha * alpha;
-    const float cos2 = (1.0f - u.x) / (1.0f + (a2 - 1.0f) * u.x);
-    const float cos_theta = std::sqrt(std::max(0.0f, cos2)), sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos2));
-    const float phi = 2.0f * kPi * u.y;
-    return glm::normalize(toWorld({sin_theta * std::cos(phi), sin_theta * std::sin(phi), cos_theta}, n));
+    return 2.0f * n_dot_v / (n_dot_v + std::sqrt(a2 + (1.0f - a2) * n_dot_v * n_dot_v));
 }
 
 }  // namespace speculum::trace

@@ -75,16 +75,18 @@ inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool poi
     return (diffuse + specular) * light_color * falloff * n_dot_l;
 }
 
-// The weight of one GGX-sampled direction l = reflect(−v, h) in the estimate of
-// ∫ f_spec L cos dl: with h drawn from D(h)(n·h), pdf(l) = D (n·h) / (4 v·h), so
-// f cos / pdf = F(v·h) G(l, v) (v·h) / ((n·h)(n·v)) (Karis 2013, the IBL sample code).
+// The weight of one direction l = reflect(−v, h), h drawn from the visible normals
+// (sampleGgxVisibleNormal), in the estimate of ∫ f_spec L cos dl with mesh.frag's specular
+// f = D G F / (4 (n·v)(n·l)) and Smith-Schlick G at k = α / 2 (Karis 2013's IBL remap):
+// pdf(l) = G1(v) D / (4 n·v), so f cos / pdf = F(v·h) G(l, v) / G1(v), bounded where the
+// classic D(h)(n·h) sampling's F G (v·h) / ((n·h)(n·v)) explodes at grazing views.
 // Zero for directions below the surface.
 inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec3 l, glm::vec3 f0, float alpha) {
     const float n_dot_l = glm::dot(n, l), n_dot_v = std::max(glm::dot(n, v), 1e-4f);
-    const float n_dot_h = glm::dot(n, h), v_dot_h = glm::dot(v, h);
-    if (n_dot_l <= 0.0f || n_dot_h <= 0.0f || v_dot_h <= 0.0f) return glm::vec3(0.0f);
+    const float v_dot_h = glm::dot(v, h);
+    if (n_dot_l <= 0.0f || v_dot_h <= 0.0f) return glm::vec3(0.0f);
     const float g = geometrySmithK(n_dot_v, n_dot_l, alpha / 2.0f);
-    return fresnelSchlick(f0, v_dot_h) * (g * v_dot_h / (n_dot_h * n_dot_v));
+    return fresnelSchlick(f0, v_dot_h) * (g / smithG1Ggx(n_dot_v, alpha));
 }
 
 }  // namespace speculum::trace

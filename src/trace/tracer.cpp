@@ -41,8 +41,8 @@ constexpr int kTileSize = 16;
 constexpr float kReflectionShare = 0.02f;
 // Below this luminance a term's weight is skipped: it could not change an 8-bit pixel.
 constexpr float kNegligibleWeight = 1e-4f;
-// Roughness under which the specular lobe is a single reflected ray (the GGX sampler's
-// cos²θ formula loses precision as α² → 0).
+// Roughness under which the specular lobe is a single reflected ray (the GGX sampler loses
+// precision as α → 0).
 constexpr float kMirrorRoughness = 1e-3f;
 
 struct TraceLight {
@@ -203,7 +203,7 @@ private:
                 weight = f_env;
             } else {
                 const float alpha = roughness * roughness;
-                const glm::vec3 h = sampleGgxHalfVector(n, alpha, rng.next2());
+                const glm::vec3 h = sampleGgxVisibleNormal(n, v, alpha, rng.next2());
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
                 weight = ggxSampleWeight(n, v, h, l, f0, alpha);
             }
@@ -313,14 +313,11 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
                         const std::uint64_t pixel = std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
-                        // The per-pixel Cranley-Patterson shift (sample index past any real one).
-                        const glm::vec2 rotation{hashUniform(options.seed, pixel, ~0ull >> 24, 0),
-                                                 hashUniform(options.seed, pixel, ~0ull >> 24, 1)};
                         glm::vec3 sum(0.0f);
                         int reflecting = 0;
                         for (int s = 0; s < spp; ++s) {
-                            SampleRng rng{options.seed, pixel, std::uint64_t(s), 0};
-                            const glm::vec2 offset = pixelOffset(s, spp, rng.next2(), rotation);
+                            SampleRng rng{options.seed, pixel, std::uint64_t(s), std::uint32_t(spp)};
+                            const glm::vec2 offset = rng.next2();  // stratified over the pixel
                             // Row 0 at the top: NDC y grows upwards.
                             const double ndc_x = 2.0 * (x + double(offset.x)) / width - 1.0;
                             const double ndc_y = 1.0 - 2.0 * (y + double(offset.y)) / height;

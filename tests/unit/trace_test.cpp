@@ -217,6 +217,48 @@ TEST(Trace, RoughMetalUnderAUniformEnvironmentReturnsItsGgxAlbedo) {
     EXPECT_GT(r.reflection[std::size_t(kH / 2) * kW + kW / 2], 0.99f);  // the environment is all it shows
 }
 
+// The same albedo seen at an angle, by a midpoint rule over the hemisphere of l (θ, φ), v in the
+// xz plane at cos θ_v = n_dot_v: ∫ D(h) G(l, v) / (4 (n·v)(n·l)) (n·l) dl.
+double ggxAlbedo(double roughness, double n_dot_v) {
+    const double alpha = roughness * roughness, a2 = alpha * alpha, k = alpha / 2.0, pi = 3.14159265358979;
+    const glm::dvec3 v{std::sqrt(1.0 - n_dot_v * n_dot_v), 0.0, n_dot_v};
+    const int n_theta = 600, n_phi = 1200;
+    const double d_theta = pi / 2.0 / n_theta, d_phi = 2.0 * pi / n_phi;
+    double sum = 0.0;
+    for (int i = 0; i < n_theta; ++i) {
+        const double theta = (i + 0.5) * d_theta;
+        for (int j = 0; j < n_phi; ++j) {
+            const double phi = (j + 0.5) * d_phi;
+            const glm::dvec3 l{std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), std::cos(theta)};
+            const glm::dvec3 h = glm::normalize(l + v);
+            const double n_dot_h = h.z, n_dot_l = l.z;
+            const double d = a2 / (pi * std::pow(n_dot_h * n_dot_h * (a2 - 1.0) + 1.0, 2.0));
+            const double g = (n_dot_v / (n_dot_v * (1.0 - k) + k)) * (n_dot_l / (n_dot_l * (1.0 - k) + k));
+            sum += d * g / (4.0 * n_dot_v * n_dot_l) * n_dot_l * std::sin(theta) * d_theta * d_phi;
+        }
+    }
+    return sum;
+}
+
+TEST(Trace, RoughMetalSeenAtAnAngleReturnsItsGgxAlbedo) {
+    // A white rough metal quad seen at 60° from its normal through a narrow view: every
+    // reflected ray leaves the plane for the uniform environment E, so radiance = E · albedo.
+    const float theta = glm::radians(60.0f);
+    const glm::vec3 at{std::sin(theta) * 2.0f, 0, -std::cos(theta) * 2.0f};
+    json s = baseScene({0, 0, 0}, at, {0.5f, 0.5f, 0.5f});
+    s["camera"]["fov_y"] = 1;
+    s["objects"].push_back({{"name", "plate"}, {"shape", "quad"}, {"size", {2, 2}},
+                            {"transform", {{"translate", vec(at)}}},
+                            {"material", {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0.5}}}});
+    const TraceResult r = traceImage(parse(s), 3, 3, samples(65536));
+    const float centre = r.radiance.rgb[(1 * 3 + 1) * 3];
+    s["objects"] = json::array();
+    const float env = traceImage(parse(s), 1, 1, samples(1)).radiance.rgb[0];
+    const double albedo = ggxAlbedo(0.5, 0.5);
+    EXPECT_NEAR(ggxAlbedo(0.5, 1.0), ggxAlbedoHeadOn(0.5), 1e-3);  // the two quadratures agree
+    EXPECT_NEAR(centre / env, albedo, 0.01) << "albedo by quadrature " << albedo;
+}
+
 TEST(Trace, BackgroundAndUnlitColoursDisplayExactlyAsGiven) {
     const glm::vec3 background{51 / 255.0f, 102 / 255.0f, 153 / 255.0f};
     const glm::vec3 colour{230 / 255.0f, 77 / 255.0f, 26 / 255.0f};
