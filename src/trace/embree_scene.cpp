@@ -48,7 +48,6 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
         rtcSetSceneFlags(scene_, RTC_SCENE_FLAG_NONE);
         rtcSetSceneBuildQuality(scene_, RTC_BUILD_QUALITY_HIGH);
 
-        float extent = 1.0f;
         for (std::size_t o = 0; o < scene.objects.size(); ++o) {
             const Object& object = scene.objects[o];
             const glm::mat4 model = object.modelMatrix();
@@ -64,19 +63,17 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;
                 const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
-                part->positions.reserve(mesh.vertices.size());
+                part->normals.reserve(mesh.vertices.size());
+                part->uvs.reserve(mesh.vertices.size());
                 for (const Vertex& vertex : mesh.vertices) {
-                    const glm::vec3 position{m * glm::vec4(vertex.position, 1.0f)};
-                    part->positions.push_back(position);
                     part->normals.push_back(normal_matrix * vertex.normal);
                     part->uvs.push_back(vertex.uv);
-                    extent = std::max(extent, glm::max(std::abs(position.x), std::max(std::abs(position.y), std::abs(position.z))));
                 }
 
                 RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
                 check("create a triangle geometry");
                 auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-                    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), part->positions.size()));
+                    geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices.size()));
                 auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
                     geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.indices.size() / 3));
                 if (!vertices || !indices) {
@@ -84,8 +81,10 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                     check("allocate a geometry buffer");
                     throw Error("", "", "Embree could not allocate a geometry buffer");
                 }
-                for (std::size_t i = 0; i < part->positions.size(); ++i)
-                    for (int c = 0; c < 3; ++c) vertices[3 * i + std::size_t(c)] = part->positions[i][c];
+                for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+                    const glm::vec3 position{m * glm::vec4(mesh.vertices[i].position, 1.0f)};
+                    for (int c = 0; c < 3; ++c) vertices[3 * i + std::size_t(c)] = position[c];
+                }
                 std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(mesh.indices.size() / 3 * 3), indices);
                 rtcSetGeometryUserData(geometry, part.get());
                 if (!part->back_faces_visible) rtcSetGeometryIntersectFilterFunction(geometry, cullBackFaces);
@@ -99,7 +98,6 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
         }
         rtcCommitScene(scene_);
         check("build the scene's BVH");
-        extent_ = extent;
     } catch (...) {
         if (scene_) rtcReleaseScene(scene_);
         rtcReleaseDevice(device_);

@@ -19,7 +19,6 @@ namespace speculum::trace {
 struct WorldPart {
     int object = -1;
     int part = -1;
-    std::vector<glm::vec3> positions;
     std::vector<glm::vec3> normals;  // by the inverse transpose of the model matrix, unnormalised
     std::vector<glm::vec2> uvs;
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
@@ -45,8 +44,6 @@ public:
 
     // The closest visible hit of the ray o + t·d with t in (t_near, t_far); false on a miss.
     bool intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far, Hit& hit) const;
-    // Bounds of every vertex, for a scale-aware ray offset.
-    float sceneExtent() const { return extent_; }
 
 private:
     void check(const char* what) const;
@@ -54,7 +51,6 @@ private:
     RTCDevice device_ = nullptr;
     RTCScene scene_ = nullptr;
     std::vector<std::unique_ptr<WorldPart>> parts_;  // indexed by Embree geometry id
-    float extent_ = 1.0f;
     std::string last_error_;  // the device's last message (its error callback writes it)
 };
 

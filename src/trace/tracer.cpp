@@ -77,8 +77,6 @@ public:
             if (scene.objects[i].mirror) mirror_planes_[i] = scene.objects[i].worldMirrorPlane();
     }
 
-    const EnvironmentLookup& environment() const { return environment_; }
-
     // Radiance arriving at the ray's origin from direction d. `reflection`, where given, is set
     // when the value depends on a reflection (for TraceResult::reflection).
     glm::vec3 radiance(glm::vec3 origin, glm::vec3 d, float t_near, float t_far, int depth, SampleRng& rng,
