@@ -50,8 +50,20 @@ const float* srgbDecodeTable() {
     return table.data();
 }
 
+namespace {
+
+// Coordinates made safe to convert to texel indices: non-finite ones to 0, repeated ones into
+// [0, 1) (a uv of 1e10 must not overflow an int), clamped ones to just around the edge.
+float wrapCoordinate(float x, bool repeat) {
+    if (!std::isfinite(x)) return 0.0f;
+    return repeat ? x - std::floor(x) : std::clamp(x, -1.0f, 2.0f);
+}
+
+}  // namespace
+
 glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode) {
     const int w = image.width, h = image.height;
+    uv = {wrapCoordinate(uv.x, repeat), wrapCoordinate(uv.y, repeat)};
     const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
     const float fx = std::floor(x), fy = std::floor(y);
     const float ax = x - fx, ay = y - fy;
@@ -76,6 +88,7 @@ namespace {
 // GL_LINEAR on the RGB32F panorama: repeat in u, clamp to edge in v (cube_maps.cpp).
 glm::vec3 bilinearHdr(const HdrImage& image, glm::vec2 uv) {
     const int w = image.width, h = image.height;
+    uv = {wrapCoordinate(uv.x, /*repeat=*/true), wrapCoordinate(uv.y, /*repeat=*/false)};
     const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
     const float fx = std::floor(x), fy = std::floor(y);
     const float ax = x - fx, ay = y - fy;

@@ -2,6 +2,18 @@
 // every reflection computed by rays: planar mirrors by one reflected ray, the environment term of
 // lit surfaces by the integral that the rasterizer's prefiltered lookup approximates. Camera
 // rays through the rasterizer's pixel grid, tiles in parallel, numbers from a counter-based hash.
+//
+// What the reference decides, where the rasterizer approximates:
+// - Lit: mesh.frag's light loop exactly (no shadows, as the rasterizer has none) + emissive +
+//   the environment term f_env·∫spec + k_d·base·∫diffuse, each integral sampled (GGX visible
+//   normals, cosine) and traced. A traced diffuse ray sees the lit room, not only the
+//   environment map: rooms get the indirect light the rasterizer's irradiance lookup lacks.
+// - Depth: a mirror reflects while depth < max_depth; a lit surface traces its environment term
+//   while depth < max_depth and reads the environment itself at the last level.
+// - Mirrors blend in linear radiance; render switches that describe rasterizer artifacts
+//   (stencil, clip planes, winding, probes, MSAA, fresnel, ...) are ignored; probes do not exist.
+// - Cost: depth 0 traces one specular and one diffuse ray; deeper levels (and a mirror's own
+//   surface) one ray, its term chosen in proportion to its weight.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
