@@ -13,15 +13,16 @@ namespace {
 
 // Back faces of culled parts are invisible, as GL_CULL_FACE makes them: reject such hits. The
 // front face is counter-clockwise (glFrontFace(GL_CCW)); Embree's Ng is (v1 − v0) × (v2 − v0),
-// so a front-face hit has dot(Ng, ray direction) < 0.
+// so a front-face hit has dot(Ng, ray direction) < 0 (the other way round where det(M) < 0).
 void cullBackFaces(const RTCFilterFunctionNArguments* args) {
+    const auto* part = static_cast<const WorldPart*>(args->geometryUserPtr);
     for (unsigned i = 0; i < args->N; ++i) {
         if (args->valid[i] != -1) continue;
         const glm::vec3 ng{RTCHitN_Ng_x(args->hit, args->N, i), RTCHitN_Ng_y(args->hit, args->N, i),
                            RTCHitN_Ng_z(args->hit, args->N, i)};
         const glm::vec3 d{RTCRayN_dir_x(args->ray, args->N, i), RTCRayN_dir_y(args->ray, args->N, i),
                           RTCRayN_dir_z(args->ray, args->N, i)};
-        if (glm::dot(ng, d) >= 0.0f) args->valid[i] = 0;
+        if (!part->frontFacing(ng, d)) args->valid[i] = 0;
     }
 }
 
@@ -63,6 +64,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;
                 const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
+                part->reverses_winding = glm::determinant(glm::mat3(m)) < 0.0f;
                 part->normals.reserve(mesh.vertices.size());
                 part->uvs.reserve(mesh.vertices.size());
                 for (const Vertex& vertex : mesh.vertices) {

@@ -24,6 +24,12 @@ struct WorldPart {
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
     // The rasterizer culls back faces unless the object is a mirror or the material is double-sided.
     bool back_faces_visible = true;
+    // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to
+    // clockwise for such draws (draw_context.cpp), so the object-space front stays the front.
+    bool reverses_winding = false;
+
+    // Whether a hit with Embree's Ng seen along direction d is on the part's front face.
+    bool frontFacing(glm::vec3 ng, glm::vec3 d) const { return (glm::dot(ng, d) < 0.0f) != reverses_winding; }
 };
 
 struct Hit {

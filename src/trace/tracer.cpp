@@ -133,7 +133,7 @@ private:
         sp.material = &sp.object->parts[std::size_t(part.part)].material;
         sp.position = origin + hit.t * d;
         const glm::vec3 face = hit.geometric_normal;
-        const bool front = glm::dot(face, d) < 0.0f;  // counter-clockwise seen from the ray
+        const bool front = part.frontFacing(face, d);  // gl_FrontFacing
         const float face_length = glm::length(face);
         sp.geometric_normal = face_length > 0.0f ? face / face_length : -d;
         if (!front) sp.geometric_normal = -sp.geometric_normal;

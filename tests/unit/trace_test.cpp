@@ -295,6 +295,17 @@ glm::vec3 glCubeFaceDirection(int face, glm::vec2 st) {
     }
 }
 
+TEST(Trace, NegativeScaleKeepsTheFrontFaceVisible) {
+    // x mirrored (det < 0): the world-space winding flips, but the face whose object-space front
+    // looks at the camera is drawn by the rasterizer (it turns its front face to clockwise).
+    json s = baseScene({0, 0, 3}, {0, 0, 0});
+    s["objects"].push_back({{"name", "card"}, {"shape", "quad"}, {"size", {2, 2}},
+                            {"transform", {{"scale", {-1, 1, 1}}}}, {"material", unlit({1, 1, 1})}});
+    EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(255, 255, 255, 255));
+    s["objects"][0]["transform"]["rotate"] = {0, 180, 0};  // now its back faces the camera
+    EXPECT_EQ(displayImage(traceImage(parse(s), 16, 16, samples(1)).radiance).at(8, 8), glm::u8vec4(0, 0, 0, 255));
+}
+
 TEST(Trace, CubeFaceLookupInvertsTheGlFaceTable) {
     for (int face = 0; face < 6; ++face)
         for (glm::vec2 st : {glm::vec2(0.5f), glm::vec2(0.1f, 0.8f), glm::vec2(0.9f, 0.3f), glm::vec2(0.02f, 0.97f)}) {
