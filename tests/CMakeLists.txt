@@ -36,7 +36,8 @@ add_executable(speculum_render_tests
     render/environment_test.cpp
     render/debug_view_test.cpp
     render/gl_debug_test.cpp
-    render/renderer_api_test.cpp)
+    render/renderer_api_test.cpp
+    render/ground_truth_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
