@@ -76,7 +76,7 @@ timed() {
     wall=$(awk -v w="$wall" 'BEGIN { printf "%.2f", w }')
 }
 ratio() { awk -v p="$1" -v s="$2" 'BEGIN { printf "%.2f", (s > 0 ? p / s : 0) }'; }
-povray_in_work() { cd "$work" && HOME="$work/home" povray "$@"; }
+povray_in_work() ( cd "$work" && HOME="$work/home" exec povray "$@" )
 median() { printf '%s\n' "$@" | sort -g | awk '{ v[NR] = $1 } END { if (NR % 2) print v[(NR + 1) / 2]; else printf "%.2f\n", (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
 
 # POV-Ray: anti-aliasing method 1 (non-adaptive), threshold 0 (every pixel supersampled), depth 4
