@@ -27,7 +27,8 @@ inline constexpr int kMaxTraceSamples = 65536;
 struct TraceResult {
     HdrImage radiance;  // linear RGB, what `render` displays through toDisplay; row 0 at the top
     // Per pixel, 0 to 1: the share of the pixel's samples whose value depends on a reflection
-    // (a reflecting mirror, or a lit surface whose environment term is not negligible).
+    // (its primary hit is a reflecting mirror, or a lit surface whose specular environment term
+    // is at least 2 % of its radiance's luminance; the diffuse environment term is no reflection).
     std::vector<float> reflection;
     long long rays = 0;     // rays traced, all kinds
     double seconds = 0.0;   // wall time of the trace, scene build included

@@ -126,4 +126,9 @@ glm::vec3 EnvironmentLookup::radiance(glm::vec3 d) const {
     return uniform_;
 }
 
+glm::vec3 EnvironmentLookup::diffuse(glm::vec3 n, glm::vec2 u) const {
+    if (env_.kind == EnvironmentKind::Color) return uniform_;
+    return radiance(sampleCosine(n, u));
+}
+
 }  // namespace speculum::trace

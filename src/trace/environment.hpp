@@ -13,6 +13,12 @@ class EnvironmentLookup {
 public:
     explicit EnvironmentLookup(const Environment& environment);
     glm::vec3 radiance(glm::vec3 direction) const;
+    // E_env(n) = (1/π) ∫ L_env(l) max(n·l, 0) dl, the cosine-weighted mean of the environment
+    // about unit n (what a white Lambertian surface reflects), estimated without bias: exactly
+    // the colour for a uniform environment, one cosine-sampled lookup (pdf cos/π cancels) at
+    // `u` otherwise. No rays: the environment alone, as the rasterizer's irradiance map.
+    glm::vec3 diffuse(glm::vec3 n, glm::vec2 u) const;
+    bool uniform() const { return env_.kind == EnvironmentKind::Color; }
     // Only Color environments: the radiance that displays as environment.color.
     glm::vec3 uniformRadiance() const { return uniform_; }
 

@@ -1,19 +1,27 @@
 // speculum::traceImage: the reference. Speculum's shading model (src/shaders/mesh.frag) with
-// every reflection computed by rays: planar mirrors by one reflected ray, the environment term of
-// lit surfaces by the integral that the rasterizer's prefiltered lookup approximates. Camera
-// rays through the rasterizer's pixel grid, tiles in parallel, numbers from a counter-based hash.
+// every reflection computed by rays: planar mirrors by one reflected ray, the specular
+// environment term of lit surfaces by the integral that the rasterizer's prefiltered lookup
+// approximates. Camera rays through the rasterizer's pixel grid, tiles in parallel, numbers from a
+// counter-based hash.
 //
 // What the reference decides, where the rasterizer approximates:
 // - Lit: mesh.frag's light loop exactly (no shadows, as the rasterizer has none) + emissive +
-//   the environment term f_env·∫spec + k_d·base·∫diffuse, each integral sampled (GGX visible
-//   normals, cosine) and traced. A traced diffuse ray sees the lit room, not only the
-//   environment map: rooms get the indirect light the rasterizer's irradiance lookup lacks.
-// - Depth: a mirror reflects while depth < max_depth; a lit surface traces its environment term
+//   the environment term f_env·∫spec + k_d·base·E_env(n). The specular integral is sampled (GGX
+//   visible normals) and traced: reflections see the scene. The diffuse term reads the
+//   ENVIRONMENT alone, E_env(n) = (1/π)∫ L_env(l) (n·l) dl, exactly as the rasterizer's
+//   irradiance lookup does: the shading model has no diffuse interreflection, and a reference
+//   that added it would light closed rooms far brighter than any raster variant, drowning the
+//   reflection differences the comparison exists to show. A uniform colour gives E_env exactly
+//   (no sampling); a cube map or panorama one cosine-sampled lookup per shaded point, no ray.
+// - Depth: a mirror reflects while depth < max_depth; a lit surface traces its specular term
 //   while depth < max_depth and reads the environment itself at the last level.
 // - Mirrors blend in linear radiance; render switches that describe rasterizer artifacts
 //   (stencil, clip planes, winding, probes, MSAA, fresnel, ...) are ignored; probes do not exist.
-// - Cost: depth 0 traces one specular and one diffuse ray; deeper levels (and a mirror's own
-//   surface) one ray, its term chosen in proportion to its weight.
+// - Cost: one ray per camera sample and per level (a mirror's reflected ray, or a lit surface's
+//   specular ray; a mirror's own surface adds its specular ray).
+// - The reflection mask (TraceResult::reflection): a sample counts when its primary hit is a
+//   reflecting mirror, or a lit surface whose specular environment term is at least 2 % of its
+//   outgoing radiance (luminance); the diffuse term is not a reflection.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -47,7 +55,7 @@ namespace {
 using namespace trace;
 
 constexpr int kTileSize = 16;
-// A lit pixel counts as depending on a reflection when its environment term is at least this
+// A lit pixel counts as depending on a reflection when its specular environment term is at least this
 // share of its outgoing radiance (luminance): below 2 % a change in the reflection stays under
 // about one 8-bit display step over most of the tone curve, so no technique can be told apart.
 constexpr float kReflectionShare = 0.02f;
@@ -108,8 +116,7 @@ public:
                 if (reflection) *reflection = true;
                 float weight = mirror.reflectivity;
                 if (mirror.fresnel) weight = fresnelSchlick(glm::vec3(mirror.reflectivity), glm::dot(sp.normal, v)).r;
-                // The mirror's own surface costs one environment sample: it is the smaller share.
-                const glm::vec3 surface = shade(sp, v, depth, /*one_sample=*/true, rng, ray_count, nullptr);
+                const glm::vec3 surface = shade(sp, v, depth, rng, ray_count, nullptr);
                 const glm::vec3 r = d - 2.0f * glm::dot(d, plane.normal) * plane.normal;
                 const glm::vec3 reflected =
                     radiance(offsetOrigin(sp, r), r, 0.0f, std::numeric_limits<float>::infinity(), depth + 1, rng,
@@ -119,7 +126,7 @@ public:
             }
             // Seen from behind, or past the last level: its base material (frame_plan.cpp).
         }
-        return shade(sp, v, depth, /*one_sample=*/depth > 0, rng, ray_count, reflection);
+        return shade(sp, v, depth, rng, ray_count, reflection);
     }
 
 private:
@@ -154,9 +161,8 @@ private:
         return sp.position + sp.geometric_normal * (side * epsilon);
     }
 
-    // mesh.frag main() and shade(), with the environment term traced. `one_sample`: estimate the
-    // environment term with one ray (specular or diffuse, chosen by weight) instead of one each.
-    glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, bool one_sample, SampleRng& rng,
+    // mesh.frag main() and shade(), with the specular environment term traced.
+    glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, SampleRng& rng,
                     long long& ray_count, bool* reflection) const {
         const Material& material = *sp.material;
         glm::vec3 base = material.color;
@@ -183,30 +189,14 @@ private:
             direct += directLight(terms, to_light, light.point, light.color);
         }
 
-        // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, with
-        // both lookups replaced by the integrals they approximate.
+        // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, the
+        // specular lookup replaced by the integral it approximates, the irradiance by E_env(n).
         const glm::vec3 f0 = terms.f0;
         const glm::vec3 f_env = environmentFresnel(f0, terms.n_dot_v, roughness);
         const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
-        const float specular_lum = luminance(f_env), diffuse_lum = luminance(diffuse_weight);
-        bool trace_specular = specular_lum > kNegligibleWeight, trace_diffuse = diffuse_lum > kNegligibleWeight;
-        float specular_scale = 1.0f, diffuse_scale = 1.0f;
-        // At the last level both terms are lookups, no rays: evaluate both.
-        if (one_sample && depth < max_depth_ && trace_specular && trace_diffuse) {
-            // One ray, its term chosen with probability proportional to its weight (then divided
-            // by that probability: the estimate stays unbiased).
-            const float p_specular = specular_lum / (specular_lum + diffuse_lum);
-            if (rng.next() < p_specular) {
-                trace_diffuse = false;
-                specular_scale = 1.0f / p_specular;
-            } else {
-                trace_specular = false;
-                diffuse_scale = 1.0f / (1.0f - p_specular);
-            }
-        }
 
-        glm::vec3 environment_term(0.0f);
-        if (trace_specular) {
+        glm::vec3 specular_term(0.0f);
+        if (luminance(f_env) > kNegligibleWeight) {
             glm::vec3 l, weight;
             if (roughness < kMirrorRoughness) {
                 l = glm::reflect(-v, n);  // a perfect mirror: one direction, weighted as mesh.frag
@@ -217,15 +207,15 @@ private:
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
                 weight = ggxSampleWeight(n, v, h, l, f0, alpha);
             }
-            if (luminance(weight) > 0.0f) environment_term += specular_scale * weight * incoming(sp, l, depth, rng, ray_count);
+            if (luminance(weight) > 0.0f) specular_term = weight * incoming(sp, l, depth, rng, ray_count);
         }
-        if (trace_diffuse) {
-            const glm::vec3 l = sampleCosine(n, rng.next2());  // pdf cos/π cancels the Lambert cos/π
-            environment_term += diffuse_scale * diffuse_weight * incoming(sp, l, depth, rng, ray_count);
-        }
+        glm::vec3 diffuse_term(0.0f);
+        if (luminance(diffuse_weight) > kNegligibleWeight)
+            diffuse_term = diffuse_weight * (environment_.uniform() ? environment_.uniformRadiance()
+                                                                    : environment_.diffuse(n, rng.next2()));
 
-        const glm::vec3 out = direct + environment_term + material.emissive;
-        if (reflection && luminance(environment_term) >= kReflectionShare * luminance(out)) *reflection = true;
+        const glm::vec3 out = direct + specular_term + diffuse_term + material.emissive;
+        if (reflection && luminance(specular_term) >= kReflectionShare * luminance(out)) *reflection = true;
         return out;
     }
 

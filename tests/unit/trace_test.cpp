@@ -259,6 +259,50 @@ TEST(Trace, RoughMetalSeenAtAnAngleReturnsItsGgxAlbedo) {
     EXPECT_NEAR(centre / env, albedo, 0.01) << "albedo by quadrature " << albedo;
 }
 
+// The diffuse term reads the environment alone (the shading model has no interreflection): from
+// the centre of a closed, double-sided, grey (base b) dielectric box at roughness 0 under a
+// uniform environment E, the centre pixel looks head-on at a wall. Its specular ray goes
+// straight back and forth between opposite walls, each head-on (f_env = f0 = 0.04), so level k
+// shows W_k = 0.04 W_{k+1} + 0.96 b E, and the last level (k = max_depth) reads E for its
+// specular: W_D = 0.04 E + 0.96 b E. Diffuse rays into the room would make it much brighter.
+TEST(Trace, AClosedDiffuseRoomIsLitByTheEnvironmentAloneWithoutInterreflection) {
+    const float b = 0.5f;
+    json s = baseScene({0, 0, 0}, {0, 0, -1}, {0.6f, 0.6f, 0.6f});
+    s["camera"]["fov_y"] = 1;
+    s["objects"].push_back({{"name", "room"}, {"shape", "box"}, {"size", {4, 4, 4}},
+                            {"material", {{"color", {b, b, b}}, {"metallic", 0}, {"roughness", 0},
+                                          {"double_sided", true}}}});
+    const Scene scene = parse(s);
+    constexpr int kDepth = 3;
+    TraceOptions o = samples(4);
+    o.max_depth = kDepth;
+    const TraceResult r = traceImage(scene, 3, 3, o);
+    const float e = trace::EnvironmentLookup(scene.environment).uniformRadiance().r;
+    float w = 0.04f * e + 0.96f * b * e;  // W_D
+    for (int k = kDepth - 1; k >= 0; --k) w = 0.04f * w + 0.96f * b * e;
+    const float centre = r.radiance.rgb[(1 * 3 + 1) * 3];
+    EXPECT_NEAR(centre, w, 1e-4f * w) << "environment radiance " << e;
+    // Sanity of the hand value: about b·E, far below the white-furnace E of b / (1 − b) bounces.
+    EXPECT_LT(w, 0.55f * e);
+}
+
+// The mask counts reflections, not the diffuse environment term: a white diffuse sphere lit by a
+// bright light from the camera under a dim uniform environment has a large diffuse environment
+// term (~20 % of its radiance) and a specular one under 1 %: not a reflection. The same sphere
+// as a polished metal without the light is one.
+TEST(Trace, TheReflectionMaskIgnoresTheDiffuseEnvironmentTerm) {
+    json s = baseScene({0, 0, 3}, {0, 0, 0}, {0.4f, 0.4f, 0.4f});
+    s["camera"]["fov_y"] = 4;
+    s["lights"].push_back({{"type", "directional"}, {"direction", {0, 0, -1}}, {"intensity", 1.5}});
+    s["objects"].push_back(sphere("ball", {0, 0, 0}, 1.0f, {{"color", {1, 1, 1}}, {"metallic", 0}, {"roughness", 1}}));
+    constexpr int kW = 5, kH = 5;
+    const std::size_t centre = std::size_t(kH / 2) * kW + kW / 2;
+    EXPECT_EQ(traceImage(parse(s), kW, kH, samples(64)).reflection[centre], 0.0f);
+    s["lights"] = json::array();
+    s["objects"][0]["material"] = {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0.2}};
+    EXPECT_EQ(traceImage(parse(s), kW, kH, samples(64)).reflection[centre], 1.0f);
+}
+
 TEST(Trace, BackgroundAndUnlitColoursDisplayExactlyAsGiven) {
     const glm::vec3 background{51 / 255.0f, 102 / 255.0f, 153 / 255.0f};
     const glm::vec3 colour{230 / 255.0f, 77 / 255.0f, 26 / 255.0f};
