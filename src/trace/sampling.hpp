@@ -91,23 +91,37 @@ inline glm::vec2 multiJittered(std::uint32_t s, std::uint32_t n, std::uint32_t p
             std::min((float(s / m) + (float(sx) + jy) / float(m)) / float(rows), 0x1.fffffep-1f)};
 }
 
-// One camera sample's stream of numbers: each call takes the next dimension. The first
-// kStratifiedPairs 2D draws (the pixel position, then the first bounce's directions) are points
-// of a per-pixel multi-jittered set over the pixel's samples, each pair with its own shuffle so
-// that the dimensions stay independent; later draws are plain hashed numbers.
-struct SampleRng {
+// The parts of a pixel's numbers that do not depend on the sample, hashed once per pixel
+// instead of once per number: hashUniform's first two rounds and the stratified pairs' shuffles.
+struct PixelStream {
     static constexpr std::uint32_t kStratifiedPairs = 3;
-    std::uint64_t seed = 0, pixel = 0, sample = 0;
+    std::uint64_t key = 0;  // mix64(mix64(seed ^ φ) ^ pixel)
+    std::uint32_t patterns[kStratifiedPairs] = {};
+
+    PixelStream(std::uint64_t seed, std::uint64_t pixel) : key(mix64(mix64(seed ^ 0x9e3779b97f4a7c15ull) ^ pixel)) {
+        for (std::uint32_t pair = 0; pair < kStratifiedPairs; ++pair)
+            patterns[pair] = std::uint32_t(mix64(seed ^ mix64(pixel ^ (std::uint64_t(pair) << 48))));
+    }
+};
+
+// One camera sample's stream of numbers: each call takes the next dimension. The first
+// kStratifiedPairs 2D draws (the pixel position, then the first bounces' directions) are points
+// of a per-pixel multi-jittered set over the pixel's samples, each pair with its own shuffle so
+// that the dimensions stay independent; later draws are plain hashed numbers. The numbers are
+// hashUniform(seed, pixel, sample, dimension) exactly, one mix per number.
+struct SampleRng {
+    const PixelStream* pixel = nullptr;
+    std::uint64_t sample = 0;
     std::uint32_t samples = 1;  // the pixel's sample count, the size of the stratified sets
     std::uint32_t dimension = 0, pair = 0;
 
-    float next() { return hashUniform(seed, pixel, sample, dimension++); }
+    float next() {
+        const std::uint64_t h = mix64(pixel->key ^ (sample << 20) ^ dimension++);
+        return float(h >> 40) * (1.0f / 16777216.0f);
+    }
     glm::vec2 next2() {
-        if (pair < kStratifiedPairs) {
-            const auto pattern = std::uint32_t(mix64(seed ^ mix64(pixel ^ (std::uint64_t(pair) << 48))));
-            ++pair;
-            return multiJittered(std::uint32_t(sample), samples, pattern);
-        }
+        if (pair < PixelStream::kStratifiedPairs)
+            return multiJittered(std::uint32_t(sample), samples, pixel->patterns[pair++]);
         const float a = next();
         return {a, next()};
     }
@@ -156,7 +170,7 @@ inline glm::vec3 sampleGgxVisibleNormal(glm::vec3 n, glm::vec3 v, float alpha, g
     const glm::vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2)) * vh;
     // Back to the ellipsoid configuration.
     const glm::vec3 h_local = glm::normalize(glm::vec3(alpha * nh.x, alpha * nh.y, std::max(0.0f, nh.z)));
-    return glm::normalize(h_local.x * t + h_local.y * b + h_local.z * n);
+    return h_local.x * t + h_local.y * b + h_local.z * n;  // (t, b, n) orthonormal: already unit
 }
 
 // The exact Smith masking of GGX, G1(v) = 2 (n·v) / (n·v + sqrt(α² + (1 − α²)(n·v)²)) (Heitz

@@ -43,36 +43,55 @@ inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness
     return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * pow5(1.0f - n_dot_v);
 }
 
-// What mesh.frag's shade() computes once before its light loop.
+// What mesh.frag's shade() computes once before its light loop, and the per-surface factors of
+// directLight's terms.
 struct SurfaceTerms {
     glm::vec3 n, v, base;
     float metallic;
     glm::vec3 f0;           // mix(0.04, base, metallic)
     float n_dot_v;          // max(n·v, 1e-4)
+    float n_dot_v_raw;      // n·v
     float light_roughness;  // max(roughness, 0.03): point lights have no size, highlights stay finite
     float alpha;            // light_roughness²
     float k;                // Smith-Schlick for analytic lights: (r + 1)² / 8
+    float a2_minus_1;       // α² − 1
+    float specular_scale;   // α² / (4π g_v), g_v = (n·v)(1 − k) + k (see directLight)
+    glm::vec3 diffuse;      // (1 − metallic) · base / π
 
     SurfaceTerms(glm::vec3 n_, glm::vec3 v_, glm::vec3 base_, float metallic_, float roughness)
         : n(n_), v(v_), base(base_), metallic(metallic_), f0(glm::mix(glm::vec3(0.04f), base_, metallic_)),
-          n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), light_roughness(std::max(roughness, 0.03f)),
-          alpha(light_roughness * light_roughness), k((light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f) {}
+          n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), n_dot_v_raw(glm::dot(n_, v_)), light_roughness(std::max(roughness, 0.03f)),
+          alpha(light_roughness * light_roughness), k((light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f) {
+        const float a2 = alpha * alpha;
+        a2_minus_1 = a2 - 1.0f;
+        specular_scale = a2 / (4.0f * kPi * (n_dot_v * (1.0f - k) + k));
+        diffuse = (1.0f - metallic) * base / kPi;
+    }
 };
 
 // One light's contribution, the body of mesh.frag's light loop. `to_light` unnormalised for
 // point lights (its length gives the 1/d² falloff), a direction for directional ones.
+// mesh.frag's specular D G F / (4 (n·v)(n·l)), with D = α² / (π d²), d = (n·h)²(α² − 1) + 1, and
+// G = (n·v)(n·l) / (g_v g_l), g_x = (n·x)(1 − k) + k: the (n·v)(n·l) cancel, leaving
+// α² F / (4π d² g_v g_l). h = (l + v) / |l + v| is never formed: |l + v|² = 2 + 2 l·v = q, so
+// (n·h)² = (n·l + n·v)² / q, d = ((n·l + n·v)²(α² − 1) + q) / q, and v·h = sqrt((1 + l·v) / 2).
 inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool point, glm::vec3 light_color) {
     const float length2 = glm::dot(to_light, to_light);
-    const float falloff = point ? 1.0f / std::max(length2, 1e-4f) : 1.0f;
-    const glm::vec3 l = to_light * (1.0f / std::sqrt(length2));
+    const float inverse_length = 1.0f / std::sqrt(length2);
+    const glm::vec3 l = to_light * inverse_length;
     const float n_dot_l = glm::dot(s.n, l);
     if (n_dot_l <= 0.0f) return glm::vec3(0.0f);
-    const glm::vec3 h = glm::normalize(l + s.v);
-    const glm::vec3 f = fresnelSchlick(s.f0, glm::dot(h, s.v));
-    const glm::vec3 specular = distributionGgx(std::max(glm::dot(s.n, h), 0.0f), s.alpha) *
-                               geometrySmithK(s.n_dot_v, n_dot_l, s.k) * f / (4.0f * s.n_dot_v * n_dot_l);
-    const glm::vec3 diffuse = (1.0f - f) * (1.0f - s.metallic) * s.base / kPi;
-    return (diffuse + specular) * light_color * falloff * n_dot_l;
+    const float falloff = point ? (length2 >= 1e-4f ? inverse_length * inverse_length : 1e4f) : 1.0f;
+    const float l_dot_v = glm::dot(l, s.v);
+    const float q = 2.0f + 2.0f * l_dot_v;
+    // max(n·h, 0) as mesh.frag clamps it: n·h has the sign of n·l + n·v.
+    const float n_dot_h_q = std::max(n_dot_l + s.n_dot_v_raw, 0.0f);  // n·h · sqrt(q)
+    const float d_q = n_dot_h_q * n_dot_h_q * s.a2_minus_1 + q;         // d · q
+    const float g_l = n_dot_l * (1.0f - s.k) + s.k;
+    const glm::vec3 f = fresnelSchlick(s.f0, std::sqrt(std::max(0.5f + 0.5f * l_dot_v, 0.0f)));
+    const glm::vec3 specular = f * (s.specular_scale * q * q / (d_q * d_q * g_l));
+    const glm::vec3 diffuse = (1.0f - f) * s.diffuse;
+    return (diffuse + specular) * light_color * (falloff * n_dot_l);
 }
 
 // The weight of one direction l = reflect(−v, h), h drawn from the visible normals
@@ -85,8 +104,12 @@ inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec
     const float n_dot_l = glm::dot(n, l), n_dot_v = std::max(glm::dot(n, v), 1e-4f);
     const float v_dot_h = glm::dot(v, h);
     if (n_dot_l <= 0.0f || v_dot_h <= 0.0f) return glm::vec3(0.0f);
-    const float g = geometrySmithK(n_dot_v, n_dot_l, alpha / 2.0f);
-    return fresnelSchlick(f0, v_dot_h) * (g / smithG1Ggx(n_dot_v, alpha));
+    // G / G1 = (n·l)(n·v + sqrt(α² + (1 − α²)(n·v)²)) / (2 g_v g_l), g_x = (n·x)(1 − k) + k,
+    // k = α / 2: geometrySmithK over smithG1Ggx with the (n·v) cancelled, one division.
+    const float k = alpha / 2.0f, a2 = alpha * alpha;
+    const float g_v = n_dot_v * (1.0f - k) + k, g_l = n_dot_l * (1.0f - k) + k;
+    const float ratio = n_dot_l * (n_dot_v + std::sqrt(a2 + (1.0f - a2) * n_dot_v * n_dot_v)) / (2.0f * g_v * g_l);
+    return fresnelSchlick(f0, v_dot_h) * ratio;
 }
 
 }  // namespace speculum::trace

@@ -18,7 +18,8 @@
 // - Mirrors blend in linear radiance; render switches that describe rasterizer artifacts
 //   (stencil, clip planes, winding, probes, MSAA, fresnel, ...) are ignored; probes do not exist.
 // - Cost: one ray per camera sample and per level (a mirror's reflected ray, or a lit surface's
-//   specular ray; a mirror's own surface adds its specular ray).
+//   specular ray; a mirror's own surface adds its specular ray). Beyond the pixel's own surface,
+//   a specular term worth under 2 % of the pixel is estimated by Russian roulette (unbiased).
 // - The reflection mask (TraceResult::reflection): a sample counts when its primary hit is a
 //   reflecting mirror, or a lit surface whose specular environment term is at least 2 % of its
 //   outgoing radiance (luminance); the diffuse term is not a reflection.
@@ -61,6 +62,9 @@ constexpr int kTileSize = 16;
 constexpr float kReflectionShare = 0.02f;
 // Below this luminance a term's weight is skipped: it could not change an 8-bit pixel.
 constexpr float kNegligibleWeight = 1e-4f;
+// Path weight (luminance) under which a specular term is estimated by Russian roulette: 2 % of
+// the pixel, the mask's own threshold for a reflection that matters.
+constexpr float kRouletteWeight = 0.02f;
 // Roughness under which the specular lobe is a single reflected ray (the GGX sampler loses
 // precision as α → 0).
 constexpr float kMirrorRoughness = 1e-3f;
@@ -98,9 +102,10 @@ public:
     }
 
     // Radiance arriving at the ray's origin from direction d. `reflection`, where given, is set
-    // when the value depends on a reflection (for TraceResult::reflection).
-    glm::vec3 radiance(glm::vec3 origin, glm::vec3 d, float t_near, float t_far, int depth, SampleRng& rng,
-                       long long& ray_count, bool* reflection) const {
+    // when the value depends on a reflection (for TraceResult::reflection). `path_weight`: the
+    // luminance of what the pixel multiplies this value by (1 for a camera ray), for roulette.
+    glm::vec3 radiance(glm::vec3 origin, glm::vec3 d, float t_near, float t_far, int depth, float path_weight,
+                       SampleRng& rng, long long& ray_count, bool* reflection) const {
         ++ray_count;
         Hit hit;
         if (!rays_.intersect(origin, d, t_near, t_far, hit)) return environment_.radiance(d);
@@ -116,17 +121,17 @@ public:
                 if (reflection) *reflection = true;
                 float weight = mirror.reflectivity;
                 if (mirror.fresnel) weight = fresnelSchlick(glm::vec3(mirror.reflectivity), glm::dot(sp.normal, v)).r;
-                const glm::vec3 surface = shade(sp, v, depth, rng, ray_count, nullptr);
+                const glm::vec3 surface = shade(sp, v, depth, path_weight * (1.0f - weight), rng, ray_count, nullptr);
                 const glm::vec3 r = d - 2.0f * glm::dot(d, plane.normal) * plane.normal;
                 const glm::vec3 reflected =
-                    radiance(offsetOrigin(sp, r), r, 0.0f, std::numeric_limits<float>::infinity(), depth + 1, rng,
-                             ray_count, nullptr);
+                    radiance(offsetOrigin(sp, r), r, 0.0f, std::numeric_limits<float>::infinity(), depth + 1,
+                             path_weight * weight * luminance(mirror.tint), rng, ray_count, nullptr);
                 // Blended in linear radiance: result = surface · (1 − w) + reflection · w · tint.
                 return surface * (1.0f - weight) + mirror.tint * weight * reflected;
             }
             // Seen from behind, or past the last level: its base material (frame_plan.cpp).
         }
-        return shade(sp, v, depth, rng, ray_count, reflection);
+        return shade(sp, v, depth, path_weight, rng, ray_count, reflection);
     }
 
 private:
@@ -162,7 +167,7 @@ private:
     }
 
     // mesh.frag main() and shade(), with the specular environment term traced.
-    glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, SampleRng& rng,
+    glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, float path_weight, SampleRng& rng,
                     long long& ray_count, bool* reflection) const {
         const Material& material = *sp.material;
         glm::vec3 base = material.color;
@@ -196,7 +201,22 @@ private:
         const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
 
         glm::vec3 specular_term(0.0f);
-        if (luminance(f_env) > kNegligibleWeight) {
+        // Russian roulette (Arvo and Kirk 1990): away from the pixel's own surface, a specular
+        // term whose expected share of the pixel (path weight × f_env, by luminance) is under
+        // kRouletteWeight is estimated with probability p = share / kRouletteWeight and divided
+        // by p: the expectation is unchanged, and the dropped work is the reflections of
+        // reflections that carry a few thousandths of the pixel.
+        float specular_scale = 1.0f;
+        bool trace_specular = luminance(f_env) > kNegligibleWeight;
+        if (trace_specular && !reflection) {
+            const float share = path_weight * luminance(f_env);
+            if (share < kRouletteWeight) {
+                const float p = share / kRouletteWeight;
+                trace_specular = rng.next() < p;
+                specular_scale = 1.0f / p;
+            }
+        }
+        if (trace_specular) {
             glm::vec3 l, weight;
             if (roughness < kMirrorRoughness) {
                 l = glm::reflect(-v, n);  // a perfect mirror: one direction, weighted as mesh.frag
@@ -207,7 +227,9 @@ private:
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
                 weight = ggxSampleWeight(n, v, h, l, f0, alpha);
             }
-            if (luminance(weight) > 0.0f) specular_term = weight * incoming(sp, l, depth, rng, ray_count);
+            weight *= specular_scale;
+            if (luminance(weight) > 0.0f)
+                specular_term = weight * incoming(sp, l, depth, path_weight * luminance(weight), rng, ray_count);
         }
         glm::vec3 diffuse_term(0.0f);
         if (luminance(diffuse_weight) > kNegligibleWeight)
@@ -221,10 +243,11 @@ private:
 
     // L(l): traced, or, at the last level, the environment itself (as an object at the
     // rasterizer's last level reflects only its environment map).
-    glm::vec3 incoming(const SurfacePoint& sp, glm::vec3 l, int depth, SampleRng& rng, long long& ray_count) const {
+    glm::vec3 incoming(const SurfacePoint& sp, glm::vec3 l, int depth, float path_weight, SampleRng& rng,
+                       long long& ray_count) const {
         if (depth >= max_depth_) return environment_.radiance(l);
-        return radiance(offsetOrigin(sp, l), l, 0.0f, std::numeric_limits<float>::infinity(), depth + 1, rng,
-                        ray_count, nullptr);
+        return radiance(offsetOrigin(sp, l), l, 0.0f, std::numeric_limits<float>::infinity(), depth + 1,
+                        path_weight, rng, ray_count, nullptr);
     }
 
     const Scene& scene_;
@@ -291,6 +314,18 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
         const glm::dvec4 p = clip_to_world * glm::dvec4(x, y, z, 1.0);
         return glm::dvec3(p) / p.w;
     };
+    // On the near (or far) plane clip w is the same everywhere, so the unprojected point is affine
+    // in NDC: p(x, y) = p(0, 0) + x·(p(1, 0) − p(0, 0)) + y·(p(0, 1) − p(0, 0)). Three
+    // unprojections a plane instead of one a sample.
+    struct PlaneMap {
+        glm::dvec3 origin, dx, dy;
+    };
+    const auto planeMap = [&](double z) {
+        const glm::dvec3 o = unproject(0.0, 0.0, z);
+        return PlaneMap{o, unproject(1.0, 0.0, z) - o, unproject(0.0, 1.0, z) - o};
+    };
+    const PlaneMap near_map = planeMap(-1.0), far_map = planeMap(1.0);
+    const double ndc_per_x = 2.0 / width, ndc_per_y = 2.0 / height;
 
     const int tiles_x = (width + kTileSize - 1) / kTileSize, tiles_y = (height + kTileSize - 1) / kTileSize;
     const long long total_pixels = (long long)width * height;
@@ -313,23 +348,24 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
                         const std::uint64_t pixel = std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
+                        const PixelStream stream(options.seed, pixel);
                         glm::vec3 sum(0.0f);
                         int reflecting = 0;
                         for (int s = 0; s < spp; ++s) {
-                            SampleRng rng{options.seed, pixel, std::uint64_t(s), std::uint32_t(spp)};
+                            SampleRng rng{&stream, std::uint64_t(s), std::uint32_t(spp)};
                             const glm::vec2 offset = rng.next2();  // stratified over the pixel
                             // Row 0 at the top: NDC y grows upwards.
-                            const double ndc_x = 2.0 * (x + double(offset.x)) / width - 1.0;
-                            const double ndc_y = 1.0 - 2.0 * (y + double(offset.y)) / height;
-                            const glm::dvec3 near_point = unproject(ndc_x, ndc_y, -1.0);
-                            const glm::dvec3 far_point = unproject(ndc_x, ndc_y, 1.0);
+                            const double ndc_x = (x + double(offset.x)) * ndc_per_x - 1.0;
+                            const double ndc_y = 1.0 - (y + double(offset.y)) * ndc_per_y;
+                            const glm::dvec3 near_point = near_map.origin + ndc_x * near_map.dx + ndc_y * near_map.dy;
+                            const glm::dvec3 far_point = far_map.origin + ndc_x * far_map.dx + ndc_y * far_map.dy;
                             const glm::dvec3 span = far_point - near_point;
                             const double length = glm::length(span);
                             // From the near plane to the far plane, as the depth range clips.
                             bool reflection = false;
                             const glm::vec3 value =
-                                tracer.radiance(glm::vec3(near_point), glm::vec3(span / length), 0.0f, float(length),
-                                                0, rng, tile_rays, &reflection);
+                                tracer.radiance(glm::vec3(near_point), glm::vec3(span * (1.0 / length)), 0.0f, float(length),
+                                                0, /*path_weight=*/1.0f, rng, tile_rays, &reflection);
                             // A NaN or infinity from a degenerate triangle must not spoil the pixel.
                             if (std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z)) sum += value;
                             reflecting += reflection ? 1 : 0;

@@ -274,14 +274,14 @@ TEST(Trace, AClosedDiffuseRoomIsLitByTheEnvironmentAloneWithoutInterreflection) 
                                           {"double_sided", true}}}});
     const Scene scene = parse(s);
     constexpr int kDepth = 3;
-    TraceOptions o = samples(4);
+    TraceOptions o = samples(4096);  // deeper levels are under roulette: unbiased, a little noisy
     o.max_depth = kDepth;
     const TraceResult r = traceImage(scene, 3, 3, o);
     const float e = trace::EnvironmentLookup(scene.environment).uniformRadiance().r;
     float w = 0.04f * e + 0.96f * b * e;  // W_D
     for (int k = kDepth - 1; k >= 0; --k) w = 0.04f * w + 0.96f * b * e;
     const float centre = r.radiance.rgb[(1 * 3 + 1) * 3];
-    EXPECT_NEAR(centre, w, 1e-4f * w) << "environment radiance " << e;
+    EXPECT_NEAR(centre, w, 5e-4f * w) << "environment radiance " << e;
     // Sanity of the hand value: about b·E, far below the white-furnace E of b / (1 − b) bounces.
     EXPECT_LT(w, 0.55f * e);
 }
