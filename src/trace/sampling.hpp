@@ -9,6 +9,9 @@
 
 #include <glm/glm.hpp>
 
+// Internal to libspeculum: hidden, so that the library calls these helpers directly (no PLT,
+// no interposition) and may inline them.
+#pragma GCC visibility push(hidden)
 namespace speculum::trace {
 
 inline constexpr float kPi = 3.14159265358979f;
@@ -81,14 +84,23 @@ inline float patternFloat(std::uint32_t i, std::uint32_t pattern) {
 // Sample s of n in [0,1)²: correlated multi-jittered (Kensler 2013, listing 5, any n): an
 // m × ⌈n/m⌉ jittered grid (m = ⌊√n⌋) whose points are also stratified in x and y alone, shuffled
 // by `pattern`. A square n gives the jittered √n × √n grid with n-rooks strata on top.
-inline glm::vec2 multiJittered(std::uint32_t s, std::uint32_t n, std::uint32_t pattern) {
-    const std::uint32_t m = std::max(1u, std::uint32_t(std::sqrt(double(n)))), rows = (n + m - 1) / m;
-    s = permute(s, n, pattern * 0x51633e2du);
-    const std::uint32_t sx = permute(s % m, m, pattern * 0x68bc21ebu);
-    const std::uint32_t sy = permute(s / m, rows, pattern * 0x02e5be93u);
+// The grid of n samples, computed once per pixel rather than once per point.
+struct MultiJitterGrid {
+    std::uint32_t n, m, rows;  // m = ⌊√n⌋ columns, ⌈n/m⌉ rows
+    float inverse_m, inverse_rows;
+    explicit MultiJitterGrid(std::uint32_t n_)
+        : n(n_), m(std::max(1u, std::uint32_t(std::sqrt(double(n_))))), rows((n_ + m - 1) / m),
+          inverse_m(1.0f / float(m)), inverse_rows(1.0f / float(rows)) {}
+};
+
+inline glm::vec2 multiJittered(std::uint32_t s, const MultiJitterGrid& g, std::uint32_t pattern) {
+    s = permute(s, g.n, pattern * 0x51633e2du);
+    const std::uint32_t column = s % g.m, row = s / g.m;
+    const std::uint32_t sx = permute(column, g.m, pattern * 0x68bc21ebu);
+    const std::uint32_t sy = permute(row, g.rows, pattern * 0x02e5be93u);
     const float jx = patternFloat(s, pattern * 0x967a889bu), jy = patternFloat(s, pattern * 0x368cc8b7u);
-    return {std::min((float(s % m) + (float(sy) + jx) / float(rows)) / float(m), 0x1.fffffep-1f),
-            std::min((float(s / m) + (float(sx) + jy) / float(m)) / float(rows), 0x1.fffffep-1f)};
+    return {std::min((float(column) + (float(sy) + jx) * g.inverse_rows) * g.inverse_m, 0x1.fffffep-1f),
+            std::min((float(row) + (float(sx) + jy) * g.inverse_m) * g.inverse_rows, 0x1.fffffep-1f)};
 }
 
 // The parts of a pixel's numbers that do not depend on the sample, hashed once per pixel
@@ -97,8 +109,10 @@ struct PixelStream {
     static constexpr std::uint32_t kStratifiedPairs = 3;
     std::uint64_t key = 0;  // mix64(mix64(seed ^ φ) ^ pixel)
     std::uint32_t patterns[kStratifiedPairs] = {};
+    MultiJitterGrid grid;  // of the pixel's samples
 
-    PixelStream(std::uint64_t seed, std::uint64_t pixel) : key(mix64(mix64(seed ^ 0x9e3779b97f4a7c15ull) ^ pixel)) {
+    PixelStream(std::uint64_t seed, std::uint64_t pixel, std::uint32_t samples)
+        : key(mix64(mix64(seed ^ 0x9e3779b97f4a7c15ull) ^ pixel)), grid(samples) {
         for (std::uint32_t pair = 0; pair < kStratifiedPairs; ++pair)
             patterns[pair] = std::uint32_t(mix64(seed ^ mix64(pixel ^ (std::uint64_t(pair) << 48))));
     }
@@ -110,9 +124,8 @@ struct PixelStream {
 // that the dimensions stay independent; later draws are plain hashed numbers. The numbers are
 // hashUniform(seed, pixel, sample, dimension) exactly, one mix per number.
 struct SampleRng {
-    const PixelStream* pixel = nullptr;
+    const PixelStream* pixel = nullptr;  // its sample count is the size of the stratified sets
     std::uint64_t sample = 0;
-    std::uint32_t samples = 1;  // the pixel's sample count, the size of the stratified sets
     std::uint32_t dimension = 0, pair = 0;
 
     float next() {
@@ -121,7 +134,7 @@ struct SampleRng {
     }
     glm::vec2 next2() {
         if (pair < PixelStream::kStratifiedPairs)
-            return multiJittered(std::uint32_t(sample), samples, pixel->patterns[pair++]);
+            return multiJittered(std::uint32_t(sample), pixel->grid, pixel->patterns[pair++]);
         const float a = next();
         return {a, next()};
     }
@@ -181,3 +194,4 @@ inline float smithG1Ggx(float n_dot_v, float alpha) {
 }
 
 }  // namespace speculum::trace
+#pragma GCC visibility pop

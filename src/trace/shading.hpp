@@ -10,6 +10,9 @@
 
 #include "trace/sampling.hpp"
 
+// Internal to libspeculum: hidden, so that the library calls these helpers directly (no PLT,
+// no interposition) and may inline them.
+#pragma GCC visibility push(hidden)
 namespace speculum::trace {
 
 inline float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
@@ -113,3 +116,4 @@ inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec
 }
 
 }  // namespace speculum::trace
+#pragma GCC visibility pop

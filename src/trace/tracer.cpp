@@ -348,11 +348,11 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
                 for (int y = y0; y < y1; ++y) {
                     for (int x = x0; x < x1; ++x) {
                         const std::uint64_t pixel = std::uint64_t(y) * std::uint64_t(width) + std::uint64_t(x);
-                        const PixelStream stream(options.seed, pixel);
+                        const PixelStream stream(options.seed, pixel, std::uint32_t(spp));
                         glm::vec3 sum(0.0f);
                         int reflecting = 0;
                         for (int s = 0; s < spp; ++s) {
-                            SampleRng rng{&stream, std::uint64_t(s), std::uint32_t(spp)};
+                            SampleRng rng{&stream, std::uint64_t(s)};
                             const glm::vec2 offset = rng.next2();  // stratified over the pixel
                             // Row 0 at the top: NDC y grows upwards.
                             const double ndc_x = (x + double(offset.x)) * ndc_per_x - 1.0;
