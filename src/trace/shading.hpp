@@ -68,7 +68,7 @@ struct SurfaceTerms {
         const float a2 = alpha * alpha;
         a2_minus_1 = a2 - 1.0f;
         specular_scale = a2 / (4.0f * kPi * (n_dot_v * (1.0f - k) + k));
-        diffuse = (1.0f - metallic) * base / kPi;
+        diffuse = base * ((1.0f - metallic) * (1.0f / kPi));  // one division, folded at compile time
     }
 };
 
