@@ -162,25 +162,24 @@ inline glm::vec3 sampleCosine(glm::vec3 n, glm::vec2 u) {
     return glm::normalize(toWorld(local, n));
 }
 
-// A GGX normal visible from v, about n (Heitz 2018, "Sampling the GGX Distribution of Visible
-// Normals", JCGT 7(4), listing 1, isotropic α = roughness²): pdf(h) = G1(v) max(v·h, 0) D(h) / (n·v).
+// A GGX normal visible from v, about n, isotropic α = roughness²: pdf(h) = G1(v) max(v·h, 0)
+// D(h) / (n·v) (Heitz 2018, "Sampling the GGX Distribution of Visible Normals", JCGT 7(4)).
 // Unlike sampling D(h)(n·h), the weight of the reflected direction stays bounded at grazing
-// views. v below the surface (a shading normal turned from the eye) is lifted to just above it.
+// views. Drawn as Dupuy and Benyoub 2023 ("Sampling Visible GGX Normals with Spherical Caps",
+// CGF 42(8), listing 3): in the hemisphere configuration the visible normals are v plus a
+// uniform point of the unit sphere's cap z > −v.z; the same distribution as Heitz's listing 1
+// without its frame about v. v below the surface (a shading normal turned from the eye) is
+// lifted to just above it.
 inline glm::vec3 sampleGgxVisibleNormal(glm::vec3 n, glm::vec3 v, float alpha, glm::vec2 u) {
     glm::vec3 t, b;
     basisAround(n, t, b);
     const glm::vec3 v_local{glm::dot(v, t), glm::dot(v, b), std::max(glm::dot(v, n), 1e-4f)};
     // The view in the hemisphere configuration, where the distribution is the unit sphere's.
     const glm::vec3 vh = glm::normalize(glm::vec3(alpha * v_local.x, alpha * v_local.y, v_local.z));
-    const float lensq = vh.x * vh.x + vh.y * vh.y;
-    const glm::vec3 t1 = lensq > 0.0f ? glm::vec3(-vh.y, vh.x, 0.0f) / std::sqrt(lensq) : glm::vec3(1, 0, 0);
-    const glm::vec3 t2 = glm::cross(vh, t1);
-    // A point on the projected disk, its lower half squeezed towards the visible half.
-    const float r = std::sqrt(u.x), phi = 2.0f * kPi * u.y;
-    const float p1 = r * std::cos(phi);
-    const float s = 0.5f * (1.0f + vh.z);
-    const float p2 = (1.0f - s) * std::sqrt(std::max(0.0f, 1.0f - p1 * p1)) + s * r * std::sin(phi);
-    const glm::vec3 nh = p1 * t1 + p2 * t2 + std::sqrt(std::max(0.0f, 1.0f - p1 * p1 - p2 * p2)) * vh;
+    const float phi = 2.0f * kPi * u.x;
+    const float z = (1.0f - u.y) * (1.0f + vh.z) - vh.z;  // uniform in (−vh.z, 1]
+    const float sin_theta = std::sqrt(std::clamp(1.0f - z * z, 0.0f, 1.0f));
+    const glm::vec3 nh{sin_theta * std::cos(phi) + vh.x, sin_theta * std::sin(phi) + vh.y, z + vh.z};  // unnormalised
     // Back to the ellipsoid configuration.
     const glm::vec3 h_local = glm::normalize(glm::vec3(alpha * nh.x, alpha * nh.y, std::max(0.0f, nh.z)));
     return h_local.x * t + h_local.y * b + h_local.z * n;  // (t, b, n) orthonormal: already unit
