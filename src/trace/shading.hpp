@@ -63,7 +63,8 @@ struct SurfaceTerms {
 
     SurfaceTerms(glm::vec3 n_, glm::vec3 v_, glm::vec3 base_, float metallic_, float roughness)
         : n(n_), v(v_), base(base_), metallic(metallic_), f0(glm::mix(glm::vec3(0.04f), base_, metallic_)),
-          n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), n_dot_v_raw(glm::dot(n_, v_)), light_roughness(std::max(roughness, 0.03f)),
+          n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), n_dot_v_raw(glm::dot(n_, v_)),
+          light_roughness(std::max(roughness, 0.03f)),
           alpha(light_roughness * light_roughness), k((light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f) {
         const float a2 = alpha * alpha;
         a2_minus_1 = a2 - 1.0f;

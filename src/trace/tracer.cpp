@@ -364,8 +364,8 @@ TraceResult traceImage(const Scene& scene, int width, int height, const TraceOpt
                             // From the near plane to the far plane, as the depth range clips.
                             bool reflection = false;
                             const glm::vec3 value =
-                                tracer.radiance(glm::vec3(near_point), glm::vec3(span * (1.0 / length)), 0.0f, float(length),
-                                                0, /*path_weight=*/1.0f, rng, tile_rays, &reflection);
+                                tracer.radiance(glm::vec3(near_point), glm::vec3(span * (1.0 / length)), 0.0f,
+                                                float(length), 0, /*path_weight=*/1.0f, rng, tile_rays, &reflection);
                             // A NaN or infinity from a degenerate triangle must not spoil the pixel.
                             if (std::isfinite(value.x) && std::isfinite(value.y) && std::isfinite(value.z)) sum += value;
                             reflecting += reflection ? 1 : 0;
