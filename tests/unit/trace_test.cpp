@@ -18,6 +18,7 @@
 #include "speculum/shapes.hpp"
 #include "speculum/trace.hpp"
 #include "trace/environment.hpp"
+#include "trace/shading.hpp"
 
 namespace speculum {
 namespace {
@@ -83,6 +84,47 @@ TraceOptions samples(int spp, int threads = 0, std::uint64_t seed = 0) {
     o.threads = threads;
     o.seed = seed;
     return o;
+}
+
+// directLight and ggxSampleWeight fold mesh.frag's formulas for speed (cancelled factors, h never
+// formed): over random geometry they must equal the textbook forms they were derived from,
+// D G F / (4 (n·v)(n·l)) + (1 − F)(1 − m) base / π for a light, and F(v·h) G(l, v) / G1(v) with
+// Smith-Schlick G at k = α / 2 and the exact G1 for a visible-normal sample.
+TEST(Trace, TheFoldedShadingTermsEqualTheTextbookFormulas) {
+    std::mt19937 random(7);
+    std::uniform_real_distribution<float> unit(-1.0f, 1.0f), positive(0.0f, 1.0f);
+    const auto direction = [&] {
+        glm::vec3 d;
+        do d = {unit(random), unit(random), unit(random)};
+        while (glm::dot(d, d) < 1e-3f || glm::dot(d, d) > 1.0f);
+        return glm::normalize(d);
+    };
+    int compared = 0;
+    for (int i = 0; i < 2000; ++i) {
+        const glm::vec3 n = direction(), v = direction(), l = direction();
+        const float nv = glm::dot(n, v), nl = glm::dot(n, l);
+        if (nv < 0.05f || nl < 0.05f) continue;  // both above the surface, away from the horizon
+        const float roughness = 0.05f + 0.95f * positive(random), metallic = positive(random);
+        const glm::vec3 base{positive(random), positive(random), positive(random)};
+        const trace::SurfaceTerms terms(n, v, base, metallic, roughness);
+        const glm::vec3 h = glm::normalize(l + v);
+        const glm::vec3 f0 = glm::mix(glm::vec3(0.04f), base, metallic);
+        const glm::vec3 f = trace::fresnelSchlick(f0, glm::dot(h, v));
+        const float alpha = roughness * roughness, k_light = (roughness + 1.0f) * (roughness + 1.0f) / 8.0f;
+        const glm::vec3 textbook_light =
+            (trace::distributionGgx(glm::dot(n, h), alpha) * trace::geometrySmithK(nv, nl, k_light) * f / (4.0f * nv * nl) +
+             (1.0f - f) * (1.0f - metallic) * base / trace::kPi) * nl;
+        const glm::vec3 folded_light = trace::directLight(terms, l, /*point=*/false, glm::vec3(1.0f));
+        const glm::vec3 textbook_sample =
+            f * (trace::geometrySmithK(nv, nl, alpha / 2.0f) / trace::smithG1Ggx(nv, alpha));
+        const glm::vec3 folded_sample = trace::ggxSampleWeight(n, v, h, l, f0, alpha);
+        for (int c = 0; c < 3; ++c) {
+            EXPECT_NEAR(folded_light[c], textbook_light[c], 1e-4f + 1e-4f * textbook_light[c]) << "light, case " << i;
+            EXPECT_NEAR(folded_sample[c], textbook_sample[c], 1e-5f + 1e-4f * textbook_sample[c]) << "sample, case " << i;
+        }
+        ++compared;
+    }
+    EXPECT_GT(compared, 300);
 }
 
 TEST(Trace, SphereAppearsAtItsCentreAndAtItsMirroredCentre) {
