@@ -65,4 +65,24 @@ done
 render debug-reflected-frusta --set 'render.debug_view="reflected_frusta"'
 render debug-stencil-levels scenes/facing_mirrors.json --set 'render.debug_view="stencil_levels"'
 "$speculum" render --size 1280x720 -o "$out/default-1280.png"
+
+# Ground truth (docs/ground-truth.md): the reference tracer against the rasterizer, per switch.
+# Each comparison's picture goes to docs/images, its table to docs/images/compare-NAME.md.
+compare() {  # compare NAME [SCENE] [--variant ...]
+    local name=$1
+    shift
+    local dir
+    dir=$(mktemp -d)
+    "$speculum" compare "$@" --size 320x180 --spp 64 -o "$dir/out" > "$out/compare-$name.md"
+    cp "$dir/out/compare.png" "$out/compare-$name.png"
+    rm -rf "$dir"
+}
+compare default --variant stencil_off:render.stencil=false --variant clip_plane_off:render.clip_plane=false \
+    --variant flip_winding_off:render.flip_winding=false --variant reflect_lights_off:render.reflect_lights=false \
+    --variant max_depth_1:render.max_depth=1
+compare probes scenes/probe_room.json --variant probes_off:render.probes=false \
+    --variant no_box_projection:'objects.chrome_ball.probe={"resolution":128}' \
+    --variant probe_32:objects.chrome_ball.probe.resolution=32
+compare environment scenes/environment_spheres.json --variant fresnel_off:render.fresnel=false \
+    --variant reflections_off:render.reflections=false
 echo "pictures in $out"
