@@ -8,31 +8,13 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstdio>
-
-#include <unistd.h>
 #include <cstring>
 #include <string>
 
 #include "speculum/error.hpp"
+#include "util/memory.hpp"
 
 namespace speculum {
-
-namespace {
-
-std::string gib(std::uint64_t bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f GiB", static_cast<double>(bytes) / double(1ull << 30));
-    return text;
-}
-
-// Physical memory not in use now, for software rasterisers whose render targets live in it.
-std::uint64_t availableMemory() {
-    const long pages = ::sysconf(_SC_AVPHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-    return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
-}
-
-}  // namespace
 
 void RenderTarget::ensure(int width, int height, int samples) {
     const GLint max_samples = gl::getInteger(GL_MAX_SAMPLES), max_size = gl::getInteger(GL_MAX_RENDERBUFFER_SIZE),
@@ -53,10 +35,10 @@ void RenderTarget::ensure(int width, int height, int samples) {
     const std::uint64_t bytes = pixels * (std::uint64_t(samples) * 12 + 8 + 4 + 4);
     const std::string what = size + " with " + std::to_string(samples) + "x MSAA";
     if (currentRendererIsSoftware()) {
-        const std::uint64_t available = availableMemory();
+        const std::uint64_t available = availablePhysicalMemory();
         if (available && bytes > available / 2)
-            throw Error("", "", "image size " + what + " needs " + gib(bytes) + " of render targets, more than half of the " +
-                                    gib(available) + " of memory available: use a smaller --size or render.msaa");
+            throw Error("", "", "image size " + what + " needs " + formatGib(bytes) + " of render targets, more than half of the " +
+                                    formatGib(available) + " of memory available: use a smaller --size or render.msaa");
     }
     width_ = width;
     height_ = height;
@@ -72,7 +54,7 @@ void RenderTarget::ensure(int width, int height, int samples) {
     framebuffer_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
     const auto incomplete = [&](const char* which) {
         framebuffer_.reset();  // the next frame tries again rather than drawing into nothing
-        throw Error("", "", "the GL driver could not make a " + what + " " + which + " (" + gib(bytes) +
+        throw Error("", "", "the GL driver could not make a " + what + " " + which + " (" + formatGib(bytes) +
                                 " in all): use a smaller --size or render.msaa");
     };
     if (!framebuffer_.complete()) incomplete("render target");

@@ -32,8 +32,6 @@
 #include <optional>
 #include <string>
 
-#include <unistd.h>
-
 #include <glm/gtc/matrix_transform.hpp>
 #include <tbb/blocked_range.h>
 #include <tbb/global_control.h>
@@ -48,6 +46,7 @@
 #include "trace/environment.hpp"
 #include "trace/sampling.hpp"
 #include "trace/shading.hpp"
+#include "util/memory.hpp"
 
 namespace speculum {
 
@@ -258,17 +257,6 @@ private:
     std::vector<Plane> mirror_planes_;  // per object, world space (where it is a mirror)
 };
 
-std::uint64_t availableMemory() {
-    const long pages = ::sysconf(_SC_AVPHYS_PAGES), page = ::sysconf(_SC_PAGESIZE);
-    return pages > 0 && page > 0 ? std::uint64_t(pages) * std::uint64_t(page) : 0;
-}
-
-std::string gib(std::uint64_t bytes) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.1f GiB", double(bytes) / double(1ull << 30));
-    return text;
-}
-
 void checkOptions(int width, int height, const TraceOptions& options) {
     if (width <= 0 || height <= 0)
         throw Error("", "size", "expected a width and height above 0, got " + std::to_string(width) + "x" +
@@ -282,10 +270,10 @@ void checkOptions(int width, int height, const TraceOptions& options) {
         throw Error("", "max_depth", "expected -1 (the scene's) to 16, got " + std::to_string(options.max_depth));
     // The radiance (12 bytes), the mask (4) and the displayed image (4) per pixel.
     const std::uint64_t bytes = std::uint64_t(width) * std::uint64_t(height) * 20;
-    const std::uint64_t available = availableMemory();
+    const std::uint64_t available = availablePhysicalMemory();
     if (available && bytes > available / 2)
         throw Error("", "size", "a " + std::to_string(width) + "x" + std::to_string(height) + " reference needs " +
-                                    gib(bytes) + ", more than half of the " + gib(available) +
+                                    formatGib(bytes) + ", more than half of the " + formatGib(available) +
                                     " of memory available: use a smaller --size");
 }
 
