@@ -138,6 +138,13 @@ struct Object {
     Plane worldMirrorPlane() const;
 };
 
+// Whether a part's back faces are drawn: a mirror's (seen from behind it shows its base
+// material) and a double-sided material's; every other back face is culled. The rasterizer and
+// the reference tracer both follow this one rule.
+inline bool drawsBackFaces(const Object& object, const MeshPart& part) {
+    return object.mirror.has_value() || part.material.double_sided;
+}
+
 struct Scene {
     Camera camera;
     Environment environment;

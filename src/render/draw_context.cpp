@@ -117,7 +117,7 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
         // inside a reflection comes out right too.
         const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
         gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
-        if (per_part_culling) gl::setBackFaceCulling(!object.mirror && !part.material.double_sided);
+        if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
         if (set_material) {
             const Material& mat = part.material;
             program.set("u_color", mat.color);

@@ -60,7 +60,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->object = int(o);
                 part->part = int(p);
                 part->indices = mesh.indices.data();
-                part->back_faces_visible = object.mirror.has_value() || mesh_part.material.double_sided;
+                part->back_faces_visible = drawsBackFaces(object, mesh_part);
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;
                 const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));

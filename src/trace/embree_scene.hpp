@@ -22,8 +22,7 @@ struct WorldPart {
     std::vector<glm::vec3> normals;  // by the inverse transpose of the model matrix, unnormalised
     std::vector<glm::vec2> uvs;
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
-    // The rasterizer culls back faces unless the object is a mirror or the material is double-sided.
-    bool back_faces_visible = true;
+    bool back_faces_visible = true;  // drawsBackFaces (scene.hpp), as the rasterizer culls
     // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to
     // clockwise for such draws (draw_context.cpp), so the object-space front stays the front.
     bool reverses_winding = false;
