@@ -136,9 +136,8 @@ std::array<Image, 6> CubePasses::readFaces(const gl::Texture& cube, int size) co
         img.width = img.height = size;
         img.rgba.resize(std::size_t(size) * size * 4);
         for (std::size_t p = 0; p < std::size_t(size) * size; ++p) {
-            const glm::vec3 d = toDisplay(glm::vec3(rgba[p * 4], rgba[p * 4 + 1], rgba[p * 4 + 2]));
-            for (int c = 0; c < 3; ++c)
-                img.rgba[p * 4 + c] = static_cast<std::uint8_t>(std::lround(std::clamp(d[c], 0.0f, 1.0f) * 255.0f));
+            const glm::u8vec3 d = toDisplayBytes(glm::vec3(rgba[p * 4], rgba[p * 4 + 1], rgba[p * 4 + 2]));
+            for (int c = 0; c < 3; ++c) img.rgba[p * 4 + c] = d[c];
             img.rgba[p * 4 + 3] = 255;
         }
     }

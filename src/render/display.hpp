@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -14,6 +15,12 @@ inline glm::vec3 toDisplay(glm::vec3 x) {
     for (int i = 0; i < 3; ++i)
         y[i] = y[i] < 0.0031308f ? y[i] * 12.92f : 1.055f * std::pow(y[i], 1.0f / 2.4f) - 0.055f;
     return y;
+}
+
+// toDisplay as 8-bit values, rounded to nearest as GL stores a float in a normalised byte.
+inline glm::u8vec3 toDisplayBytes(glm::vec3 radiance) {
+    const glm::vec3 d = glm::clamp(toDisplay(radiance), 0.0f, 1.0f) * 255.0f;
+    return {std::uint8_t(std::lround(d.r)), std::uint8_t(std::lround(d.g)), std::uint8_t(std::lround(d.b))};
 }
 
 // The exact inverse: the radiance that displays as `display`.

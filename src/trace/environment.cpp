@@ -126,9 +126,9 @@ glm::vec3 EnvironmentLookup::radiance(glm::vec3 d) const {
     return uniform_;
 }
 
-glm::vec3 EnvironmentLookup::diffuse(glm::vec3 n, glm::vec2 u) const {
+glm::vec3 EnvironmentLookup::diffuse(glm::vec3 n, SampleRng& rng) const {
     if (env_.kind == EnvironmentKind::Color) return uniform_;
-    return radiance(sampleCosine(n, u));
+    return radiance(sampleCosine(n, rng.next2()));
 }
 
 }  // namespace speculum::trace

@@ -6,6 +6,7 @@
 #include <glm/glm.hpp>
 
 #include "speculum/scene.hpp"
+#include "trace/sampling.hpp"
 
 namespace speculum::trace {
 
@@ -15,10 +16,10 @@ public:
     glm::vec3 radiance(glm::vec3 direction) const;
     // E_env(n) = (1/π) ∫ L_env(l) max(n·l, 0) dl, the cosine-weighted mean of the environment
     // about unit n (what a white Lambertian surface reflects), estimated without bias: exactly
-    // the colour for a uniform environment, one cosine-sampled lookup (pdf cos/π cancels) at
-    // `u` otherwise. No rays: the environment alone, as the rasterizer's irradiance map.
-    glm::vec3 diffuse(glm::vec3 n, glm::vec2 u) const;
-    bool uniform() const { return env_.kind == EnvironmentKind::Color; }
+    // the colour for a uniform environment, otherwise one cosine-sampled lookup (pdf cos/π
+    // cancels) in a direction drawn from `rng` (which a uniform one leaves untouched). No rays:
+    // the environment alone, as the rasterizer's irradiance map.
+    glm::vec3 diffuse(glm::vec3 n, SampleRng& rng) const;
     // Only Color environments: the radiance that displays as environment.color.
     glm::vec3 uniformRadiance() const { return uniform_; }
 

@@ -232,8 +232,7 @@ private:
         }
         glm::vec3 diffuse_term(0.0f);
         if (luminance(diffuse_weight) > kNegligibleWeight)
-            diffuse_term = diffuse_weight * (environment_.uniform() ? environment_.uniformRadiance()
-                                                                    : environment_.diffuse(n, rng.next2()));
+            diffuse_term = diffuse_weight * environment_.diffuse(n, rng);
 
         const glm::vec3 out = direct + specular_term + diffuse_term + material.emissive;
         if (reflection && luminance(specular_term) >= kReflectionShare * luminance(out)) *reflection = true;
@@ -386,11 +385,9 @@ Image displayImage(const HdrImage& radiance) {
     const std::size_t pixels = std::size_t(radiance.width) * std::size_t(radiance.height);
     image.rgba.resize(pixels * 4);
     for (std::size_t i = 0; i < pixels; ++i) {
-        const glm::vec3 display =
-            toDisplay(glm::vec3(radiance.rgb[i * 3], radiance.rgb[i * 3 + 1], radiance.rgb[i * 3 + 2]));
-        // Rounded to nearest, as GL converts a float to a normalised 8-bit value.
-        for (int c = 0; c < 3; ++c)
-            image.rgba[i * 4 + std::size_t(c)] = std::uint8_t(std::lround(std::clamp(display[c], 0.0f, 1.0f) * 255.0f));
+        const glm::u8vec3 display =
+            toDisplayBytes(glm::vec3(radiance.rgb[i * 3], radiance.rgb[i * 3 + 1], radiance.rgb[i * 3 + 2]));
+        for (int c = 0; c < 3; ++c) image.rgba[i * 4 + std::size_t(c)] = display[c];
         image.rgba[i * 4 + 3] = 255;
     }
     return image;
