@@ -271,14 +271,18 @@ TEST(GroundTruth, PrefilteredGlossyMetalStaysNearTheTrueIntegral) {
     std::printf("  roughness 0.5 gold: %lld px, mean dE %.2f, p99 %.2f\n", rough.pixels, rough.delta_e_mean,
                 rough.delta_e_p99);
     ASSERT_GT(rough.pixels, 3000);
-    // Measured on llvmpipe: 9.3. The raster's split sum weights the prefiltered radiance by the
+    // Measured on llvmpipe: 8.9. The raster's split sum weights the prefiltered radiance by the
     // roughness-aware Schlick term alone, without the BRDF's single-scattering energy loss: at
     // roughness 0.5 this BRDF reflects about 80 % of a uniform environment at normal incidence
     // (Karis 2013's DFG table; 54 % at 0.8), so the raster is some 25 % too bright on this gold,
     // ΔE 6 to 9 in its tones. The reference's 64 samples add ΔE 1 to 2 of noise. A bound of 11
-    // leaves room for drivers and fails on any error of orientation, level or weight, which
-    // move the mean by far more (roughness 0.8: 20; the sphere's mirror image: see below).
+    // leaves room for drivers and fails on errors of weight or orientation, which move the mean
+    // by far more (the material at roughness 0.8: 20).
     EXPECT_LT(rough.delta_e_mean, 11.0);
+    // The level: sampling the sharp level instead of the prefiltered one moves the mean only to
+    // 10.1 (the energy error dominates it), but shows the panorama's detail the integral blurs
+    // away, and the 99th percentile jumps from 29 (measured) to 48. A bound of 35.
+    EXPECT_LT(rough.delta_e_p99, 35.0);
 
     // At roughness 0 the lookup is exact but for the cube map's resolution (256 a face from a
     // 1024-wide panorama): measured 1.8.
