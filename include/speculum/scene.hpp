@@ -45,12 +45,17 @@ struct Material {
     bool double_sided = false;   // draw back faces too
     int base_color_texture = -1;          // index into Scene::textures (sRGB)
     int metallic_roughness_texture = -1;  // glTF: roughness in G, metallic in B (linear)
+    int normal_texture = -1;              // tangent-space normal map (linear), glTF 2.0 §3.9.3
+    float normal_scale = 1.0f;            // glTF normalTexture.scale: scales the map's X and Y
 };
 
 struct Vertex {
     glm::vec3 position;
     glm::vec3 normal;
     glm::vec2 uv;
+    // xyz: the direction of increasing u; w: the bitangent's sign, glTF's convention:
+    // bitangent = cross(normal, tangent.xyz) * w.
+    glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
 };
 
 struct Mesh {
@@ -106,6 +111,7 @@ struct Animation {
     glm::vec3 orbit_center{0.0f};
     glm::vec3 orbit_axis{0.0f, 1.0f, 0.0f};
     float orbit_deg_per_s = 0.0f;
+    glm::vec2 normal_scroll_per_s{0.0f};  // the normal map's UV offset moves this much a second
 };
 
 // Euler angles about X then Y then Z: M = T · Rz · Ry · Rx · S.
@@ -132,6 +138,7 @@ struct Object {
     std::optional<Probe> probe;
     std::optional<Animation> animation;
     Transform rest_transform;  // the transform at time 0, which animations start from
+    glm::vec2 normal_offset{0.0f};  // added to UVs of the normal map lookups now (animate())
 
     glm::mat4 modelMatrix() const { return transform.matrix(); }
     // The mirror plane in world space; requires `mirror`.

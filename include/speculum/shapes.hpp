@@ -19,6 +19,14 @@ Mesh makeBox(glm::vec3 size);
 // Centred UV sphere.
 Mesh makeSphere(float radius, int segments = 48, int rings = 24);
 
+// Sets every vertex's tangent from the mesh's positions, normals and UVs (Lengyel 2001,
+// "Computing Tangent Space Basis Vectors for an Arbitrary Mesh"): the direction of increasing u,
+// orthogonal to the normal, unit length, and w = ±1 so that cross(normal, tangent) · w points
+// along decreasing v, up the image as glTF's normal maps have it (glTF 2.0 §3.9.3). Vertices
+// whose triangles map no UV area get any unit vector perpendicular to the normal. The shapes
+// above and the model importer call it; a mesh built in code that uses a normal map should too.
+void generateTangents(Mesh& mesh);
+
 // Why fitPlane found no plane.
 enum class PlaneFitFailure {
     NoArea,     // no triangles, or all of them degenerate (zero area, within float precision)

@@ -20,6 +20,7 @@
 
 #include "scene/files.hpp"
 #include "scene/gltf_checks.hpp"
+#include "scene/shapes.hpp"
 #include "speculum/error.hpp"
 
 namespace speculum {
@@ -440,12 +441,32 @@ private:
             }
             mesh.indices = toTriangleList(indices, mode);
             mesh.indices.resize(mesh.indices.size() / 3 * 3);
-            if (auto nrm = prim.attributes.find("NORMAL"); nrm != prim.attributes.end()) {
+            const auto nrm = prim.attributes.find("NORMAL");
+            if (nrm != prim.attributes.end()) {
                 const auto normals = readFloats<3>(nrm->second, attr_key + ".NORMAL");
                 for (std::size_t i = 0; i < std::min(normals.size(), mesh.vertices.size()); ++i)
                     mesh.vertices[i].normal = normals[i];
             } else {
                 computeNormals(mesh);
+            }
+            // The model's tangents where it gives them with its normals; glTF 2.0 §3.7.2.1: without
+            // normals, given tangents must be ignored. Otherwise generated (MikkTSpace is what the
+            // spec suggests; Lengyel's method gives the same frame on meshes without UV seams).
+            const auto tan = prim.attributes.find("TANGENT");
+            if (tan != prim.attributes.end() && nrm != prim.attributes.end()) {
+                generateTangents(mesh);  // a fallback for vertices past the accessor's end
+                const std::string tan_key = attr_key + ".TANGENT";
+                if (accessor(tan->second, tan_key).componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)
+                    throw Error(path_, tan_key, "accessor " + std::to_string(tan->second) + ": tangents must be floats");
+                const auto tangents = readFloats<4>(tan->second, tan_key);
+                for (std::size_t i = 0; i < std::min(tangents.size(), mesh.vertices.size()); ++i) {
+                    const glm::vec4 t = tangents[i];
+                    // A zero tangent keeps the generated one; w is a sign, ±1.
+                    if (glm::length(glm::vec3(t)) > 1e-12f)
+                        mesh.vertices[i].tangent = glm::vec4(glm::normalize(glm::vec3(t)), t.w < 0.0f ? -1.0f : 1.0f);
+                }
+            } else {
+                generateTangents(mesh);
             }
             computeBounds(mesh);
             if (!mesh.indices.empty()) {
@@ -509,6 +530,18 @@ private:
         m.base_color_texture = textureFor(pbr.baseColorTexture.index, key + ".pbrMetallicRoughness.baseColorTexture.index");
         m.metallic_roughness_texture =
             textureFor(pbr.metallicRoughnessTexture.index, key + ".pbrMetallicRoughness.metallicRoughnessTexture.index");
+        if (src.normalTexture.index >= 0) {
+            // Tangents are built from TEXCOORD_0 only: a map on another set would be misread.
+            if (src.normalTexture.texCoord != 0)
+                throw Error(path_, key + ".normalTexture.texCoord",
+                            "is " + std::to_string(src.normalTexture.texCoord) +
+                                "; normal maps on texture coordinates other than 0 are not supported");
+            const double scale = src.normalTexture.scale;
+            if (!std::isfinite(scale) || std::abs(scale) > 1e3)
+                throw Error(path_, key + ".normalTexture.scale", "must be a finite number of at most 1000 in size");
+            m.normal_texture = textureFor(src.normalTexture.index, key + ".normalTexture.index");
+            m.normal_scale = static_cast<float>(scale);
+        }
         return m;
     }
 
@@ -763,6 +796,7 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
             mesh = std::move(w);
             computeNormals(mesh);
         }
+        generateTangents(mesh);
         computeBounds(mesh);
         Material m;
         if (material_id >= 0 && std::size_t(material_id) < materials.size()) {

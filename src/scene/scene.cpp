@@ -68,6 +68,9 @@ void Scene::animate(double seconds) {
             o.transform.translate =
                 a.orbit_center + glm::vec3(turn * glm::vec4(o.rest_transform.translate - a.orbit_center, 0.0f));
         }
+        // Wrapped into [0, 1): the map tiles, and a small offset keeps float precision over hours.
+        const glm::dvec2 scrolled = glm::dvec2(a.normal_scroll_per_s) * seconds;
+        o.normal_offset = glm::vec2(scrolled - glm::floor(scrolled));
     }
 }
 

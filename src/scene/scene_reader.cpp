@@ -77,6 +77,8 @@ struct MaterialSettings {
     std::optional<glm::vec3> emissive;
     std::optional<bool> unlit;
     std::optional<bool> double_sided;
+    std::optional<int> normal_texture;  // index into Scene::textures, decoded by readMaterial
+    std::optional<float> normal_scale;
 
     void applyTo(Material& m) const {
         if (color) m.color = *color;
@@ -85,6 +87,8 @@ struct MaterialSettings {
         if (emissive) m.emissive = *emissive;
         if (unlit) m.unlit = *unlit;
         if (double_sided) m.double_sided = *double_sided;
+        if (normal_texture) m.normal_texture = *normal_texture;
+        if (normal_scale) m.normal_scale = *normal_scale;
     }
 };
 
@@ -439,9 +443,11 @@ class SceneReader {
 
     Animation readAnimation(const json& j, const std::string& key) const {
         expectObject(j, key);
-        checkKeys(j, key, {"rotate_deg_per_s", "orbit"});
+        checkKeys(j, key, {"rotate_deg_per_s", "orbit", "normal_scroll"});
         Animation a;
         if (const json* v = find(j, "rotate_deg_per_s")) a.rotate_deg_per_s = vec3(*v, childKey(key, "rotate_deg_per_s"));
+        // UV units a second; the offset wraps (Scene::animate), so any rate stays precise.
+        if (const json* v = find(j, "normal_scroll")) a.normal_scroll_per_s = vector<2>(*v, childKey(key, "normal_scroll"));
         if (const json* v = find(j, "orbit")) {
             const std::string orbit_key = childKey(key, "orbit");
             expectObject(*v, orbit_key);
@@ -531,7 +537,7 @@ class SceneReader {
             object.transform = readTransform(*v, childKey(key, "transform"));
         MaterialSettings material;
         if (const json* v = find(j, "material"))
-            material = readMaterial(*v, childKey(key, "material"));
+            material = readMaterial(*v, childKey(key, "material"), scene);
 
         if (object.shape == "mesh") {
             object.parts = importMeshParts(j, childKey(key, "model"), scene);
@@ -627,9 +633,10 @@ class SceneReader {
         return transform;
     }
 
-    MaterialSettings readMaterial(const json& j, const std::string& key) const {
+    MaterialSettings readMaterial(const json& j, const std::string& key, Scene& scene) const {
         expectObject(j, key);
-        checkKeys(j, key, {"color", "metallic", "roughness", "emissive", "unlit", "double_sided"});
+        checkKeys(j, key, {"color", "metallic", "roughness", "emissive", "unlit", "double_sided", "normal_texture",
+                           "normal_scale"});
         MaterialSettings m;
         if (const json* v = find(j, "color")) m.color = color(*v, childKey(key, "color"));
         if (const json* v = find(j, "metallic"))
@@ -640,7 +647,29 @@ class SceneReader {
         if (const json* v = find(j, "unlit")) m.unlit = boolean(*v, childKey(key, "unlit"));
         if (const json* v = find(j, "double_sided"))
             m.double_sided = boolean(*v, childKey(key, "double_sided"));
+        if (const json* v = find(j, "normal_texture")) {
+            const std::string texture_key = childKey(key, "normal_texture");
+            scene.textures.push_back(readNormalMap(resolvePath(base_dir_, filePath(*v, texture_key)), texture_key));
+            m.normal_texture = static_cast<int>(scene.textures.size()) - 1;
+        }
+        if (const json* v = find(j, "normal_scale"))
+            m.normal_scale = numberInRange(*v, childKey(key, "normal_scale"), 0, 10);
         return m;
+    }
+
+    // A tangent-space normal map is an 8-bit RGB image (glTF 2.0 §3.9.3); HDR and EXR images are
+    // radiance, not normals, and are refused by name before anything is decoded.
+    Image readNormalMap(const std::string& path, const std::string& key) const {
+        std::string extension = path.substr(std::min(path.size(), path.find_last_of('.')));
+        std::transform(extension.begin(), extension.end(), extension.begin(),
+                       [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+        if (extension == ".hdr" || extension == ".exr" || extension == ".pic")
+            fail(key, path + " is an HDR image; a normal map is an 8-bit RGB image (PNG, JPEG, BMP or TGA)");
+        try {
+            return readImage(path);
+        } catch (const Error& e) {
+            fail(key, std::string(e.what()) + " (a normal map is an 8-bit RGB image: PNG, JPEG, BMP or TGA)");
+        }
     }
 
     Mirror readMirror(const json& j, const std::string& key) const {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include <glm/gtc/constants.hpp>
 
@@ -17,6 +18,15 @@ namespace {
 void finish(Mesh& mesh) {
     mesh.bounds = {};
     for (const Vertex& v : mesh.vertices) mesh.bounds.extend(v.position);
+    generateTangents(mesh);
+}
+
+// Any unit vector perpendicular to `n` (a unit vector, or zero: then +x).
+glm::vec3 perpendicularTo(glm::vec3 n) {
+    const glm::vec3 axis = std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0);
+    const glm::vec3 t = glm::cross(n, axis);
+    const float length = glm::length(t);
+    return length > 1e-6f ? t / length : glm::vec3(1, 0, 0);
 }
 
 // A face spanned by `u` and `v` around `centre`, front face along u × v.
@@ -31,6 +41,43 @@ void addFace(Mesh& mesh, glm::vec3 centre, glm::vec3 u, glm::vec3 v) {
 }
 
 }  // namespace
+
+void generateTangents(Mesh& mesh) {
+    // Lengyel 2001: on a triangle, e1 = Δu1·T + Δv1·B and e2 = Δu2·T + Δv2·B, solved for T = ∂p/∂u
+    // and B = ∂p/∂v; each vertex sums those of its triangles.
+    std::vector<glm::vec3> du(mesh.vertices.size(), glm::vec3(0.0f)), dv(mesh.vertices.size(), glm::vec3(0.0f));
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        const std::uint32_t a = mesh.indices[i], b = mesh.indices[i + 1], c = mesh.indices[i + 2];
+        if (a >= mesh.vertices.size() || b >= mesh.vertices.size() || c >= mesh.vertices.size()) continue;
+        const Vertex &va = mesh.vertices[a], &vb = mesh.vertices[b], &vc = mesh.vertices[c];
+        const glm::vec3 e1 = vb.position - va.position, e2 = vc.position - va.position;
+        const glm::vec2 t1 = vb.uv - va.uv, t2 = vc.uv - va.uv;
+        const float det = t1.x * t2.y - t2.x * t1.y;
+        // No UV area (or not finite): the triangle says nothing about the tangent.
+        if (!(std::abs(det) > 1e-20f) || !std::isfinite(det)) continue;
+        const float r = 1.0f / det;
+        const glm::vec3 sdir = (e1 * t2.y - e2 * t1.y) * r;
+        const glm::vec3 tdir = (e2 * t1.x - e1 * t2.x) * r;
+        if (!std::isfinite(glm::dot(sdir, sdir)) || !std::isfinite(glm::dot(tdir, tdir))) continue;
+        for (std::uint32_t k : {a, b, c}) {
+            du[k] += sdir;
+            dv[k] += tdir;
+        }
+    }
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+        Vertex& v = mesh.vertices[i];
+        const float n_length = glm::length(v.normal);
+        const glm::vec3 n = n_length > 1e-20f && std::isfinite(n_length) ? v.normal / n_length : glm::vec3(0.0f);
+        // Gram-Schmidt: the part of ∂p/∂u orthogonal to the normal.
+        glm::vec3 t = du[i] - n * glm::dot(n, du[i]);
+        const float t_length = glm::length(t);
+        const bool usable = t_length > 1e-6f * std::max(glm::length(du[i]), 1e-30f) && std::isfinite(t_length);
+        t = usable ? t / t_length : perpendicularTo(n);
+        // glTF's bitangent cross(n, t) · w runs up the image, along −∂p/∂v.
+        const float w = glm::dot(glm::cross(n, t), -dv[i]) < 0.0f ? -1.0f : 1.0f;
+        v.tangent = glm::vec4(t, w);
+    }
+}
 
 Mesh makeQuad(glm::vec2 size) {
     Mesh mesh;
