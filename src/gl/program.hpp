@@ -31,6 +31,7 @@ public:
     GLint location(const char* name) const;
     void set(const char* name, int v) const { glProgramUniform1i(id(), location(name), v); }
     void set(const char* name, float v) const { glProgramUniform1f(id(), location(name), v); }
+    void set(const char* name, const glm::vec2& v) const;
     void set(const char* name, const glm::vec3& v) const;
     void set(const char* name, const glm::vec4& v) const;
     void set(const char* name, const glm::mat4& v) const;

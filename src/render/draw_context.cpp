@@ -133,6 +133,10 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
             gl::bindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
                                                                  ? ctx.gpu.texture(mat.metallic_roughness_texture)
                                                                  : 0);
+            program.set("u_has_normal_texture", mat.normal_texture >= 0 ? 1 : 0);
+            program.set("u_normal_scale", mat.normal_scale);
+            program.set("u_normal_offset", object.normal_offset);
+            gl::bindTextureUnit(gpu::kNormalUnit, mat.normal_texture >= 0 ? ctx.gpu.texture(mat.normal_texture) : 0);
         }
         const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
         gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);

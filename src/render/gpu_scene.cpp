@@ -26,6 +26,7 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     gpu.vertex_array.floatAttribute(0, 3, offsetof(Vertex, position));
     gpu.vertex_array.floatAttribute(1, 3, offsetof(Vertex, normal));
     gpu.vertex_array.floatAttribute(2, 2, offsetof(Vertex, uv));
+    gpu.vertex_array.floatAttribute(3, 4, offsetof(Vertex, tangent));
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     return gpu;
 }
@@ -54,7 +55,8 @@ void GpuScene::upload(const Scene& scene) {
     meshes_.clear();
     textures_.clear();
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) meshes_.push_back(uploadMesh(scene.meshes[i], i));
-    // A texture used as base colour is sRGB-encoded, every other one linear (glTF 2.0, 3.9.2).
+    // A texture used as base colour is sRGB-encoded, every other one (metallic-roughness, normal
+    // maps) linear (glTF 2.0, 3.9.2).
     std::vector<bool> srgb(scene.textures.size(), false);
     for (const Object& o : scene.objects)
         for (const MeshPart& p : o.parts)

@@ -19,6 +19,7 @@ SPECULUM_CONST kBaseColorUnit = 0;
 SPECULUM_CONST kMetallicRoughnessUnit = 1;
 SPECULUM_CONST kEnvironmentUnit = 2;  // prefiltered radiance cube map (or a probe's)
 SPECULUM_CONST kSourceUnit = 3;       // sources of conversion and prefiltering passes
+SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,

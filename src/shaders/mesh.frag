@@ -7,13 +7,16 @@
 in vec3 g_position;
 in vec3 g_normal;
 in vec2 g_uv;
+in vec4 g_tangent;
 #define v_position g_position
 #define v_normal g_normal
 #define v_uv g_uv
+#define v_tangent g_tangent
 #else
 in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
+in vec4 v_tangent;
 #endif
 
 uniform vec3 u_color;
@@ -25,6 +28,25 @@ uniform int u_has_base_color_texture;
 uniform int u_has_metallic_roughness_texture;
 layout(binding = 0) uniform sampler2D u_base_color_texture;  // kBaseColorUnit, sRGB
 layout(binding = 1) uniform sampler2D u_metallic_roughness_texture;
+uniform int u_has_normal_texture;
+uniform float u_normal_scale;     // glTF normalTexture.scale
+uniform vec2 u_normal_offset;     // added to v_uv for the normal map (animate.normal_scroll)
+layout(binding = 4) uniform sampler2D u_normal_texture;  // kNormalUnit, linear
+
+// The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
+// (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
+// `n`: the unit interpolated normal of the front face.
+vec3 normalMapped(vec3 n) {
+    if (u_has_normal_texture == 0) return n;
+    vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);  // Gram-Schmidt after interpolation
+    if (dot(t, t) < 1e-12) return n;
+    t = normalize(t);
+    vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    vec3 m = texture(u_normal_texture, v_uv + u_normal_offset).rgb * 2.0 - 1.0;
+    m.xy *= u_normal_scale;
+    vec3 mapped = mat3(t, b, n) * m;
+    return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : n;
+}
 
 // The environment this object reflects.
 layout(binding = 2) uniform samplerCube u_environment;  // kEnvironmentUnit
@@ -124,7 +146,9 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
 void main() {
     vec3 base = u_color;
     if (u_has_base_color_texture != 0) base *= texture(u_base_color_texture, v_uv).rgb;
-    vec3 n = normalize(v_normal);
+    // The map perturbs the front face's normal; the back face's is its opposite (as the glTF
+    // sample viewer turns the whole frame), so one map serves both sides.
+    vec3 n = normalMapped(normalize(v_normal));
     if (!gl_FrontFacing) n = -n;  // double-sided surfaces and the back of mirrors
     vec3 v = normalize(view_block.eye_position.xyz - v_position);
 

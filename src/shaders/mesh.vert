@@ -3,6 +3,7 @@
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec4 a_tangent;  // xyz: ∂p/∂u; w: bitangent sign (glTF)
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
@@ -14,6 +15,7 @@ invariant gl_Position;
 out vec3 v_position;  // mirror-world space
 out vec3 v_normal;
 out vec2 v_uv;
+out vec4 v_tangent;   // mirror-world space, w: the bitangent's sign
 #ifndef LAYERED
 out float gl_ClipDistance[kMaxClipPlanes];
 #endif
@@ -29,6 +31,12 @@ void main() {
     // R is orthogonal in its 3x3 part, so it also carries normals.
     v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
     v_uv = a_uv;
+    // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
+    // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's
+    // handedness: cross(Mn, Mt) = −M(n × t) for orthogonal M, so w flips to keep b = M b.
+    mat3 to_mirror_world = mat3(view_block.reflection) * mat3(u_model);
+    v_tangent = vec4(to_mirror_world * a_tangent.xyz,
+                     determinant(to_mirror_world) < 0.0 ? -a_tangent.w : a_tangent.w);
 #ifdef LAYERED
     gl_Position = mirrored;  // the geometry shader projects it onto each cube face
 #else

@@ -9,9 +9,11 @@ uniform int u_face_mask;
 in vec3 v_position[];
 in vec3 v_normal[];
 in vec2 v_uv[];
+in vec4 v_tangent[];
 out vec3 g_position;
 out vec3 g_normal;
 out vec2 g_uv;
+out vec4 g_tangent;
 
 void main() {
     if ((u_face_mask & (1 << gl_InvocationID)) == 0) return;
@@ -21,6 +23,7 @@ void main() {
         g_position = v_position[i];
         g_normal = v_normal[i];
         g_uv = v_uv[i];
+        g_tangent = v_tangent[i];
         EmitVertex();
     }
     EndPrimitive();

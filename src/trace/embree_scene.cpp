@@ -67,9 +67,13 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->reverses_winding = glm::determinant(glm::mat3(m)) < 0.0f;
                 part->normals.reserve(mesh.vertices.size());
                 part->uvs.reserve(mesh.vertices.size());
+                part->tangents.reserve(mesh.vertices.size());
+                const glm::mat3 tangent_matrix(m);
+                const float handedness = part->reverses_winding ? -1.0f : 1.0f;
                 for (const Vertex& vertex : mesh.vertices) {
                     part->normals.push_back(normal_matrix * vertex.normal);
                     part->uvs.push_back(vertex.uv);
+                    part->tangents.push_back(glm::vec4(tangent_matrix * glm::vec3(vertex.tangent), handedness * vertex.tangent.w));
                 }
 
                 RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);

@@ -21,6 +21,9 @@ struct WorldPart {
     int part = -1;
     std::vector<glm::vec3> normals;  // by the inverse transpose of the model matrix, unnormalised
     std::vector<glm::vec2> uvs;
+    // By M's 3×3 part (a tangent lies in the surface); w: the bitangent's sign, flipped where
+    // det(M) < 0, as mesh.vert does.
+    std::vector<glm::vec4> tangents;
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
     bool back_faces_visible = true;  // drawsBackFaces (scene.hpp), as the rasterizer culls
     // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to

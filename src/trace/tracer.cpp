@@ -151,9 +151,27 @@ private:
         glm::vec3 n = w0 * part.normals[i0] + w1 * part.normals[i1] + w2 * part.normals[i2];
         const float n_length = glm::length(n);
         n = n_length > 0.0f ? n / n_length : sp.geometric_normal;
-        sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         sp.uv = w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2];
+        if (sp.material->normal_texture >= 0)
+            n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
+        sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
+    }
+
+    // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
+    // (t, b, n), b = cross(n, t) · w, looked up bilinearly at uv + the object's normal_offset.
+    glm::vec3 normalMapped(glm::vec3 n, glm::vec4 tangent, const SurfacePoint& sp) const {
+        glm::vec3 t = glm::vec3(tangent) - n * glm::dot(n, glm::vec3(tangent));
+        if (glm::dot(t, t) < 1e-12f) return n;
+        t = glm::normalize(t);
+        const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
+        const Material& material = *sp.material;
+        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], sp.uv + sp.object->normal_offset,
+                                   /*repeat=*/true) * 2.0f - 1.0f;
+        m.x *= material.normal_scale;
+        m.y *= material.normal_scale;
+        const glm::vec3 mapped = t * m.x + b * m.y + n * m.z;
+        return glm::dot(mapped, mapped) > 1e-12f ? glm::normalize(mapped) : n;
     }
 
     // A secondary ray leaves from just off the surface, on the side it travels to, by an amount
