@@ -14,6 +14,7 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_blur.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/display.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
@@ -77,6 +78,7 @@ add_library(speculum
     render/draw_context.cpp
     render/scene_pass.cpp
     render/mirror_pass.cpp
+    render/reflection_texture.cpp
     render/debug_pass.cpp
     render/renderer.cpp
     # ---- reference tracer (src/trace): begin

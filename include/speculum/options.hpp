@@ -18,6 +18,8 @@ enum class DebugView {
     None,
     StencilLevels,    // each reflection level in a false colour, blended over the image
     ReflectedFrusta,  // each reflected camera's frustum (through its mirror) drawn as lines
+    ReflectionTexture,  // texture mirrors show their reflection texture alone (no surface, no tint)
+    BlurRadius,         // texture mirrors show their blur radius in false colour (0 to 48 texels)
 };
 
 struct RenderOptions {

@@ -78,12 +78,32 @@ struct Environment {
     HdrImage equirect;                     // Equirect
 };
 
+// How a planar mirror's reflection reaches its surface.
+enum class MirrorMethod {
+    Stencil,  // drawn in place, inside the mirror's stencil level (Kilgard): exact, cannot blur
+    Texture,  // drawn into an offscreen texture that the surface samples: can blur and bend
+};
+
+// How a rough texture mirror's reflection is blurred.
+enum class MirrorBlur {
+    Distance,  // by each point's distance to the plane: sharp at contact, blurred with height
+    Uniform,   // one radius everywhere, the distance blur's average (what most engines do)
+};
+
 struct Mirror {
     float reflectivity = 0.85f;  // share of the reflection in the blend
     glm::vec3 tint{1.0f};
     bool two_sided = false;      // reflect on the back too
     bool fresnel = false;        // Schlick: reflectivity grows towards grazing angles
     Plane local_plane;           // the geometry's plane in object space, found at load
+    MirrorMethod method = MirrorMethod::Stencil;
+    // Texture mirrors only:
+    float resolution_scale = 1.0f;  // the reflection's pixels per screen pixel, (0, 1]
+    float roughness = 0.0f;         // GGX roughness of the reflection's blur; 0: sharp
+    MirrorBlur blur = MirrorBlur::Distance;
+    float distortion = 0.0f;        // how strongly the surface's normal map bends the reflection
+    float guard_band = 0.0f;        // margin rendered around the mirror's rectangle, per side, as a
+                                    // share of its size: room for blurred and bent lookups
 };
 
 enum class ProbeUpdate {

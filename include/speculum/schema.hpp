@@ -32,6 +32,8 @@ const EnumSchema<ClipMode>& enumSchema(ClipMode);
 const EnumSchema<ProbeMode>& enumSchema(ProbeMode);
 const EnumSchema<DebugView>& enumSchema(DebugView);
 const EnumSchema<ProbeUpdate>& enumSchema(ProbeUpdate);
+const EnumSchema<MirrorMethod>& enumSchema(MirrorMethod);
+const EnumSchema<MirrorBlur>& enumSchema(MirrorBlur);
 
 // An integer that takes only listed values (msaa: 1, 2, 4, 8), each with a panel label.
 struct IntValue {

@@ -61,6 +61,11 @@ void Texture::setWrap(GLenum s, GLenum t, GLenum r) {
 
 void Texture::setMaxLevel(int level) { glTextureParameteri(id(), GL_TEXTURE_MAX_LEVEL, level); }
 
+void Texture::setLevelRange(int base, int max) {
+    glTextureParameteri(id(), GL_TEXTURE_BASE_LEVEL, base);
+    glTextureParameteri(id(), GL_TEXTURE_MAX_LEVEL, max);
+}
+
 void Texture::clearLevel(int level) {
     const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
     glClearTexImage(id(), level, GL_RGBA, GL_FLOAT, zero);
@@ -102,6 +107,12 @@ void Framebuffer::blitColorTo(GLuint to, int width, int height) const {
     // A blit honours the scissor: opened here, and every pass sets its own when it begins.
     glDisable(GL_SCISSOR_TEST);
     glBlitNamedFramebuffer(id(), to, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+}
+
+void Framebuffer::blitColorDepthTo(GLuint to, int width, int height) const {
+    glDisable(GL_SCISSOR_TEST);
+    glBlitNamedFramebuffer(id(), to, 0, 0, width, height, 0, 0, width, height,
+                           GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT, GL_NEAREST);
 }
 
 void Framebuffer::readColor(int width, int height, std::uint8_t* out) const {

@@ -132,6 +132,9 @@ public:
     void setFilter(GLenum min_filter, GLenum mag_filter);
     void setWrap(GLenum s, GLenum t, GLenum r = GL_REPEAT);
     void setMaxLevel(int level);
+    // The levels sampling may read: a pass that draws into one level while reading the one
+    // below restricts sampling to that one, so that no level is both read and written.
+    void setLevelRange(int base, int max);
     void clearLevel(int level);  // to zero (RGBA floats)
     // Level 0 of cube face `face` as RGBA floats.
     void readFace(int face, int size, float* out, std::size_t bytes) const;
@@ -163,6 +166,8 @@ public:
     bool complete() const;
     // Copies colour into `to` (0: the default framebuffer), nearest, the scissor off.
     void blitColorTo(GLuint to, int width, int height) const;
+    // Copies colour and depth into `to`: a multisampled target's resolve (depth takes one sample).
+    void blitColorDepthTo(GLuint to, int width, int height) const;
     // RGBA8 pixels of colour attachment 0, bottom row first, rows tightly packed.
     void readColor(int width, int height, std::uint8_t* out) const;
 

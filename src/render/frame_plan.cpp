@@ -2,16 +2,32 @@
 #include "render/frame_plan.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace speculum {
 
 namespace {
 
+// The parent's pixels a texture mirror's texture covers: its rectangle grown by the guard band
+// on each side (beyond the screen if need be: bent and blurred lookups reach past the mirror).
+ScreenRect guardedRect(const ScreenRect& rect, float guard_band) {
+    const int gx = static_cast<int>(std::ceil(guard_band * static_cast<float>(rect.width())));
+    const int gy = static_cast<int>(std::ceil(guard_band * static_cast<float>(rect.height())));
+    return {rect.x0 - gx, rect.y0 - gy, rect.x1 + gx, rect.y1 + gy};
+}
+
+int textureNodes(const FramePlan& plan) {
+    return static_cast<int>(std::count_if(plan.nodes.begin(), plan.nodes.end(),
+                                          [](const PlanNode& n) { return n.kind == NodeKind::TextureMirror; }));
+}
+
 // Adds the reflections `node` shows, each followed by its own, and the steps that draw them
-// around the node's own view: for each mirror, mark, its subtree, surface; then the view.
+// around the node's own view: for each stencil mirror, mark, its subtree, surface; for each
+// texture mirror, its target, its subtree, its resolve, its surface; then the view.
 void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& options, int node) {
     // A copy: plan.nodes grows below, which would move the parent's view away.
     const View view = plan.nodes[static_cast<std::size_t>(node)].view;
+    const PlanNode parent_node = plan.nodes[static_cast<std::size_t>(node)];
     // The stencil counts levels in 8 bits; the scene loader caps max_depth well below that.
     if (options.reflections && view.level < options.max_depth) {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -22,26 +38,46 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
                 continue;
             ScreenRect rect = mirrorScreenRect(worldTriangles(scene, object), view).intersect(view.scissor);
             if (rect.empty()) continue;
+            const bool texture = object.mirror->method == MirrorMethod::Texture;
             // Without the stencil nothing confines the reflection: it covers the whole view.
-            if (!options.stencil) rect = {0, 0, view.width, view.height};
+            if (!options.stencil && !texture) rect = {0, 0, view.width, view.height};
             std::optional<View> reflected = reflectThrough(view, object.worldMirrorPlane(), object.mirror->two_sided,
                                                            static_cast<int>(i), rect, options);
             if (!reflected) continue;  // seen from behind: drawn as its base material by the view
 
             PlanNode child;
-            child.kind = NodeKind::StencilMirror;
-            child.view = std::move(*reflected);
             child.mirror = static_cast<int>(i);
             child.rect = rect;
             child.parent = node;
-            child.target = plan.nodes[static_cast<std::size_t>(node)].target;
             const int index = static_cast<int>(plan.nodes.size());
+            if (texture) {
+                child.kind = NodeKind::TextureMirror;
+                child.texture_rect = guardedRect(rect, object.mirror->guard_band);
+                child.view = textureMirrorView(*reflected, view, child.texture_rect, object.mirror->resolution_scale,
+                                               options);
+                child.target = {PlanTarget::Kind::MirrorTexture, -1, -1, textureNodes(plan)};
+                child.target_node = index;
+                child.stencil_level = 0;
+            } else {
+                child.kind = NodeKind::StencilMirror;
+                child.view = std::move(*reflected);
+                child.target = parent_node.target;
+                child.target_node = parent_node.target_node;
+                child.stencil_level = parent_node.stencil_level + 1;
+            }
             plan.nodes.push_back(std::move(child));
             plan.nodes[static_cast<std::size_t>(node)].children.push_back(index);
 
-            plan.steps.push_back({PlanStep::Op::MarkMirror, index});
-            planReflections(plan, scene, options, index);
-            plan.steps.push_back({PlanStep::Op::MirrorSurface, index});
+            if (texture) {
+                plan.steps.push_back({PlanStep::Op::BeginTarget, index});
+                planReflections(plan, scene, options, index);
+                plan.steps.push_back({PlanStep::Op::ResolveReflection, index});
+                plan.steps.push_back({PlanStep::Op::TextureSurface, index});
+            } else {
+                plan.steps.push_back({PlanStep::Op::MarkMirror, index});
+                planReflections(plan, scene, options, index);
+                plan.steps.push_back({PlanStep::Op::MirrorSurface, index});
+            }
         }
     }
     plan.steps.push_back({PlanStep::Op::DrawView, node});
@@ -50,14 +86,30 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
 }  // namespace
 
 int FramePlan::reflectionCount() const {
-    return static_cast<int>(std::count_if(nodes.begin(), nodes.end(),
-                                          [](const PlanNode& n) { return n.kind == NodeKind::StencilMirror; }));
+    return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const PlanNode& n) {
+        return n.kind == NodeKind::StencilMirror || n.kind == NodeKind::TextureMirror;
+    }));
 }
 
-int FramePlan::passCount() const {
+int FramePlan::textureCount() const { return textureNodes(*this); }
+
+int FramePlan::passCount(const Scene& scene) const {
     int passes = 0;
-    for (const PlanStep& s : steps)
-        passes += s.op == PlanStep::Op::DrawView ? 1 : s.op == PlanStep::Op::MirrorSurface ? 3 : 0;
+    for (const PlanStep& s : steps) {
+        switch (s.op) {
+            case PlanStep::Op::DrawView: passes += 1; break;
+            case PlanStep::Op::MirrorSurface: passes += 3; break;
+            case PlanStep::Op::TextureSurface: passes += 1; break;
+            case PlanStep::Op::ResolveReflection: {
+                const Mirror& m = *scene.objects.at(std::size_t(nodes[std::size_t(s.node)].mirror)).mirror;
+                // The resolve; with roughness, the radii, (their average,) and two blur passes.
+                passes += 1 + (m.roughness > 0.0f ? 3 + (m.blur == MirrorBlur::Uniform ? 1 : 0) : 0);
+                break;
+            }
+            case PlanStep::Op::BeginTarget:
+            case PlanStep::Op::MarkMirror: break;
+        }
+    }
     return passes;
 }
 
@@ -75,6 +127,7 @@ void planView(FramePlan& plan, const Scene& scene, const RenderOptions& options,
     node.view = root;
     node.target = target;
     const int index = static_cast<int>(plan.nodes.size());
+    node.target_node = index;
     plan.nodes.push_back(std::move(node));
     plan.steps.push_back({PlanStep::Op::BeginTarget, index});
     planReflections(plan, scene, options, index);

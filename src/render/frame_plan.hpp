@@ -15,33 +15,42 @@ namespace speculum {
 enum class NodeKind {
     Camera,         // the camera's own view, into the image
     StencilMirror,  // a view reflected through a planar mirror, inside its stencil level
+    TextureMirror,  // a view reflected through a planar mirror into its own offscreen texture
     ProbeFace,      // one cube face of a probe, seen from the probe's centre (six-pass capture)
 };
 
 // Where a root node's pixels go.
 struct PlanTarget {
-    enum class Kind { Image, ProbeFace } kind = Kind::Image;
+    enum class Kind { Image, ProbeFace, MirrorTexture } kind = Kind::Image;
     int probe_object = -1;  // ProbeFace: the object whose probe it is
     int face = -1;          // ProbeFace: +X, −X, +Y, −Y, +Z, −Z
+    int texture = -1;       // MirrorTexture: which of the frame's reflection textures (0, 1, ...)
 };
 
 struct PlanNode {
     NodeKind kind = NodeKind::Camera;
-    View view;               // what this node draws (view.level is its stencil level)
-    int mirror = -1;         // StencilMirror: the mirror object it looks through
-    ScreenRect rect;         // StencilMirror: the mirror's screen rectangle in the parent's view
-    int parent = -1;         // StencilMirror: the node that sees the mirror; -1 for roots
+    View view;               // what this node draws (view.level: mirrors it is seen through)
+    int mirror = -1;         // reflections: the mirror object it looks through
+    ScreenRect rect;         // reflections: the mirror's screen rectangle in the parent's view
+    int parent = -1;         // reflections: the node that sees the mirror; -1 for roots
     std::vector<int> children;  // the reflections this node's view shows, in object order
-    PlanTarget target;       // the root's target, inherited by every node below it
+    PlanTarget target;       // where its pixels go: its own (roots, texture mirrors) or its parent's
+    int target_node = -1;    // the node whose BeginTarget binds that target (itself, or an ancestor)
+    int stencil_level = 0;   // its stencil value in that target: 0 for a target's own view
+    // TextureMirror: the parent's pixels its texture covers (rect and guard band); the texture
+    // holds them at the mirror's resolution scale, view.width × view.height pixels.
+    ScreenRect texture_rect;
 };
 
 // One step of the executor's flat loop.
 struct PlanStep {
     enum class Op {
-        BeginTarget,    // node: a root; bind its target and clear it
+        BeginTarget,    // node: a root or a texture mirror; bind its target and clear it
         MarkMirror,     // node: a reflection; stencil mark and depth reset of its mirror, in the parent's view
         DrawView,       // node: its scene pass, then its sky
         MirrorSurface,  // node: a reflection; its mirror's surface over it, in the parent's view
+        ResolveReflection,  // node: a texture mirror; its samples averaged, blurred by its roughness
+        TextureSurface,     // node: a texture mirror; its mirror's surface sampling it, in the parent's view
     } op;
     int node;
 };
@@ -50,10 +59,13 @@ struct FramePlan {
     std::vector<PlanNode> nodes;  // roots and their reflections, depth first (a node before its children)
     std::vector<PlanStep> steps;  // draw order: deepest reflection first, each view after its mirrors
 
-    // The reflections of the plan (StencilMirror nodes): FrameStats::mirrors_drawn.
+    // The reflections of the plan (stencil and texture mirror nodes): FrameStats::mirrors_drawn.
     int reflectionCount() const;
-    // Passes the steps run: three per reflection (mark, reset, surface), one per view.
-    int passCount() const;
+    // Passes the steps run: three per stencil reflection (mark, reset, surface), one per view,
+    // and per texture reflection its surface and its resolve (one pass, or four with the blur).
+    int passCount(const Scene& scene) const;
+    // The frame's reflection textures (TextureMirror nodes).
+    int textureCount() const;
     // The mirrors among `node`'s objects whose surface their own pass draws (the scene pass
     // skips them), indexed by object.
     std::vector<bool> mirrorsDrawnBy(int node, std::size_t object_count) const;
@@ -61,7 +73,7 @@ struct FramePlan {
 
 // Adds `root` (a Camera or ProbeFace view into `target`) and every reflection it shows: each
 // mirror not culled, on screen inside the parent's scissor and facing the eye, recursively to
-// options.max_depth. Without the stencil a reflection covers its whole parent view.
+// options.max_depth. Without the stencil a stencil reflection covers its whole parent view.
 void planView(FramePlan& plan, const Scene& scene, const RenderOptions& options, NodeKind kind, const View& root,
               PlanTarget target);
 

@@ -2,6 +2,7 @@
 #include "render/mirror_pass.hpp"
 
 #include "gl/state.hpp"
+#include "shaders/common.glsl"
 
 namespace speculum {
 
@@ -74,6 +75,45 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     program.set("u_tint", mirror.tint);
     program.set("u_fresnel", mirror.fresnel ? 1 : 0);
     drawObject(ctx, program, in.view, in.mirror, /*set_material=*/true);
+}
+
+void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& in) {
+    const MirrorPassInput& m = in.mirror;
+    gl::PipelineState s = gl::presets::opaque(ctx.target);
+    s.cull_back_faces = false;  // as the stencil mirror's: the eye's side decides
+    s.clip_distances = static_cast<int>(m.view.clipDistancePlanes().size());
+    if (ctx.options.stencil)
+        s.stencil = {.test = true, .compare = keepsStencilLevels(ctx) ? gl::Compare::LessEqual : gl::Compare::Equal,
+                     .ref = m.stencil_level, .write_mask = 0x00, .on_pass = gl::StencilOp::Keep};
+    s.scissor = scissorFor(m.view, ctx.options);
+    gl::apply(s);
+    ctx.uniforms.bindSlot(m.view_block);
+    const gl::Program& program = ctx.programs.get(ProgramId::MirrorTexture);
+    program.use();
+    const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(m.mirror)).mirror;
+    program.set("u_reflectivity", mirror.reflectivity);
+    program.set("u_tint", mirror.tint);
+    program.set("u_fresnel", mirror.fresnel ? 1 : 0);
+    const ScreenRect& r = in.texture_rect;
+    program.set("u_reflection_rect", glm::vec4(r.x0, r.y0, r.width(), r.height()));
+    program.set("u_reflection_extent", in.extent);
+    program.set("u_distortion", mirror.distortion);
+    program.set("u_reflection_blurred", mirror.roughness > 0.0f ? 1 : 0);
+    // The debug views show the texture or its radii in the image itself, not in probe faces.
+    const bool image = ctx.output == Output::Image;
+    program.set("u_reflection_debug", !image                                               ? 0
+                                      : ctx.options.debug_view == DebugView::ReflectionTexture ? 1
+                                      : ctx.options.debug_view == DebugView::BlurRadius        ? 2
+                                                                                               : 0);
+    // The view shades in its mirror world (R of its chain); the texture's view takes the world.
+    const glm::mat4 from_surface = in.reflection.worldToClip() * glm::inverse(m.view.reflection);
+    program.set("u_reflection_from_surface", from_surface);
+    program.set("u_surface_from_reflection", glm::inverse(from_surface));
+    in.reflection_texture.bind(gpu::kReflectionUnit);
+    in.reflection_depth.bind(gpu::kReflectionDepthUnit);
+    drawObject(ctx, program, m.view, m.mirror, /*set_material=*/true);
+    gl::bindTextureUnit(gpu::kReflectionUnit, 0);
+    gl::bindTextureUnit(gpu::kReflectionDepthUnit, 0);
 }
 
 }  // namespace speculum

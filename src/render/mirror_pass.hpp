@@ -21,4 +21,16 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in);
 void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in);
 void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in);
 
+// A texture mirror's surface in the view that sees it, inside that view's stencil level,
+// depth-tested as any opaque surface: its own shading blended with its reflection texture.
+struct TextureSurfaceInput {
+    const MirrorPassInput& mirror;
+    const View& reflection;             // the texture's view
+    const ScreenRect& texture_rect;     // the parent's pixels the texture covers
+    const gl::Texture& reflection_texture;  // resolved (and blurred)
+    const gl::Texture& reflection_depth;
+    glm::vec2 extent;                   // the share of the texture it fills
+};
+void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& in);
+
 }  // namespace speculum

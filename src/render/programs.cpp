@@ -14,10 +14,16 @@ gl::Program build(ProgramId id) {
     const ShaderSource fullscreen{GL_VERTEX_SHADER, "shaders/fullscreen.vert"};
     const ShaderSource skybox_frag{GL_FRAGMENT_SHADER, "shaders/skybox.frag"};
     const ShaderSource skybox_geom{GL_GEOMETRY_SHADER, "shaders/skybox_layered.geom"};
+    const ShaderSource blur_frag{GL_FRAGMENT_SHADER, "shaders/reflection_blur.frag"};
     switch (id) {
         case ProgramId::Surface: return gl::Program({mesh_vert, mesh_frag});
         case ProgramId::SurfaceLayered: return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"LAYERED"});
         case ProgramId::MirrorSurface: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE"});
+        case ProgramId::MirrorTexture: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_TEXTURE"});
+        case ProgramId::ReflectionRadius: return gl::Program({fullscreen, blur_frag}, {"RADIUS"});
+        case ProgramId::ReflectionAverage: return gl::Program({fullscreen, blur_frag}, {"AVERAGE"});
+        case ProgramId::ReflectionDownsample: return gl::Program({fullscreen, blur_frag}, {"DOWNSAMPLE"});
+        case ProgramId::ReflectionBlur: return gl::Program({fullscreen, blur_frag}, {"BLUR"});
         case ProgramId::DepthOnly: return gl::Program({mesh_vert, depth_frag});
         case ProgramId::DepthFar: return gl::Program({mesh_vert, depth_frag}, {"FAR_DEPTH"});
         case ProgramId::Skybox: return gl::Program({fullscreen, skybox_frag});

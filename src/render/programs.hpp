@@ -16,6 +16,11 @@ enum class ProgramId {
     Surface,
     SurfaceLayered,        // single-pass cube capture
     MirrorSurface,
+    MirrorTexture,         // a texture mirror's surface, reading its reflection texture
+    ReflectionRadius,      // a rough texture mirror's blur: radii from depth
+    ReflectionAverage,     // their mean (uniform blur)
+    ReflectionDownsample,  // the blur's pyramid: colour averaged, radius the minimum
+    ReflectionBlur,        // the separable blur
     DepthOnly,
     DepthFar,
     Skybox,

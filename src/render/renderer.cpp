@@ -9,6 +9,7 @@
 #include "render/frame_plan.hpp"
 #include "render/probe_pass.hpp"
 #include "render/mirror_pass.hpp"
+#include "render/reflection_texture.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_pass.hpp"
 #include "speculum/context.hpp"
@@ -32,6 +33,9 @@ struct Renderer::Impl {
     std::vector<ProbeState> probes;
     std::vector<EnvironmentSource> environments;   // per object, this frame
     ReflectedFrustaPass frusta_pass;
+    // Texture mirrors' targets: the camera's, and the probes' (of other sizes, kept apart so
+    // that neither reallocates the other's every frame).
+    ReflectionTexturePool camera_reflections, probe_reflections;
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
@@ -92,7 +96,7 @@ struct Renderer::Impl {
             ScopedPass pass(profiler, "debug_reflected_frusta");
             std::vector<View> reflected_views;
             for (const PlanNode& node : plan.nodes)
-                if (node.kind == NodeKind::StencilMirror) reflected_views.push_back(node.view);
+                if (node.kind != NodeKind::Camera) reflected_views.push_back(node.view);
             frusta_pass.run(ctx, camera, reflected_views);
         }
         // Over the finished view: the stencil still holds each pixel's deepest level (the
@@ -178,30 +182,49 @@ struct Renderer::Impl {
     }
 
     // The executor: one loop over the plan's steps, each a pass with its explicit input. Probe
-    // faces draw into `probe`'s cube map, cleared to `clear`; the image into the render target.
+    // faces draw into `probe`'s cube map, cleared to `clear`; the image into the render target;
+    // texture mirrors into their reflection textures, cleared as their root is.
     void execute(const DrawContext& frame_ctx, const FramePlan& plan, ProbeState* probe = nullptr,
                  glm::vec3 clear = glm::vec3(0.0f)) {
         const Scene& scene = frame_ctx.scene;
-        DrawContext ctx = frame_ctx;  // its target follows the root being drawn
+        DrawContext ctx = frame_ctx;  // its target follows the node being drawn
         const int first_block = uniforms.writePlan(plan, scene, ctx.options);
+        const glm::vec3 root_clear = probe ? clear : fromDisplay(scene.environment.color);
+        ReflectionTexturePool& pool = probe ? probe_reflections : camera_reflections;
+        const int samples = probe ? 1 : ctx.options.msaa;
+        std::vector<gl::TargetState> targets(plan.nodes.size());      // by node, for those that own one
+        std::vector<const gl::Texture*> reflections(plan.nodes.size());  // texture mirrors, once resolved
+        const auto node_at = [&](int index) -> const PlanNode& { return plan.nodes[static_cast<std::size_t>(index)]; };
+        const auto mirror_input = [&](const PlanNode& node) {
+            const PlanNode& parent = node_at(node.parent);
+            return MirrorPassInput{parent.view, node.mirror, parent.stencil_level, node.rect, first_block + node.parent};
+        };
         for (const PlanStep& step : plan.steps) {
-            const PlanNode& node = plan.nodes[static_cast<std::size_t>(step.node)];
+            const PlanNode& node = node_at(step.node);
+            ctx.target = targets[static_cast<std::size_t>(node.target_node)];
             switch (step.op) {
-                case PlanStep::Op::BeginTarget:
+                case PlanStep::Op::BeginTarget: {
+                    gl::TargetState& target = targets[static_cast<std::size_t>(step.node)];
                     if (node.target.kind == PlanTarget::Kind::ProbeFace) {
-                        ctx.target = bindProbeFace(
+                        target = bindProbeFace(
                             *probe, node.target.face, clear,
                             scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
                     } else {
-                        ctx.target = frame_ctx.target;
+                        if (node.target.kind == PlanTarget::Kind::MirrorTexture) {
+                            ReflectionTexture& texture = pool.get(node.target.texture);
+                            texture.ensure(node.view.width, node.view.height, samples);
+                            target = texture.drawTarget();
+                        } else {
+                            target = frame_ctx.target;
+                        }
                         ScopedPass pass(profiler, "clear");
                         // Radiance that displays as exactly the colour given.
-                        gl::clearAll(ctx.target, fromDisplay(scene.environment.color));
+                        gl::clearAll(target, root_clear);
                     }
                     break;
+                }
                 case PlanStep::Op::MarkMirror: {
-                    const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
-                    const MirrorPassInput in{parent, node.mirror, parent.level, node.rect, first_block + node.parent};
+                    const MirrorPassInput in = mirror_input(node);
                     ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorMark(ctx, in);
                     runMirrorDepthReset(ctx, in);
@@ -210,21 +233,39 @@ struct Renderer::Impl {
                 case PlanStep::Op::DrawView: {
                     ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
                     const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
-                    const ScenePassInput in{node.view, node.view.level, drawn_elsewhere, first_block + step.node};
+                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node};
                     runScenePass(ctx, in);
                     runSkyboxPass(ctx, in);
                     break;
                 }
                 case PlanStep::Op::MirrorSurface: {
-                    const View& parent = plan.nodes[static_cast<std::size_t>(node.parent)].view;
                     ScopedPass pass(profiler, "mirror_surface");
-                    runMirrorSurface(ctx, {parent, node.mirror, parent.level, node.rect, first_block + node.parent});
+                    runMirrorSurface(ctx, mirror_input(node));
+                    break;
+                }
+                case PlanStep::Op::ResolveReflection: {
+                    const Object& object = scene.objects.at(static_cast<std::size_t>(node.mirror));
+                    const View& parent = node_at(node.parent).view;
+                    Plane plane = object.worldMirrorPlane();
+                    if (plane.signedDistance(parent.virtual_eye) < 0.0f) plane.normal = -plane.normal;
+                    reflections[static_cast<std::size_t>(step.node)] = &runReflectionResolve(
+                        ctx, pool.get(node.target.texture), {node.view, parent, *object.mirror, plane});
+                    break;
+                }
+                case PlanStep::Op::TextureSurface: {
+                    ctx.target = targets[static_cast<std::size_t>(node_at(node.parent).target_node)];
+                    const MirrorPassInput in = mirror_input(node);
+                    const ReflectionTexture& texture = pool.get(node.target.texture);
+                    ScopedPass pass(profiler, "mirror_surface");
+                    runTextureMirrorSurface(ctx, {in, node.view, node.texture_rect,
+                                                  *reflections[static_cast<std::size_t>(step.node)], texture.depth(),
+                                                  texture.extent()});
                     break;
                 }
             }
         }
         stats.mirrors_drawn += plan.reflectionCount();
-        stats.passes += plan.passCount();
+        stats.passes += plan.passCount(scene);
     }
 
     void upload(const Scene& scene) {

@@ -3,6 +3,7 @@
 #include "render/view.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -88,6 +89,23 @@ std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane
     child.cull_planes.assign(f.begin(), f.end());
     if (options.clip_plane) child.cull_planes.push_back(plane.equation());
     return child;
+}
+
+View textureMirrorView(const View& reflected, const View& parent, const ScreenRect& covered, float scale,
+                       const RenderOptions& options) {
+    View t = reflected;
+    // Scaling x and y after the projection leaves z and w, so an oblique near plane still clips
+    // at the mirror; and the texture's pixel (i + ½)/scale lands on the parent's pixel centre.
+    const glm::mat4 narrow = subRectProjection(covered, parent.width, parent.height);
+    t.projection = narrow * reflected.projection;
+    t.camera_projection = narrow * parent.camera_projection;
+    t.width = std::max(1, static_cast<int>(std::ceil(static_cast<float>(covered.width()) * scale)));
+    t.height = std::max(1, static_cast<int>(std::ceil(static_cast<float>(covered.height()) * scale)));
+    t.scissor = {0, 0, t.width, t.height};
+    const Frustum f = frustumPlanes(t.worldToClip());
+    t.cull_planes.assign(f.begin(), f.end());
+    if (options.clip_plane && !t.mirror_planes.empty()) t.cull_planes.push_back(t.mirror_planes.back());
+    return t;
 }
 
 ScreenRect mirrorScreenRect(const std::vector<glm::vec3>& tris, const View& view) {

@@ -57,6 +57,13 @@ std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane
                                    int mirror_object, const ScreenRect& rect,
                                    const RenderOptions& options);
 
+// A reflection drawn into its own texture instead of in place: `reflected` (from reflectThrough,
+// seen from `parent`) narrowed to the parent's pixels `covered` (the mirror's rectangle and its
+// guard band), which the texture holds at `scale` of the parent's resolution. Its own pixels,
+// scissor and reflections are then the texture's.
+View textureMirrorView(const View& reflected, const View& parent, const ScreenRect& covered, float scale,
+                       const RenderOptions& options);
+
 // The screen rectangle covered by a mirror's triangles (world space) in `view`.
 ScreenRect mirrorScreenRect(const std::vector<glm::vec3>& world_triangles, const View& view);
 

@@ -577,6 +577,12 @@ class SceneReader {
         if (const json* v = find(j, "mirror")) {
             const std::string mirror_key = childKey(key, "mirror");
             object.mirror = readMirror(*v, mirror_key);
+            // A texture mirror's blur defaults to its material's roughness, as a glossy floor's would.
+            if (object.mirror->method == MirrorMethod::Texture && v->is_object() && !find(*v, "roughness") &&
+                material.roughness) {
+                object.mirror->roughness = *material.roughness;
+                if (!find(*v, "guard_band") && object.mirror->roughness > 0.0f) object.mirror->guard_band = 0.1f;
+            }
             PlaneFitFailure why{};
             const std::optional<Plane> plane = fitPlane(scene, object, &why);
             if (!plane && why == PlaneFitFailure::NoArea)
@@ -674,8 +680,35 @@ class SceneReader {
 
     Mirror readMirror(const json& j, const std::string& key) const {
         expectObject(j, key);
-        checkKeys(j, key, {"reflectivity", "tint", "two_sided", "fresnel"});
+        checkKeys(j, key, {"reflectivity", "tint", "two_sided", "fresnel", "method", "resolution_scale", "roughness",
+                           "blur", "distortion", "guard_band"});
         Mirror mirror;
+        if (const json* v = find(j, "method")) mirror.method = choice<MirrorMethod>(*v, childKey(key, "method"));
+        // What only an offscreen texture can do: named, so that a stencil mirror does not
+        // silently ignore it.
+        const auto texture_only = [&](const char* name) {
+            if (mirror.method != MirrorMethod::Texture)
+                fail(childKey(key, name), "needs \"method\": \"texture\" (a stencil mirror draws its reflection in "
+                                          "place, sharp and unbent, at the screen's resolution)");
+            return childKey(key, name);
+        };
+        if (const json* v = find(j, "resolution_scale")) {
+            const std::string scale_key = texture_only("resolution_scale");
+            mirror.resolution_scale = number(*v, scale_key);
+            if (!(mirror.resolution_scale > 0.0f && mirror.resolution_scale <= 1.0f))
+                fail(scale_key, "expected a number above 0 and at most 1 (the reflection's pixels per screen pixel: "
+                                "1, 0.5, 0.25), found " + format(mirror.resolution_scale));
+        }
+        if (const json* v = find(j, "roughness"))
+            mirror.roughness = numberInRange(*v, texture_only("roughness"), 0, 1);
+        if (const json* v = find(j, "blur")) mirror.blur = choice<MirrorBlur>(*v, texture_only("blur"));
+        if (const json* v = find(j, "distortion"))
+            mirror.distortion = numberInRange(*v, texture_only("distortion"), 0, 4);
+        // By default a margin only where lookups leave the rectangle: blurred or bent ones.
+        if (mirror.method == MirrorMethod::Texture && (mirror.roughness > 0.0f || mirror.distortion > 0.0f))
+            mirror.guard_band = 0.1f;
+        if (const json* v = find(j, "guard_band"))
+            mirror.guard_band = numberInRange(*v, texture_only("guard_band"), 0, 1);
         if (const json* v = find(j, "reflectivity"))
             mirror.reflectivity = numberInRange(*v, childKey(key, "reflectivity"), 0, 1);
         if (const json* v = find(j, "tint")) mirror.tint = color(*v, childKey(key, "tint"));

@@ -16,11 +16,22 @@ constexpr EnumName<DebugView> kDebugViews[] = {
     {DebugView::None, "none", "none"},
     {DebugView::StencilLevels, "stencil_levels", "stencil levels"},
     {DebugView::ReflectedFrusta, "reflected_frusta", "reflected frusta"},
+    {DebugView::ReflectionTexture, "reflection_texture", "reflection texture"},
+    {DebugView::BlurRadius, "blur_radius", "blur radius"},
 };
 constexpr EnumName<ProbeUpdate> kProbeUpdates[] = {
     {ProbeUpdate::EveryFrame, "every_frame", "every frame"},
     {ProbeUpdate::Once, "once", "once"},
     {ProbeUpdate::RoundRobin, "round_robin", "round robin (a face a frame)"},
+};
+
+constexpr EnumName<MirrorMethod> kMirrorMethods[] = {
+    {MirrorMethod::Stencil, "stencil", "stencil"},
+    {MirrorMethod::Texture, "texture", "texture"},
+};
+constexpr EnumName<MirrorBlur> kMirrorBlurs[] = {
+    {MirrorBlur::Distance, "distance", "by distance to the plane"},
+    {MirrorBlur::Uniform, "uniform", "uniform"},
 };
 
 constexpr IntValue kMsaaSamples[] = {{1, "off"}, {2, "2x"}, {4, "4x"}, {8, "8x"}};
@@ -93,6 +104,15 @@ const EnumSchema<DebugView>& enumSchema(DebugView) {
 }
 const EnumSchema<ProbeUpdate>& enumSchema(ProbeUpdate) {
     static const EnumSchema<ProbeUpdate> schema{"update mode", kProbeUpdates};
+    return schema;
+}
+
+const EnumSchema<MirrorMethod>& enumSchema(MirrorMethod) {
+    static const EnumSchema<MirrorMethod> schema{"mirror method", kMirrorMethods};
+    return schema;
+}
+const EnumSchema<MirrorBlur>& enumSchema(MirrorBlur) {
+    static const EnumSchema<MirrorBlur> schema{"blur", kMirrorBlurs};
     return schema;
 }
 

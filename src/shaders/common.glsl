@@ -19,6 +19,9 @@ SPECULUM_CONST kBaseColorUnit = 0;
 SPECULUM_CONST kMetallicRoughnessUnit = 1;
 SPECULUM_CONST kEnvironmentUnit = 2;  // prefiltered radiance cube map (or a probe's)
 SPECULUM_CONST kSourceUnit = 3;       // sources of conversion and prefiltering passes
+SPECULUM_CONST kReflectionUnit = 5;   // a texture mirror's reflection, read by its surface
+SPECULUM_CONST kReflectionDepthUnit = 6;    // its depth, read by the blur's radius pass
+SPECULUM_CONST kReflectionAverageUnit = 7;  // its mean blur radius (uniform blur)
 SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn

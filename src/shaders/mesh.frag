@@ -2,7 +2,9 @@
 // and the environment (a prefiltered radiance cube: the scene's, or the object's own probe),
 // or unlit. With MIRROR_SURFACE, the mirror's own surface laid over its reflection through
 // dual-source blending: result = surface · (1 − F) + reflection · F · tint.
+// With MIRROR_TEXTURE, the same blend with the reflection read from the mirror's own texture.
 // Every variant writes radiance: the display transform comes once, at the end (display.frag).
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -60,14 +62,58 @@ uniform vec3 u_box_min;
 uniform vec3 u_box_max;
 uniform vec3 u_probe_position;
 
-#ifdef MIRROR_SURFACE
+#if defined(MIRROR_SURFACE) || defined(MIRROR_TEXTURE)
 uniform float u_reflectivity;
 uniform vec3 u_tint;
 uniform int u_fresnel;
+#endif
+#ifdef MIRROR_SURFACE
 layout(location = 0, index = 0) out vec4 o_color;
 layout(location = 0, index = 1) out vec4 o_reflection_weight;
 #else
 layout(location = 0) out vec4 o_color;
+#endif
+#ifdef MIRROR_TEXTURE
+// The reflection drawn into a texture (render/reflection_texture.hpp), covering this view's
+// pixels u_reflection_rect (x0, y0, width, height), in the first u_reflection_extent of it.
+layout(binding = 5) uniform sampler2D u_reflection;        // kReflectionUnit: radiance
+layout(binding = 6) uniform sampler2D u_reflection_depth;  // kReflectionDepthUnit
+uniform vec4 u_reflection_rect;
+uniform vec2 u_reflection_extent;
+// Bending: the ray reflected about the normal map's normal, its tilt scaled by u_distortion,
+// followed as far as the unbent ray went (first order), then projected into the texture.
+uniform float u_distortion;
+uniform mat4 u_reflection_from_surface;  // this view's mirror-world space to the texture's clip space
+uniform mat4 u_surface_from_reflection;  // its inverse
+uniform int u_reflection_debug;          // 1: the reflection texture alone; 2: its blur radius
+uniform int u_reflection_blurred;        // its alpha holds blur radii (else no blur: radius 0)
+
+// Blur radius 0 → 48 texels as black, blue, green, yellow, white.
+vec3 radiusColor(float radius) {
+    float t = clamp(radius / 48.0, 0.0, 1.0) * 4.0;
+    const vec3 ramp[5] = vec3[5](vec3(0.0), vec3(0.1, 0.2, 1.0), vec3(0.1, 0.9, 0.2), vec3(1.0, 0.9, 0.1), vec3(1.0));
+    int i = min(int(t), 3);
+    return mix(ramp[i], ramp[i + 1], t - float(i));
+}
+
+vec2 reflectionLookup(vec3 n_geometric, vec3 n_mapped, vec3 v) {
+    vec2 uv = (gl_FragCoord.xy - u_reflection_rect.xy) / u_reflection_rect.zw;
+    if (u_distortion > 0.0) {
+        float depth = textureLod(u_reflection_depth, uv * u_reflection_extent, 0.0).r;
+        vec3 bent = reflect(-v, normalize(n_geometric + u_distortion * (n_mapped - n_geometric)));
+        vec4 clip;
+        if (depth < 1.0) {
+            vec4 hit = u_surface_from_reflection * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+            float distance = length(hit.xyz / hit.w - v_position);
+            clip = u_reflection_from_surface * vec4(v_position + bent * distance, 1.0);
+        } else {
+            clip = u_reflection_from_surface * vec4(bent, 0.0);  // the sky: a direction
+        }
+        if (clip.w > 0.0) uv = clip.xy / clip.w * 0.5 + 0.5;
+    }
+    // The guard band keeps bent lookups inside; past it the edge texel is the best guess.
+    return clamp(uv, vec2(0.0), vec2(1.0)) * u_reflection_extent;
+}
 #endif
 
 const float kPi = 3.14159265358979;
@@ -172,6 +218,16 @@ void main() {
     if (u_fresnel != 0) weight = fresnelSchlick(vec3(u_reflectivity), dot(n, v)).r;
     o_color = vec4(surface * (1.0 - weight), 1.0);
     o_reflection_weight = vec4(u_tint * weight, 0.0);
+#elif defined(MIRROR_TEXTURE)
+    // The same blend as the stencil mirror's, in radiance: surface · (1 − F) + reflection · F · tint.
+    float weight = u_reflectivity;
+    if (u_fresnel != 0) weight = fresnelSchlick(vec3(u_reflectivity), dot(n, v)).r;
+    vec3 n_geometric = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
+    vec4 reflection = textureLod(u_reflection, reflectionLookup(n_geometric, n, v), 0.0);
+    o_color = vec4(surface * (1.0 - weight) + reflection.rgb * u_tint * weight, 1.0);
+    // The blurred texture carries each texel's radius in alpha (reflection_blur.frag).
+    if (u_reflection_debug == 1) o_color = vec4(reflection.rgb, 1.0);
+    if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
     o_color = vec4(surface, 1.0);
 #endif

@@ -100,6 +100,22 @@ public:
             if (scene.objects[i].mirror) mirror_planes_[i] = scene.objects[i].worldMirrorPlane();
     }
 
+    // A rough (texture) mirror's reflected direction. The rasterizer blurs the mirror image by
+    // the spread of reflected directions and keeps the mirror's own weight, so the reference
+    // draws that spread alone: GGX's visible normals (Heitz 2018) reflected, without the
+    // lobe's F·G2/G1 (the blend's weight stays reflectivity, with Fresnel where asked).
+    static glm::vec3 roughMirrorDirection(const Mirror& mirror, const Plane& plane, bool from_front, glm::vec3 v,
+                                          SampleRng& rng) {
+        const glm::vec3 n = from_front ? plane.normal : -plane.normal;
+        const float alpha = mirror.roughness * mirror.roughness;
+        const glm::vec3 h = sampleGgxVisibleNormal(n, v, alpha, rng.next2());
+        glm::vec3 r = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
+        // Below the surface: folded back above it, as the blurred image has nothing there.
+        const float below = glm::dot(r, n);
+        if (below < 0.0f) r -= 2.0f * below * n;
+        return glm::normalize(r);
+    }
+
     // Radiance arriving at the ray's origin from direction d. `reflection`, where given, is set
     // when the value depends on a reflection (for TraceResult::reflection). `path_weight`: the
     // luminance of what the pixel multiplies this value by (1 for a camera ray), for roulette.
@@ -121,7 +137,8 @@ public:
                 float weight = mirror.reflectivity;
                 if (mirror.fresnel) weight = fresnelSchlick(glm::vec3(mirror.reflectivity), glm::dot(sp.normal, v)).r;
                 const glm::vec3 surface = shade(sp, v, depth, path_weight * (1.0f - weight), rng, ray_count, nullptr);
-                const glm::vec3 r = d - 2.0f * glm::dot(d, plane.normal) * plane.normal;
+                glm::vec3 r = d - 2.0f * glm::dot(d, plane.normal) * plane.normal;
+                if (mirror.roughness > 0.0f) r = roughMirrorDirection(mirror, plane, from_front, v, rng);
                 const glm::vec3 reflected =
                     radiance(offsetOrigin(sp, r), r, 0.0f, std::numeric_limits<float>::infinity(), depth + 1,
                              path_weight * weight * luminance(mirror.tint), rng, ray_count, nullptr);

@@ -294,5 +294,38 @@ TEST(GroundTruth, PrefilteredGlossyMetalStaysNearTheTrueIntegral) {
     EXPECT_LT(mirror.delta_e_mean, 3.0);
 }
 
+TEST(GroundTruth, DistanceDrivenBlurOfARoughFloorBeatsAUniformBlurOfTheSameAverage) {
+    // A black floor mirror reflecting everything, with unlit things at several heights over it:
+    // a ball resting on it, a tall board, a ball high up. The truth blurs each by its height.
+    constexpr int kW = 240, kH = 160;
+    json s = {{"camera", {{"position", {0, 1.1, 3.2}}, {"target", {0, 0.3, 0}}, {"fov_y", 50}}},
+              {"environment", {{"color", {0.05, 0.05, 0.08}}}},
+              {"lights", json::array()},
+              {"render", {{"msaa", 4}}},
+              {"objects", json::array()}};
+    auto add = [&](json o) { s["objects"].push_back(std::move(o)); };
+    add({{"name", "floor"}, {"shape", "quad"}, {"size", {8, 8}}, {"transform", {{"rotate", {-90, 0, 0}}}},
+         {"material", unlit({0, 0, 0})},
+         {"mirror", {{"reflectivity", 1.0}, {"method", "texture"}, {"roughness", 0.2}}}});
+    add({{"name", "low"}, {"shape", "sphere"}, {"radius", 0.25}, {"transform", {{"translate", {-0.8, 0.25, 0.3}}}},
+         {"material", unlit({0.9, 0.2, 0.1})}});
+    add({{"name", "board"}, {"shape", "box"}, {"size", {0.6, 1.4, 0.05}}, {"transform", {{"translate", {0.2, 0.7, -0.4}}}},
+         {"material", unlit({0.9, 0.9, 0.8})}});
+    add({{"name", "high"}, {"shape", "sphere"}, {"radius", 0.2}, {"transform", {{"translate", {1.0, 0.9, 0.2}}}},
+         {"material", unlit({0.2, 0.4, 0.9})}});
+    for (float roughness : {0.1f, 0.25f, 0.4f}) {
+        const std::string r = "objects.floor.mirror.roughness=" + std::to_string(roughness);
+        const Scene scene = parse(s.dump(), {r});
+        const Comparison c = reference(scene, kW, kH, 128);
+        const Scored distance = score(c, scene);
+        const Scored uniform = score(c, parse(s.dump(), {r, "objects.floor.mirror.blur=\"uniform\""}));
+        std::printf("  roughness %.2f\n", roughness);
+        print("distance-driven blur", distance);
+        print("uniform blur, same mean", uniform);
+        ASSERT_GT(distance.reflection.pixels, 3000);
+        EXPECT_LT(distance.reflection.delta_e_mean, uniform.reflection.delta_e_mean) << "roughness " << roughness;
+    }
+}
+
 }  // namespace
 }  // namespace speculum::test

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "speculum/scene_loader.hpp"
@@ -41,7 +42,8 @@ int stepOf(const FramePlan& plan, PlanStep::Op op, int node) {
 
 TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
     for (int depth = 0; depth <= 6; ++depth) {
-        const FramePlan plan = planCamera(facingMirrors(depth), 320, 180);
+        const Scene scene = facingMirrors(depth);
+        const FramePlan plan = planCamera(scene, 320, 180);
         ASSERT_EQ(plan.nodes.front().kind, NodeKind::Camera);
         EXPECT_EQ(countKind(plan, NodeKind::StencilMirror), depth) << "max_depth " << depth;
         // One chain: level k is seen through level k − 1, the mirrors alternating left, right, ...
@@ -53,7 +55,7 @@ TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
             EXPECT_EQ(node.view.hidden_object, node.mirror);
         }
         EXPECT_EQ(plan.reflectionCount(), depth);
-        EXPECT_EQ(plan.passCount(), 3 * depth + depth + 1);
+        EXPECT_EQ(plan.passCount(scene), 3 * depth + depth + 1);
     }
 }
 
@@ -141,6 +143,87 @@ TEST(FramePlan, AProbeFaceLeavesOutTheProbesObject) {
     const FramePlan one = planProbeFaces(scene, 2, 1u << 3);
     EXPECT_EQ(countKind(one, NodeKind::ProbeFace), 1);
     EXPECT_EQ(one.nodes.front().target.face, 3);
+}
+
+// The facing mirrors with the left one drawn into a texture: `extra` goes into its mirror block.
+Scene textureLeft(int max_depth, const std::string& extra = "") {
+    const std::string text = R"({
+      "camera": {"position": [0.5, 1, 0], "target": [-2, 1, 0], "fov_y": 60},
+      "objects": [
+        {"name": "left", "shape": "quad", "size": [8, 3], "transform": {"translate": [-2, 1, 0], "rotate": [0, 90, 0]},
+         "mirror": {"method": "texture")" + extra + R"(}},
+        {"name": "right", "shape": "quad", "size": [8, 3], "transform": {"translate": [2, 1, 0], "rotate": [0, -90, 0]},
+         "mirror": {}}
+      ],
+      "render": {"max_depth": )" + std::to_string(max_depth) + "}}";
+    return parseScene(text, "facing.json", ".");
+}
+
+TEST(FramePlan, ATextureMirrorDrawsItsReflectionIntoItsOwnTargetBeforeItsSurface) {
+    const Scene scene = textureLeft(3);
+    const FramePlan plan = planCamera(scene, 320, 180);
+    ASSERT_EQ(plan.nodes.size(), 4u);
+    const PlanNode& texture = plan.nodes[1];
+    EXPECT_EQ(texture.kind, NodeKind::TextureMirror);
+    EXPECT_EQ(texture.target.kind, PlanTarget::Kind::MirrorTexture);
+    EXPECT_EQ(texture.target_node, 1);
+    EXPECT_EQ(texture.stencil_level, 0) << "a fresh stencil in its own target";
+    EXPECT_EQ(texture.view.level, 1);
+    // The stencil mirror seen in it counts its levels from the texture's own 0, in its target.
+    const PlanNode& inside = plan.nodes[2];
+    EXPECT_EQ(inside.kind, NodeKind::StencilMirror);
+    EXPECT_EQ(inside.parent, 1);
+    EXPECT_EQ(inside.target_node, 1);
+    EXPECT_EQ(inside.stencil_level, 1);
+    EXPECT_EQ(inside.view.level, 2);
+    // And the texture mirror seen in that one has a target of its own again.
+    EXPECT_EQ(plan.nodes[3].kind, NodeKind::TextureMirror);
+    EXPECT_EQ(plan.nodes[3].target.texture, 1);
+    EXPECT_EQ(plan.textureCount(), 2);
+    EXPECT_EQ(plan.reflectionCount(), 3);
+    // Order: its target, everything inside it, its own view, the resolve, then its surface in
+    // the camera's target, and the camera's view last.
+    const int begin = stepOf(plan, PlanStep::Op::BeginTarget, 1);
+    const int inner = stepOf(plan, PlanStep::Op::MarkMirror, 2);
+    const int view = stepOf(plan, PlanStep::Op::DrawView, 1);
+    const int resolve = stepOf(plan, PlanStep::Op::ResolveReflection, 1);
+    const int surface = stepOf(plan, PlanStep::Op::TextureSurface, 1);
+    const int camera = stepOf(plan, PlanStep::Op::DrawView, 0);
+    EXPECT_TRUE(begin < inner && inner < view && view < resolve && resolve < surface && surface < camera)
+        << begin << " " << inner << " " << view << " " << resolve << " " << surface << " " << camera;
+    EXPECT_EQ(stepOf(plan, PlanStep::Op::MarkMirror, 1), -1) << "no stencil mark for a texture mirror";
+    // The camera's scene pass leaves the mirror to its surface pass.
+    EXPECT_TRUE(plan.mirrorsDrawnBy(0, scene.objects.size())[0]);
+}
+
+TEST(FramePlan, ATextureCoversTheMirrorsRectangleAndItsGuardBandAtItsResolutionScale) {
+    for (float scale : {1.0f, 0.5f, 0.25f}) {
+        const Scene scene =
+            textureLeft(1, R"(, "resolution_scale": )" + std::to_string(scale) + R"(, "guard_band": 0.1)");
+        const FramePlan plan = planCamera(scene, 320, 180);
+        ASSERT_EQ(plan.nodes.size(), 2u);
+        const PlanNode& node = plan.nodes[1];
+        const ScreenRect& r = node.rect;
+        const ScreenRect& t = node.texture_rect;
+        const int gx = int(std::ceil(0.1f * float(r.width()))), gy = int(std::ceil(0.1f * float(r.height())));
+        EXPECT_EQ(t.x0, r.x0 - gx);
+        EXPECT_EQ(t.x1, r.x1 + gx);
+        EXPECT_EQ(t.y0, r.y0 - gy);
+        EXPECT_EQ(t.y1, r.y1 + gy);
+        EXPECT_EQ(node.view.width, int(std::ceil(float(t.width()) * scale))) << scale;
+        EXPECT_EQ(node.view.height, int(std::ceil(float(t.height()) * scale))) << scale;
+        EXPECT_EQ(node.view.scissor, (ScreenRect{0, 0, node.view.width, node.view.height}));
+        // The texture's corners are the covered rectangle's: a world point on the mirror lands in
+        // the texture where it lands in the camera's pixels.
+        const glm::vec3 p{-2.0f, 1.2f, 0.7f};
+        const glm::vec4 cam = plan.nodes[0].view.worldToClip() * glm::vec4(p, 1);
+        const glm::vec4 tex = node.view.projection * node.view.view * glm::vec4(p, 1);  // on the plane R·p = p
+        const glm::vec2 cam_px = (glm::vec2(cam) / cam.w * 0.5f + 0.5f) * glm::vec2(320, 180);
+        const glm::vec2 tex_uv = glm::vec2(tex) / tex.w * 0.5f + 0.5f;
+        const glm::vec2 expected = (cam_px - glm::vec2(t.x0, t.y0)) / glm::vec2(t.width(), t.height());
+        EXPECT_NEAR(tex_uv.x, expected.x, 1e-4f) << scale;
+        EXPECT_NEAR(tex_uv.y, expected.y, 1e-4f) << scale;
+    }
 }
 
 }  // namespace

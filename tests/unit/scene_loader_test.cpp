@@ -440,6 +440,61 @@ TEST(SceneLoader, TransformAndMaterialErrors) {
         "objects[0].material.emissive", {"0 or greater"}));
 }
 
+TEST(SceneLoader, TextureMirrorKeysAndDefaults) {
+    const Scene stencil = parse(withObject(R"({"name": "m", "shape": "quad", "mirror": {}})"));
+    EXPECT_EQ(stencil.objects.at(0).mirror->method, MirrorMethod::Stencil);
+    const Scene sharp = parse(withObject(R"({"name": "m", "shape": "quad", "mirror": {"method": "texture"}})"));
+    const Mirror& s = *sharp.objects.at(0).mirror;
+    EXPECT_EQ(s.method, MirrorMethod::Texture);
+    EXPECT_FLOAT_EQ(s.resolution_scale, 1.0f);
+    EXPECT_FLOAT_EQ(s.roughness, 0.0f);
+    EXPECT_FLOAT_EQ(s.guard_band, 0.0f) << "no margin where nothing is blurred or bent";
+    EXPECT_EQ(s.blur, MirrorBlur::Distance);
+    // Roughness from the material, and then a guard band for the blur.
+    const Scene glossy = parse(withObject(
+        R"({"name": "m", "shape": "quad", "material": {"roughness": 0.3}, "mirror": {"method": "texture"}})"));
+    EXPECT_FLOAT_EQ(glossy.objects.at(0).mirror->roughness, 0.3f);
+    EXPECT_FLOAT_EQ(glossy.objects.at(0).mirror->guard_band, 0.1f);
+    const Scene all = parse(withObject(R"({"name": "m", "shape": "quad", "material": {"roughness": 0.3},
+        "mirror": {"method": "texture", "resolution_scale": 0.5, "roughness": 0.2, "blur": "uniform",
+                   "distortion": 0.5, "guard_band": 0.25}})"));
+    const Mirror& a = *all.objects.at(0).mirror;
+    EXPECT_FLOAT_EQ(a.resolution_scale, 0.5f);
+    EXPECT_FLOAT_EQ(a.roughness, 0.2f);
+    EXPECT_EQ(a.blur, MirrorBlur::Uniform);
+    EXPECT_FLOAT_EQ(a.distortion, 0.5f);
+    EXPECT_FLOAT_EQ(a.guard_band, 0.25f);
+    // A stencil mirror keeps ignoring its material's roughness for the reflection.
+    const Scene stencil_glossy = parse(
+        withObject(R"({"name": "m", "shape": "quad", "material": {"roughness": 0.3}, "mirror": {}})"));
+    EXPECT_FLOAT_EQ(stencil_glossy.objects.at(0).mirror->roughness, 0.0f);
+}
+
+TEST(SceneLoader, TextureMirrorErrors) {
+    const auto mirror = [](const std::string& keys) {
+        return withObject(R"({"name": "m", "shape": "quad", "mirror": {)" + keys + "}}");
+    };
+    EXPECT_TRUE(failsWith(mirror(R"("method": "mirror")"), "objects[0].mirror.method",
+                          {"unknown mirror method", "\"stencil\"", "\"texture\""}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "resolution_scale": 0)"), "objects[0].mirror.resolution_scale",
+                          {"above 0", "at most 1"}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "resolution_scale": 1.5)"),
+                          "objects[0].mirror.resolution_scale", {"above 0", "at most 1"}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "roughness": 1.2)"), "objects[0].mirror.roughness",
+                          {"from 0 to 1"}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "roughness": -0.1)"), "objects[0].mirror.roughness",
+                          {"from 0 to 1"}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "blur": "gaussian")"), "objects[0].mirror.blur",
+                          {"unknown blur", "\"distance\"", "\"uniform\""}));
+    EXPECT_TRUE(failsWith(mirror(R"("method": "texture", "guard_band": 2)"), "objects[0].mirror.guard_band",
+                          {"from 0 to 1"}));
+    // What only a texture can do, asked of a stencil mirror, is named rather than ignored.
+    for (const char* key : {"roughness", "resolution_scale", "distortion", "guard_band"})
+        EXPECT_TRUE(failsWith(mirror("\"" + std::string(key) + "\": 0.5"), std::string("objects[0].mirror.") + key,
+                              {"needs \"method\": \"texture\""}))
+            << key;
+}
+
 TEST(SceneLoader, MirrorErrors) {
     EXPECT_TRUE(
         failsWith(withObject(R"({"name": "m", "shape": "quad", "mirror": {"reflectivity": 1.2}})"),

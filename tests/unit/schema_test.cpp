@@ -187,7 +187,7 @@ TEST(Schema, UnknownEnumNameMessageListsTheSchemaNames) {
         withRender("debug_view=frusta");
         FAIL() << "accepted an unknown debug view";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(R"(unknown debug view "frusta"; expected "none", "stencil_levels" or "reflected_frusta")"),
+        EXPECT_NE(std::string(e.what()).find(R"(unknown debug view "frusta"; expected "none", "stencil_levels", "reflected_frusta", "reflection_texture" or "blur_radius")"),
                   std::string::npos)
             << e.what();
     }
