@@ -63,7 +63,7 @@ foreach(name IN ITEMS hostile_models hostile_scenes output trace compare)
     set_tests_properties(cli.${name} PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}" LABELS cli)
 endforeach()
 add_test(NAME cli.render_default COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
-         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
+         -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-render -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/render_default.cmake)
 set_tests_properties(cli.render_default PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 
 # The code's structure: the renderer calls GL only through src/gl's wrappers.

@@ -47,6 +47,7 @@ struct Material {
     int metallic_roughness_texture = -1;  // glTF: roughness in G, metallic in B (linear)
     int normal_texture = -1;              // tangent-space normal map (linear), glTF 2.0 §3.9.3
     float normal_scale = 1.0f;            // glTF normalTexture.scale: scales the map's X and Y
+    glm::vec2 uv_scale{1.0f};             // texture coordinates multiplied by it: textures repeat
 };
 
 struct Vertex {

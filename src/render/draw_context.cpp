@@ -113,6 +113,7 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
         const glm::mat4 m = model * part.local;
         program.set("u_model", m);
         program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
+        program.set("u_uv_scale", part.material.uv_scale);
         // Winding follows the sign of the whole transform's determinant, so a negative scale
         // inside a reflection comes out right too.
         const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;

@@ -79,6 +79,7 @@ struct MaterialSettings {
     std::optional<bool> double_sided;
     std::optional<int> normal_texture;  // index into Scene::textures, decoded by readMaterial
     std::optional<float> normal_scale;
+    std::optional<glm::vec2> uv_scale;
 
     void applyTo(Material& m) const {
         if (color) m.color = *color;
@@ -89,6 +90,7 @@ struct MaterialSettings {
         if (double_sided) m.double_sided = *double_sided;
         if (normal_texture) m.normal_texture = *normal_texture;
         if (normal_scale) m.normal_scale = *normal_scale;
+        if (uv_scale) m.uv_scale = *uv_scale;
     }
 };
 
@@ -642,7 +644,7 @@ class SceneReader {
     MaterialSettings readMaterial(const json& j, const std::string& key, Scene& scene) const {
         expectObject(j, key);
         checkKeys(j, key, {"color", "metallic", "roughness", "emissive", "unlit", "double_sided", "normal_texture",
-                           "normal_scale"});
+                           "normal_scale", "uv_scale"});
         MaterialSettings m;
         if (const json* v = find(j, "color")) m.color = color(*v, childKey(key, "color"));
         if (const json* v = find(j, "metallic"))
@@ -660,6 +662,13 @@ class SceneReader {
         }
         if (const json* v = find(j, "normal_scale"))
             m.normal_scale = numberInRange(*v, childKey(key, "normal_scale"), 0, 10);
+        if (const json* v = find(j, "uv_scale")) {
+            const std::string scale_key = childKey(key, "uv_scale");
+            const glm::vec2 scale = v->is_number() ? glm::vec2(number(*v, scale_key)) : vector<2>(*v, scale_key);
+            if (!(scale.x > 0.0f && scale.y > 0.0f && scale.x <= 1e4f && scale.y <= 1e4f))
+                fail(scale_key, "expected a number or [u, v] above 0 and at most 10000 (how often textures repeat)");
+            m.uv_scale = scale;
+        }
         return m;
     }
 

@@ -7,6 +7,7 @@ layout(location = 3) in vec4 a_tangent;  // xyz: ∂p/∂u; w: bitangent sign (g
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
+uniform vec2 u_uv_scale;  // material.uv_scale: textures repeat
 
 // The mark, depth-reset, surface and scene passes are separate programs drawing the same
 // triangles: without invariance a mirror's edge pixel could be INCR'd and never DECR'd.
@@ -30,7 +31,7 @@ void main() {
     v_position = mirrored.xyz;
     // R is orthogonal in its 3x3 part, so it also carries normals.
     v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
-    v_uv = a_uv;
+    v_uv = a_uv * u_uv_scale;
     // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
     // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's
     // handedness: cross(Mn, Mt) = −M(n × t) for orthogonal M, so w flips to keep b = M b.

@@ -168,7 +168,7 @@ private:
         glm::vec3 n = w0 * part.normals[i0] + w1 * part.normals[i1] + w2 * part.normals[i2];
         const float n_length = glm::length(n);
         n = n_length > 0.0f ? n / n_length : sp.geometric_normal;
-        sp.uv = w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2];
+        sp.uv = (w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2]) * sp.material->uv_scale;
         if (sp.material->normal_texture >= 0)
             n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n

@@ -31,3 +31,16 @@ if(NOT scene_ms MATCHES "^[0-9]+(\\.[0-9]+)?([eE][-+]?[0-9]+)?$" OR scene_ms LES
     message(FATAL_ERROR "passes.scene is not a positive time: '${scene_ms}' in ${json}")
 endif()
 message(STATUS "bench: ${json}")
+# Every example scene in scenes/ loads and renders (small, one frame).
+file(GLOB examples "${SOURCE_DIR}/scenes/*.json")
+list(LENGTH examples count)
+if(count LESS 8)
+    message(FATAL_ERROR "expected the example scenes in ${SOURCE_DIR}/scenes, found ${count}")
+endif()
+foreach(scene IN LISTS examples)
+    execute_process(COMMAND "${SPECULUM}" render "${scene}" --size 96x54 -o example.png
+                    WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 120)
+    if(NOT rc EQUAL 0)
+        message(FATAL_ERROR "example ${scene} failed (${rc}): ${err}")
+    endif()
+endforeach()

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "mirror_scenes.hpp"
 
@@ -123,6 +126,26 @@ TEST(TextureMirror, WhatIsBehindTheMirrorNeverAppears) {
     }
 }
 
+TEST(TextureMirror, ThePartOfAnObjectBehindTheMirrorIsCutAway) {
+    // A green box through the mirror z = 0, most of it behind. Unclipped, its hidden part would
+    // be drawn into the texture between the mirrored eye and the mirror, and be seen in the
+    // mirror where the real eye's ray passes in front of the box: at the image of (0.5, 0, 0.6).
+    json s = baseScene({-1.5f, 0.3f, 3}, {0, 0, 0});
+    s["objects"].push_back(mirrorQuad("mirror", {0, 0, 0}, {0, 0, 0}, {4, 3}));
+    s["objects"].push_back({{"name", "box"}, {"shape", "box"}, {"size", {0.3, 0.3, 1.0}},
+                            {"transform", {{"translate", {0.5, 0, -0.3}}}}, {"material", unlit({0, 1, 0})}});
+    for (const char* mode : {"clip_distance", "oblique"}) {
+        const std::vector<std::string> texture =
+            plus(textureMethod({"mirror"}), {std::string("render.clip_mode=\"") + mode + "\""});
+        const Scene scene = parse(s.dump(), texture);
+        const glm::vec2 at = project(scene.camera, kW, kH, {0.5f, 0.0f, 0.6f});
+        const Image clipped = render(scene, kW, kH);
+        const Image unclipped = render(s.dump(), kW, kH, plus(texture, {"render.clip_plane=false"}));
+        EXPECT_LE(maxChannelDifference(pixelAt(clipped, at), kMirrorOverBlack), 3) << mode;
+        EXPECT_LE(maxChannelDifference(pixelAt(unclipped, at), kGreenInMirror), 3) << mode << ": the test must see it";
+    }
+}
+
 TEST(TextureMirror, AnObjectCrossingTheMirrorIsCutExactlyAtThePlane) {
     // A flat green card through the mirror z = 0: its front half seen directly, its reflection
     // behind; walking up the centre column, pure green turns to reflected green where the card
@@ -205,6 +228,118 @@ TEST(TextureMirror, ARoughFloorBlursItsReflectionWithHeightAndKeepsContactSharp)
     // And the direct image of the bar stays sharp: the blur is the reflection's alone.
     const glm::vec2 direct = project(scene.camera, w, h, {-0.8f, 0.45f, 0.025f});
     EXPECT_LE(edgeWidth(image, int(direct.y), direct.x), 2.0f);
+}
+
+// A normal map of one normal: tilted by `degrees` from the surface normal towards the tangent
+// (+u). Returns its path and the normal as the shader decodes it (bytes / 255 · 2 − 1).
+std::pair<std::string, glm::vec3> constantNormalMap(float degrees) {
+    const float a = glm::radians(degrees);
+    const glm::vec3 m{std::sin(a), 0.0f, std::cos(a)};
+    const glm::u8vec3 bytes = glm::u8vec3(glm::round((m * 0.5f + 0.5f) * 255.0f));
+    Image image{4, 4, std::vector<std::uint8_t>(4 * 4 * 4)};
+    for (int i = 0; i < 16; ++i) {
+        image.rgba[std::size_t(i) * 4 + 0] = bytes.x;
+        image.rgba[std::size_t(i) * 4 + 1] = bytes.y;
+        image.rgba[std::size_t(i) * 4 + 2] = bytes.z;
+        image.rgba[std::size_t(i) * 4 + 3] = 255;
+    }
+    const std::string path = ::testing::TempDir() + "speculum_tilt_" + std::to_string(int(degrees * 100)) + ".png";
+    writePng(image, path);
+    return {path, glm::vec3(bytes) / 255.0f * 2.0f - 1.0f};
+}
+
+// A floor texture mirror (half reflective, unlit blue, bent by `normal_map` at distortion 1)
+// facing a dark wall at z = −3 with a small red marker on it.
+json bentFloorScene(const std::string& normal_map, float floor_size, float guard_band) {
+    json s = baseScene({0, 1.2f, 3}, {0, 0.3f, 0});
+    json floor = mirrorQuad("floor", {0, 0, 0}, {-90, 0, 0}, {floor_size, floor_size});
+    floor["material"]["normal_texture"] = normal_map;
+    floor["mirror"]["method"] = "texture";
+    floor["mirror"]["distortion"] = 1.0;
+    floor["mirror"]["guard_band"] = guard_band;
+    s["objects"].push_back(floor);
+    s["objects"].push_back({{"name", "wall"}, {"shape", "quad"}, {"size", {10, 4}},
+                            {"transform", {{"translate", {0, 1.5, -3}}}}, {"material", unlit({0.1f, 0.1f, 0.1f})}});
+    s["objects"].push_back({{"name", "marker"}, {"shape", "quad"}, {"size", {0.16, 0.16}},
+                            {"transform", {{"translate", {0, 0.6, -2.99}}}}, {"material", unlit({1, 0, 0})}});
+    return s;
+}
+
+// Where the marker's reflection is seen when the floor's normal is `n` everywhere: the pixel
+// whose ray, reflected about n at the floor y = 0, passes through the marker's centre.
+glm::vec2 bentImage(const Camera& camera, int w, int h, glm::vec3 n) {
+    const glm::vec3 target{0, 0.6f, -2.99f};
+    auto miss = [&](glm::vec2 px) {
+        const glm::mat4 inverse = glm::inverse(
+            glm::perspective(glm::radians(camera.fov_y_deg), float(w) / float(h), camera.near, camera.far) *
+            glm::lookAt(camera.position, camera.target, camera.up));
+        const glm::vec2 ndc{px.x / w * 2 - 1, 1 - px.y / h * 2};
+        const glm::vec4 far = inverse * glm::vec4(ndc, 1, 1);
+        const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - camera.position);
+        if (d.y >= 0) return 1e9f;
+        const glm::vec3 x = camera.position + d * (-camera.position.y / d.y);
+        const glm::vec3 r = glm::reflect(d, n);
+        if (r.z >= 0) return 1e9f;
+        const glm::vec3 q = x + r * ((target.z - x.z) / r.z);
+        return glm::distance(q, target);
+    };
+    glm::vec2 best{0, 0};
+    float best_miss = 1e9f;
+    for (float step : {1.0f, 0.05f}) {
+        const glm::vec2 centre = best;
+        const float reach = step == 1.0f ? float(std::max(w, h)) : 1.5f;
+        for (float y = (step == 1.0f ? 0.0f : centre.y - reach); y <= (step == 1.0f ? float(h) : centre.y + reach); y += step)
+            for (float x = (step == 1.0f ? 0.0f : centre.x - reach); x <= (step == 1.0f ? float(w) : centre.x + reach);
+                 x += step)
+                if (const float m = miss({x, y}); m < best_miss) {
+                    best_miss = m;
+                    best = {x, y};
+                }
+    }
+    return best;
+}
+
+TEST(TextureMirror, ATiltedNormalMapMovesTheReflectionAsTheTiltPredicts) {
+    constexpr int w = 480, h = 360;
+    const glm::u8vec3 marker = seenInMirror(kBlue, {1, 0, 0}, 0.5f);
+    glm::vec2 flat{0.0f};
+    for (float degrees : {0.0f, 2.0f, 5.0f}) {
+        const auto [path, m] = constantNormalMap(degrees);
+        const Scene scene = parse(bentFloorScene(path, 8, 0.1f).dump());
+        const Image image = render(scene, w, h);
+        // The floor quad's tangent frame (T = +x, B = +z in the world, N = +y): the map's normal.
+        const glm::vec3 n = glm::normalize(glm::vec3(m.x, m.z, m.y));
+        const glm::vec2 expected = bentImage(scene.camera, w, h, n);
+        const Blob seen = findColor(image, marker, 24, expected, 20.0f);
+        ASSERT_GT(seen.count, 10) << degrees << "°: no reflection of the marker near " << expected.x << "," << expected.y;
+        std::printf("  tilt %.0f°: reflection at %.2f, %.2f, expected %.2f, %.2f\n", degrees, seen.centroid.x,
+                    seen.centroid.y, expected.x, expected.y);
+        EXPECT_LT(glm::distance(seen.centroid, expected), 2.0f) << degrees << "°";
+        if (degrees == 0.0f) flat = expected;
+        else EXPECT_GT(glm::distance(expected, flat), 1.0f * degrees) << "the test needs the tilt to move it";
+    }
+}
+
+TEST(TextureMirror, TheGuardBandKeepsBentLookupsInsideTheTexture) {
+    // A 3 × 3 floor bent by 3°, seen from five places along x: with the default 10 % guard band
+    // the mirror shows what a band far wider shows (no lookup clamped at the texture's edge);
+    // without one, the bent lookups run off the edge and smear its last texels.
+    constexpr int w = 240, h = 180;
+    const std::string map = constantNormalMap(3.0f).first;
+    long long clamped_without_guard = 0;
+    for (float x : {-1.5f, -0.75f, 0.0f, 0.75f, 1.5f}) {
+        const std::vector<std::string> camera{"camera.position=[" + std::to_string(x) + ", 1.2, 3]",
+                                              "camera.target=[" + std::to_string(x * 0.5f) + ", 0.3, 0]"};
+        const Scene scene = parse(bentFloorScene(map, 3, 0.1f).dump(), camera);
+        const std::vector<bool> mask = mirrorPixels(scene, {"floor"}, w, h);
+        const Image guarded = render(scene, w, h);
+        const Image wide = render(bentFloorScene(map, 3, 0.6f).dump(), w, h, camera);
+        const Image none = render(bentFloorScene(map, 3, 0.0f).dump(), w, h, camera);
+        const Agreement a = agreement(wide, guarded, mask);
+        EXPECT_GE(a.within_3, 0.999) << "camera x " << x;
+        clamped_without_guard += std::llround((1.0 - agreement(wide, none, mask).within_3) * double(a.pixels));
+    }
+    EXPECT_GT(clamped_without_guard, 100) << "without a guard band the edge must show";
 }
 
 }  // namespace

@@ -470,6 +470,16 @@ TEST(SceneLoader, TextureMirrorKeysAndDefaults) {
     EXPECT_FLOAT_EQ(stencil_glossy.objects.at(0).mirror->roughness, 0.0f);
 }
 
+TEST(SceneLoader, UvScaleRepeatsTextures) {
+    const Scene one = parse(withObject(R"({"name": "a", "shape": "quad", "material": {"uv_scale": 4}})"));
+    EXPECT_FLOAT_EQ(one.objects.at(0).parts.at(0).material.uv_scale.x, 4.0f);
+    EXPECT_FLOAT_EQ(one.objects.at(0).parts.at(0).material.uv_scale.y, 4.0f);
+    const Scene two = parse(withObject(R"({"name": "a", "shape": "quad", "material": {"uv_scale": [2, 3]}})"));
+    EXPECT_FLOAT_EQ(two.objects.at(0).parts.at(0).material.uv_scale.y, 3.0f);
+    EXPECT_TRUE(failsWith(withObject(R"({"name": "a", "shape": "quad", "material": {"uv_scale": 0}})"),
+                          "objects[0].material.uv_scale", {"above 0"}));
+}
+
 TEST(SceneLoader, TextureMirrorErrors) {
     const auto mirror = [](const std::string& keys) {
         return withObject(R"({"name": "m", "shape": "quad", "mirror": {)" + keys + "}}");
