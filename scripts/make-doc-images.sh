@@ -85,4 +85,16 @@ compare probes scenes/probe_room.json --variant probes_off:render.probes=false \
     --variant probe_32:objects.chrome_ball.probe.resolution=32
 compare environment scenes/environment_spheres.json --variant fresnel_off:render.fresnel=false \
     --variant reflections_off:render.reflections=false
+# The viewer (docs/viewer.md), under a virtual display: the panel with the floor mirror switched
+# to a rough texture mirror.
+if command -v xvfb-run > /dev/null; then
+    viewer_script=$(mktemp)
+    printf '%s\n' 'select floor_mirror' 'set objects.floor_mirror.mirror.method "texture"' \
+        'set objects.floor_mirror.mirror.roughness 0.3' 'frames 5' \
+        "window-screenshot $out/viewer-texture-mirror.png" > "$viewer_script"
+    xvfb-run -a -s "-screen 0 1280x1024x24" "$speculum" view --size 1280x720 --script "$viewer_script"
+    rm -f "$viewer_script"
+else
+    echo "xvfb-run not found: the viewer's pictures are not made" >&2
+fi
 echo "pictures in $out"

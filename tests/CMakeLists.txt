@@ -85,7 +85,8 @@ endif()
 # viewer itself end to end under a virtual X display (xvfb-run, llvmpipe). Where xvfb-run is
 # missing the end-to-end tests report "SKIPPED:" and ctest counts them as skipped.
 if(SPECULUM_BUILD_VIEWER AND TARGET speculum_viewer_core)
-    add_executable(speculum_viewer_unit_tests viewer/camera_controller_test.cpp unit/viewer_probe_settings_test.cpp)
+    add_executable(speculum_viewer_unit_tests viewer/camera_controller_test.cpp unit/viewer_probe_settings_test.cpp
+                   unit/viewer_mirror_settings_test.cpp)
     target_link_libraries(speculum_viewer_unit_tests PRIVATE speculum_viewer_core GTest::gtest_main)
     gtest_discover_tests(speculum_viewer_unit_tests DISCOVERY_TIMEOUT 60 TEST_PREFIX viewer.unit.)
 

@@ -113,9 +113,10 @@ TEST(RenderChoiceSettings, ChoicesListTheSceneFileNames) {
             EXPECT_EQ(settingValue(s), "oblique");
         }
         if (s.key == "render.debug_view") {
-            EXPECT_EQ(choiceNames(s), (std::vector<std::string>{"none", "stencil_levels", "reflected_frusta"}));
+            EXPECT_EQ(choiceNames(s), (std::vector<std::string>{"none", "stencil_levels", "reflected_frusta",
+                                                                 "reflection_texture", "blur_radius"}));
             EXPECT_EQ(choiceIndex(s), 0);
-            EXPECT_EQ(choiceLabels(s).size(), 3u);
+            EXPECT_EQ(choiceLabels(s).size(), 5u);
         }
         if (s.key == "render.stencil") {
             EXPECT_TRUE(choiceNames(s).empty());

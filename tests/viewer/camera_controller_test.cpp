@@ -170,8 +170,9 @@ public:
     void toggleUi() override {}
     void screenshot() override {}
     void reload() override {}
+    void togglePlay() override { ++toggles; }
     void quit() override {}
-    int framed = 0, picks = 0;
+    int framed = 0, picks = 0, toggles = 0;
     glm::vec2 picked{0};
 };
 
@@ -194,6 +195,9 @@ TEST(Controls, LeftDragOrbitsRightDragPansClickPicks) {
     EXPECT_EQ(probe.picked, glm::vec2(40, 50));
     controls.key(Key::F, true);
     EXPECT_EQ(probe.framed, 1);
+    controls.key(keyFromName("space"), true);
+    controls.key(Key::Space, false);
+    EXPECT_EQ(probe.toggles, 1) << "Space plays and pauses scene time, on the press only";
 }
 
 TEST(Controls, FlyModeKeysMoveTheEye) {

@@ -9,7 +9,7 @@ Key keyFromName(const std::string& name) {
     static const std::map<std::string, Key> names = {
         {"w", Key::W},     {"a", Key::A},         {"s", Key::S},           {"d", Key::D},   {"q", Key::Q},
         {"e", Key::E},     {"r", Key::R},         {"f", Key::F},           {"h", Key::H},   {"p", Key::P},
-        {"v", Key::V},     {"tab", Key::Tab},     {"escape", Key::Escape}, {"shift", Key::Shift},
+        {"v", Key::V},     {"tab", Key::Tab},     {"space", Key::Space},     {"escape", Key::Escape}, {"shift", Key::Shift},
         {"f1", Key::F1},   {"f5", Key::F5},       {"f12", Key::F12}};
     const auto it = names.find(name);
     return it == names.end() ? Key::Unknown : it->second;
@@ -66,6 +66,7 @@ void Controls::key(Key key, bool down) {
         case Key::P:
         case Key::F12: actions_.screenshot(); break;
         case Key::F5: actions_.reload(); break;
+        case Key::Space: actions_.togglePlay(); break;
         case Key::Escape: actions_.quit(); break;
         default: break;
     }

@@ -13,9 +13,9 @@ namespace speculum::viewer {
 
 enum class MouseButton { Left, Right, Middle };
 
-enum class Key { Unknown, W, A, S, D, Q, E, R, F, H, P, V, Tab, Escape, Shift, F1, F5, F12 };
+enum class Key { Unknown, W, A, S, D, Q, E, R, F, H, P, V, Tab, Space, Escape, Shift, F1, F5, F12 };
 
-// "w", "tab", "escape", "shift", "f1", ...; Key::Unknown for anything else.
+// "w", "tab", "space", "escape", "shift", "f1", ...; Key::Unknown for anything else.
 Key keyFromName(const std::string& name);
 
 // What the controls ask of the viewer beyond moving the camera.
@@ -27,13 +27,14 @@ public:
     virtual void toggleUi() = 0;
     virtual void screenshot() = 0;
     virtual void reload() = 0;
+    virtual void togglePlay() = 0;  // scene time: play/pause
     virtual void quit() = 0;
 };
 
 //   left drag: orbit (fly mode: look)      right or middle drag: pan      wheel: zoom
 //   Tab or V: fly mode on/off   W A S D: move   Q E: down, up   Shift: faster (fly mode)
 //   R: back to the scene's camera   F: frame the selected object   click: select
-//   H or F1: hide the panel   P or F12: screenshot   F5: reload   Escape: quit
+//   H or F1: hide the panel   P or F12: screenshot   F5: reload   Space: play/pause   Escape: quit
 class Controls {
 public:
     Controls(CameraController& camera, ControlActions& actions) : camera_(camera), actions_(actions) {}

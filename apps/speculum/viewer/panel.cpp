@@ -2,8 +2,10 @@
 #include "viewer/panel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <iterator>
 #include <span>
 #include <string>
 #include <utility>
@@ -60,6 +62,26 @@ bool widget(const Setting& s) {
         return ImGui::SliderInt(label, *i, int(s.min), int(s.max));
     }
     if (auto* f = std::get_if<float*>(&s.value)) {
+        if (s.widget == Widget::Choice) {
+            // A texture mirror's resolution scale: 1, 1/2, 1/4; another value from the file shows as is.
+            constexpr const char* kLabels[] = {"1 (full)", "1/2", "1/4"};
+            char current[32];
+            std::snprintf(current, sizeof current, "%g", double(**f));
+            const char* preview = current;
+            for (std::size_t k = 0; k < std::size(kResolutionScales); ++k)
+                if (kResolutionScales[k] == **f) preview = kLabels[k];
+            bool changed = false;
+            if (ImGui::BeginCombo(label, preview)) {
+                for (std::size_t k = 0; k < std::size(kResolutionScales); ++k) {
+                    if (ImGui::Selectable(kLabels[k], kResolutionScales[k] == **f) && kResolutionScales[k] != **f) {
+                        **f = kResolutionScales[k];
+                        changed = true;
+                    }
+                }
+                ImGui::EndCombo();
+            }
+            return changed;
+        }
         if (s.widget == Widget::Slider) return ImGui::SliderFloat(label, *f, s.min, s.max);
         return ImGui::DragFloat(label, *f, 0.01f, s.min, s.max);
     }
@@ -196,8 +218,17 @@ PanelRequests Panel::draw(Session& session, const std::string& renderer_name, co
         ImGui::Text("%.1f fps  %.2f ms", double(fps), frame_ms_.empty() ? 0.0 : double(frame_ms_.back()));
         ImGui::TextDisabled("%s", renderer_name.c_str());
         if (ImGui::CollapsingHeader("Frame", ImGuiTreeNodeFlags_DefaultOpen)) drawTiming(requests);
+        if (ImGui::CollapsingHeader("Time", ImGuiTreeNodeFlags_DefaultOpen)) drawTime(session);
         if (ImGui::CollapsingHeader("Render", ImGuiTreeNodeFlags_DefaultOpen)) drawRender(session);
-        if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen)) drawObjects(session, requests);
+        // An object selected outside the panel (a click in the view, a script's select) scrolls its
+        // settings into view; one picked in the panel's own list does not move the list away.
+        const bool scroll_to_selection = session.selected() >= 0 && session.selected() != selection_seen_;
+        if (scroll_to_selection) ImGui::SetScrollHereY(0.0f);
+        // (From the third frame: before it, the window's content size is not known and ImGui
+        // clamps the scroll to 0.)
+        if (ImGui::GetFrameCount() > 2) selection_seen_ = session.selected();
+        if (ImGui::CollapsingHeader("Objects", ImGuiTreeNodeFlags_DefaultOpen))
+            drawObjects(session, requests, scroll_to_selection);
         if (ImGui::CollapsingHeader("Camera", ImGuiTreeNodeFlags_DefaultOpen)) drawCamera(session, requests);
         if (ImGui::CollapsingHeader("Debug", ImGuiTreeNodeFlags_DefaultOpen)) drawDebug(session);
         if (ImGui::CollapsingHeader("Files")) drawFiles(session, requests);
@@ -217,14 +248,17 @@ void Panel::drawRender(Session& session) {
         if (widget(s)) edit(session, s.key, settingValue(s));
 }
 
-void Panel::drawObjects(Session& session, PanelRequests& requests) {
+void Panel::drawObjects(Session& session, PanelRequests& requests, bool scroll_to_selection) {
     const Scene& scene = session.scene();
     if (ImGui::BeginListBox("##objects", ImVec2(-1, 5 * ImGui::GetTextLineHeightWithSpacing()))) {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
             const Object& o = scene.objects[i];
             const std::string label = o.name + (o.mirror ? "  [mirror]" : "");
-            if (ImGui::Selectable(label.c_str(), session.selected() == int(i)))
+            if (scroll_to_selection && session.selected() == int(i)) ImGui::SetScrollHereY(0.5f);
+            if (ImGui::Selectable(label.c_str(), session.selected() == int(i))) {
                 session.select(session.selected() == int(i) ? -1 : int(i));
+                selection_seen_ = session.selected();
+            }
         }
         ImGui::EndListBox();
     }
@@ -236,13 +270,25 @@ void Panel::drawObjects(Session& session, PanelRequests& requests) {
     const std::string prefix = "objects." + selected->name;
     Object copy = *selected;
     ImGui::PushID(selected->name.c_str());
-    for (const Setting& s : transformSettings(copy.transform, prefix + ".transform"))
+    // An animated object's transform keys are its pose at time 0 (as in the file).
+    if (copy.animation) ImGui::TextDisabled("animated: transform at time 0");
+    for (const Setting& s : transformSettings(copy.animation ? copy.rest_transform : copy.transform,
+                                              prefix + ".transform"))
         if (widget(s)) edit(session, s.key, settingValue(s));
     if (copy.mirror) {
         ImGui::Separator();
         ImGui::TextUnformatted("mirror");
-        for (const Setting& s : mirrorSettings(*copy.mirror, prefix + ".mirror"))
+        const bool stencil = copy.mirror->method != MirrorMethod::Texture;
+        for (const Setting& s : mirrorSettings(*copy.mirror, prefix + ".mirror")) {
+            // As the loader: blur, bend, scale and margin need the texture method.
+            const bool disabled = stencil && needsTextureMethod(s);
+            ImGui::BeginDisabled(disabled);
             if (widget(s)) edit(session, s.key, settingValue(s));
+            ImGui::EndDisabled();
+            if (disabled && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+                ImGui::SetTooltip("needs method \"texture\": a stencil mirror draws its reflection in place,\n"
+                                  "sharp and unbent, at the screen's resolution");
+        }
         const Plane p = selected->worldMirrorPlane();
         ImGui::TextDisabled("plane: n = (%.3f, %.3f, %.3f), d = %.3f", double(p.normal.x), double(p.normal.y),
                             double(p.normal.z), double(p.equation().w));
@@ -267,15 +313,37 @@ void Panel::drawProbe(Session& session, const Object& object, const std::string&
 }
 
 void Panel::drawDebug(Session& session) {
-    bool stencil_levels = session.scene().render.debug_view == DebugView::StencilLevels;
-    if (ImGui::Checkbox("stencil levels (false colour)", &stencil_levels))
-        edit(session, "render.debug_view", stencil_levels ? "stencil_levels" : "none");
-    if (stencil_levels) {
+    // render.debug_view, every view the schema names (the Render section shows the same setting).
+    RenderOptions copy = session.scene().render;
+    for (const Setting& s : renderSettings(copy)) {
+        if (s.key != "render.debug_view") continue;
+        Setting view = s;
+        view.label = "view";
+        if (widget(view)) edit(session, view.key, settingValue(view));
+    }
+    const char* help = nullptr;
+    switch (copy.debug_view) {
+        case DebugView::None: break;
+        case DebugView::StencilLevels:
+            help = "Each pixel's deepest reflection level: 1 green, 2 blue, 3 yellow, 4 magenta, ...\n"
+                   "While on, objects in front of a mirror are hidden where they cover it.";
+            break;
+        case DebugView::ReflectedFrusta:
+            help = "Each reflected camera's frustum through its mirror, as lines in its level's colour.";
+            break;
+        case DebugView::ReflectionTexture:
+            help = "Texture mirrors show their reflection texture alone: no surface, no tint.\n"
+                   "Stencil mirrors draw as usual.";
+            break;
+        case DebugView::BlurRadius:
+            help = "Texture mirrors show their blur radius: black 0, blue, green, yellow, white 48 texels.\n"
+                   "Distance blur: small where a reflected object touches the plane.";
+            break;
+    }
+    if (help) {
         ImGui::SameLine();
         ImGui::TextDisabled("(?)");
-        if (ImGui::IsItemHovered())
-            ImGui::SetTooltip("Each pixel's deepest reflection level: 1 green, 2 blue, 3 yellow, 4 magenta, ...\n"
-                              "While on, objects in front of a mirror are hidden where they cover it.");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", help);
     }
     ImGui::Checkbox("probe cube maps", &show_probe_maps);
     ImGui::Checkbox("clip plane on | off", &show_clip_compare);
@@ -366,6 +434,25 @@ void Panel::drawTiming(PanelRequests& requests) {
     ImGui::Text("passes %d   draw calls %d", stats_.passes, stats_.draw_calls);
     ImGui::Text("triangles %lld   culled %d   mirrors %d", stats_.triangles, stats_.culled_objects, stats_.mirrors_drawn);
     if (ImGui::Button("Screenshot (P)")) requests.screenshot = true;
+}
+
+void Panel::drawTime(Session& session) {
+    ImGui::BeginDisabled(scripted_time);
+    if (ImGui::Button(session.playing() ? "Pause (Space)" : "Play (Space)")) session.setPlaying(!session.playing());
+    ImGui::EndDisabled();
+    ImGui::SameLine();
+    // Scrubbing pauses, as the script's `time` does. The range grows by minutes as time passes.
+    float t = float(session.time());
+    const float top = 60.0f * std::max(1.0f, std::ceil(t / 60.0f));
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::SliderFloat("##time", &t, 0.0f, top, "%.2f s")) {
+        session.setPlaying(false);
+        session.setTime(std::max(0.0, double(t)));
+    }
+    ImGui::PushTextWrapPos(0.0f);
+    if (!session.animated()) ImGui::TextDisabled("No object in this scene has an animate block.");
+    if (scripted_time) ImGui::TextDisabled("Scripted run: only the script's time lines move it.");
+    ImGui::PopTextWrapPos();
 }
 
 void Panel::drawFiles(Session& session, PanelRequests& requests) {

@@ -1,5 +1,5 @@
 // The viewer's Dear ImGui panel: render switches, mirrors, probes, objects, camera, frame times,
-// files, and the debug windows (probe cube maps, clip plane on/off). Widgets read the scene and
+// scene time, files, and the debug windows (probe cube maps, clip plane on/off). Widgets read the scene and
 // change it only through Session::set(), the path scripts use.
 #pragma once
 
@@ -80,6 +80,7 @@ public:
                        const DebugImages& debug);
 
     bool time_passes = true;  // per-pass timing on (TimerKind::Wall or Gpu) or off
+    bool scripted_time = false;  // a scripted run: scene time moves only by the script's `time`
     // Debug windows (the loop refreshes DebugImages only for those open).
     bool show_probe_maps = false;
     bool show_clip_compare = false;
@@ -87,8 +88,9 @@ public:
 private:
     void drawRender(Session& session);
     void drawCamera(Session& session, PanelRequests& requests);
-    void drawObjects(Session& session, PanelRequests& requests);
+    void drawObjects(Session& session, PanelRequests& requests, bool scroll_to_selection);
     void drawTiming(PanelRequests& requests);
+    void drawTime(Session& session);
     void drawFiles(Session& session, PanelRequests& requests);
     void drawDebug(Session& session);
     void drawDebugWindows(const DebugImages& debug);
@@ -99,6 +101,7 @@ private:
     FrameStats stats_;
     std::vector<std::pair<std::string, double>> pass_avg_;  // exponential average by name
     std::string edit_error_;
+    int selection_seen_ = -1;  // the selection at the last frame, to scroll to a new one
 };
 
 }  // namespace speculum::viewer

@@ -15,8 +15,10 @@
 //   screenshot PATH            the 3D view without the UI, as a PNG
 //   window-screenshot PATH     the whole window with the UI, as a PNG
 //   camera-json PATH           the panel's camera snippet, written to a file
-//   debug VIEW on|off          a debug view (probe_maps, clip_plane, stencil_levels) as the panel's
+//   debug VIEW on|off          a debug view (probe_maps, clip_plane, stencil_levels,
+//                              reflected_frusta, reflection_texture, blur_radius) as the panel's
 //                              Debug section turns it on
+//   time SECONDS               pose the scene at SECONDS and pause (scripted runs: the only clock)
 //   touch PATH                 give PATH a new modification time (as an editor saving it)
 //   signal PATH                write an empty file (tells a test the script reached this line)
 //   wait-reload [SECONDS]      render until the scene has been reloaded (or failed to), 30 s default
@@ -50,7 +52,7 @@ inline constexpr ScriptCommandSpec kScriptCommands[] = {
     {"select", 1, 1},       {"set", 1, -1},          {"drop", 1, 1},         {"screenshot", 1, 1},
     {"window-screenshot", 1, 1}, {"camera-json", 1, 1}, {"touch", 1, 1},     {"signal", 1, 1},
     {"wait-reload", 0, 1},  {"expect-error", 0, -1}, {"expect-ok", 0, 0},    {"echo", 0, -1},
-    {"quit", 0, 0},         {"debug", 2, 2},
+    {"quit", 0, 0},         {"debug", 2, 2},         {"time", 1, 1},
 };
 
 // Parses the text of a script, checking each command's name and argument count. Throws

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <utility>
@@ -20,6 +21,7 @@ Session::Session(std::string scene_file, std::vector<std::string> overrides)
     scene_ = load();
     camera_ = CameraController(scene_.camera);
     if (!scene_file_.empty()) watcher_ = SceneWatcher(scene_file_);
+    playing_ = animated();
 }
 
 Scene Session::load() const {
@@ -40,6 +42,23 @@ void Session::set(const std::string& key, const nlohmann::json& value) {
         return;
     }
     setSetting(scene_, key, value);
+    // An animated object's transform keys edit its pose at time 0; show the pose at time().
+    if (key.starts_with("objects.")) scene_.animate(time_);
+}
+
+bool Session::animated() const {
+    return std::any_of(scene_.objects.begin(), scene_.objects.end(), [](const Object& o) { return o.animation.has_value(); });
+}
+
+void Session::setTime(double seconds) {
+    if (!std::isfinite(seconds) || seconds < 0.0)
+        throw Error("", "", "expected a time in seconds, 0 or more, got " + std::to_string(seconds));
+    time_ = seconds;
+    scene_.animate(time_);
+}
+
+void Session::advance(double seconds) {
+    if (playing_ && seconds > 0.0) setTime(time_ + seconds);
 }
 
 const Object* Session::selectedObject() const {
@@ -98,6 +117,7 @@ void Session::reload() {
         // The camera stays where the user put it; the file's camera becomes the reset target.
         camera_.setHome(fresh.camera);
         scene_ = std::move(fresh);
+        scene_.animate(time_);  // the file's poses are those at time 0
         selected_ = -1;
         for (std::size_t i = 0; i < scene_.objects.size(); ++i)
             if (scene_.objects[i].name == selected_name) selected_ = int(i);
@@ -144,6 +164,7 @@ void Session::addModel(const std::string& path) {
     const glm::vec3 centre = bounds.empty() ? glm::vec3(0.0f) : 0.5f * (bounds.min + bounds.max);
     object.transform.scale = glm::vec3(scale);
     object.transform.translate = point - scale * centre;
+    object.rest_transform = object.transform;
     scene_.objects.push_back(std::move(object));
     selected_ = int(scene_.objects.size()) - 1;
     needs_upload_ = true;

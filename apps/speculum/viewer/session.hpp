@@ -1,5 +1,5 @@
 // What the viewer is showing and every way it can change: the scene, the camera, the selection,
-// reloads from disk and dropped models. The panel, the controls and the event script all edit
+// reloads from disk, dropped models and scene time. The panel, the controls and the event script all edit
 // through this class. No GL: the loop uploads when needsUpload() says so.
 #pragma once
 
@@ -59,6 +59,17 @@ public:
     // True once after the meshes or textures changed (a reload, a drop).
     bool takeUploadRequest();
 
+    // Scene time, in seconds from 0: the scene is posed by Scene::animate() at time(), kept
+    // across reloads. Playing at the start when any object has an `animate` block.
+    double time() const { return time_; }
+    bool playing() const { return playing_; }
+    bool animated() const;  // any object with an `animate` block
+    // Poses the scene at `seconds` (≥ 0); throws speculum::Error for a negative or non-finite time.
+    void setTime(double seconds);
+    void setPlaying(bool playing) { playing_ = playing; }
+    // Moves time on by `seconds` while playing (the frame's wall-clock delta).
+    void advance(double seconds);
+
 private:
     Scene load() const;
 
@@ -71,6 +82,8 @@ private:
     std::string load_error_;
     int reload_attempts_ = 0;
     bool needs_upload_ = true;
+    double time_ = 0.0;
+    bool playing_ = false;
     std::chrono::steady_clock::time_point last_poll_{};
 };
 

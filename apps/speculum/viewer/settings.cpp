@@ -110,6 +110,38 @@ Object* objectForKey(Scene& scene, const std::string& key) {
     return best;
 }
 
+// The loader's words (src/scene/scene_reader.cpp readMirror), so that a script line and a scene
+// file that set a texture-only key on a stencil mirror fail alike.
+constexpr const char* kNeedsTexture =
+    "needs \"method\": \"texture\" (a stencil mirror draws its reflection in place, sharp and unbent, at the "
+    "screen's resolution)";
+
+const char* const kTextureOnly[] = {"resolution_scale", "roughness", "blur", "distortion", "guard_band"};
+
+// The field a mirror key names ("roughness" of "objects.floor.mirror.roughness").
+std::string_view mirrorField(const std::string& key) {
+    const std::size_t at = key.rfind(".mirror.");
+    return at == std::string::npos ? std::string_view() : std::string_view(key).substr(at + 8);
+}
+
+// A mirror setting on `mirror`, as the loader checks it: texture-only keys need the texture
+// method, resolution_scale lies in (0, 1]. The first blur or bend gives a mirror without a
+// margin the loader's default one (0.1), so that the edited mirror draws as the file would.
+void assignMirror(const Setting& s, const nlohmann::json& v, Mirror& mirror) {
+    if (needsTextureMethod(s) && mirror.method != MirrorMethod::Texture) throw Error("", s.key, kNeedsTexture);
+    if (mirrorField(s.key) == "resolution_scale") {
+        const float x = number(v, s.key);
+        if (!(x > 0.0f && x <= 1.0f))
+            throw Error("", s.key, "expected a number above 0 and at most 1 (the reflection's pixels per screen pixel: "
+                                   "1, 0.5, 0.25), found " + v.dump());
+    }
+    const Mirror before = mirror;
+    assign(s, v);
+    const bool was_sharp = before.roughness == 0.0f && before.distortion == 0.0f;
+    const bool now_sharp = mirror.roughness == 0.0f && mirror.distortion == 0.0f;
+    if (was_sharp && !now_sharp && mirror.guard_band == 0.0f) mirror.guard_band = 0.1f;
+}
+
 bool validBox(const Aabb& b) { return !glm::any(glm::greaterThanEqual(b.min, b.max)); }
 
 // After a probe setting changed: a box turned on without corners gets the scene's bounds (the
@@ -190,7 +222,20 @@ std::vector<Setting> mirrorSettings(Mirror& m, const std::string& prefix) {
         {p + "tint", "tint", &m.tint, Widget::Color, 0.0f, 1.0f},
         {p + "two_sided", "two sided", &m.two_sided, Widget::Check},
         {p + "fresnel", "fresnel", &m.fresnel, Widget::Check},
+        {p + "method", "method", &m.method, Widget::Choice},
+        // (0, 1]: 0 is refused by assignMirror, as the loader refuses it.
+        {p + "resolution_scale", "resolution", &m.resolution_scale, Widget::Choice, 0.0f, 1.0f},
+        {p + "roughness", "roughness", &m.roughness, Widget::Slider, 0.0f, 1.0f},
+        {p + "blur", "blur", &m.blur, Widget::Choice},
+        {p + "distortion", "distortion", &m.distortion, Widget::Slider, 0.0f, 4.0f},
+        {p + "guard_band", "guard band", &m.guard_band, Widget::Slider, 0.0f, 1.0f},
     };
+}
+
+bool needsTextureMethod(const Setting& s) {
+    if (s.key.find(".mirror.") == std::string::npos) return false;
+    const std::string_view field = mirrorField(s.key);
+    return std::any_of(std::begin(kTextureOnly), std::end(kTextureOnly), [&](const char* k) { return field == k; });
 }
 
 std::vector<Setting> probeSettings(Probe& probe, const std::string& prefix) {
@@ -244,10 +289,24 @@ void setSetting(Scene& scene, const std::string& key, const json& value) {
         const std::string group = rest.substr(0, rest.find('.'));
         const std::string prefix = "objects." + name + "." + group;
         if (group == "transform") {
-            candidates = transformSettings(object->transform, prefix);
+            // The file's transform is the pose at time 0: an animated object's is edited there
+            // (its pose follows at the next Scene::animate()), any other's in place.
+            if (object->animation) {
+                candidates = transformSettings(object->rest_transform, prefix);
+            } else {
+                for (const Setting& s : transformSettings(object->transform, prefix)) {
+                    if (s.key != key) continue;
+                    assign(s, value);
+                    object->rest_transform = object->transform;
+                    return;
+                }
+                throw Error("", key, "not a setting the viewer can change");
+            }
         } else if (group == "mirror") {
             if (!object->mirror) throw Error("", key, name + " is not a mirror");
-            candidates = mirrorSettings(*object->mirror, prefix);
+            for (const Setting& s : mirrorSettings(*object->mirror, prefix))
+                if (s.key == key) return assignMirror(s, value, *object->mirror);
+            throw Error("", key, "not a setting the viewer can change");
         } else if (group == "probe") {
             if (!object->probe) throw Error("", key, name + " has no probe");
             const Probe before = *object->probe;

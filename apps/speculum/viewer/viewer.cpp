@@ -50,6 +50,10 @@ public:
             script_.push_back({"screenshot", {options.screenshot}, line + 1});
         }
         scripted_ = !script_source_.empty();
+        // Scripted runs and screenshots are deterministic: their scene time stays where the
+        // script's `time` lines put it (0 until the first).
+        if (scripted_) session_.setPlaying(false);
+        panel_->scripted_time = scripted_;
         std::fprintf(stdout, "speculum view: %s on %s\n",
                      options.scene_file.empty() ? "default scene" : options.scene_file.c_str(), renderer_name_.c_str());
         std::fflush(stdout);
@@ -73,6 +77,8 @@ public:
             last = start;
             if (scripted_ && !stepScript()) break;
             controls_.update(dt);
+            // Wall-clock time while playing; a stall (a reload, a moved window) jumps 0.25 s at most.
+            if (!scripted_) session_.advance(std::min(dt, 0.25f));
             session_.pollFiles(start);
             uploadIfNeeded();
 
@@ -113,6 +119,10 @@ public:
         writeViewScreenshot(path);
     }
     void reload() override { session_.reload(); }
+    void togglePlay() override {
+        if (scripted_) return report("scripted run: scene time moves only by the script's time command");
+        session_.setPlaying(!session_.playing());
+    }
     void quit() override { quit_ = true; }
 
     // WindowEvents: what the panel does not take goes to the controls. Releases always do, so
@@ -239,6 +249,7 @@ private:
     bool runSelect(const ScriptCommand& c);
     bool runSet(const ScriptCommand& c);
     bool runDebug(const ScriptCommand& c);
+    bool runTime(const ScriptCommand& c);
     bool runDrop(const ScriptCommand& c);
     bool runScreenshot(const ScriptCommand& c);
     bool runWindowScreenshot(const ScriptCommand& c);
@@ -330,6 +341,7 @@ constexpr Viewer::CommandEntry Viewer::kCommands[] = {
     {"echo", &Viewer::runEcho},
     {"quit", &Viewer::runQuit},
     {"debug", &Viewer::runDebug},
+    {"time", &Viewer::runTime},
 };
 
 // The parser's table (kScriptCommands) and this one name the same commands, each once.
@@ -416,15 +428,40 @@ bool Viewer::runSet(const ScriptCommand& c) {
 }
 
 bool Viewer::runDebug(const ScriptCommand& c) {
-    // "debug probe_maps|clip_plane|stencil_levels on|off": as the panel's Debug section.
+    // "debug probe_maps|clip_plane|<a render.debug_view name> on|off": as the panel's Debug
+    // section. A render view turned on replaces the one on; turned off, it leaves "none".
     const std::string& view = c.args[0];
     const std::string& state = c.args[1];
     if (state != "on" && state != "off") scriptFail(c, "expected on or off, got \"" + state + "\"");
     const bool on = state == "on";
-    if (view == "probe_maps") panel_->show_probe_maps = on;
-    else if (view == "clip_plane") panel_->show_clip_compare = on;
-    else if (view == "stencil_levels") session_.set("render.debug_view", on ? "stencil_levels" : "none");
-    else scriptFail(c, "unknown debug view \"" + view + "\" (probe_maps, clip_plane, stencil_levels)");
+    if (view == "probe_maps") {
+        panel_->show_probe_maps = on;
+        return true;
+    }
+    if (view == "clip_plane") {
+        panel_->show_clip_compare = on;
+        return true;
+    }
+    std::string names = "probe_maps, clip_plane";
+    for (const auto& v : schema::enumSchema(DebugView{}).names) {
+        if (v.value == DebugView::None) continue;
+        names += ", " + std::string(v.name);
+        if (v.name != view) continue;
+        if (on) session_.set("render.debug_view", std::string(v.name));
+        else if (session_.scene().render.debug_view == v.value) session_.set("render.debug_view", "none");
+        return true;
+    }
+    scriptFail(c, "unknown debug view \"" + view + "\" (" + names + ")");
+}
+
+bool Viewer::runTime(const ScriptCommand& c) {
+    // "time SECONDS": the scene posed at that time, paused (as the panel's slider).
+    session_.setPlaying(false);
+    try {
+        session_.setTime(numberArg(c, 0));
+    } catch (const Error& e) {
+        scriptFail(c, e.what());
+    }
     return true;
 }
 

@@ -36,6 +36,7 @@ Key toKey(int key) {
         case GLFW_KEY_P: return Key::P;
         case GLFW_KEY_V: return Key::V;
         case GLFW_KEY_TAB: return Key::Tab;
+        case GLFW_KEY_SPACE: return Key::Space;
         case GLFW_KEY_ESCAPE: return Key::Escape;
         case GLFW_KEY_LEFT_SHIFT:
         case GLFW_KEY_RIGHT_SHIFT: return Key::Shift;
