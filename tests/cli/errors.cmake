@@ -19,6 +19,10 @@ write(probe_zero.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\
 write(probe_huge.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\": \"sphere\", \"probe\": {\"resolution\": 100000}}]}")
 write(probe_box.json "{${good_camera}, \"objects\": [{\"name\": \"p\", \"shape\": \"sphere\", \"transform\": {\"translate\": [5, 0, 0]}, \"probe\": {\"box_projection\": {\"min\": [-1, -1, -1], \"max\": [1, 1, 1]}}}]}")
 write(good.json "{${good_camera}, \"objects\": [{\"name\": \"box\", \"shape\": \"box\"}]}")
+write(mirror_method.json "{${good_camera}, \"objects\": [{\"name\": \"m\", \"shape\": \"quad\", \"mirror\": {\"method\": \"glass\"}}]}")
+write(mirror_scale.json "{${good_camera}, \"objects\": [{\"name\": \"m\", \"shape\": \"quad\", \"mirror\": {\"method\": \"texture\", \"resolution_scale\": 0}}]}")
+write(stencil_rough.json "{${good_camera}, \"objects\": [{\"name\": \"m\", \"shape\": \"quad\", \"mirror\": {\"roughness\": 0.3}}]}")
+write(missing_normals.json "{${good_camera}, \"objects\": [{\"name\": \"m\", \"shape\": \"quad\", \"material\": {\"normal_texture\": \"ripples.png\"}}]}")
 
 expect_error(malformed "malformed\\.json.*line 3" render malformed.json)
 expect_error(unknown_key "unknown_key\\.json.*rendr" render unknown_key.json)
@@ -42,6 +46,10 @@ expect_error(not_hdr "not_hdr\\.json.*environment\\.equirect.*not a Radiance HDR
 expect_error(probe_zero "probe_zero\\.json.*objects\\[0\\]\\.probe\\.resolution" render probe_zero.json)
 expect_error(probe_huge "probe_huge\\.json.*objects\\[0\\]\\.probe\\.resolution" render probe_huge.json)
 expect_error(probe_box "probe_box\\.json.*box_projection.*does not contain" render probe_box.json)
+expect_error(mirror_method "mirror_method\\.json.*objects\\[0\\]\\.mirror\\.method.*\"glass\"" render mirror_method.json)
+expect_error(mirror_scale "mirror_scale\\.json.*objects\\[0\\]\\.mirror\\.resolution_scale.*above 0" render mirror_scale.json)
+expect_error(stencil_rough "stencil_rough\\.json.*objects\\[0\\]\\.mirror\\.roughness.*texture" render stencil_rough.json)
+expect_error(missing_normals "missing_normals\\.json.*objects\\[0\\]\\.material\\.normal_texture.*ripples\\.png" render missing_normals.json)
 expect_error(frames_pattern "-o.*frame number" render good.json --frames 3 -o "${WORK_DIR}/seq.png")
 
 # No GL driver: glvnd finds no EGL vendor, and the message says what to install.
