@@ -477,20 +477,23 @@ private:
             if (const json* values = optArray(o, bound, key))
                 for (std::size_t i = 0; i < values->size(); ++i)
                     number((*values)[i], item(child(key, bound), i), -HUGE_VAL, HUGE_VAL);
-        info.sparse = optObject(o, "sparse", key) != nullptr;
         const std::uint64_t offset = std::uint64_t(optInteger(o, "byteOffset", key, 0).value_or(0));
         const int size = componentSize(info.component_type);
         if (offset % std::uint64_t(size) != 0)
             fail(child(key, "byteOffset"), withThousands(offset) + " is not a multiple of the component size " +
                                                std::to_string(size));
+        // Matrix columns start on 4-byte boundaries (§3.6.2.4).
+        const int n = components(*type);
+        const int columns = type->rfind("MAT", 0) == 0 ? (n == 4 ? 2 : n == 9 ? 3 : 4) : 1;
+        std::uint64_t column_bytes = std::uint64_t(n / columns * size);
+        if (columns > 1) column_bytes = (column_bytes + 3) / 4 * 4;
+        const std::uint64_t element = column_bytes * std::uint64_t(columns);
+        if (const json* sparse = optObject(o, "sparse", key)) {
+            info.sparse = true;
+            checkSparse(*sparse, info.count, element, child(key, "sparse"));
+        }
         if (const std::optional<std::size_t> view = optIndex(o, "bufferView", key, "bufferViews", "bufferView")) {
             info.has_view = true;
-            // Matrix columns start on 4-byte boundaries (§3.6.2.4).
-            const int n = components(*type);
-            const int columns = type->rfind("MAT", 0) == 0 ? (n == 4 ? 2 : n == 9 ? 3 : 4) : 1;
-            std::uint64_t column_bytes = std::uint64_t(n / columns * size);
-            if (columns > 1) column_bytes = (column_bytes + 3) / 4 * 4;
-            const std::uint64_t element = column_bytes * std::uint64_t(columns);
             const std::uint64_t stride = views_[*view].stride ? views_[*view].stride : element;
             // count < 2^53 and stride ≤ 252: the product stays below 2^61, no overflow.
             const std::uint64_t end = offset + (info.count - 1) * stride + element;
@@ -502,6 +505,36 @@ private:
                               withThousands(views_[*view].length));
         }
         accessors_.push_back(info);
+    }
+
+    // §3.6.2.3 Sparse accessors: `count` elements replaced, their indices (unsigned integers) and
+    // values (elements of the accessor's type), both tightly packed, inside their buffer views.
+    // That each index is below the accessor's count is checked where the buffer is read.
+    void checkSparse(const json& o, std::uint64_t accessor_count, std::uint64_t element, const std::string& key) {
+        const std::uint64_t n = std::uint64_t(requiredInteger(o, "count", key, 1, std::int64_t(accessor_count)));
+        auto part = [&](const char* name, std::uint64_t element_bytes) {
+            const std::string k = child(key, name);
+            const json* p = optObject(o, name, key);
+            if (!p) fail(k, "missing (required)");
+            if (!member(*p, "bufferView")) fail(child(k, "bufferView"), "missing (required)");
+            const std::size_t view = *optIndex(*p, "bufferView", k, "bufferViews", "bufferView");
+            const std::uint64_t offset = std::uint64_t(optInteger(*p, "byteOffset", k, 0).value_or(0));
+            // n ≤ 2^53 and an element ≤ 64 bytes: no overflow.
+            const std::uint64_t end = offset + n * element_bytes;
+            if (end > views_[view].length)
+                fail(k, withThousands(n) + " elements of " + std::to_string(element_bytes) + " bytes from byte " +
+                            withThousands(offset) + " need " + withThousands(end) + " bytes, bufferView " +
+                            std::to_string(view) + " has " + withThousands(views_[view].length));
+        };
+        if (const json* indices = optObject(o, "indices", key)) {
+            const std::string ik = child(key, "indices");
+            if (!member(*indices, "componentType")) fail(child(ik, "componentType"), "missing (required)");
+            optEnum(*indices, "componentType", ik, {5121, 5123, 5125});
+            part("indices", std::uint64_t(componentSize(integer((*indices)["componentType"], child(ik, "componentType")))));
+        } else {
+            fail(child(key, "indices"), "missing (required)");
+        }
+        part("values", element);
     }
 
     // §3.8 Images: PNG or JPEG, from a uri or a buffer view.
@@ -601,7 +634,8 @@ private:
     // The accessors Speculum reads must hold what it reads (§3.7.2.1 attribute types).
     void checkReadable(const AccessorInfo& a, const json& v, const std::string& key, bool draco) const {
         const std::string name = "accessor " + v.dump();
-        if (a.sparse) fail(key, name + " is sparse; sparse accessors are not supported");
+        // A sparse accessor without a bufferView starts from zeros (§3.6.2.3).
+        if (a.sparse) return;
         if (!a.has_view && draco)
             fail(key, name + " has no bufferView: the primitive is Draco-compressed (KHR_draco_mesh_compression), "
                              "which Speculum does not implement");
@@ -670,6 +704,10 @@ private:
                              componentName(a.component_type) +
                              "; indices must be SCALAR of UNSIGNED_BYTE, UNSIGNED_SHORT or UNSIGNED_INT");
             checkReadable(a, o["indices"], ik, draco);
+            // tinygltf (2.7) refuses indices without a bufferView, sparse or not: say so clearly.
+            if (!a.has_view)
+                fail(ik, "accessor " + std::to_string(*indices) +
+                             " has no bufferView; indices need one (a sparse accessor may change them)");
             element_count = a.count;
         }
         optIndex(o, "material", key, "materials", "material");

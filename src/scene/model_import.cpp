@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <limits>
 #include <map>
@@ -149,37 +150,49 @@ const char* modeName(int mode) {
     return mode >= 0 && mode <= 6 ? names[mode] : "unknown";
 }
 
-// Triangle lists from strips and fans (glTF 2.0 §3.7.2.1): strips alternate winding so that
-// every triangle faces the same way; fans share the first vertex.
+// Triangle lists from strips and fans, in the order glTF 2.0 §3.7.2.1 gives: strip triangle i
+// is (i, i+1, i+2), or (i+1, i, i+2) for odd i so that every triangle keeps the winding; fan
+// triangle i is (0, i+1, i+2). Triangles with a repeated vertex (strip restarts) are dropped:
+// they draw nothing. The hardening checks bounded the count at n − 2 triangles.
 std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& v, int mode) {
+    if (mode == TINYGLTF_MODE_TRIANGLES) return v;
     std::vector<std::uint32_t> out;
-    if (mode == TINYGLTF_MODE_TRIANGLES) {
-        out = v;
-    } else if (v.size() >= 3) {
-        out.reserve((v.size() - 2) * 3);
-        for (std::size_t i = 0; i + 2 < v.size(); ++i) {
-            if (mode == TINYGLTF_MODE_TRIANGLE_STRIP)
-                out.insert(out.end(), {v[i], v[i + 1 + i % 2], v[i + 2 - i % 2]});
-            else
-                out.insert(out.end(), {v[i + 1], v[i + 2], v[0]});
+    if (v.size() < 3) return out;
+    out.reserve((v.size() - 2) * 3);
+    for (std::size_t i = 0; i + 2 < v.size(); ++i) {
+        std::uint32_t a = v[i], b = v[i + 1];
+        const std::uint32_t c = v[i + 2];
+        if (mode == TINYGLTF_MODE_TRIANGLE_FAN) {
+            a = v[0];
+            b = v[i + 1];
+        } else if (i % 2 == 1) {
+            std::swap(a, b);
         }
+        if (a == b || b == c || a == c) continue;
+        out.insert(out.end(), {a, b, c});
     }
     return out;
 }
 
 class GltfImporter {
 public:
-    GltfImporter(const std::string& path, Scene& scene) : path_(path), scene_(scene) {}
+    GltfImporter(const std::string& path, Scene& scene, const ImportWarning& warn)
+        : path_(path), scene_(scene), warn_(warn) {}
 
     std::vector<MeshPart> run() {
         load();
         visit(rootNodes());
         if (parts_.empty()) {
-            if (!skipped_primitive_.empty())
-                throw Error(path_, skipped_primitive_, "mode " + std::to_string(skipped_mode_) + " (" +
-                                                           modeName(skipped_mode_) + ") draws no triangles");
+            if (!skipped_.empty())
+                throw Error(path_, skipped_[0].key, "mode " + std::to_string(skipped_[0].mode) + " (" +
+                                                        modeName(skipped_[0].mode) + ") draws no triangles");
             throw Error(path_, "", "the model holds no triangles");
         }
+        // Points and lines beside triangles: what three.js would draw as such, skipped here.
+        for (const Skipped& s : skipped_)
+            warn_(Error(path_, s.key, "mode " + std::to_string(s.mode) + " (" + modeName(s.mode) + ") draws no triangles; " +
+                                          s.mesh + " primitive " + std::to_string(s.primitive) + " is not drawn")
+                      .what());
         return parts_;
     }
 
@@ -337,7 +350,6 @@ private:
     AccessorBytes accessorBytes(int accessor_index, std::size_t element_size, const std::string& key) {
         const std::string name = "accessor " + std::to_string(accessor_index);
         const tinygltf::Accessor& acc = accessor(accessor_index, key);
-        if (acc.sparse.isSparse) throw Error(path_, key, name + " is sparse; sparse accessors are not supported");
         if (acc.bufferView < 0 || std::size_t(acc.bufferView) >= model_.bufferViews.size())
             throw Error(path_, key, name + " has no bufferView; zero-filled accessors are not supported");
         const tinygltf::BufferView& view = model_.bufferViews[std::size_t(acc.bufferView)];
@@ -355,6 +367,65 @@ private:
         return {buffer.data.data() + offset, std::size_t(stride), acc.count};
     }
 
+    // `count` tightly packed elements of `element_size` bytes from byte `offset` of a buffer view,
+    // bounds-checked (the sparse parts of an accessor).
+    const unsigned char* packedBytes(int view_index, std::size_t offset, std::size_t count, std::size_t element_size,
+                                     const std::string& key) const {
+        if (view_index < 0 || std::size_t(view_index) >= model_.bufferViews.size())
+            throw Error(path_, key, "bufferView " + std::to_string(view_index) + " does not exist");
+        const tinygltf::BufferView& view = model_.bufferViews[std::size_t(view_index)];
+        if (view.buffer < 0 || std::size_t(view.buffer) >= model_.buffers.size())
+            throw Error(path_, key, "buffer " + std::to_string(view.buffer) + " does not exist");
+        const tinygltf::Buffer& buffer = model_.buffers[std::size_t(view.buffer)];
+        const std::size_t available = std::min(buffer.data.size(), view.byteOffset + view.byteLength);
+        const std::size_t start = view.byteOffset + offset;
+        const bool fits = start <= available && element_size > 0 &&
+                          count <= (available - start) / element_size;
+        if (!fits) throw Error(path_, key, "lies outside its bufferView");
+        return buffer.data.data() + start;
+    }
+
+    // Calls read(bytes, i) for each element i of the accessor, then for each element a sparse
+    // accessor replaces (glTF 2.0 §3.6.2.3: the base from its bufferView, or zeros without one,
+    // then values[k] at indices[k]). Elements read from neither are left as the caller made them.
+    template <typename Read>
+    void readElements(int accessor_index, std::size_t element_size, const std::string& key, Read read) {
+        const tinygltf::Accessor& acc = accessor(accessor_index, key);
+        if (acc.bufferView >= 0 || !acc.sparse.isSparse) {
+            const AccessorBytes in = accessorBytes(accessor_index, element_size, key);
+            for (std::size_t i = 0; i < in.count; ++i) read(in.data + i * in.stride, i);
+        }
+        if (!acc.sparse.isSparse) return;
+        const auto& sparse = acc.sparse;
+        const std::string sparse_key = item("accessors", std::size_t(accessor_index)) + ".sparse";
+        if (sparse.count <= 0 || std::size_t(sparse.count) > acc.count)
+            throw Error(path_, sparse_key + ".count", std::to_string(sparse.count) + " is out of range (1 to " +
+                                                           std::to_string(acc.count) + ")");
+        const std::size_t n = std::size_t(sparse.count);
+        const int index_size = tinygltf::GetComponentSizeInBytes(std::uint32_t(sparse.indices.componentType));
+        if (sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+            sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
+            sparse.indices.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
+            throw Error(path_, sparse_key + ".indices.componentType", "must be an unsigned integer type");
+        const unsigned char* indices = packedBytes(sparse.indices.bufferView, std::size_t(std::max(0, sparse.indices.byteOffset)),
+                                                   n, std::size_t(index_size), sparse_key + ".indices");
+        const unsigned char* values = packedBytes(sparse.values.bufferView, std::size_t(std::max(0, sparse.values.byteOffset)),
+                                                  n, element_size, sparse_key + ".values");
+        for (std::size_t k = 0; k < n; ++k) {
+            const unsigned char* p = indices + k * std::size_t(index_size);
+            std::uint32_t index = 0;
+            if (index_size == 1) index = *p;
+            else if (index_size == 2) { std::uint16_t s; std::memcpy(&s, p, 2); index = s; }
+            else std::memcpy(&index, p, 4);
+            if (index >= acc.count)
+                throw Error(path_, sparse_key + ".indices", "element " + std::to_string(k) + ": index " +
+                                                                std::to_string(index) + " is out of range (accessor " +
+                                                                std::to_string(accessor_index) + " has " +
+                                                                std::to_string(acc.count) + " elements)");
+            read(values + k * element_size, index);
+        }
+    }
+
     // Reads a float attribute of N components; TEXCOORD also as normalised unsigned bytes or
     // shorts (glTF 2.0 §3.7.2.1). Every value must be finite.
     template <int N>
@@ -365,10 +436,8 @@ private:
                                                    acc.componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT);
         if (acc.componentType != TINYGLTF_COMPONENT_TYPE_FLOAT && !normalized)
             throw Error(path_, key, "accessor " + std::to_string(accessor_index) + ": only float vertex attributes are supported");
-        const AccessorBytes in = accessorBytes(accessor_index, std::size_t(N * size), key);
-        std::vector<glm::vec<N, float>> out(in.count);
-        for (std::size_t i = 0; i < in.count; ++i) {
-            const unsigned char* p = in.data + i * in.stride;
+        std::vector<glm::vec<N, float>> out(acc.count, glm::vec<N, float>(0.0f));
+        readElements(accessor_index, std::size_t(N * size), key, [&](const unsigned char* p, std::size_t i) {
             for (int c = 0; c < N; ++c) {
                 float value = 0.0f;
                 if (size == 4) {
@@ -385,7 +454,7 @@ private:
                                                 std::to_string(i) + " is not finite (" + std::to_string(value) + ")");
                 out[i][c] = value;
             }
-        }
+        });
         return out;
     }
 
@@ -396,10 +465,8 @@ private:
             acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
             acc.componentType != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT)
             throw Error(path_, key, "accessor " + std::to_string(accessor_index) + ": indices must be unsigned integers");
-        const AccessorBytes in = accessorBytes(accessor_index, std::size_t(size), key);
-        std::vector<std::uint32_t> out(in.count);
-        for (std::size_t i = 0; i < in.count; ++i) {
-            const unsigned char* p = in.data + i * in.stride;
+        std::vector<std::uint32_t> out(acc.count, 0);
+        readElements(accessor_index, std::size_t(size), key, [&](const unsigned char* p, std::size_t i) {
             std::uint32_t v = 0;
             if (size == 1) v = *p;
             else if (size == 2) { std::uint16_t s; std::memcpy(&s, p, 2); v = s; }
@@ -409,7 +476,7 @@ private:
                                             ": vertex " + std::to_string(v) + " does not exist (" +
                                             std::to_string(vertex_count) + " vertices)");
             out[i] = v;
-        }
+        });
         return out;
     }
 
@@ -473,9 +540,11 @@ private:
                 scene_.meshes.push_back(std::move(mesh));
                 result = static_cast<int>(scene_.meshes.size()) - 1;
             }
-        } else if (skipped_primitive_.empty()) {
-            skipped_primitive_ = prim_key;  // points and lines: named if nothing else draws
-            skipped_mode_ = mode;
+        } else {
+            // Points and lines: a warning if anything else draws, else the error.
+            const std::string& name = model_.meshes[std::size_t(mesh_index)].name;
+            skipped_.push_back({prim_key, mode, name.empty() ? "mesh " + std::to_string(mesh_index) : "mesh '" + name + "'",
+                                primitive_index});
         }
         meshes_[key] = result;
         return result;
@@ -494,17 +563,23 @@ private:
                         "image " + std::to_string(source) + " does not exist");
         const tinygltf::Image& img = model_.images[std::size_t(source)];
         const std::string what = img.uri.empty() || img.uri.rfind("data:", 0) == 0 ? "" : "'" + img.uri + "': ";
+        // A missing or undecodable image is dropped with one warning, as three.js and gltfio do:
+        // its materials keep their factors. Remembered as -1, so that it is not tried again.
+        int& index = images_[source];
+        index = -1;
+        const std::string dropped = " (texture dropped, the material's factors are used)";
         if (img.image.empty()) {
-            if (!what.empty()) throw Error(path_, image_key + ".uri", what + "file not found or unreadable");
-            throw Error(path_, image_key, "the image holds no data");
+            if (!what.empty()) warn_(Error(path_, image_key + ".uri", what + "file not found or unreadable" + dropped).what());
+            else warn_(Error(path_, image_key, "the image holds no data" + dropped).what());
+            return -1;
         }
         try {
             scene_.textures.push_back(decodeImage(img.image, path_, image_key, true, texture_budget_));
         } catch (const Error& e) {
-            throw Error(path_, image_key, what + e.reason());
+            warn_(Error(path_, image_key, what + e.reason() + dropped).what());
+            return -1;
         }
-        const int index = static_cast<int>(scene_.textures.size()) - 1;
-        images_[source] = index;
+        index = static_cast<int>(scene_.textures.size()) - 1;
         return index;
     }
 
@@ -557,8 +632,14 @@ private:
         std::uint64_t handed_out = 0;
     };
     ExternalFiles external_files_;
-    std::string skipped_primitive_;  // the first primitive of points or lines, for the message
-    int skipped_mode_ = 0;
+    const ImportWarning& warn_;
+    struct Skipped {  // a primitive of points or lines
+        std::string key;
+        int mode;
+        std::string mesh;
+        int primitive;
+    };
+    std::vector<Skipped> skipped_;
 };
 
 // ---- OBJ ----------------------------------------------------------------------------------
@@ -686,7 +767,14 @@ void checkObjMaterial(const tinyobj::material_t& m, const std::string& path) {
     unit(m.roughness, "Pr");
 }
 
-std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
+// An .mtl's file name as Speculum resolves it: Windows separators made '/' (.\tex.jpg, a\b.png),
+// as Blender and three.js's MTLLoader read them.
+std::string objFileName(std::string name) {
+    std::replace(name.begin(), name.end(), '\\', '/');
+    return name;
+}
+
+std::vector<MeshPart> importObj(const std::string& path, Scene& scene, const ImportWarning& warn) {
     const std::string obj_text = readFileText(path);
     const std::string base = parentDirectory(path);
     // tinyobjloader reads material libraries from disk by itself; read ours through files.hpp so
@@ -710,9 +798,15 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
         std::string name = obj_text.substr(pos + 6, end == std::string::npos ? std::string::npos : end - pos - 6);
         name.erase(0, name.find_first_not_of(" \t"));
         name.erase(name.find_last_not_of(" \t") + 1);
-        const std::string mtl_path = resolvePath(base, name);
+        const std::string mtl_path = resolvePath(base, objFileName(name));
         if (!read_libraries.insert(mtl_path).second) continue;
-        if (!fileExists(mtl_path)) throw Error(path, line_key, "material library not found: " + mtl_path);
+        if (!fileExists(mtl_path)) {
+            // Other viewers load the geometry with default materials; so does Speculum.
+            warn(Error(path, line_key, "material library not found: " + mtl_path +
+                                           " (its materials dropped, the default material is used)")
+                     .what());
+            continue;
+        }
         const std::size_t budget = kMaxObjMtlBytes - std::min(kMaxObjMtlBytes, mtl_text.size());
         try {
             mtl_text += readFileText(mtl_path, budget) + "\n";
@@ -737,12 +831,25 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
     std::size_t texture_budget = gltf::kMaxTextureBytes;
 
     std::map<std::string, int> textures;
-    auto texture = [&](const std::string& name) -> int {
+    // A missing or undecodable texture is dropped with one warning; the material keeps Kd.
+    auto texture = [&](const std::string& name, const std::string& material) -> int {
         if (name.empty()) return -1;
         if (auto it = textures.find(name); it != textures.end()) return it->second;
-        const std::string tex_path = resolvePath(base, name);
-        scene.textures.push_back(decodeImage(readFileBytes(tex_path), tex_path, "", false, texture_budget));
-        return textures[name] = static_cast<int>(scene.textures.size()) - 1;
+        int& index = textures[name];
+        index = -1;
+        const std::string tex_path = resolvePath(base, objFileName(name));
+        const std::string dropped = " (texture of material '" + material + "' dropped, its factors are used)";
+        if (!fileExists(tex_path)) {
+            warn(Error(path, "material '" + material + "'", "texture not found: " + tex_path + dropped).what());
+            return -1;
+        }
+        try {
+            scene.textures.push_back(decodeImage(readFileBytes(tex_path), tex_path, "", false, texture_budget));
+        } catch (const Error& e) {
+            warn(Error(path, "material '" + material + "'", "texture " + tex_path + ": " + e.reason() + dropped).what());
+            return -1;
+        }
+        return index = static_cast<int>(scene.textures.size()) - 1;
     };
 
     // One mesh per material, all shapes merged.
@@ -805,7 +912,7 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
             m.emissive = {src.emission[0], src.emission[1], src.emission[2]};
             m.roughness = src.roughness > 0 ? src.roughness : 0.6f;
             m.metallic = src.metallic;
-            m.base_color_texture = texture(src.diffuse_texname);
+            m.base_color_texture = texture(src.diffuse_texname, src.name);
         }
         scene.meshes.push_back(std::move(mesh));
         parts.push_back({static_cast<int>(scene.meshes.size()) - 1, glm::mat4(1.0f), m});
@@ -816,12 +923,14 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene) {
 
 }  // namespace
 
-std::vector<MeshPart> importModel(const std::string& path, Scene& scene) {
+void warnOnStderr(const std::string& message) { std::fprintf(stderr, "speculum: warning: %s\n", message.c_str()); }
+
+std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn) {
     const std::string ext = lowerExtension(path);
     if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
         throw Error(path, "", "unsupported model format '" + ext + "' (use .gltf, .glb or .obj)");
     if (!fileExists(path)) throw Error(path, "", "model file not found");
-    return ext == ".obj" ? importObj(path, scene) : GltfImporter(path, scene).run();
+    return ext == ".obj" ? importObj(path, scene, warn) : GltfImporter(path, scene, warn).run();
 }
 
 }  // namespace speculum

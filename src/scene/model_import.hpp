@@ -2,6 +2,7 @@
 // materials and textures of a Scene.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -9,8 +10,18 @@
 
 namespace speculum {
 
+// What an import dropped while the model still loads, one call each: a missing or undecodable
+// texture (the material's factors are used), a missing mtllib file, a primitive of points or
+// lines. The message names the file, the key or line, and what was dropped.
+using ImportWarning = std::function<void(const std::string& message)>;
+
+// Writes "speculum: warning: MESSAGE" to stderr: importModel's default, since the scene loader
+// that calls it has no channel of its own for warnings.
+void warnOnStderr(const std::string& message);
+
 // Appends the model's meshes and textures to `scene` and returns its parts (node transforms and
-// materials applied). Throws speculum::Error naming `path` when the file is missing or broken.
-std::vector<MeshPart> importModel(const std::string& path, Scene& scene);
+// materials applied). Throws speculum::Error naming `path` when the file is missing or broken
+// (a bad index, a wrong type, not a model at all); what it can do without is reported to `warn`.
+std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn = warnOnStderr);
 
 }  // namespace speculum

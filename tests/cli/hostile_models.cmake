@@ -1,6 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # Hostile model files through `speculum render` (issue 12): each must exit 1 within 20 seconds
-# with one message naming the scene key, the model file and the JSON path or OBJ line.
+# with one message naming the scene key, the model file and the JSON path or OBJ line; what a
+# model can do without loads with one warning (issue 13).
 # Run by ctest: cmake -DSPECULUM=... -DSOURCE_DIR=... -DWORK_DIR=... -P hostile_models.cmake
 include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 
@@ -103,7 +104,28 @@ file(READ "${WORK_DIR}/garbage_texture.gltf" text)
 string(REPLACE "\"mode\": 4" "\"mode\": 4, \"material\": 0" text "${text}")
 file(WRITE "${WORK_DIR}/garbage_texture.gltf" "${text}")
 model_scene(garbage_texture garbage_texture.gltf)
-expect_error(garbage_texture "garbage_texture\\.gltf: images\\[0\\]: 'garbage\\.texture': not a PNG or JPEG image"
-             render garbage_texture.json)
+
+# Lenient where other viewers are (issue 13): a texture that cannot be read, a missing material
+# library: exit 0, an image, and exactly one warning naming the file and what was dropped.
+function(expect_one_warning name pattern)
+    execute_process(COMMAND "${SPECULUM}" render ${name}.json --size 64x48 -o "${WORK_DIR}/${name}.png"
+                    RESULT_VARIABLE rc ERROR_VARIABLE stderr WORKING_DIRECTORY "${WORK_DIR}" TIMEOUT 60)
+    string(REGEX MATCHALL "speculum: warning: " warnings "${stderr}")
+    list(LENGTH warnings count)
+    if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK_DIR}/${name}.png" OR NOT count EQUAL 1 OR NOT stderr MATCHES "${pattern}")
+        message(SEND_ERROR "${name}: expected exit 0, an image and one warning matching '${pattern}'; "
+                           "exit ${rc}, ${count} warning(s):\n${stderr}")
+        math(EXPR f "${failures} + 1")
+        set(failures ${f} PARENT_SCOPE)
+    else()
+        message(STATUS "ok: ${name}: ${stderr}")
+    endif()
+    file(REMOVE "${WORK_DIR}/${name}.png")  # expect_error checks that nothing is left behind
+endfunction()
+expect_one_warning(garbage_texture
+                   "speculum: warning: [^\n]*garbage_texture\\.gltf: images\\[0\\]: 'garbage\\.texture': not a PNG or JPEG image \\(texture dropped")
+write(no_mtl.obj "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl paint\nf 1 2 3\n")
+model_scene(no_mtl no_mtl.obj)
+expect_one_warning(no_mtl "speculum: warning: [^\n]*no_mtl\\.obj: line 1: material library not found: [^\n]*none\\.mtl")
 
 finish()

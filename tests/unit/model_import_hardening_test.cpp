@@ -1,8 +1,13 @@
 // Hostile model files (issue 12): every malformed glTF, GLB or OBJ fails with one speculum::Error
 // naming the file, the JSON path (or OBJ line) and the reason; none crashes, hangs or leaks a
-// library exception. The models are generated here from one valid triangle, changed one way each.
+// library exception. And what other tools are lenient about (issue 13: a missing texture or
+// material library, Windows paths in an .mtl) loads with one warning each; strips, fans and
+// sparse accessors load. The models are generated here from one valid triangle, changed one way
+// each.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -12,6 +17,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "scene/files.hpp"
@@ -147,6 +153,26 @@ class ModelImportHardening : public testing::Test {
     testing::AssertionResult gltfFailsWith(const json& doc, const std::string& key,
                                            std::initializer_list<const char*> words) const {
         return failsWith(writeGltf(doc), key, words);
+    }
+
+    // importModel(path) must load and warn once, the warning starting "PATH: " + `start`.
+    static testing::AssertionResult loadsWithOneWarning(const std::string& path, const std::string& start,
+                                                        Scene* out = nullptr) {
+        Scene scene;
+        std::vector<std::string> warnings;
+        try {
+            importModel(path, out ? *out : scene, [&](const std::string& w) { warnings.push_back(w); });
+        } catch (const std::exception& e) {
+            return testing::AssertionFailure() << "did not load: " << e.what();
+        }
+        if (warnings.size() != 1) return testing::AssertionFailure() << warnings.size() << " warnings, expected one";
+        if (warnings[0].rfind(path + ": " + start, 0) != 0)
+            return testing::AssertionFailure() << "the warning does not start '" << path << ": " << start
+                                               << "': " << warnings[0];
+        return testing::AssertionSuccess();
+    }
+    testing::AssertionResult loadsWithOneWarning(const json& doc, const std::string& start) const {
+        return loadsWithOneWarning(writeGltf(doc), start);
     }
 
     fs::path dir_;
@@ -297,13 +323,13 @@ TEST_F(ModelImportHardening, NormalizedUnsignedTexcoordsAreRead) {
     EXPECT_TRUE(gltfFailsWith(doc, "meshes[0].primitives[0].attributes.TEXCOORD_0", {"UNSIGNED_SHORT", "normalized"}));
 }
 
-TEST_F(ModelImportHardening, SparseAndZeroFilledAccessorsAreRefused) {
+TEST_F(ModelImportHardening, ZeroFilledAccessorsAndEmptySparseObjectsAreRefused) {
     json no_view = triangleGltf();
     no_view["accessors"][0].erase("bufferView");
     EXPECT_TRUE(gltfFailsWith(no_view, "meshes[0].primitives[0].attributes.POSITION", {"no bufferView"}));
     json sparse = triangleGltf();
     sparse["accessors"][0]["sparse"] = json::object();
-    EXPECT_TRUE(gltfFailsWith(sparse, "meshes[0].primitives[0].attributes.POSITION", {"sparse"}));
+    EXPECT_TRUE(gltfFailsWith(sparse, "accessors[0].sparse.count", {"missing (required)"}));
 }
 
 // ---- sizes: buffers, views and accessors ------------------------------------------------------
@@ -453,15 +479,15 @@ TEST_F(ModelImportHardening, StripsAndFansBecomeTriangleLists) {
     doc["buffers"] = {bufferJson(buffer)};
     Scene strip;
     importModel(writeGltf(doc), strip);
-    // glTF 2.0 §3.7.2.1: triangle i of a strip is (i, i+1, i+2) for even i, (i, i+2, i+1) for odd.
-    EXPECT_EQ(strip.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 1, 3, 2}));
+    // glTF 2.0 §3.7.2.1: triangle i of a strip is (i, i+1, i+2) for even i, (i+1, i, i+2) for odd.
+    EXPECT_EQ(strip.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}));
 
     doc["meshes"][0]["primitives"][0]["mode"] = 6;
     doc["accessors"][0]["count"] = 5;
     Scene fan;
     importModel(writeGltf(doc), fan);
-    // Triangle i of a fan is (i+1, i+2, 0).
-    EXPECT_EQ(fan.meshes[0].indices, (std::vector<std::uint32_t>{1, 2, 0, 2, 3, 0, 3, 4, 0}));
+    // Triangle i of a fan is (0, i+1, i+2).
+    EXPECT_EQ(fan.meshes[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 0, 3, 4}));
 
     doc["meshes"][0]["primitives"][0]["mode"] = 1;
     doc["accessors"][0]["count"] = 4;
@@ -589,27 +615,55 @@ class ModelImportImages : public ModelImportHardening {
     }
 };
 
-TEST_F(ModelImportImages, UndecodableImagesAreNamedWithAReason) {
+TEST_F(ModelImportImages, UndecodableImagesAreDroppedWithAWarningNamingThem) {
     write("garbage.png", std::string("this is not an image at all"));
-    EXPECT_TRUE(gltfFailsWith(texturedGltf("garbage.png"), "images[0]", {"garbage.png", "not a PNG or JPEG"}));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("garbage.png"), "images[0]: 'garbage.png': not a PNG or JPEG"));
 
     const std::vector<std::uint8_t> png =
         readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Suzanne/Suzanne_BaseColor.png");
     ASSERT_GT(png.size(), 1000u);
     write("cut.png", std::vector<std::uint8_t>(png.begin(), png.begin() + 1000));
-    EXPECT_TRUE(gltfFailsWith(texturedGltf("cut.png"), "images[0]", {"cut.png", "PNG", "corrupt or truncated"}));
-
-    EXPECT_TRUE(gltfFailsWith(texturedGltf("missing.png"), "images[0].uri", {"missing.png", "not found"}));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.png"), "images[0]: 'cut.png': the PNG data is corrupt or truncated"));
 }
 
-TEST_F(ModelImportImages, HugeImagesAreRefusedBeforeDecoding) {
+// Other viewers draw a model whose texture file is missing with its factors, and so does Speculum:
+// one warning naming the file and the image, on stderr by default.
+TEST_F(ModelImportImages, MissingImageLoadsWithOneWarning) {
+    json doc = texturedGltf("missing.png");
+    doc["images"].push_back({{"uri", "missing.png"}});  // a second image of the same file
+    doc["textures"].push_back({{"source", 1}});
+    doc["materials"][0]["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 1}};
+    doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {0.25, 0.5, 0.75, 1};
+    const std::string path = writeGltf(doc);
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto parts = importModel(path, scene, [&](const std::string& w) { warnings.push_back(w); });
+    ASSERT_EQ(parts.size(), 1u);
+    EXPECT_EQ(parts[0].material.base_color_texture, -1);
+    EXPECT_EQ(parts[0].material.metallic_roughness_texture, -1);
+    EXPECT_EQ(parts[0].material.color, glm::vec3(0.25f, 0.5f, 0.75f));
+    EXPECT_TRUE(scene.textures.empty());
+    ASSERT_EQ(warnings.size(), 2u);  // one per image, each named
+    EXPECT_EQ(warnings[0], path + ": images[0].uri: 'missing.png': file not found or unreadable (texture dropped, "
+                                  "the material's factors are used)");
+    EXPECT_NE(warnings[1].find("images[1].uri: 'missing.png'"), std::string::npos) << warnings[1];
+
+    // The default: each warning on its own line of stderr.
+    testing::internal::CaptureStderr();
+    Scene quiet;
+    importModel(path, quiet);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(err, "speculum: warning: " + warnings[0] + "\nspeculum: warning: " + warnings[1] + "\n");
+}
+
+TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
     // A PNG signature and an IHDR chunk claiming 20000 x 20000 RGBA pixels, and no pixel data.
     std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
     for (std::uint32_t side : {20000u, 20000u})
         for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
     png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
     write("huge.png", png);
-    EXPECT_TRUE(gltfFailsWith(texturedGltf("huge.png"), "images[0]", {"20000x20000", "at most"}));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': the image is 20000x20000 pixels; at most"));
 }
 
 // ---- OBJ --------------------------------------------------------------------------------------
@@ -654,7 +708,6 @@ TEST_F(ModelImportHardening, ObjMaterialLibrariesAreReadOnceAndBounded) {
     write("big2.mtl", padding);
     EXPECT_TRUE(failsWith(write("big.obj", "mtllib big1.mtl\nmtllib big2.mtl\n" + triangle), "line 2",
                           {"big2.mtl", "64 MiB"}));
-    EXPECT_TRUE(failsWith(write("missing.obj", "v 0 0 0\nmtllib none.mtl\n" + triangle), "line 2", {"not found"}));
 }
 
 TEST_F(ModelImportHardening, ObjNonFiniteNumbersAreRefused) {
@@ -685,6 +738,251 @@ TEST_F(ModelImportHardening, ObjMaterialFactorsOutOfRangeAreRefused) {
     write("rough.mtl", "newmtl paint\nKd 1 1 1\nPr 7\n");
     EXPECT_TRUE(failsWith(write("pr.obj", "mtllib rough.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl paint\nf 1 2 3\n"),
                           "material 'paint'", {"Pr", "out of range"}));
+}
+
+// ---- primitive modes, sparse accessors and lenient loading (issue 13) -------------------------
+
+// A glTF drawing `positions` (x, y, z each) in `mode`, indexed by unsigned shorts when `indices`
+// is not empty.
+json primitiveGltf(const std::vector<float>& positions, const std::vector<std::uint16_t>& indices, int mode) {
+    std::vector<std::uint8_t> buffer;
+    for (float p : positions) append<float>(buffer, {p});
+    const std::size_t position_bytes = buffer.size();
+    for (std::uint16_t i : indices) append<std::uint16_t>(buffer, {i});
+    json doc = json::parse(R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}]})");
+    json primitive = {{"attributes", {{"POSITION", 0}}}, {"mode", mode}};
+    doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", positions.size() / 3}, {"type", "VEC3"}}};
+    doc["bufferViews"] = {{{"buffer", 0}, {"byteLength", position_bytes}}};
+    if (!indices.empty()) {
+        primitive["indices"] = 1;
+        doc["accessors"].push_back({{"bufferView", 1}, {"componentType", 5123}, {"count", indices.size()}, {"type", "SCALAR"}});
+        doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", position_bytes}, {"byteLength", 2 * indices.size()}});
+    }
+    doc["meshes"] = {{{"primitives", {primitive}}}};
+    doc["buffers"] = {bufferJson(buffer)};
+    return doc;
+}
+
+using Triangle = std::array<glm::vec3, 3>;
+
+// A mesh's triangles by position, each turned (not mirrored: the winding is kept) to start at its
+// smallest corner, sorted: two meshes drawing the same triangles the same way compare equal.
+std::vector<Triangle> trianglesOf(const Mesh& mesh) {
+    auto less = [](const glm::vec3& a, const glm::vec3& b) {
+        return std::tie(a.x, a.y, a.z) < std::tie(b.x, b.y, b.z);
+    };
+    std::vector<Triangle> out;
+    for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+        Triangle t = {mesh.vertices[mesh.indices[i]].position, mesh.vertices[mesh.indices[i + 1]].position,
+                      mesh.vertices[mesh.indices[i + 2]].position};
+        std::rotate(t.begin(), std::min_element(t.begin(), t.end(), less), t.end());
+        out.push_back(t);
+    }
+    std::sort(out.begin(), out.end(), [&](const Triangle& a, const Triangle& b) {
+        return std::lexicographical_compare(a.begin(), a.end(), b.begin(), b.end(), less);
+    });
+    return out;
+}
+
+std::vector<Triangle> importTriangles(const std::string& path) {
+    Scene scene;
+    importModel(path, scene);
+    std::vector<Triangle> all;
+    for (const Mesh& mesh : scene.meshes)
+        for (const Triangle& t : trianglesOf(mesh)) all.push_back(t);
+    return all;
+}
+
+// glTF 2.0 §3.7.2.1: a strip and a fan draw the triangles of the list written out by hand, with
+// the same winding (every triangle here faces +z: counter-clockwise seen from +z).
+TEST_F(ModelImportHardening, StripsAndFansDrawTheTrianglesOfTheEquivalentList) {
+    auto facesPlusZ = [](const std::vector<Triangle>& triangles) {
+        for (const Triangle& t : triangles)
+            if (glm::cross(t[1] - t[0], t[2] - t[0]).z <= 0.0f) return false;
+        return !triangles.empty();
+    };
+    // A ribbon of three quads, top and bottom corners alternating.
+    const std::vector<float> ribbon = {0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 2, 1, 0, 2, 0, 0, 3, 1, 0, 3, 0, 0};
+    const std::vector<Triangle> strip = importTriangles(writeGltf(primitiveGltf(ribbon, {}, 5), "strip.gltf"));
+    const std::vector<float> ribbon_list = {0, 1, 0, 0, 0, 0, 1, 1, 0,  1, 1, 0, 0, 0, 0, 1, 0, 0,
+                                            1, 1, 0, 1, 0, 0, 2, 1, 0,  2, 1, 0, 1, 0, 0, 2, 0, 0,
+                                            2, 1, 0, 2, 0, 0, 3, 1, 0,  3, 1, 0, 2, 0, 0, 3, 0, 0};
+    const std::vector<Triangle> list = importTriangles(writeGltf(primitiveGltf(ribbon_list, {}, 4), "list.gltf"));
+    ASSERT_EQ(strip.size(), 6u);
+    EXPECT_EQ(strip, list);
+    EXPECT_TRUE(facesPlusZ(strip));
+
+    // Indexed: two ribbons in one strip, joined by repeated indices (a restart); the four
+    // degenerate triangles between them are dropped.
+    const std::vector<float> two = {0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0, 5, 1, 0, 5, 0, 0, 6, 1, 0, 6, 0, 0};
+    const std::vector<Triangle> restarted =
+        importTriangles(writeGltf(primitiveGltf(two, {0, 1, 2, 3, 3, 4, 4, 5, 6, 7}, 5), "restart.gltf"));
+    const std::vector<Triangle> two_list =
+        importTriangles(writeGltf(primitiveGltf(two, {0, 1, 2, 2, 1, 3, 4, 5, 6, 6, 5, 7}, 4), "two_list.gltf"));
+    ASSERT_EQ(restarted.size(), 4u);
+    EXPECT_EQ(restarted, two_list);
+    EXPECT_TRUE(facesPlusZ(restarted));
+
+    // A fan: the centre and five points counter-clockwise on a circle, non-indexed and indexed.
+    std::vector<float> fan = {0, 0, 0}, fan_list;
+    for (int k = 0; k < 5; ++k) fan.insert(fan.end(), {std::cos(k * 1.0f), std::sin(k * 1.0f), 0.0f});
+    for (int k = 0; k < 4; ++k)
+        fan_list.insert(fan_list.end(), {0, 0, 0, std::cos(k * 1.0f), std::sin(k * 1.0f), 0,
+                                         std::cos(k + 1.0f), std::sin(k + 1.0f), 0});
+    const std::vector<Triangle> fan_triangles = importTriangles(writeGltf(primitiveGltf(fan, {}, 6), "fan.gltf"));
+    const std::vector<Triangle> indexed_fan =
+        importTriangles(writeGltf(primitiveGltf(fan, {0, 1, 2, 3, 4, 5}, 6), "indexed_fan.gltf"));
+    const std::vector<Triangle> fan_list_triangles = importTriangles(writeGltf(primitiveGltf(fan_list, {}, 4), "fl.gltf"));
+    ASSERT_EQ(fan_triangles.size(), 4u);
+    EXPECT_EQ(fan_triangles, fan_list_triangles);
+    EXPECT_EQ(indexed_fan, fan_list_triangles);
+    EXPECT_TRUE(facesPlusZ(fan_triangles));
+}
+
+// Points and lines beside triangles are skipped with a warning naming the mesh and primitive.
+TEST_F(ModelImportHardening, LinesBesideTrianglesAreSkippedWithAWarning) {
+    json doc = triangleGltf();
+    doc["meshes"][0]["name"] = "wire";
+    doc["meshes"][0]["primitives"].push_back({{"attributes", {{"POSITION", 0}}}, {"mode", 3}});
+    Scene scene;
+    EXPECT_TRUE(loadsWithOneWarning(writeGltf(doc), "meshes[0].primitives[1]: mode 3 (LINE_STRIP) draws no "
+                                                    "triangles; mesh 'wire' primitive 1 is not drawn", &scene));
+    EXPECT_EQ(scene.meshes.size(), 1u);
+}
+
+// glTF-Asset-Generator's Mesh_PrimitiveMode set (Debian's assimp-testmodels): the strips, fans
+// and lists, indexed or not, all draw the same quad facing +z; points and lines are refused.
+TEST(ModelImportAssets, GltfAssetGeneratorPrimitiveModes) {
+    const fs::path dir = "/usr/share/assimp/models/glTF2/glTF-Asset-Generator/Mesh_PrimitiveMode";
+    if (!fs::is_directory(dir)) GTEST_SKIP() << dir << " is missing (Debian package assimp-testmodels)";
+    auto file = [&](int n) { return (dir / ("Mesh_PrimitiveMode_" + std::string(n < 10 ? "0" : "") + std::to_string(n) + ".gltf")).string(); };
+    for (int n : {4, 5, 6, 11, 12, 13, 14, 15}) {
+        Scene scene;
+        ASSERT_NO_THROW(importModel(file(n), scene)) << file(n);
+        ASSERT_EQ(scene.meshes.size(), 1u) << file(n);
+        const Mesh& mesh = scene.meshes[0];
+        glm::vec3 area(0.0f);  // twice the area, as a vector along the normal
+        for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {
+            const glm::vec3 a = mesh.vertices[mesh.indices[i]].position;
+            area += glm::cross(mesh.vertices[mesh.indices[i + 1]].position - a, mesh.vertices[mesh.indices[i + 2]].position - a);
+        }
+        EXPECT_EQ(mesh.indices.size(), 6u) << file(n);
+        EXPECT_NEAR(area.x, 0.0f, 1e-5f) << file(n);
+        EXPECT_NEAR(area.y, 0.0f, 1e-5f) << file(n);
+        EXPECT_NEAR(area.z, 2.0f, 1e-5f) << file(n);  // the unit quad, counter-clockwise seen from +z
+    }
+    for (int n : {0, 1, 2, 3, 7, 8, 9, 10}) {
+        Scene scene;
+        EXPECT_THROW(importModel(file(n), scene), Error) << file(n);
+    }
+}
+
+// §3.6.2.3: a sparse accessor replaces the elements it names, on a bufferView's data or on zeros.
+TEST_F(ModelImportHardening, SparseAccessorsMoveTheVerticesTheyName) {
+    std::vector<std::uint8_t> buffer = triangleBuffer();  // 104 bytes
+    append<std::uint16_t>(buffer, {1, 0});                 // the sparse index (and padding): 104-107
+    append<float>(buffer, {5, 6, 7});                      // its value: 108-119
+    json doc = triangleGltf(buffer);
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 104}, {"byteLength", 2}});
+    doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 108}, {"byteLength", 12}});
+    doc["accessors"][0]["sparse"] = {{"count", 1},
+                                     {"indices", {{"bufferView", 4}, {"componentType", 5123}}},
+                                     {"values", {{"bufferView", 5}}}};
+    Scene scene;
+    importModel(writeGltf(doc), scene);
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    EXPECT_EQ(scene.meshes[0].vertices[0].position, glm::vec3(0, 0, 0));
+    EXPECT_EQ(scene.meshes[0].vertices[1].position, glm::vec3(5, 6, 7));
+    EXPECT_EQ(scene.meshes[0].vertices[2].position, glm::vec3(0, 1, 0));
+
+    // Without a bufferView the others are zeros.
+    json zeros = doc;
+    zeros["accessors"][0].erase("bufferView");
+    Scene z;
+    importModel(writeGltf(zeros), z);
+    EXPECT_EQ(z.meshes[0].vertices[1].position, glm::vec3(5, 6, 7));
+    EXPECT_EQ(z.meshes[0].vertices[2].position, glm::vec3(0, 0, 0));
+
+    // The fuzz seed, a strip: sparse positions on zeros, and sparse indices swapping [0, 1, 2]'s
+    // last two.
+    Scene seed;
+    importModel(std::string(SPECULUM_ASSET_DIR) + "/../tests/fuzz/corpus/gltf/sparse-strip.gltf", seed);
+    ASSERT_EQ(seed.meshes.size(), 1u);
+    EXPECT_EQ(seed.meshes[0].indices, (std::vector<std::uint32_t>{0, 2, 1}));
+    EXPECT_EQ(seed.meshes[0].vertices[0].position, glm::vec3(0, 0, 0));
+    EXPECT_EQ(seed.meshes[0].vertices[1].position, glm::vec3(5, 6, 7));
+    EXPECT_EQ(seed.meshes[0].vertices[2].position, glm::vec3(0, 1, 0));
+
+    // tinygltf refuses indices without a bufferView, sparse or not: a clear error here.
+    json index_zeros = doc;
+    index_zeros["accessors"][3].erase("bufferView");
+    index_zeros["accessors"][3]["sparse"] = {{"count", 1},
+                                             {"indices", {{"bufferView", 4}, {"componentType", 5123}}},
+                                             {"values", {{"bufferView", 4}}}};
+    EXPECT_TRUE(gltfFailsWith(index_zeros, "meshes[0].primitives[0].indices", {"accessor 3 has no bufferView"}));
+
+    // A sparse index past the accessor's end, too many values, values outside their view.
+    std::vector<std::uint8_t> far = buffer;
+    far[104] = 3;
+    json past = doc;
+    past["buffers"] = {bufferJson(far)};
+    EXPECT_TRUE(gltfFailsWith(past, "accessors[0].sparse.indices", {"element 0", "index 3 is out of range", "3 elements"}));
+    json many = doc;
+    many["accessors"][0]["sparse"]["count"] = 4;
+    EXPECT_TRUE(gltfFailsWith(many, "accessors[0].sparse.count", {"out of range"}));
+    json outside = doc;
+    outside["accessors"][0]["sparse"]["values"]["byteOffset"] = 4;
+    EXPECT_TRUE(gltfFailsWith(outside, "accessors[0].sparse.values", {"need 16 bytes", "bufferView 5 has 12"}));
+}
+
+// A tiny uncompressed 24-bit TGA (an OBJ's texture may be any format stb reads): one texel.
+std::string oneTexelTga(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    std::string tga(18, '\0');
+    tga[2] = 2;    // uncompressed true colour
+    tga[12] = 1;   // width
+    tga[14] = 1;   // height
+    tga[16] = 24;  // bits per pixel
+    tga += {char(b), char(g), char(r)};
+    return tga;
+}
+
+// An .mtl written on Windows names its textures with backslashes; they resolve as '/'.
+TEST_F(ModelImportHardening, ObjTexturePathsWithWindowsSeparatorsResolve) {
+    fs::create_directories(dir_ / "textures");
+    write("textures/a.tga", oneTexelTga(255, 0, 0));
+    write("b.tga", oneTexelTga(0, 255, 0));
+    write("win.mtl", "newmtl a\nKd 1 1 1\nmap_Kd textures\\a.tga\nnewmtl b\nKd 1 1 1\nmap_Kd .\\b.tga\n");
+    const std::string quads = "mtllib win.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl a\nf 1/1 2/1 3/1\nusemtl b\nf 1/1 3/1 2/1\n";
+    Scene scene;
+    std::vector<std::string> warnings;
+    const auto parts = importModel(write("win.obj", quads), scene, [&](const std::string& w) { warnings.push_back(w); });
+    EXPECT_TRUE(warnings.empty()) << warnings[0];
+    ASSERT_EQ(parts.size(), 2u);
+    ASSERT_EQ(scene.textures.size(), 2u);
+    for (const MeshPart& part : parts) ASSERT_GE(part.material.base_color_texture, 0);
+    const Image& a = scene.textures[std::size_t(parts[0].material.base_color_texture)];
+    const Image& b = scene.textures[std::size_t(parts[1].material.base_color_texture)];
+    EXPECT_EQ(std::vector<std::uint8_t>(a.rgba.begin(), a.rgba.begin() + 3), (std::vector<std::uint8_t>{255, 0, 0}));
+    EXPECT_EQ(std::vector<std::uint8_t>(b.rgba.begin(), b.rgba.begin() + 3), (std::vector<std::uint8_t>{0, 255, 0}));
+}
+
+// A missing texture or material library: one warning each, and the model loads with its factors.
+TEST_F(ModelImportHardening, ObjMissingTexturesAndLibrariesLoadWithOneWarningEach) {
+    write("red.mtl", "newmtl red\nKd 1 0 0\nmap_Kd gone.png\n");
+    const std::string triangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl red\nf 1 2 3\n";
+    Scene scene;
+    const std::string path = write("tex.obj", "mtllib red.mtl\n" + triangle + "f 1 3 2\n");
+    EXPECT_TRUE(loadsWithOneWarning(path, "material 'red': texture not found: " + (dir_ / "gone.png").string(), &scene));
+    ASSERT_EQ(scene.meshes.size(), 1u);
+    EXPECT_TRUE(scene.textures.empty());
+
+    write("garbage.png", std::string("not an image"));
+    write("bad.mtl", "newmtl red\nKd 1 0 0\nmap_Kd garbage.png\n");
+    EXPECT_TRUE(loadsWithOneWarning(write("bad.obj", "mtllib bad.mtl\n" + triangle),
+                                    "material 'red': texture " + (dir_ / "garbage.png").string() + ": not an image format"));
+
+    EXPECT_TRUE(loadsWithOneWarning(write("missing.obj", "v 0 0 0\nmtllib none.mtl\n" + triangle),
+                                    "line 2: material library not found: " + (dir_ / "none.mtl").string()));
 }
 
 // ---- the checked-in regression files ----------------------------------------------------------
