@@ -65,6 +65,20 @@ done
 render debug-reflected-frusta --set 'render.debug_view="reflected_frusta"'
 render debug-stencil-levels scenes/facing_mirrors.json --set 'render.debug_view="stencil_levels"'
 "$speculum" render --size 1280x720 -o "$out/default-1280.png"
+# Texture mirrors (docs/techniques.md): the floor as a texture at roughness 0 (the stencil's
+# image), its resolution scales, a glossy floor by roughness, uniform against distance-driven
+# blur and the blur radius, water with and without ripples.
+floor_texture=(--set 'objects.floor_mirror.mirror.method="texture"' --set objects.floor_mirror.mirror.roughness=0)
+render texture-floor "${floor_texture[@]}"
+render texture-scale-0.5 "${floor_texture[@]}" --set objects.floor_mirror.mirror.resolution_scale=0.5
+render texture-scale-0.25 "${floor_texture[@]}" --set objects.floor_mirror.mirror.resolution_scale=0.25
+for roughness in 0.1 0.3 0.5; do
+    render "glossy-$roughness" scenes/glossy_floor.json --set "objects.floor.mirror.roughness=$roughness"
+done
+render glossy-uniform-0.3 scenes/glossy_floor.json --set 'objects.floor.mirror.blur="uniform"'
+render glossy-radius scenes/glossy_floor.json --set 'render.debug_view="blur_radius"'
+render water scenes/water.json
+render water-flat scenes/water.json --set objects.water.mirror.distortion=0 --set objects.water.material.normal_scale=0
 
 # Ground truth (docs/ground-truth.md): the reference tracer against the rasterizer, per switch.
 # Each comparison's picture goes to docs/images, its table to docs/images/compare-NAME.md.

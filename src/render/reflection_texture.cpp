@@ -17,16 +17,16 @@ int roundUp64(int n) { return (n + 63) / 64 * 64; }
 
 // Mip levels of the blur's work textures: wide taps read the level whose texels are as wide as
 // the gap between taps, so that a wide blur averages everything under it instead of aliasing.
-constexpr int kWorkLevels = 5;
+constexpr int kWorkLevels = 6;
 
-// The levels above 0 of work texture `i`, each from the one below: colour averaged, blur radius
+// Levels first_level and up of work texture `i`, each from the one below: colour averaged, blur radius
 // the smallest of the four (reflection_blur.frag, DOWNSAMPLE), so that a coarse texel that
 // holds any sharp texel is not gathered by a wide neighbour.
-void buildPyramid(const DrawContext& ctx, ReflectionTexture& texture, int i) {
+void buildPyramid(const DrawContext& ctx, ReflectionTexture& texture, int i, int first_level) {
     const gl::Program& down = ctx.programs.get(ProgramId::ReflectionDownsample);
     down.use();
     texture.work(i).bind(gpu::kSourceUnit);
-    for (int level = 1; level < kWorkLevels; ++level) {
+    for (int level = first_level; level < kWorkLevels; ++level) {
         texture.work(i).setLevelRange(level - 1, level - 1);
         gl::apply(gl::presets::fullscreen(texture.workLevelTarget(i, level)));
         gl::drawFullscreenTriangle(ctx.empty_vertex_array);
@@ -37,7 +37,7 @@ void buildPyramid(const DrawContext& ctx, ReflectionTexture& texture, int i) {
 gl::Texture texture2d(GLenum format, int width, int height, int levels = 1) {
     gl::Texture t(GL_TEXTURE_2D);
     t.storage(levels, format, width, height);
-    t.setFilter(levels > 1 ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR, GL_LINEAR);
+    t.setFilter(levels > 1 ? GL_LINEAR_MIPMAP_NEAREST : GL_LINEAR, GL_LINEAR);
     t.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     return t;
 }
@@ -139,13 +139,14 @@ const gl::Texture& runReflectionResolve(const DrawContext& ctx, ReflectionTextur
     radius.set("u_plane", in.plane.equation());
     radius.set("u_eye_distance", eye_distance);
     radius.set("u_spread_pixels", focal_texels * spread);
-    // Twelve taps a side spread over 3σ: beyond 48 texels the gaps between taps would show.
+    // Six taps a side spread over 3σ, each from a pyramid level as wide as their gap: beyond 48
+    // texels the pyramid's five levels above the first run out.
     radius.set("u_max_radius", 48.0f);
     texture.color().bind(gpu::kSourceUnit);
     texture.depth().bind(gpu::kReflectionDepthUnit);
     gl::drawFullscreenTriangle(ctx.empty_vertex_array);
     gl::bindTextureUnit(gpu::kReflectionDepthUnit, 0);
-    buildPyramid(ctx, texture, 0);
+    buildPyramid(ctx, texture, 0, 1);
 
     const bool uniform = in.mirror.blur == MirrorBlur::Uniform;
     if (uniform) {
@@ -162,20 +163,22 @@ const gl::Texture& runReflectionResolve(const DrawContext& ctx, ReflectionTextur
     blur.set("u_extent", extent);
     blur.set("u_uniform", uniform ? 1 : 0);
     gl::bindTextureUnit(gpu::kReflectionAverageUnit, uniform ? texture.average().id() : 0);
-    // x into work 1, then y back into work 0, which the surface reads.
+    // At half resolution, which a blur wider than a texel does not miss: x into level 1 of
+    // work 1, then y into level 1 of work 0. The surface reads level 0 of work 0 (sharp, with
+    // the radii) and level 1 (blurred), and blends them by the radius.
     for (int pass_index = 0; pass_index < 2; ++pass_index) {
-        gl::apply(gl::presets::fullscreen(texture.workTarget(1 - pass_index, /*whole=*/pass_index == 0)));
+        gl::apply(gl::presets::fullscreen(texture.workLevelTarget(1 - pass_index, 1)));
         blur.set("u_direction", pass_index == 0 ? glm::vec2(1, 0) : glm::vec2(0, 1));
         texture.work(pass_index).bind(gpu::kSourceUnit);
         gl::drawFullscreenTriangle(ctx.empty_vertex_array);
         if (pass_index == 0) {
-            buildPyramid(ctx, texture, 1);
+            buildPyramid(ctx, texture, 1, 2);
             blur.use();
         }
     }
     gl::bindTextureUnit(gpu::kReflectionAverageUnit, 0);
     gl::bindTextureUnit(gpu::kSourceUnit, 0);
-    ctx.stats.draw_calls += (uniform ? 4 : 3) + 2 * (kWorkLevels - 1);
+    ctx.stats.draw_calls += (uniform ? 4 : 3) + (kWorkLevels - 1) + (kWorkLevels - 2);
     return texture.work(0);
 }
 

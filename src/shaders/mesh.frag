@@ -223,7 +223,20 @@ void main() {
     float weight = u_reflectivity;
     if (u_fresnel != 0) weight = fresnelSchlick(vec3(u_reflectivity), dot(n, v)).r;
     vec3 n_geometric = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
-    vec4 reflection = textureLod(u_reflection, reflectionLookup(n_geometric, n, v), 0.0);
+    vec2 lookup = reflectionLookup(n_geometric, n, v);
+    vec4 reflection = textureLod(u_reflection, lookup, 0.0);
+    // A rough mirror's texture holds the sharp picture with its blur radii (level 0) and the
+    // blurred one at half resolution (level 1), whose alpha is the smallest radius under each
+    // of its texels: where the radius here and under all four level-1 texels around passes a
+    // texel, the blurred, so that a half-resolution texel never softens a sharp edge next to it.
+    if (u_reflection_blurred != 0) {
+        ivec2 size = textureSize(u_reflection, 1);
+        ivec2 corner = ivec2(floor(lookup * vec2(size) - 0.5));
+        float radius = reflection.a;
+        for (int k = 0; k < 4; ++k)
+            radius = min(radius, texelFetch(u_reflection, clamp(corner + ivec2(k & 1, k >> 1), ivec2(0), size - 1), 1).a);
+        reflection.rgb = mix(reflection.rgb, textureLod(u_reflection, lookup, 1.0).rgb, smoothstep(0.5, 1.5, radius));
+    }
     o_color = vec4(surface * (1.0 - weight) + reflection.rgb * u_tint * weight, 1.0);
     // The blurred texture carries each texel's radius in alpha (reflection_blur.frag).
     if (u_reflection_debug == 1) o_color = vec4(reflection.rgb, 1.0);

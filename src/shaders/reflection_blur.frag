@@ -3,7 +3,7 @@
 //   RADIUS:  each texel's blur radius from its distance to the mirror plane, kept in alpha;
 //   AVERAGE: (uniform blur only) the mean radius, into a 1×1 texture;
 //   DOWNSAMPLE: a pyramid over that, colour averaged and radius the minimum of four;
-//   BLUR:    a separable Gaussian along u_direction, run twice (x, then y).
+//   BLUR:    a separable Gaussian along u_direction at half resolution, run twice (x, then y).
 // A point at distance d from the plane, seen from an eye at distance e in front of it, is
 // reflected by a lobe of angular spread γ at the mirror; its image spreads over t·γ at the
 // point, seen from s + t away, where t / (s + t) = d / (d + e) along any ray (similar
@@ -68,26 +68,30 @@ void main() {
 #ifdef BLUR
 uniform vec2 u_direction;  // (1, 0) or (0, 1), texels
 uniform int u_uniform;     // 1: every texel blurred by the average radius, depth ignored
-const int kTaps = 12;      // each side; the step widens with the radius
+const int kTaps = 6;       // each side; the step widens with the radius
 
+// Drawn at half resolution (level 1): positions and radii are in level-0 texels throughout.
 void main() {
-    vec2 p = gl_FragCoord.xy;
-    vec4 centre = textureLod(u_source, p / vec2(textureSize(u_source, 0)), 0.0);
+    vec2 p = gl_FragCoord.xy * 2.0;  // the level-1 texel's centre in level-0 texels
+    vec2 size = vec2(textureSize(u_source, 0));
+    vec4 centre = textureLod(u_source, p / size, 1.0);
     float sigma = u_uniform != 0 ? texelFetch(u_average, ivec2(0), 0).a : centre.a;
     if (sigma < 0.3) {
         o_color = centre;
         return;
     }
-    float step_texels = max(1.0, 3.0 * sigma / float(kTaps));
-    // Each tap reads the mip level as wide as the gap to the next one.
-    float lod = log2(step_texels);
+    float step_texels = max(2.0, 3.0 * sigma / float(kTaps));
+    // Each tap reads the mip level at least as wide as the gap to the next one, so that a small
+    // bright thing between taps is not missed or caught as a dot (one bilinear fetch: levels
+    // are sampled nearest, not blended, which halves a software rasteriser's cost).
+    float lod = ceil(log2(step_texels) - 0.01);
     vec3 sum = centre.rgb;
     float weight_sum = 1.0;
     for (int i = -kTaps; i <= kTaps; ++i) {
         if (i == 0) continue;
         float x = float(i) * step_texels;
-        vec2 q = clamp(p + u_direction * x, vec2(0.5), u_extent - 0.5);
-        vec4 s = textureLod(u_source, q / vec2(textureSize(u_source, 0)), lod);
+        vec2 q = clamp(p + u_direction * x, vec2(1.0), u_extent - 1.0);
+        vec4 s = textureLod(u_source, q / size, lod);
         float w = exp(-0.5 * x * x / (sigma * sigma));
         // Depth-aware (scatter as gather): a texel adds to its neighbour only as far as its own
         // blur reaches (one of its radii), so a sharp object near the plane does not bleed into
