@@ -13,6 +13,14 @@
 
 namespace speculum::schema {
 
+// The mirror keys only the texture method honours, and why each is refused on a stencil mirror
+// (the loader and the viewer's settings say the same).
+inline constexpr std::string_view kTextureMirrorKeys[] = {"resolution_scale", "roughness", "blur", "distortion",
+                                                           "guard_band"};
+inline constexpr std::string_view kNeedsTextureMethod =
+    "needs \"method\": \"texture\" (a stencil mirror draws its reflection in place, sharp and unbent, at the "
+    "screen's resolution)";
+
 // One value of an enum: the name a scene file uses and a label for the panel.
 template <class Enum>
 struct EnumName {

@@ -17,6 +17,13 @@ gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
     return s;
 }
 
+// The surface's blend over its reflection, the same for both methods (mesh.frag).
+void setBlend(const gl::Program& program, const Mirror& mirror) {
+    program.set("u_reflectivity", mirror.reflectivity);
+    program.set("u_tint", mirror.tint);
+    program.set("u_fresnel", mirror.fresnel ? 1 : 0);
+}
+
 }  // namespace
 
 void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
@@ -70,10 +77,7 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::MirrorSurface);
     program.use();
-    const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;
-    program.set("u_reflectivity", mirror.reflectivity);
-    program.set("u_tint", mirror.tint);
-    program.set("u_fresnel", mirror.fresnel ? 1 : 0);
+    setBlend(program, *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror);
     drawObject(ctx, program, in.view, in.mirror, /*set_material=*/true);
 }
 
@@ -91,9 +95,7 @@ void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& 
     const gl::Program& program = ctx.programs.get(ProgramId::MirrorTexture);
     program.use();
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(m.mirror)).mirror;
-    program.set("u_reflectivity", mirror.reflectivity);
-    program.set("u_tint", mirror.tint);
-    program.set("u_fresnel", mirror.fresnel ? 1 : 0);
+    setBlend(program, mirror);
     const ScreenRect& r = in.texture_rect;
     program.set("u_reflection_rect", glm::vec4(r.x0, r.y0, r.width(), r.height()));
     program.set("u_reflection_extent", in.extent);

@@ -103,8 +103,12 @@ void ReflectionTexture::ensure(int width, int height, int samples) {
     }
 }
 
-void ReflectionTexture::resolve() const {
-    if (samples_ > 1) draw_.blitColorDepthTo(resolved_.id(), width_, height_);
+void ReflectionTexture::resolve(bool with_depth) const {
+    if (samples_ <= 1) return;
+    if (with_depth)
+        draw_.blitColorDepthTo(resolved_.id(), width_, height_);
+    else
+        draw_.blitColorTo(resolved_.id(), width_, height_);
 }
 
 ReflectionTexture& ReflectionTexturePool::get(int index) {
@@ -116,7 +120,8 @@ const gl::Texture& runReflectionResolve(const DrawContext& ctx, ReflectionTextur
                                         const ReflectionResolveInput& in) {
     {
         ScopedPass pass(ctx.profiler, "reflection_resolve");
-        texture.resolve();
+        // Depth serves the blur's radii and the bending's distances only.
+        texture.resolve(in.mirror.roughness > 0.0f || in.mirror.distortion > 0.0f);
     }
     const float roughness = in.mirror.roughness;
     if (roughness <= 0.0f) return texture.color();

@@ -19,9 +19,9 @@ public:
     // moving on screen does not reallocate every frame.
     void ensure(int width, int height, int samples);
     gl::TargetState drawTarget() const { return {draw_.id(), width_, height_}; }
-    // Multisampled pixels averaged into the colour and depth textures (nothing when single-sampled:
-    // the view drew into them).
-    void resolve() const;
+    // Multisampled pixels averaged into the colour texture, and the depth texture `with_depth`
+    // (nothing when single-sampled: the view drew into them).
+    void resolve(bool with_depth) const;
     // The share of the textures the reflection fills.
     glm::vec2 extent() const { return glm::vec2(width_, height_) / glm::vec2(capacity_width_, capacity_height_); }
     int width() const { return width_; }

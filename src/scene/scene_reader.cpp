@@ -697,8 +697,7 @@ class SceneReader {
         // silently ignore it.
         const auto texture_only = [&](const char* name) {
             if (mirror.method != MirrorMethod::Texture)
-                fail(childKey(key, name), "needs \"method\": \"texture\" (a stencil mirror draws its reflection in "
-                                          "place, sharp and unbent, at the screen's resolution)");
+                fail(childKey(key, name), std::string(schema::kNeedsTextureMethod));
             return childKey(key, name);
         };
         if (const json* v = find(j, "resolution_scale")) {

@@ -110,13 +110,6 @@ Object* objectForKey(Scene& scene, const std::string& key) {
     return best;
 }
 
-// The loader's words (src/scene/scene_reader.cpp readMirror), so that a script line and a scene
-// file that set a texture-only key on a stencil mirror fail alike.
-constexpr const char* kNeedsTexture =
-    "needs \"method\": \"texture\" (a stencil mirror draws its reflection in place, sharp and unbent, at the "
-    "screen's resolution)";
-
-const char* const kTextureOnly[] = {"resolution_scale", "roughness", "blur", "distortion", "guard_band"};
 
 // The field a mirror key names ("roughness" of "objects.floor.mirror.roughness").
 std::string_view mirrorField(const std::string& key) {
@@ -128,7 +121,7 @@ std::string_view mirrorField(const std::string& key) {
 // method, resolution_scale lies in (0, 1]. The first blur or bend gives a mirror without a
 // margin the loader's default one (0.1), so that the edited mirror draws as the file would.
 void assignMirror(const Setting& s, const nlohmann::json& v, Mirror& mirror) {
-    if (needsTextureMethod(s) && mirror.method != MirrorMethod::Texture) throw Error("", s.key, kNeedsTexture);
+    if (needsTextureMethod(s) && mirror.method != MirrorMethod::Texture) throw Error("", s.key, std::string(schema::kNeedsTextureMethod));
     if (mirrorField(s.key) == "resolution_scale") {
         const float x = number(v, s.key);
         if (!(x > 0.0f && x <= 1.0f))
@@ -235,7 +228,8 @@ std::vector<Setting> mirrorSettings(Mirror& m, const std::string& prefix) {
 bool needsTextureMethod(const Setting& s) {
     if (s.key.find(".mirror.") == std::string::npos) return false;
     const std::string_view field = mirrorField(s.key);
-    return std::any_of(std::begin(kTextureOnly), std::end(kTextureOnly), [&](const char* k) { return field == k; });
+    return std::any_of(std::begin(schema::kTextureMirrorKeys), std::end(schema::kTextureMirrorKeys),
+                       [&](std::string_view k) { return field == k; });
 }
 
 std::vector<Setting> probeSettings(Probe& probe, const std::string& prefix) {
