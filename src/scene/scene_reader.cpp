@@ -69,6 +69,10 @@ constexpr float kMaxFarOverNear = 1e7f;
 constexpr std::size_t kMaxLights = static_cast<std::size_t>(gpu::kMaxLights);  // what the shaders light with
 constexpr std::size_t kMaxObjects = 4096;
 
+// The base of a mirror given no material (docs/scene-format.md, "mirror").
+constexpr float kMirrorBaseColor = 0.02f;
+constexpr float kMirrorBaseRoughness = 0.1f;
+
 // What the scene gives for a material; only the keys it sets replace a model's values.
 struct MaterialSettings {
     std::optional<glm::vec3> color;
@@ -572,6 +576,13 @@ class SceneReader {
             scene.meshes.push_back(std::move(mesh));
             MeshPart part;
             part.mesh = static_cast<int>(scene.meshes.size() - 1);
+            // A mirror's base shows through at 1 − reflectivity on every level of a mirror
+            // corridor: without a material of its own it is dark and smooth, so that deep
+            // reflections stay clear rather than turning milky grey.
+            if (find(j, "mirror") && !find(j, "material")) {
+                part.material.color = glm::vec3(kMirrorBaseColor);
+                part.material.roughness = kMirrorBaseRoughness;
+            }
             material.applyTo(part.material);
             object.parts.push_back(part);
         }

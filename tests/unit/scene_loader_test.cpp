@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "test_dir.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -76,11 +78,7 @@ void expectNear(glm::vec3 actual, glm::vec3 expected, float tolerance = 1e-5f) {
 class SceneLoaderFiles : public testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::path(testing::TempDir()) /
-               ("speculum_scene_loader_" +
-                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = speculum::test::freshTestDir("speculum_scene_loader_");
     }
     void TearDown() override { fs::remove_all(dir_); }
 
@@ -239,6 +237,12 @@ TEST(SceneLoader, MirrorDefaultsAndQuadPlane) {
     expectNear(o.mirror->tint, {1, 1, 1});
     EXPECT_FALSE(o.mirror->two_sided);
     EXPECT_FALSE(o.mirror->fresnel);
+    // Without a material a mirror's base is dark and smooth (a deep corridor stays clear); with
+    // one, the material's defaults stand for what it leaves out.
+    expectNear(o.parts.at(0).material.color, {0.02f, 0.02f, 0.02f});
+    EXPECT_FLOAT_EQ(o.parts.at(0).material.roughness, 0.1f);
+    const Scene given = parse(withObject(R"({"name": "m", "shape": "quad", "material": {"metallic": 0}, "mirror": {}})"));
+    expectNear(given.objects.at(0).parts.at(0).material.color, {0.8f, 0.8f, 0.8f});
     // A quad lies in its XY plane with its front face towards +Z.
     expectNear(o.mirror->local_plane.normal, {0, 0, 1});
     EXPECT_NEAR(o.mirror->local_plane.signedDistance({0.3f, -0.2f, 0.0f}), 0.0f, 1e-5f);
