@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "../unit/test_dir.hpp"
 #include "render/display.hpp"
 #include "render_fixture.hpp"
 
@@ -206,8 +207,7 @@ TEST(Probes, BoxProjectionShowsTheWallsExactReflectionRaysHit) {
 class CubemapEnvironment : public ::testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::path(::testing::TempDir()) / "speculum_cubemap_test";
-        fs::create_directories(dir_);
+        dir_ = freshTestDir("speculum_cubemap_");
         const glm::u8vec3 base[6] = {{150, 30, 30}, {30, 140, 30}, {30, 40, 150}, {150, 140, 20}, {20, 140, 140}, {140, 30, 140}};
         for (int f = 0; f < 6; ++f) {
             lower_.push_back(base[f]);

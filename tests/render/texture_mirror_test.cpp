@@ -1,6 +1,8 @@
 // Texture mirrors (mirror.method "texture"), checked against the stencil method and the geometry:
 // at roughness 0 the two methods give the same image; the oblique near plane cuts the
 // reflection exactly at the mirror; a rough floor blurs its reflection with height above it.
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -243,7 +245,9 @@ std::pair<std::string, glm::vec3> constantNormalMap(float degrees) {
         image.rgba[std::size_t(i) * 4 + 2] = bytes.z;
         image.rgba[std::size_t(i) * 4 + 3] = 255;
     }
-    const std::string path = ::testing::TempDir() + "speculum_tilt_" + std::to_string(int(degrees * 100)) + ".png";
+    // Named by the process as well: two runs of the suite at once must not share it.
+    const std::string path = ::testing::TempDir() + "speculum_tilt_" + std::to_string(::getpid()) + "_" +
+                             std::to_string(int(degrees * 100)) + ".png";
     writePng(image, path);
     return {path, glm::vec3(bytes) / 255.0f * 2.0f - 1.0f};
 }

@@ -1,6 +1,8 @@
 // Scene files with environment maps, probes and animations: what loads, and what is refused.
 #include <gtest/gtest.h>
 
+#include "test_dir.hpp"
+
 #include <filesystem>
 #include <fstream>
 
@@ -20,10 +22,7 @@ const std::string kAssets = SPECULUM_ASSET_DIR;
 class EnvironmentLoader : public testing::Test {
 protected:
     void SetUp() override {
-        dir_ = fs::path(testing::TempDir()) /
-               ("speculum_env_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = speculum::test::freshTestDir("speculum_env_");
     }
     void TearDown() override { fs::remove_all(dir_); }
 

@@ -6,6 +6,8 @@
 // each.
 #include <gtest/gtest.h>
 
+#include "test_dir.hpp"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -109,11 +111,7 @@ json nodeChainGltf(std::size_t depth) {
 class ModelImportHardening : public testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::path(testing::TempDir()) /
-               ("speculum_model_hardening_" +
-                std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = speculum::test::freshTestDir("speculum_model_hardening_");
     }
     void TearDown() override { fs::remove_all(dir_); }
 

@@ -4,6 +4,8 @@
 // normal_map_card.hpp as its map says.
 #include <gtest/gtest.h>
 
+#include "test_dir.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -103,10 +105,7 @@ TEST(Tangents, DegenerateUvsAndNormalsGiveFiniteTangents) {
 class NormalMapFiles : public testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::path(testing::TempDir()) /
-               ("speculum_normal_map_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = speculum::test::freshTestDir("speculum_normal_map_");
         writePng(card::map(), (dir_ / "map.png").string());
     }
     void TearDown() override { fs::remove_all(dir_); }

@@ -1,6 +1,8 @@
 // Hostile input to the scene loader, the file reader and the image decoders: each is one
 // speculum::Error naming the file (and the key), found before any large allocation, never a hang.
 #include <gtest/gtest.h>
+
+#include "test_dir.hpp"
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <sys/stat.h>
@@ -70,10 +72,7 @@ Bytes bytesOf(const std::string& text) { return {text.begin(), text.end()}; }
 class SceneLimits : public testing::Test {
   protected:
     void SetUp() override {
-        dir_ = fs::path(testing::TempDir()) /
-               ("speculum_limits_" + std::string(testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(dir_);
-        fs::create_directories(dir_);
+        dir_ = speculum::test::freshTestDir("speculum_limits_");
     }
     void TearDown() override { fs::remove_all(dir_); }
     std::string write(const std::string& name, const Bytes& bytes) const {
