@@ -25,14 +25,26 @@ struct Camera {
     float far = 100.0f;
 };
 
-enum class LightType { Point, Directional };
+enum class LightType { Point, Directional, Spot };
 
+// Punctual lights as KHR_lights_punctual defines them. Point and spot lights fall off as the
+// inverse square of distance, `intensity` their luminous intensity (candela: colour × intensity
+// is the radiance they give one unit away, facing them); a directional light's intensity is the
+// illuminance it gives a surface facing it (lux).
 struct Light {
     LightType type = LightType::Point;
-    glm::vec3 position{0.0f};                   // point lights
-    glm::vec3 direction{0.0f, -1.0f, 0.0f};     // directional lights: where the light travels
+    glm::vec3 position{0.0f};                   // point and spot lights
+    glm::vec3 direction{0.0f, -1.0f, 0.0f};     // directional and spot lights: where the light travels (unit)
     glm::vec3 color{1.0f};
     float intensity = 1.0f;
+    float range = 0.0f;                         // point and spot: 0 is unlimited, else light ends there
+    float inner_cone_deg = 0.0f;                // spot: full intensity inside this angle from `direction`
+    float outer_cone_deg = 45.0f;               // spot: no light past it (0 <= inner < outer <= 90)
+
+    // KHR_lights_punctual's cone as a linear ramp of the cosine to the axis: (scale, offset) with
+    // the light's share clamp(cos · scale + offset, 0, 1)², 1 everywhere for point lights.
+    glm::vec2 coneScaleOffset() const;
+    bool positional() const { return type != LightType::Directional; }
 };
 
 // glTF 2.0 metallic-roughness.

@@ -35,10 +35,11 @@ gpu::ViewBlock viewBlock(const View& view, const Scene& scene, const RenderOptio
     const int light_count = std::min<int>(static_cast<int>(scene.lights.size()), gpu::kMaxLights);
     for (int i = 0; i < light_count; ++i) {
         const Light& l = scene.lights[i];
-        block.light_position[i] = l.type == LightType::Point
-                                      ? light_transform * glm::vec4(l.position, 1.0f)
-                                      : glm::vec4(glm::mat3(light_transform) * -l.direction, 0.0f);
+        block.light_position[i] = l.positional() ? light_transform * glm::vec4(l.position, 1.0f)
+                                                 : glm::vec4(glm::mat3(light_transform) * -l.direction, 0.0f);
         block.light_color[i] = glm::vec4(l.color * l.intensity, 0.0f);
+        block.light_spot[i] = glm::vec4(glm::mat3(light_transform) * l.direction, l.range);
+        block.light_cone[i] = glm::vec4(l.coneScaleOffset(), 0.0f, 0.0f);
     }
     block.counts = {light_count, plane_count, 0, 0};
     return block;

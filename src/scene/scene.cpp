@@ -1,4 +1,7 @@
 // The scene model's derived quantities: transforms, mirror planes, bounds.
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "math/plane.hpp"
@@ -15,6 +18,15 @@ glm::mat4 Transform::matrix() const {
     m = glm::rotate(m, r.y, {0, 1, 0});
     m = glm::rotate(m, r.x, {1, 0, 0});
     return glm::scale(m, scale);
+}
+
+glm::vec2 Light::coneScaleOffset() const {
+    if (type != LightType::Spot) return {0.0f, 1.0f};
+    // KHR_lights_punctual, "Inner and Outer Cone Angles": scale = 1 / max(0.001, cos inner − cos outer).
+    const float cos_outer = std::cos(glm::radians(outer_cone_deg));
+    const float cos_inner = std::cos(glm::radians(inner_cone_deg));
+    const float scale = 1.0f / std::max(0.001f, cos_inner - cos_outer);
+    return {scale, -cos_outer * scale};
 }
 
 Plane Object::worldMirrorPlane() const {

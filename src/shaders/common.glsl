@@ -41,14 +41,31 @@ layout(std140, binding = 0) uniform ViewBlock {
     vec4 clip_planes[kMaxClipPlanes];  // world space (before R), kept where dot(plane, x) >= 0
     vec4 light_position[kMaxLights];   // w = 1: point light position; w = 0: direction to it
     vec4 light_color[kMaxLights];      // rgb: colour × intensity
+    vec4 light_spot[kMaxLights];       // xyz: where a spot light shines (unit); w: range (0: none)
+    vec4 light_cone[kMaxLights];       // x, y: spot cone scale and offset (lightAttenuation)
     ivec4 counts;                      // x: lights, y: clip planes
 #ifdef __cplusplus
 };
-static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 2 * kMaxLights) * 16 + 16,
+static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxLights) * 16 + 16,
               "ViewBlock must match the std140 layout of the GLSL block");
 }  // namespace speculum::gpu
 #else
 } view_block;
+
+// KHR_lights_punctual's attenuation of a positional light at squared distance d2 whose direction
+// to the surface makes cos_axis with the spot's axis: inverse square, windowed by the range as the
+// extension recommends, clamp(1 − (d / range)⁴, 0, 1) / d², times the spot's smooth cone,
+// clamp(cos_axis · scale + offset, 0, 1)² with scale = 1 / (cos inner − cos outer) and
+// offset = −cos outer · scale (scale 0, offset 1 for a point light).
+float lightAttenuation(float d2, float range, float cos_axis, vec2 cone) {
+    float falloff = 1.0 / max(d2, 1e-4);
+    if (range > 0.0) {
+        float ratio2 = d2 / (range * range);
+        falloff *= clamp(1.0 - ratio2 * ratio2, 0.0, 1.0);
+    }
+    float spot = clamp(cos_axis * cone.x + cone.y, 0.0, 1.0);
+    return falloff * spot * spot;
+}
 
 // Display transform: Narkowicz's fit of the ACES filmic curve, then the sRGB transfer function.
 // fromDisplay is its exact inverse, so that a colour given for display (unlit surfaces, the

@@ -159,8 +159,10 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     for (int i = 0; i < view_block.counts.x; ++i) {
         vec4 lp = view_block.light_position[i];
         vec3 l = lp.w > 0.5 ? lp.xyz - v_position : lp.xyz;
-        float falloff = lp.w > 0.5 ? 1.0 / max(dot(l, l), 1e-4) : 1.0;
+        float d2 = dot(l, l);
         l = normalize(l);
+        vec4 spot = view_block.light_spot[i];
+        float falloff = lp.w > 0.5 ? lightAttenuation(d2, spot.w, dot(-l, spot.xyz), view_block.light_cone[i].xy) : 1.0;
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
         vec3 h = normalize(l + v);

@@ -73,19 +73,30 @@ struct SurfaceTerms {
     }
 };
 
-// One light's contribution, the body of mesh.frag's light loop. `to_light` unnormalised for
-// point lights (its length gives the 1/d² falloff), a direction for directional ones.
+// common.glsl's lightAttenuation for a positional light `to_light` away (unnormalised): the
+// inverse square windowed by the range, times the spot cone (KHR_lights_punctual).
+inline float lightAttenuation(glm::vec3 to_light, glm::vec3 axis, float range, glm::vec2 cone) {
+    const float d2 = glm::dot(to_light, to_light);
+    float falloff = 1.0f / std::max(d2, 1e-4f);
+    if (range > 0.0f) {
+        const float ratio2 = d2 / (range * range);
+        falloff *= std::clamp(1.0f - ratio2 * ratio2, 0.0f, 1.0f);
+    }
+    const float cos_axis = glm::dot(-glm::normalize(to_light), axis);
+    const float spot = std::clamp(cos_axis * cone.x + cone.y, 0.0f, 1.0f);
+    return falloff * spot * spot;
+}
+
+// One light's contribution, the body of mesh.frag's light loop: `to_light` towards the light
+// (any length), `falloff` its attenuation (1 for directional lights).
 // mesh.frag's specular D G F / (4 (n·v)(n·l)), with D = α² / (π d²), d = (n·h)²(α² − 1) + 1, and
 // G = (n·v)(n·l) / (g_v g_l), g_x = (n·x)(1 − k) + k: the (n·v)(n·l) cancel, leaving
 // α² F / (4π d² g_v g_l). h = (l + v) / |l + v| is never formed: |l + v|² = 2 + 2 l·v = q, so
 // (n·h)² = (n·l + n·v)² / q, d = ((n·l + n·v)²(α² − 1) + q) / q, and v·h = sqrt((1 + l·v) / 2).
-inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool point, glm::vec3 light_color) {
-    const float length2 = glm::dot(to_light, to_light);
-    const float inverse_length = 1.0f / std::sqrt(length2);
-    const glm::vec3 l = to_light * inverse_length;
+inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, float falloff, glm::vec3 light_color) {
+    const glm::vec3 l = glm::normalize(to_light);
     const float n_dot_l = glm::dot(s.n, l);
     if (n_dot_l <= 0.0f) return glm::vec3(0.0f);
-    const float falloff = point ? (length2 >= 1e-4f ? inverse_length * inverse_length : 1e4f) : 1.0f;
     const float l_dot_v = glm::dot(l, s.v);
     const float q = 2.0f + 2.0f * l_dot_v;
     // max(n·h, 0) as mesh.frag clamps it: n·h has the sign of n·l + n·v.

@@ -69,9 +69,12 @@ constexpr float kRouletteWeight = 0.02f;
 constexpr float kMirrorRoughness = 1e-3f;
 
 struct TraceLight {
-    glm::vec3 position_or_direction;  // point: position; directional: towards the light
+    glm::vec3 position_or_direction;  // point and spot: position; directional: towards the light
     glm::vec3 color;                  // colour × intensity
-    bool point = true;
+    bool point = true;                // positional: point or spot
+    glm::vec3 axis{0.0f};             // spot: where it shines
+    float range = 0.0f;
+    glm::vec2 cone{0.0f, 1.0f};       // Light::coneScaleOffset
 };
 
 // What a ray hit, in world space, as mesh.frag sees a fragment.
@@ -92,8 +95,8 @@ public:
         const std::size_t count = std::min<std::size_t>(scene.lights.size(), gpu::kMaxLights);
         for (std::size_t i = 0; i < count; ++i) {
             const Light& l = scene.lights[i];
-            lights_.push_back({l.type == LightType::Point ? l.position : -l.direction, l.color * l.intensity,
-                               l.type == LightType::Point});
+            lights_.push_back({l.positional() ? l.position : -l.direction, l.color * l.intensity, l.positional(),
+                               l.direction, l.range, l.coneScaleOffset()});
         }
         mirror_planes_.resize(scene.objects.size());
         for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -225,7 +228,8 @@ private:
         glm::vec3 direct(0.0f);
         for (const TraceLight& light : lights_) {
             const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
-            direct += directLight(terms, to_light, light.point, light.color);
+            const float attenuation = light.point ? lightAttenuation(to_light, light.axis, light.range, light.cone) : 1.0f;
+            if (attenuation > 0.0f) direct += directLight(terms, to_light, attenuation, light.color);
         }
 
         // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, the

@@ -114,7 +114,7 @@ TEST(Trace, TheFoldedShadingTermsEqualTheTextbookFormulas) {
         const glm::vec3 textbook_light =
             (trace::distributionGgx(glm::dot(n, h), alpha) * trace::geometrySmithK(nv, nl, k_light) * f / (4.0f * nv * nl) +
              (1.0f - f) * (1.0f - metallic) * base / trace::kPi) * nl;
-        const glm::vec3 folded_light = trace::directLight(terms, l, /*point=*/false, glm::vec3(1.0f));
+        const glm::vec3 folded_light = trace::directLight(terms, l, /*falloff=*/1.0f, glm::vec3(1.0f));
         const glm::vec3 textbook_sample =
             f * (trace::geometrySmithK(nv, nl, alpha / 2.0f) / trace::smithG1Ggx(nv, alpha));
         const glm::vec3 folded_sample = trace::ggxSampleWeight(n, v, h, l, f0, alpha);
