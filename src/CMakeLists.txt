@@ -79,6 +79,7 @@ add_library(speculum
     render/scene_pass.cpp
     render/mirror_pass.cpp
     render/reflection_texture.cpp
+    render/shadow_maps.cpp
     render/debug_pass.cpp
     render/renderer.cpp
     # ---- reference tracer (src/trace): begin

@@ -40,6 +40,7 @@ struct Light {
     float range = 0.0f;                         // point and spot: 0 is unlimited, else light ends there
     float inner_cone_deg = 0.0f;                // spot: full intensity inside this angle from `direction`
     float outer_cone_deg = 45.0f;               // spot: no light past it (0 <= inner < outer <= 90)
+    bool cast_shadows = true;                   // with render.shadows: a shadow map of its own
 
     // KHR_lights_punctual's cone as a linear ramp of the cosine to the axis: (scale, offset) with
     // the light's share clamp(cos · scale + offset, 0, 1)², 1 everywhere for point lights.

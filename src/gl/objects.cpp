@@ -37,6 +37,15 @@ void Texture::storage(int levels, GLenum internal_format, int width, int height)
     glTextureStorage2D(id(), levels, internal_format, width, height);
 }
 
+void Texture::storageLayers(int levels, GLenum internal_format, int width, int height, int layers) {
+    glTextureStorage3D(id(), levels, internal_format, width, height, layers);
+}
+
+void Texture::setDepthCompare() {
+    glTextureParameteri(id(), GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTextureParameteri(id(), GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+}
+
 void Texture::upload(int layer, int width, int height, GLenum format, GLenum type, const void* pixels) {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     if (layer < 0)
@@ -97,6 +106,11 @@ void Framebuffer::attach(GLenum attachment, const Texture& texture, int level, i
         glNamedFramebufferTexture(id(), attachment, texture.id(), level);
     else
         glNamedFramebufferTextureLayer(id(), attachment, texture.id(), level, layer);
+}
+
+void Framebuffer::setNoColorBuffers() {
+    glNamedFramebufferDrawBuffer(id(), GL_NONE);
+    glNamedFramebufferReadBuffer(id(), GL_NONE);
 }
 
 bool Framebuffer::complete() const {

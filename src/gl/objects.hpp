@@ -125,6 +125,11 @@ public:
     Texture() = default;
     explicit Texture(GLenum target) : Object(target) {}  // GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
     void storage(int levels, GLenum internal_format, int width, int height);
+    // Array textures (GL_TEXTURE_2D_ARRAY; GL_TEXTURE_CUBE_MAP_ARRAY with layers = 6 × cubes).
+    void storageLayers(int levels, GLenum internal_format, int width, int height, int layers);
+    // Depth textures sampled through shadow samplers: texture() returns the share of the
+    // filtered texels whose depth passes `reference <= stored` (bilinear PCF where LINEAR).
+    void setDepthCompare();
     // Texels of level 0 (of cube face `layer`, or of a 2D texture for layer −1), rows tightly
     // packed (unpack alignment 1, put back to GL's default of 4 afterwards).
     void upload(int layer, int width, int height, GLenum format, GLenum type, const void* pixels);
@@ -163,6 +168,8 @@ public:
     void attach(GLenum attachment, const Renderbuffer& renderbuffer);
     // A texture's level (a cube map: all six faces, layered); `layer` ≥ 0: one cube face.
     void attach(GLenum attachment, const Texture& texture, int level, int layer = -1);
+    // A depth-only framebuffer: no colour is drawn or read.
+    void setNoColorBuffers();
     bool complete() const;
     // Copies colour into `to` (0: the default framebuffer), nearest, the scissor off.
     void blitColorTo(GLuint to, int width, int height) const;

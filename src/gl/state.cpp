@@ -57,6 +57,17 @@ void apply(const PipelineState& s) {
     }
     enable(GL_SCISSOR_TEST, s.scissor.enabled);
     if (s.scissor.enabled) glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);
+    const bool biased = s.depth_bias.factor != 0.0f || s.depth_bias.units != 0.0f;
+    enable(GL_POLYGON_OFFSET_FILL, biased);
+    glPolygonOffset(s.depth_bias.factor, s.depth_bias.units);
+}
+
+void clearDepth(TargetState target) {
+    PipelineState open = presets::opaque(target);
+    open.color_write = false;
+    apply(open);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
 }
 
 void enableSeamlessCubeMaps() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }

@@ -41,6 +41,13 @@ enum class BlendMode {
     DualSourceOver,
 };
 
+// glPolygonOffset: depth pushed away by factor · (depth slope) + units · (the smallest depth
+// step), for shadow maps, whose texels would otherwise shadow the surface they sample.
+struct DepthBias {
+    float factor = 0.0f;
+    float units = 0.0f;
+};
+
 struct ScissorState {
     bool enabled = false;
     GLint x = 0, y = 0;
@@ -63,6 +70,7 @@ struct PipelineState {
     StencilState stencil;
     BlendMode blend = BlendMode::Off;
     ScissorState scissor;
+    DepthBias depth_bias;               // none unless set
 };
 
 // The states the passes start from, each named for what it draws into `target`. (Built field by
@@ -97,6 +105,14 @@ inline PipelineState overlayAtLevel(TargetState target, int level) {
 }
 // Lines over the image, depth-tested against it (the reflected-frusta view).
 inline PipelineState lines(TargetState target) { return sky(target); }
+// Depth from a light: both faces (single-sided quads cast shadows too), no colour, biased.
+inline PipelineState shadowCaster(TargetState target, DepthBias bias) {
+    PipelineState s = opaque(target);
+    s.color_write = false;
+    s.cull_back_faces = false;
+    s.depth_bias = bias;
+    return s;
+}
 }  // namespace presets
 
 // Sets every field of `state`.
@@ -105,6 +121,9 @@ void apply(const PipelineState& state);
 // Clears colour, depth (to 1) and stencil (to 0) of `target`, whatever the write masks and
 // scissor were: glClear honours them, so they are opened first.
 void clearAll(TargetState target, glm::vec3 color);
+
+// Clears the depth of `target` to 1 (a depth-only target: shadow maps).
+void clearDepth(TargetState target);
 
 // Cube maps filtered across face edges (every cube map the renderer samples).
 void enableSeamlessCubeMaps();

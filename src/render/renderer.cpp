@@ -12,6 +12,7 @@
 #include "render/reflection_texture.hpp"
 #include "render/render_target.hpp"
 #include "render/scene_pass.hpp"
+#include "render/shadow_maps.hpp"
 #include "speculum/context.hpp"
 #include "speculum/error.hpp"
 
@@ -36,6 +37,7 @@ struct Renderer::Impl {
     // Texture mirrors' targets: the camera's, and the probes' (of other sizes, kept apart so
     // that neither reallocates the other's every frame).
     ReflectionTexturePool camera_reflections, probe_reflections;
+    ShadowMaps shadow_maps;  // once per frame, read by every view
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
@@ -79,6 +81,13 @@ struct Renderer::Impl {
 
         chooseEnvironments(scene);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
+        {
+            DrawContext shadow_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
+                                   Output::Image, environments, sky, empty_vao};
+            std::optional<ScopedPass> pass;
+            if (options.shadows) pass.emplace(profiler, "shadow_maps");
+            shadow_maps.render(shadow_ctx);
+        }
         if (options.reflections && options.probes) {
             DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                                   Output::ProbeFace, environments, sky, empty_vao};

@@ -471,7 +471,7 @@ class SceneReader {
 
     Light readLight(const json& j, const std::string& key) const {
         expectObject(j, key);
-        checkKeys(j, key, {"type", "position", "direction", "color", "intensity"});
+        checkKeys(j, key, {"type", "position", "direction", "color", "intensity", "shadows"});
         Light light;
         const json* type = find(j, "type");
         if (!type)
@@ -501,6 +501,7 @@ class SceneReader {
                                             "; expected \"point\" or \"directional\"");
         }
         if (const json* v = find(j, "color")) light.color = color(*v, childKey(key, "color"));
+        if (const json* v = find(j, "shadows")) light.cast_shadows = boolean(*v, childKey(key, "shadows"));
         if (const json* v = find(j, "intensity")) {
             light.intensity = nonNegativeNumber(*v, childKey(key, "intensity"));
             if (light.intensity > kMaxIntensity)

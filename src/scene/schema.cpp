@@ -35,6 +35,7 @@ constexpr EnumName<MirrorBlur> kMirrorBlurs[] = {
 };
 
 constexpr IntValue kMsaaSamples[] = {{1, "off"}, {2, "2x"}, {4, "4x"}, {8, "8x"}};
+constexpr IntValue kShadowMapSizes[] = {{512, "512"}, {1024, "1024"}, {2048, "2048"}, {4096, "4096"}};
 
 using R = RenderOptions;
 using K = SwitchKind;
@@ -83,6 +84,12 @@ const RenderSwitch kRenderSwitches[] = {
     {.key = "fresnel", .label = "fresnel (environment)",
      .description = "Schlick Fresnel on environment reflections (off: F0 alone)",
      .kind = K::Bool, .field = &R::fresnel},
+    {.key = "shadows", .label = "shadows",
+     .description = "shadow maps for every light that casts shadows",
+     .kind = K::Bool, .field = &R::shadows},
+    {.key = "shadow_map_size", .label = "shadow map size",
+     .description = "texels square of a 2D shadow map; a point light's cube faces are half as wide",
+     .kind = K::IntChoice, .field = &R::shadow_map_size, .int_values = kShadowMapSizes, .unit = "texels"},
     {.key = "debug_view", .label = "debug view",
      .description = "an overlay: stencil levels or reflected frusta",
      .kind = K::Enum, .field = &R::debug_view},

@@ -23,6 +23,9 @@ SPECULUM_CONST kReflectionUnit = 5;   // a texture mirror's reflection, read by 
 SPECULUM_CONST kReflectionDepthUnit = 6;    // its depth, read by the blur's radius pass
 SPECULUM_CONST kReflectionAverageUnit = 7;  // its mean blur radius (uniform blur)
 SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
+SPECULUM_CONST kShadowCubeUnit = 14;  // point lights' cube shadow maps (a cube map array)
+SPECULUM_CONST kShadowUnit = 15;      // directional and spot lights' shadow maps (a 2D array)
+SPECULUM_CONST kShadowBlockBinding = 1;
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,
@@ -46,11 +49,31 @@ layout(std140, binding = 0) uniform ViewBlock {
     ivec4 counts;                      // x: lights, y: clip planes
 #ifdef __cplusplus
 };
+#else
+} view_block;
+#endif
+
+// One per frame: how each light's shadow map is read (render/shadow_maps.hpp). Shadows are
+// world-space facts, the same in every view: the mirror world looks them up at R⁻¹ · p.
+#ifdef __cplusplus
+struct ShadowBlock {
+#else
+layout(std140, binding = 1) uniform ShadowBlock {
+#endif
+    mat4 shadow_from_world[kMaxLights];  // directional and spot: world to the map's clip space
+    vec4 shadow_map[kMaxLights];         // x: layer or cube index (−1: no shadow); y: 1 for a cube;
+                                         // z: normal offset in world units, per unit of distance
+                                         // from the light where w = 1 (perspective maps)
+    vec4 shadow_light[kMaxLights];       // xyz: the light's position (spot and point lights)
+    vec4 shadow_depth_range[kMaxLights]; // cube maps: x near, y far of the faces' projection
+#ifdef __cplusplus
+};
+static_assert(sizeof(ShadowBlock) == kMaxLights * (64 + 3 * 16), "ShadowBlock must match std140");
 static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxLights) * 16 + 16,
               "ViewBlock must match the std140 layout of the GLSL block");
 }  // namespace speculum::gpu
 #else
-} view_block;
+} shadow_block;
 
 // KHR_lights_punctual's attenuation of a positional light at squared distance d2 whose direction
 // to the surface makes cos_axis with the spot's axis: inverse square, windowed by the range as the

@@ -149,12 +149,52 @@ vec3 environment(vec3 direction, float lod) {
     return u_env_mode == 1 ? textureLod(u_environment, direction, lod).rgb : u_env_radiance;
 }
 
+// Shadow maps (render/shadow_maps.hpp), bound only while render.shadows is on.
+layout(binding = 15) uniform sampler2DArrayShadow u_shadow_maps;  // kShadowUnit
+layout(binding = 14) uniform samplerCubeArrayShadow u_shadow_cubes;  // kShadowCubeUnit
+
+// The share of light i that reaches world-space point p with world normal n: 1 unshadowed.
+// The point is first pushed along its normal by a texel and a half of the map (normal-offset
+// shadows, Holbert 2011), which with the casters' slope-scaled depth bias keeps a lit surface
+// from shadowing itself at grazing light. Four bilinear comparisons half a texel apart filter
+// over 3 × 3 texels (percentage-closer filtering, Reeves et al. 1987).
+float shadowVisibility(int i, vec3 p, vec3 n) {
+    vec4 map = shadow_block.shadow_map[i];
+    if (map.x < 0.0) return 1.0;
+    vec3 light = shadow_block.shadow_light[i].xyz;
+    float offset = map.w > 0.5 ? map.z * length(p - light) : map.z;
+    p += n * offset;
+    if (map.y > 0.5) {
+        // The face's depth of p: its major axis z, through the faces' projection to [0, 1].
+        vec3 d = p - light;
+        float z = max(max(abs(d.x), abs(d.y)), abs(d.z));
+        float near = shadow_block.shadow_depth_range[i].x, far = shadow_block.shadow_depth_range[i].y;
+        float depth = 0.5 * ((far + near) / (far - near) - 2.0 * far * near / ((far - near) * z)) + 0.5;
+        return texture(u_shadow_cubes, vec4(d, map.x), depth);
+    }
+    vec4 clip = shadow_block.shadow_from_world[i] * vec4(p, 1.0);
+    if (clip.w <= 0.0) return 1.0;
+    vec3 c = clip.xyz / clip.w * 0.5 + 0.5;
+    // Outside the map's frustum nothing was drawn that could shadow it.
+    if (any(lessThan(c, vec3(0.0))) || any(greaterThan(c, vec3(1.0)))) return 1.0;
+    vec2 texel = 0.5 / vec2(textureSize(u_shadow_maps, 0).xy);
+    return 0.25 * (texture(u_shadow_maps, vec4(c.xy + vec2(-texel.x, -texel.y), map.x, c.z)) +
+                   texture(u_shadow_maps, vec4(c.xy + vec2(texel.x, -texel.y), map.x, c.z)) +
+                   texture(u_shadow_maps, vec4(c.xy + vec2(-texel.x, texel.y), map.x, c.z)) +
+                   texture(u_shadow_maps, vec4(c.xy + vec2(texel.x, texel.y), map.x, c.z)));
+}
+
 vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     vec3 f0 = mix(vec3(0.04), base, metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
     // Point lights have no size: a floor on roughness keeps their highlights finite.
     float light_roughness = max(roughness, 0.03);
     float alpha = light_roughness * light_roughness;
+    // Shading happens in the mirror world (planar reflections); world space is R⁻¹ away, where
+    // the environment and the shadows are looked up (R orthogonal: directions go back through Rᵀ).
+    mat3 to_world = transpose(mat3(view_block.reflection));
+    vec3 n_world = to_world * n;
+    vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
     vec3 radiance_out = vec3(0.0);
     for (int i = 0; i < view_block.counts.x; ++i) {
         vec4 lp = view_block.light_position[i];
@@ -165,6 +205,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
         float falloff = lp.w > 0.5 ? lightAttenuation(d2, spot.w, dot(-l, spot.xyz), view_block.light_cone[i].xy) : 1.0;
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
+        falloff *= shadowVisibility(i, position_world, n_world);
         vec3 h = normalize(l + v);
         vec3 f = fresnelSchlick(f0, dot(h, v));
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
@@ -173,12 +214,8 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
         radiance_out += (diffuse + specular) * view_block.light_color[i].rgb * falloff * n_dot_l;
     }
 
-    // The environment, looked up in world space: shading happens in the mirror world (planar
-    // reflections), so directions go back through R⁻¹ (orthogonal: its transpose).
-    mat3 to_world = transpose(mat3(view_block.reflection));
-    vec3 n_world = to_world * n;
+    // The environment, looked up in world space.
     vec3 r_world = to_world * reflect(-v, n);
-    vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
     if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.

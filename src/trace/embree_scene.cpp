@@ -26,6 +26,12 @@ void cullBackFaces(const RTCFilterFunctionNArguments* args) {
     }
 }
 
+// Shadow rays (rtcOccluded1) see both faces of every part, as the shadow maps' casters are drawn
+// without culling, and pass through unlit parts, which cast no shadow (render/shadow_maps.cpp).
+void castNoShadow(const RTCFilterFunctionNArguments* args) {
+    for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
 // Embree reports errors through this callback; the last message is kept for check().
 void onDeviceError(void* user, RTCError, const char* message) {
     *static_cast<std::string*>(user) = message ? message : "unknown Embree error";
@@ -61,6 +67,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->part = int(p);
                 part->indices = mesh.indices.data();
                 part->back_faces_visible = drawsBackFaces(object, mesh_part);
+                part->casts_shadows = !mesh_part.material.unlit;
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;
                 const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
@@ -94,6 +101,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 std::copy(mesh.indices.begin(), mesh.indices.begin() + std::ptrdiff_t(mesh.indices.size() / 3 * 3), indices);
                 rtcSetGeometryUserData(geometry, part.get());
                 if (!part->back_faces_visible) rtcSetGeometryIntersectFilterFunction(geometry, cullBackFaces);
+                if (!part->casts_shadows) rtcSetGeometryOccludedFilterFunction(geometry, castNoShadow);
                 rtcCommitGeometry(geometry);
                 const unsigned id = rtcAttachGeometry(scene_, geometry);
                 rtcReleaseGeometry(geometry);
@@ -143,6 +151,26 @@ bool EmbreeScene::intersect(glm::vec3 origin, glm::vec3 direction, float t_near,
     hit.geometric_normal = {ray_hit.hit.Ng_x, ray_hit.hit.Ng_y, ray_hit.hit.Ng_z};
     hit.v = ray_hit.hit.v;
     return true;
+}
+
+bool EmbreeScene::occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray;
+    ray.org_x = origin.x;
+    ray.org_y = origin.y;
+    ray.org_z = origin.z;
+    ray.dir_x = direction.x;
+    ray.dir_y = direction.y;
+    ray.dir_z = direction.z;
+    ray.tnear = t_near;
+    ray.tfar = t_far;
+    ray.time = 0.0f;
+    ray.mask = ~0u;
+    ray.id = 0;
+    ray.flags = 0;
+    rtcOccluded1(scene_, &context, &ray);
+    return ray.tfar < 0.0f;  // Embree sets tfar to −inf when anything is hit
 }
 
 }  // namespace speculum::trace

@@ -26,6 +26,7 @@ struct WorldPart {
     std::vector<glm::vec4> tangents;
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
     bool back_faces_visible = true;  // drawsBackFaces (scene.hpp), as the rasterizer culls
+    bool casts_shadows = true;       // unlit parts cast none
     // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to
     // clockwise for such draws (draw_context.cpp), so the object-space front stays the front.
     bool reverses_winding = false;
@@ -52,6 +53,8 @@ public:
 
     // The closest visible hit of the ray o + t·d with t in (t_near, t_far); false on a miss.
     bool intersect(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far, Hit& hit) const;
+    // Whether anything that casts shadows lies on o + t·d, t in (t_near, t_far), either face.
+    bool occluded(glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) const;
 
 private:
     void check(const char* what) const;

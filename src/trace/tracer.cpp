@@ -75,6 +75,7 @@ struct TraceLight {
     glm::vec3 axis{0.0f};             // spot: where it shines
     float range = 0.0f;
     glm::vec2 cone{0.0f, 1.0f};       // Light::coneScaleOffset
+    bool casts_shadows = false;       // render.shadows and the light's own switch
 };
 
 // What a ray hit, in world space, as mesh.frag sees a fragment.
@@ -96,7 +97,7 @@ public:
         for (std::size_t i = 0; i < count; ++i) {
             const Light& l = scene.lights[i];
             lights_.push_back({l.positional() ? l.position : -l.direction, l.color * l.intensity, l.positional(),
-                               l.direction, l.range, l.coneScaleOffset()});
+                               l.direction, l.range, l.coneScaleOffset(), scene.render.shadows && l.cast_shadows});
         }
         mirror_planes_.resize(scene.objects.size());
         for (std::size_t i = 0; i < scene.objects.size(); ++i)
@@ -229,7 +230,15 @@ private:
         for (const TraceLight& light : lights_) {
             const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
             const float attenuation = light.point ? lightAttenuation(to_light, light.axis, light.range, light.cone) : 1.0f;
-            if (attenuation > 0.0f) direct += directLight(terms, to_light, attenuation, light.color);
+            if (attenuation <= 0.0f || glm::dot(n, to_light) <= 0.0f) continue;
+            // The shadow maps' answer, exactly: is anything between the point and the light?
+            if (light.casts_shadows) {
+                ray_count += 1;
+                const float distance = light.point ? glm::length(to_light) : std::numeric_limits<float>::infinity();
+                const glm::vec3 l = glm::normalize(to_light);
+                if (rays_.occluded(offsetOrigin(sp, l), l, 0.0f, distance)) continue;
+            }
+            direct += directLight(terms, to_light, attenuation, light.color);
         }
 
         // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, the

@@ -222,6 +222,9 @@ TEST(PlanarMirror, ReflectedLightsLightTheMirrorWorldFromTheRightSide) {
                             {"transform", {{"translate", {0, 1, 0}}}},
                             {"material", {{"color", {1, 1, 1}}, {"roughness", 1.0}}}});
     s["lights"].push_back({{"type", "point"}, {"position", {0, 3, 0}}, {"intensity", 8}});
+    // Shadows follow the real light, so with reflect_lights off the image ball's lit side
+    // (its real underside) is in the ball's own shadow: this test is about direction alone.
+    s["render"]["shadows"] = false;
     const Scene scene = parse(s.dump());
     const glm::vec3 image_centre{0, -1, 0};
     const glm::vec2 low = project(scene.camera, kW, kH, image_centre + 0.5f * glm::normalize(glm::vec3(0, -1, 1)));

@@ -1,0 +1,192 @@
+// Shadow maps against geometry: where a shadow falls follows from the light's ray through the
+// occluder, directly and in a floor mirror; a lit plane at grazing light keeps its lit value.
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "render_fixture.hpp"
+
+namespace speculum::test {
+namespace {
+
+using nlohmann::json;
+constexpr int kW = 320, kH = 240;
+
+json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+// A black sky, no ambient: a shadowed lit surface is black, a lit one is not.
+json baseScene(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0, 1, 0}) {
+    return {{"camera", {{"position", vec(eye)}, {"target", vec(target)}, {"up", vec(up)}, {"fov_y", 50}, {"near", 0.1},
+                        {"far", 100}}},
+            {"environment", {{"color", {0, 0, 0}}}},
+            {"lights", json::array()},
+            {"objects", json::array()},
+            {"render", {{"msaa", 1}}}};
+}
+
+json grey(float roughness = 1.0f) { return {{"color", {0.7, 0.7, 0.7}}, {"roughness", roughness}}; }
+
+json floorQuad(float size) {
+    return {{"name", "floor"}, {"shape", "quad"}, {"size", {size, size}},
+            {"transform", {{"rotate", {-90, 0, 0}}}}, {"material", grey()}};
+}
+
+json litSphere(glm::vec3 at, float radius) {
+    return {{"name", "ball"}, {"shape", "sphere"}, {"radius", radius}, {"transform", {{"translate", vec(at)}}},
+            {"material", grey()}};
+}
+
+float luma(glm::u8vec4 c) { return 0.299f * c.r + 0.587f * c.g + 0.114f * c.b; }
+
+// The centroid of the pixels in [x0, x1) × [y0, y1) darker than half of `lit`.
+Blob darkPixels(const Image& image, int x0, int x1, int y0, int y1, float lit) {
+    Blob b;
+    for (int y = std::max(y0, 0); y < std::min(y1, image.height); ++y)
+        for (int x = std::max(x0, 0); x < std::min(x1, image.width); ++x)
+            if (luma(image.at(x, y)) < 0.5f * lit) {
+                b.centroid += glm::vec2(x + 0.5f, y + 0.5f);
+                b.count += 1;
+            }
+    if (b.count) b.centroid /= float(b.count);
+    return b;
+}
+
+// Sphere over a floor under a directional light, seen from straight above: the floor is parallel
+// to the image, so the shadow's centroid is the projection of the centre of its ellipse, the
+// point where the light's ray through the sphere's centre meets the floor.
+TEST(Shadows, SphereShadowCentreIsWhereTheLightRayThroughItsCentreMeetsTheFloor) {
+    const glm::vec3 centre{0.0f, 1.0f, 0.0f};
+    const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f));
+    json scene = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
+    scene["lights"].push_back({{"type", "directional"}, {"direction", vec(direction)}, {"intensity", 3}});
+    scene["objects"].push_back(floorQuad(8));
+    scene["objects"].push_back(litSphere(centre, 0.3f));
+    const Scene s = parse(scene.dump());
+    const Image image = render(s, kW, kH);
+
+    const glm::vec3 hit = centre - direction * (centre.y / direction.y);
+    const glm::vec2 expected = project(s.camera, kW, kH, hit);
+    // Left of the shadow is the sphere itself (dark on its unlit side): search right of x = 0.45.
+    const int x0 = int(project(s.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x);
+    const float lit = luma(pixelAt(image, project(s.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
+    ASSERT_GT(lit, 40.0f);
+    // Right of x = 2.5 the view passes the floor's edge (x = 4).
+    const int x1 = int(project(s.camera, kW, kH, {2.5f, 0.0f, 0.0f}).x);
+    const Blob shadow = darkPixels(image, x0, x1, 0, kH, lit);
+    ASSERT_GT(shadow.count, 200);
+    EXPECT_NEAR(shadow.centroid.x, expected.x, 2.0f);
+    EXPECT_NEAR(shadow.centroid.y, expected.y, 2.0f);
+
+    // Without shadows the same pixels are lit.
+    const Image unshadowed = render(parse(scene.dump(), {"render.shadows=false"}), kW, kH);
+    EXPECT_EQ(darkPixels(unshadowed, x0, x1, 0, kH, lit).count, 0);
+
+    // The reference tracer's shadow rays put the same shadow in the same place, and the two
+    // shadows cover the same pixels but for the filtered edge (a pixel's width of the ellipse).
+    TraceOptions options;
+    options.samples_per_pixel = 4;
+    const Image traced = displayImage(traceImage(s, kW, kH, options).radiance);
+    const Blob traced_shadow = darkPixels(traced, x0, x1, 0, kH, lit);
+    EXPECT_NEAR(traced_shadow.centroid.x, expected.x, 1.0f);
+    EXPECT_NEAR(traced_shadow.centroid.y, expected.y, 1.0f);
+    EXPECT_NEAR(float(traced_shadow.count), float(shadow.count), 0.1f * float(shadow.count));
+}
+
+// A sphere's shadow on a wall, and that shadow in a floor mirror: the reflection puts it at the
+// mirror image of the wall point, because shadows are looked up in world space in every view.
+// The camera looks along −z at a wall z = −2, parallel to the image, so centroids project.
+TEST(Shadows, ShadowOnAWallAppearsWhereTheFloorMirrorReflectsIt) {
+    const glm::vec3 centre{0.0f, 1.2f, -1.0f};
+    const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -0.3f, -1.0f));
+    json scene = baseScene({0.0f, 0.8f, 3.0f}, {0.0f, 0.8f, -2.0f});
+    scene["camera"]["fov_y"] = 60;
+    scene["lights"].push_back({{"type", "directional"}, {"direction", vec(direction)}, {"intensity", 3}});
+    scene["objects"].push_back({{"name", "wall"}, {"shape", "quad"}, {"size", {8, 6}},
+                                {"transform", {{"translate", {0, 1, -2}}}}, {"material", grey()}});
+    scene["objects"].push_back({{"name", "floor_mirror"}, {"shape", "quad"}, {"size", {8, 8}},
+                                {"transform", {{"translate", {0, 0, 1}}, {"rotate", {-90, 0, 0}}}},
+                                {"material", {{"color", {0, 0, 0}}, {"roughness", 1}}},
+                                {"mirror", {{"reflectivity", 1.0}, {"fresnel", false}}}});
+    scene["objects"].push_back(litSphere(centre, 0.3f));
+    const Scene s = parse(scene.dump());
+    const Image image = render(s, kW, kH);
+
+    const glm::vec3 on_wall = centre + direction * ((-2.0f - centre.z) / direction.z);
+    const glm::vec3 in_mirror{on_wall.x, -on_wall.y, on_wall.z};
+    const int x0 = int(project(s.camera, kW, kH, {0.5f, 0.0f, -2.0f}).x);  // right of the sphere
+    const int horizon = int(std::lround(project(s.camera, kW, kH, {0.0f, 0.0f, -2.0f}).y));
+    const float lit = luma(pixelAt(image, project(s.camera, kW, kH, {-1.5f, 2.0f, -2.0f})));
+    const float lit_reflected = luma(pixelAt(image, project(s.camera, kW, kH, {-1.5f, -0.4f, -2.0f})));
+    ASSERT_GT(lit, 40.0f);
+    ASSERT_GT(lit_reflected, 40.0f);
+
+    const Blob direct = darkPixels(image, x0, kW, 0, horizon - 1, lit);
+    const Blob reflected = darkPixels(image, x0, kW, horizon + 1, kH, lit_reflected);
+    ASSERT_GT(direct.count, 100);
+    ASSERT_GT(reflected.count, 100);
+    const glm::vec2 expected_direct = project(s.camera, kW, kH, on_wall);
+    const glm::vec2 expected_reflected = project(s.camera, kW, kH, in_mirror);
+    EXPECT_NEAR(direct.centroid.x, expected_direct.x, 2.0f);
+    EXPECT_NEAR(direct.centroid.y, expected_direct.y, 2.0f);
+    EXPECT_NEAR(reflected.centroid.x, expected_reflected.x, 2.0f);
+    EXPECT_NEAR(reflected.centroid.y, expected_reflected.y, 2.0f);
+}
+
+// A plane lit at grazing light with nothing over it: no pixel darker than its unshadowed value
+// by more than 2 % (shadow acne is the plane shadowing itself through depth quantisation).
+void expectNoAcne(const json& light) {
+    json scene = baseScene({0.0f, 3.0f, 6.0f}, {0.0f, 0.0f, 0.0f});
+    scene["lights"].push_back(light);
+    scene["objects"].push_back(floorQuad(10));
+    const Image shadowed = render(scene.dump(), kW, kH);
+    const Image unshadowed = render(scene.dump(), kW, kH, {"render.shadows=false"});
+    int checked = 0, acne = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const float off = luma(unshadowed.at(x, y));
+            if (off < 10.0f) continue;  // outside the floor or the light
+            checked += 1;
+            if (luma(shadowed.at(x, y)) < 0.98f * off - 0.5f) acne += 1;
+        }
+    EXPECT_GT(checked, kW * kH / 4);
+    EXPECT_EQ(acne, 0) << "of " << checked << " lit floor pixels";
+}
+
+TEST(Shadows, NoAcneUnderGrazingDirectionalLight) {
+    // 84° from the normal.
+    expectNoAcne({{"type", "directional"}, {"direction", vec(glm::normalize(glm::vec3(1.0f, -0.105f, 0.2f)))},
+                  {"intensity", 20}});
+}
+
+TEST(Shadows, NoAcneUnderAGrazingPointLight) {
+    // 0.25 above the floor: at 3 away the light arrives 85° from the normal (a cube shadow map).
+    expectNoAcne({{"type", "point"}, {"position", {-2.0, 0.25, 0.0}}, {"intensity", 8}});
+}
+
+// A point light, a sphere and the floor: the floor point on the line from the light through the
+// sphere's centre is in the shadow (cube map), a point beside the shadow is lit.
+TEST(Shadows, PointLightShadowsTheFloorBehindTheSphere) {
+    const glm::vec3 light{-1.0f, 2.0f, 0.0f}, centre{0.0f, 1.0f, 0.0f};
+    json scene = baseScene({0.5f, 6.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, {0, 0, -1});
+    scene["lights"].push_back({{"type", "point"}, {"position", vec(light)}, {"intensity", 12}});
+    scene["objects"].push_back(floorQuad(8));
+    scene["objects"].push_back(litSphere(centre, 0.3f));
+    const Scene s = parse(scene.dump());
+    const Image image = render(s, kW, kH);
+    const glm::vec3 d = centre - light;
+    const glm::vec3 behind = light + d * (light.y / -d.y);  // (1, 0, 0)
+    const glm::vec3 beside = behind + glm::vec3(0.0f, 0.0f, 1.0f);
+    EXPECT_LT(luma(pixelAt(image, project(s.camera, kW, kH, behind))), 3.0f);
+    EXPECT_GT(luma(pixelAt(image, project(s.camera, kW, kH, beside))), 40.0f);
+    // And the tracer's shadow rays agree.
+    TraceOptions options;
+    options.samples_per_pixel = 1;
+    const Image traced = displayImage(traceImage(s, kW, kH, options).radiance);
+    EXPECT_LT(luma(pixelAt(traced, project(s.camera, kW, kH, behind))), 3.0f);
+    EXPECT_GT(luma(pixelAt(traced, project(s.camera, kW, kH, beside))), 40.0f);
+}
+
+}  // namespace
+}  // namespace speculum::test
