@@ -469,36 +469,71 @@ class SceneReader {
         return a;
     }
 
+    // KHR_lights_punctual's three kinds: point and spot at a position, directional and spot
+    // along a direction; range and the cone only where the kind has them.
     Light readLight(const json& j, const std::string& key) const {
         expectObject(j, key);
-        checkKeys(j, key, {"type", "position", "direction", "color", "intensity"});
+        checkKeys(j, key, {"type", "position", "direction", "color", "intensity", "range", "inner_cone_deg",
+                           "outer_cone_deg"});
         Light light;
         const json* type = find(j, "type");
         if (!type)
-            fail(childKey(key, "type"), "missing required key (\"point\" or \"directional\")");
+            fail(childKey(key, "type"), "missing required key (\"point\", \"spot\" or \"directional\")");
         const std::string type_name = string(*type, childKey(key, "type"));
         if (type_name == "point") {
             light.type = LightType::Point;
-            if (find(j, "direction"))
-                fail(childKey(key, "direction"), "a point light has a position, not a direction");
-            const json* position = find(j, "position");
-            if (!position)
-                fail(childKey(key, "position"), "missing required key for a point light");
-            light.position = vec3(*position, childKey(key, "position"));
+        } else if (type_name == "spot") {
+            light.type = LightType::Spot;
         } else if (type_name == "directional") {
             light.type = LightType::Directional;
-            if (find(j, "position"))
-                fail(childKey(key, "position"),
-                     "a directional light has a direction, not a position");
+        } else {
+            fail(childKey(key, "type"), "unknown light type " + inQuotes(type_name) +
+                                            "; expected \"point\", \"spot\" or \"directional\"");
+        }
+        const std::string a_light = "a " + type_name + " light";
+        const bool has_direction = light.type != LightType::Point;
+        if (light.positional()) {
+            const json* position = find(j, "position");
+            if (!position) fail(childKey(key, "position"), "missing required key for " + a_light);
+            light.position = vec3(*position, childKey(key, "position"));
+        } else if (find(j, "position")) {
+            fail(childKey(key, "position"), "a directional light has a direction, not a position");
+        }
+        if (has_direction) {
             const json* direction = find(j, "direction");
-            if (!direction)
-                fail(childKey(key, "direction"), "missing required key for a directional light");
+            if (!direction) fail(childKey(key, "direction"), "missing required key for " + a_light);
             const glm::vec3 d = vec3(*direction, childKey(key, "direction"));
             if (glm::length(d) <= 1e-12f) fail(childKey(key, "direction"), "is a zero vector");
             light.direction = glm::normalize(d);
-        } else {
-            fail(childKey(key, "type"), "unknown light type " + inQuotes(type_name) +
-                                            "; expected \"point\" or \"directional\"");
+        } else if (find(j, "direction")) {
+            fail(childKey(key, "direction"), "a point light has a position, not a direction");
+        }
+        if (const json* v = find(j, "range")) {
+            const std::string range_key = childKey(key, "range");
+            if (!light.positional())
+                fail(range_key, "a directional light has no range (it lights everything equally)");
+            light.range = positiveNumber(*v, range_key);
+            expectSize(light.range, range_key, "the range");
+        }
+        for (const char* cone : {"inner_cone_deg", "outer_cone_deg"})
+            if (find(j, cone) && light.type != LightType::Spot)
+                fail(childKey(key, cone), std::string("only a spot light has a cone; ") + a_light + " has none");
+        if (light.type == LightType::Spot) {
+            // KHR_lights_punctual: 0 <= inner < outer <= π/2.
+            if (const json* v = find(j, "outer_cone_deg")) {
+                light.outer_cone_deg = number(*v, childKey(key, "outer_cone_deg"));
+                if (!(light.outer_cone_deg > 0.0f && light.outer_cone_deg <= 90.0f))
+                    fail(childKey(key, "outer_cone_deg"),
+                         "expected degrees above 0 and at most 90 (the cone's half angle), found " +
+                             format(light.outer_cone_deg));
+            }
+            if (const json* v = find(j, "inner_cone_deg")) {
+                light.inner_cone_deg = number(*v, childKey(key, "inner_cone_deg"));
+                if (!(light.inner_cone_deg >= 0.0f && light.inner_cone_deg < light.outer_cone_deg))
+                    fail(childKey(key, "inner_cone_deg"),
+                         "expected degrees from 0 to less than outer_cone_deg (" + format(light.outer_cone_deg) +
+                             "), found " + format(light.inner_cone_deg));
+            }
         }
         if (const json* v = find(j, "color")) light.color = color(*v, childKey(key, "color"));
         if (const json* v = find(j, "intensity")) {

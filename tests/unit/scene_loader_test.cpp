@@ -378,8 +378,8 @@ TEST(SceneLoader, CameraErrors) {
 TEST(SceneLoader, LightErrors) {
     auto light = [](const std::string& j) { return withSection("lights", "[" + j + "]"); };
     EXPECT_TRUE(failsWith(light(R"({"position": [0,0,0]})"), "lights[0].type", {"missing"}));
-    EXPECT_TRUE(failsWith(light(R"({"type": "spot", "position": [0,0,0]})"), "lights[0].type",
-                          {"unknown light type", "spot"}));
+    EXPECT_TRUE(failsWith(light(R"({"type": "area", "position": [0,0,0]})"), "lights[0].type",
+                          {"unknown light type", "area", "spot"}));
     EXPECT_TRUE(failsWith(light(R"({"type": "point"})"), "lights[0].position", {"missing"}));
     EXPECT_TRUE(failsWith(light(R"({"type": "point", "position": [0,0,0], "direction": [0,-1,0]})"),
                           "lights[0].direction", {"point light"}));
@@ -392,6 +392,54 @@ TEST(SceneLoader, LightErrors) {
                           "lights[0].intensity", {"0 or greater"}));
     EXPECT_TRUE(failsWith(light(R"({"type": "point", "position": [0,0,0], "color": [1,-1,1]})"),
                           "lights[0].color", {"0 or greater"}));
+}
+
+TEST(SceneLoader, SpotLightsReadTheirConeAndRange) {
+    const Scene scene = parse(withSection("lights", R"([
+        {"type": "spot", "position": [1, 3, 0], "direction": [0, -2, 0], "intensity": 20, "range": 8,
+         "inner_cone_deg": 10, "outer_cone_deg": 30},
+        {"type": "spot", "position": [0, 2, 0], "direction": [1, 0, 0]},
+        {"type": "point", "position": [0, 1, 0], "range": 3}])"));
+    ASSERT_EQ(scene.lights.size(), 3u);
+    const Light& spot = scene.lights[0];
+    EXPECT_EQ(spot.type, LightType::Spot);
+    expectNear(spot.position, {1, 3, 0});
+    expectNear(spot.direction, {0, -1, 0});  // normalized
+    EXPECT_FLOAT_EQ(spot.range, 8.0f);
+    EXPECT_FLOAT_EQ(spot.inner_cone_deg, 10.0f);
+    EXPECT_FLOAT_EQ(spot.outer_cone_deg, 30.0f);
+    // The cone's ramp is 1 at the inner angle and 0 at the outer one (KHR_lights_punctual).
+    const glm::vec2 cone = spot.coneScaleOffset();
+    EXPECT_NEAR(std::cos(glm::radians(10.0f)) * cone.x + cone.y, 1.0f, 1e-4f);
+    EXPECT_NEAR(std::cos(glm::radians(30.0f)) * cone.x + cone.y, 0.0f, 1e-4f);
+    EXPECT_FLOAT_EQ(scene.lights[1].inner_cone_deg, 0.0f);  // defaults
+    EXPECT_FLOAT_EQ(scene.lights[1].outer_cone_deg, 45.0f);
+    EXPECT_FLOAT_EQ(scene.lights[1].range, 0.0f);
+    EXPECT_FLOAT_EQ(scene.lights[2].range, 3.0f);
+}
+
+TEST(SceneLoader, SpotLightErrors) {
+    auto light = [](const std::string& j) { return withSection("lights", "[" + j + "]"); };
+    const std::string at = R"("type": "spot", "position": [0,2,0], "direction": [0,-1,0])";
+    EXPECT_TRUE(failsWith(light(R"({"type": "spot", "direction": [0,-1,0]})"), "lights[0].position",
+                          {"missing", "spot light"}));
+    EXPECT_TRUE(failsWith(light(R"({"type": "spot", "position": [0,2,0]})"), "lights[0].direction",
+                          {"missing", "spot light"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "outer_cone_deg": 95})"), "lights[0].outer_cone_deg",
+                          {"at most 90", "95"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "outer_cone_deg": 0})"), "lights[0].outer_cone_deg", {"above 0"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "inner_cone_deg": 30, "outer_cone_deg": 30})"),
+                          "lights[0].inner_cone_deg", {"less than outer_cone_deg", "30"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "inner_cone_deg": 50})"), "lights[0].inner_cone_deg",
+                          {"less than outer_cone_deg (45)"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "inner_cone_deg": -1})"), "lights[0].inner_cone_deg", {"from 0"}));
+    EXPECT_TRUE(failsWith(light("{" + at + R"(, "range": 0})"), "lights[0].range", {"greater than 0"}));
+    EXPECT_TRUE(failsWith(light(R"({"type": "point", "position": [0,0,0], "range": -2})"), "lights[0].range",
+                          {"greater than 0"}));
+    EXPECT_TRUE(failsWith(light(R"({"type": "directional", "direction": [0,-1,0], "range": 5})"), "lights[0].range",
+                          {"directional light has no range"}));
+    EXPECT_TRUE(failsWith(light(R"({"type": "point", "position": [0,0,0], "outer_cone_deg": 30})"),
+                          "lights[0].outer_cone_deg", {"only a spot light"}));
 }
 
 TEST(SceneLoader, ObjectNameErrors) {
