@@ -24,7 +24,9 @@ set(DEFAULT_SCENE_FILES
     ${PROJECT_SOURCE_DIR}/assets/models/Suzanne/Suzanne.gltf
     ${PROJECT_SOURCE_DIR}/assets/models/Suzanne/Suzanne.bin
     ${PROJECT_SOURCE_DIR}/assets/models/Suzanne/Suzanne_BaseColor.png
-    ${PROJECT_SOURCE_DIR}/assets/models/Suzanne/Suzanne_MetallicRoughness.png)
+    ${PROJECT_SOURCE_DIR}/assets/models/Suzanne/Suzanne_MetallicRoughness.png
+    # The environment of a scene built around a model (speculum/model_scene.hpp).
+    ${PROJECT_SOURCE_DIR}/assets/environments/venice_sunset_1k.hdr)
 
 # One table holds every embedded file, named as the code looks it up.
 set(embedded)
@@ -49,6 +51,8 @@ add_library(speculum
     scene/scene.cpp
     scene/shapes.cpp
     scene/model_import.cpp
+    scene/gltf_nodes.cpp
+    scene/model_scene.cpp
     scene/gltf_checks.cpp
     scene/strict_json.cpp
     scene/json_document.cpp

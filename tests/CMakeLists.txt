@@ -19,7 +19,8 @@ add_executable(speculum_unit_tests
     unit/metrics_test.cpp
     unit/assert_test.cpp
     unit/trace_test.cpp
-    unit/normal_map_test.cpp)
+    unit/normal_map_test.cpp
+    unit/model_scene_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The ci presets promise assertions: there, a build with NDEBUG fails Build.AssertionsAreOn.
 if(SPECULUM_REQUIRE_ASSERTIONS)
@@ -41,7 +42,8 @@ add_executable(speculum_render_tests
     render/ground_truth_test.cpp
     render/texture_mirror_test.cpp
     render/normal_map_test.cpp
-    render/spot_light_test.cpp)
+    render/spot_light_test.cpp
+    render/model_scene_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -8,6 +8,7 @@
 #include "speculum/options.hpp"
 #include "speculum/renderer.hpp"
 #include "speculum/scene.hpp"
+#include "speculum/model_scene.hpp"
 #include "speculum/scene_loader.hpp"
 #include "speculum/shapes.hpp"
 #include "speculum/trace.hpp"

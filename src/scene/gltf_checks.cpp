@@ -159,7 +159,7 @@ struct AccessorInfo {
 };
 
 // Extensions Speculum implements; any other one in extensionsRequired is refused (§3.12).
-const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit"};
+const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_lights_punctual"};
 
 std::string describeExtension(const std::string& name) {
     if (name == "KHR_draco_mesh_compression") return name + " (Draco mesh compression)";

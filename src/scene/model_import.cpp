@@ -21,6 +21,7 @@
 
 #include "scene/files.hpp"
 #include "scene/gltf_checks.hpp"
+#include "scene/gltf_nodes.hpp"
 #include "scene/shapes.hpp"
 #include "speculum/error.hpp"
 
@@ -176,12 +177,13 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& v, i
 
 class GltfImporter {
 public:
-    GltfImporter(const std::string& path, Scene& scene, const ImportWarning& warn)
-        : path_(path), scene_(scene), warn_(warn) {}
+    GltfImporter(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes = nullptr)
+        : path_(path), scene_(scene), warn_(warn), nodes_(nodes) {}
 
     std::vector<MeshPart> run() {
         load();
         visit(rootNodes());
+        if (nodes_) *nodes_ = readGltfNodes(model_, rootNodes(), path_);  // cameras and lights (gltf_nodes)
         if (parts_.empty()) {
             if (!skipped_.empty())
                 throw Error(path_, skipped_[0].key, "mode " + std::to_string(skipped_[0].mode) + " (" +
@@ -633,6 +635,7 @@ private:
     };
     ExternalFiles external_files_;
     const ImportWarning& warn_;
+    ModelNodes* nodes_;
     struct Skipped {  // a primitive of points or lines
         std::string key;
         int mode;
@@ -925,12 +928,13 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene, const Imp
 
 void warnOnStderr(const std::string& message) { std::fprintf(stderr, "speculum: warning: %s\n", message.c_str()); }
 
-std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn) {
+std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes) {
     const std::string ext = lowerExtension(path);
     if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
         throw Error(path, "", "unsupported model format '" + ext + "' (use .gltf, .glb or .obj)");
     if (!fileExists(path)) throw Error(path, "", "model file not found");
-    return ext == ".obj" ? importObj(path, scene, warn) : GltfImporter(path, scene, warn).run();
+    if (nodes) *nodes = {};
+    return ext == ".obj" ? importObj(path, scene, warn) : GltfImporter(path, scene, warn, nodes).run();
 }
 
 }  // namespace speculum

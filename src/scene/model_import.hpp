@@ -19,9 +19,14 @@ using ImportWarning = std::function<void(const std::string& message)>;
 // that calls it has no channel of its own for warnings.
 void warnOnStderr(const std::string& message);
 
+struct ModelNodes;  // scene/gltf_nodes.hpp
+
 // Appends the model's meshes and textures to `scene` and returns its parts (node transforms and
 // materials applied). Throws speculum::Error naming `path` when the file is missing or broken
 // (a bad index, a wrong type, not a model at all); what it can do without is reported to `warn`.
-std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn = warnOnStderr);
+// With `nodes`, a glTF's cameras and KHR_lights_punctual lights are read into it too (an OBJ
+// has none); a scene file's mesh objects do not ask for them.
+std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn = warnOnStderr,
+                                  ModelNodes* nodes = nullptr);
 
 }  // namespace speculum
