@@ -59,7 +59,7 @@ add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:specu
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
 set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 # Hostile input and output paths: each case file includes cli/common.cmake.
-foreach(name IN ITEMS hostile_models hostile_scenes output trace compare)
+foreach(name IN ITEMS hostile_models hostile_scenes output trace compare model_scene)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
              -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-${name}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.cmake)

@@ -19,8 +19,25 @@
 
 namespace speculum::cli {
 
+ModelSceneOptions modelOptionsFromArgs(const SceneArgs& args) {
+    const bool model = isModelFile(args.scene_file);
+    for (const auto& [option, value] : {std::pair{"--camera", &args.camera}, std::pair{"--floor", &args.floor}})
+        if (!value->empty() && !model)
+            throw Error(option, "", std::string("applies to a model file (.gltf, .glb or .obj) shown as the scene; ") +
+                                        (args.scene_file.empty() ? "no scene was given"
+                                                                 : args.scene_file + " is a scene file: set its camera "
+                                                                                     "and objects in the file or with --set"));
+    ModelSceneOptions options;
+    options.camera = args.camera;
+    if (!args.floor.empty()) options.floor = parseFloorKind(args.floor);
+    return options;
+}
+
 Scene loadFromArgs(const SceneArgs& args) {
-    return args.scene_file.empty() ? loadDefaultScene(args.overrides) : loadScene(args.scene_file, args.overrides);
+    const ModelSceneOptions model = modelOptionsFromArgs(args);
+    if (args.scene_file.empty()) return loadDefaultScene(args.overrides);
+    if (isModelFile(args.scene_file)) return loadModelScene(args.scene_file, model, args.overrides);
+    return loadScene(args.scene_file, args.overrides);
 }
 
 namespace {
@@ -207,6 +224,7 @@ int runView(const ViewArgs& args) {
 #ifdef SPECULUM_HAVE_VIEWER
     viewer::ViewOptions options;
     options.scene_file = args.scene_file;
+    options.model = modelOptionsFromArgs(args);
     options.overrides = args.overrides;
     options.width = width;
     options.height = height;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "speculum/model_scene.hpp"
 #include "speculum/scene.hpp"
 
 namespace speculum::cli {
@@ -13,7 +14,13 @@ struct SceneArgs {
     std::string scene_file;  // empty: the built-in default scene
     std::string size = "1280x720";
     std::vector<std::string> overrides;
+    std::string camera;  // a model file's camera (--camera); empty: its first, else one framing it
+    std::string floor;   // under a model file (--floor): mirror, plain or none; empty: mirror
 };
+
+// --camera and --floor as the options of a scene built around a model; throws
+// speculum::Error when they are given for a scene file, or --floor is no floor kind.
+ModelSceneOptions modelOptionsFromArgs(const SceneArgs& args);
 
 struct RenderArgs : SceneArgs {
     std::string output = "speculum.png";  // with --frames > 1, a pattern such as out_%04d.png

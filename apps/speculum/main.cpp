@@ -9,15 +9,28 @@
 #include "commands.hpp"
 #include "speculum/error.hpp"
 
+namespace {
+constexpr const char* kSceneHelp =
+    "Scene file (JSON), or a model (.gltf, .glb, .obj) to show on a floor mirror; the built-in default scene if omitted";
+}  // namespace
+
 int main(int argc, char** argv) {
     using namespace speculum::cli;
     CLI::App app{"Speculum: real-time reflections (planar mirrors) rendered with OpenGL 4.5"};
     app.require_subcommand(1);
     app.set_version_flag("--version", std::string("speculum ") + SPECULUM_VERSION);
 
+    // A model file in place of a scene: the scene built around it (speculum/model_scene.hpp).
+    const auto add_model_options = [](CLI::App* command, SceneArgs& args) {
+        command->add_option("--camera", args.camera,
+                            "A model file's camera, by NAME or INDEX (default: its first, else one framing the model)");
+        command->add_option("--floor", args.floor, "Under a model file: mirror, plain or none (default: mirror)");
+    };
+
     RenderArgs render;
     CLI::App* render_cmd = app.add_subcommand("render", "Render a scene headless to a PNG file");
-    render_cmd->add_option("scene", render.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    render_cmd->add_option("scene", render.scene_file, kSceneHelp);
+    add_model_options(render_cmd, render);
     render_cmd->add_option("-o,--output", render.output, "Output PNG file")->capture_default_str();
     render_cmd->add_option("--size", render.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     render_cmd->add_option("--frames", render.frames, "Render an animation of N frames (-o then holds %04d)")
@@ -30,7 +43,8 @@ int main(int argc, char** argv) {
 
     BenchArgs bench;
     CLI::App* bench_cmd = app.add_subcommand("bench", "Time frames and passes; prints JSON");
-    bench_cmd->add_option("scene", bench.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    bench_cmd->add_option("scene", bench.scene_file, kSceneHelp);
+    add_model_options(bench_cmd, bench);
     bench_cmd->add_option("--size", bench.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     bench_cmd->add_option("--frames", bench.frames, "Frames to time")->capture_default_str();
     bench_cmd->add_option("--warmup", bench.warmup, "Frames rendered before timing")->capture_default_str();
@@ -40,7 +54,8 @@ int main(int argc, char** argv) {
     ViewArgs view;
     view.size = "1280x720";
     CLI::App* view_cmd = app.add_subcommand("view", "Open a window on a scene: orbit, fly, flip the switches live");
-    view_cmd->add_option("scene", view.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    view_cmd->add_option("scene", view.scene_file, kSceneHelp);
+    add_model_options(view_cmd, view);
     view_cmd->add_option("--size", view.size, "Window size WIDTHxHEIGHT")->capture_default_str();
     view_cmd->add_option("--set", view.overrides, "Override a scene key: KEY.PATH=JSON (repeatable)")
         ->allow_extra_args(false);
@@ -51,7 +66,8 @@ int main(int argc, char** argv) {
 
     TraceArgs trace;
     CLI::App* trace_cmd = app.add_subcommand("trace", "Ray trace the reference image of a scene on the CPU (exact reflections)");
-    trace_cmd->add_option("scene", trace.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    trace_cmd->add_option("scene", trace.scene_file, kSceneHelp);
+    add_model_options(trace_cmd, trace);
     trace_cmd->add_option("-o,--output", trace.output, "Output file: .png (display) or .exr (linear radiance)")
         ->capture_default_str();
     trace_cmd->add_option("--size", trace.size, "Image size WIDTHxHEIGHT")->capture_default_str();
@@ -67,7 +83,8 @@ int main(int argc, char** argv) {
     compare.size = "640x360";
     CLI::App* compare_cmd = app.add_subcommand(
         "compare", "Score the rasterizer against the reference tracer, per variant: images, report.json, a table");
-    compare_cmd->add_option("scene", compare.scene_file, "Scene file (JSON); the built-in default scene if omitted");
+    compare_cmd->add_option("scene", compare.scene_file, kSceneHelp);
+    add_model_options(compare_cmd, compare);
     compare_cmd->add_option("-o,--output", compare.output, "Directory to write into")->capture_default_str();
     compare_cmd->add_option("--size", compare.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     compare_cmd->add_option("--spp", compare.spp, "Reference samples per pixel")->capture_default_str();

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "speculum/error.hpp"
+#include "speculum/model_scene.hpp"
 #include "speculum/scene_loader.hpp"
 #include "viewer/settings.hpp"
 
@@ -16,8 +17,8 @@ namespace speculum::viewer {
 
 namespace fs = std::filesystem;
 
-Session::Session(std::string scene_file, std::vector<std::string> overrides)
-    : scene_file_(std::move(scene_file)), overrides_(std::move(overrides)) {
+Session::Session(std::string scene_file, std::vector<std::string> overrides, ModelSceneOptions model)
+    : scene_file_(std::move(scene_file)), overrides_(std::move(overrides)), model_(std::move(model)) {
     scene_ = load();
     camera_ = CameraController(scene_.camera);
     if (!scene_file_.empty()) watcher_ = SceneWatcher(scene_file_);
@@ -25,7 +26,9 @@ Session::Session(std::string scene_file, std::vector<std::string> overrides)
 }
 
 Scene Session::load() const {
-    return scene_file_.empty() ? loadDefaultScene(overrides_) : loadScene(scene_file_, overrides_);
+    if (scene_file_.empty()) return loadDefaultScene(overrides_);
+    if (isModelFile(scene_file_)) return loadModelScene(scene_file_, model_, overrides_);
+    return loadScene(scene_file_, overrides_);
 }
 
 const Scene& Session::scene() {

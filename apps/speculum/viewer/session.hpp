@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "speculum/model_scene.hpp"
 #include "speculum/scene.hpp"
 #include "viewer/camera_controller.hpp"
 #include "viewer/scene_watch.hpp"
@@ -19,7 +20,9 @@ class Session {
 public:
     // Loads the scene (the built-in default when `scene_file` is empty). Throws speculum::Error
     // when the first load fails: with nothing to show, the front end reports and exits.
-    Session(std::string scene_file, std::vector<std::string> overrides);
+    // A model file (.gltf, .glb, .obj) is shown in the scene built around it, with `model`'s
+    // camera and floor (speculum/model_scene.hpp).
+    Session(std::string scene_file, std::vector<std::string> overrides, ModelSceneOptions model = {});
 
     // The scene to render this frame, the controller's camera in it.
     const Scene& scene();
@@ -75,6 +78,7 @@ private:
 
     std::string scene_file_;
     std::vector<std::string> overrides_;
+    ModelSceneOptions model_;
     Scene scene_;
     CameraController camera_;
     SceneWatcher watcher_;

@@ -29,7 +29,7 @@ using Clock = std::chrono::steady_clock;
 class Viewer final : public ControlActions, public WindowEvents {
 public:
     explicit Viewer(const ViewOptions& options)
-        : session_(options.scene_file, options.overrides),  // the scene loads before a window opens
+        : session_(options.scene_file, options.overrides, options.model),  // the scene loads before a window opens
           window_("speculum view — " + (options.scene_file.empty() ? std::string("default scene") : options.scene_file),
                   options.width, options.height, options.vsync && options.script.empty() && options.screenshot.empty()),
           renderer_(std::make_unique<Renderer>()),

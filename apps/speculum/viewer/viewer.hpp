@@ -6,11 +6,14 @@
 #include <string>
 #include <vector>
 
+#include "speculum/model_scene.hpp"
+
 namespace speculum::viewer {
 
 struct ViewOptions {
     std::string scene_file;               // empty: the built-in default scene
     std::vector<std::string> overrides;   // --set KEY=VALUE
+    ModelSceneOptions model;              // --camera, --floor: when scene_file is a model
     int width = 1280, height = 720;
     std::string script;                   // event script file; empty: none
     std::string screenshot;               // after the script: `frames N`, screenshot, quit
