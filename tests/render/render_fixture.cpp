@@ -3,6 +3,7 @@
 
 #include <epoxy/gl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <memory>
@@ -46,8 +47,10 @@ Image render(const Scene& scene, int width, int height) {
     if (const char* dir = std::getenv("SPECULUM_TEST_IMAGES")) {
         static int counter = 0;
         const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        writePng(image, std::string(dir) + "/" + info->test_suite_name() + "." + info->name() + "-" +
-                            std::to_string(counter++) + ".png");
+        // Parameterised tests are named "Prefix/Suite.Test/Param": one file name, not directories.
+        std::string name = std::string(info->test_suite_name()) + "." + info->name();
+        std::replace(name.begin(), name.end(), '/', '_');
+        writePng(image, std::string(dir) + "/" + name + "-" + std::to_string(counter++) + ".png");
     }
     return image;
 }
