@@ -127,6 +127,23 @@ TEST(ModelScene, GltfCameraIsTheNodesViewWithTheFilesParameters) {
     }
 }
 
+TEST(ModelScene, InfiniteFarIsBoundedPastTheFloor) {
+    // glTF 2.0 §3.10.2: without zfar the projection is infinite; Speculum's depth buffer needs a
+    // far plane, set beyond everything the scene holds.
+    const json cameras = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.9}, {"znear", 0.01}}}}};
+    const std::string path = writeModel("infinite.gltf", {{"camera", 0}}, {{"cameras", cameras}});
+    const Scene scene = loadModelScene(path);
+    const Aabb floor = scene.objectBounds(*scene.find("floor"));
+    const glm::vec3 floor_centre = scene.find("floor")->transform.translate;
+    float farthest = 0.0f;
+    for (float dx : {floor.min.x, floor.max.x})
+        for (float dz : {floor.min.y, floor.max.y})  // the quad's local XY lies in the world's XZ
+            farthest = std::max(farthest, glm::distance(scene.camera.position, floor_centre + glm::vec3(dx, 0, dz)));
+    EXPECT_FLOAT_EQ(scene.camera.near, 0.01f);
+    EXPECT_GT(scene.camera.far, farthest);
+    EXPECT_LE(scene.camera.far / scene.camera.near, 1e6f + 1.0f);
+}
+
 TEST(ModelScene, CameraErrorsNameTheCameraAndListTheFilesCameras) {
     const json cameras = {{{"type", "orthographic"}, {"name", "top"},
                            {"orthographic", {{"xmag", 1}, {"ymag", 1}, {"znear", 0.1}, {"zfar", 10}}}}};
