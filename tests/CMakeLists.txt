@@ -19,7 +19,8 @@ add_executable(speculum_unit_tests
     unit/metrics_test.cpp
     unit/assert_test.cpp
     unit/trace_test.cpp
-    unit/normal_map_test.cpp)
+    unit/normal_map_test.cpp
+    unit/model_scene_test.cpp)
 target_compile_definitions(speculum_unit_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 # The ci presets promise assertions: there, a build with NDEBUG fails Build.AssertionsAreOn.
 if(SPECULUM_REQUIRE_ASSERTIONS)
@@ -41,7 +42,9 @@ add_executable(speculum_render_tests
     render/ground_truth_test.cpp
     render/texture_mirror_test.cpp
     render/normal_map_test.cpp
-    render/shadow_test.cpp)
+    render/shadow_test.cpp
+    render/spot_light_test.cpp
+    render/model_scene_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
@@ -57,7 +60,7 @@ add_test(NAME cli.errors COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:specu
          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/errors.cmake)
 set_tests_properties(cli.errors PROPERTIES ENVIRONMENT "${GL_TEST_ENVIRONMENT}")
 # Hostile input and output paths: each case file includes cli/common.cmake.
-foreach(name IN ITEMS hostile_models hostile_scenes output trace compare)
+foreach(name IN ITEMS hostile_models hostile_scenes output trace compare model_scene)
     add_test(NAME cli.${name} COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
              -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli-${name}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/${name}.cmake)
