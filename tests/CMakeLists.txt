@@ -6,6 +6,7 @@ add_executable(speculum_unit_tests
     unit/reflection_test.cpp
     unit/projection_test.cpp
     unit/view_test.cpp
+    unit/shadow_caster_test.cpp
     unit/frame_plan_test.cpp
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp
