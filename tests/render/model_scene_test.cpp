@@ -103,7 +103,7 @@ std::vector<bool> dilate(const std::vector<bool>& mask, int w, int h, int radius
 class ModelAsScene : public testing::TestWithParam<const char*> {};
 
 // The model rendered, and rendered again moved out of sight (behind the camera, past the far
-// plane): the pixels that differ are the model and its mirror image. Where a pixel's ray meets
+// plane): the pixels that differ are the model, its mirror image and its shadow. Where a pixel's ray meets
 // the model's bounds, or meets the floor and, reflected, the bounds, some must differ; nowhere
 // else may any (2 px of edge and MSAA allowed).
 TEST_P(ModelAsScene, ShowsTheModelAndItsReflectionInTheFloor) {
@@ -124,7 +124,7 @@ TEST_P(ModelAsScene, ShowsTheModelAndItsReflectionInTheFloor) {
     const Aabb floor_local = scene.objectBounds(floor);
     const glm::vec3 floor_centre = floor.transform.translate;
     const float floor_half = 0.5f * (floor_local.max.x - floor_local.min.x);
-    std::vector<bool> direct(std::size_t(kW) * kH), reflected(direct.size());
+    std::vector<bool> direct(std::size_t(kW) * kH), reflected(direct.size()), shadowed(direct.size());
     for (int y = 0; y < kH; ++y)
         for (int x = 0; x < kW; ++x) {
             const Ray r = pixelRay(camera, kW, kH, x, y);
@@ -136,9 +136,14 @@ TEST_P(ModelAsScene, ShowsTheModelAndItsReflectionInTheFloor) {
                 continue;
             const glm::vec3 bounced{r.direction.x, -r.direction.y, r.direction.z};
             reflected[i] = hitBox(on_floor, bounced, bounds) >= 0.0f;
+            // The model's shadow on the floor: the floor points whose way to a light meets it.
+            for (const Light& light : scene.lights)
+                if (light.cast_shadows &&
+                    hitBox(on_floor, light.positional() ? light.position - on_floor : -light.direction, bounds) >= 0.0f)
+                    shadowed[i] = true;
         }
     std::vector<bool> either(direct.size());
-    for (std::size_t i = 0; i < either.size(); ++i) either[i] = direct[i] || reflected[i];
+    for (std::size_t i = 0; i < either.size(); ++i) either[i] = direct[i] || reflected[i] || shadowed[i];
     const std::vector<bool> may_differ = dilate(either, kW, kH, 2);
 
     int model_pixels = 0, reflection_pixels = 0, elsewhere = 0, reflection_area = 0;
