@@ -149,6 +149,15 @@ std::string modelSceneJson(const std::string& path, const ModelSceneOptions& opt
         if (chosen->infinite_far)
             camera.far = std::clamp(2.0f * (glm::distance(camera.position, centre) + kFloorRadii * radius),
                                     10.0f * camera.near, 1e6f * camera.near);
+        // Files ask for more than a depth buffer holds (2CylinderEngine: znear 0.05, zfar 10⁶);
+        // the scene format refuses far/near over 10⁷, so the model's scene takes the nearer far.
+        if (camera.far > 1e6f * camera.near) {
+            const float far = 1e6f * camera.near;
+            warnOnStderr(path + ": camera " + std::to_string(chosen->index) + ": zfar/znear is " +
+                         std::to_string(camera.far / camera.near) + ", more than a depth buffer holds; far set to " +
+                         std::to_string(far));
+            camera.far = far;
+        }
     } else {
         const float distance = kFramingMargin * radius / std::sin(glm::radians(kFramingFovDeg / 2.0f));
         const float elevation = glm::radians(kFramingElevationDeg);
