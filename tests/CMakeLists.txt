@@ -40,7 +40,8 @@ add_executable(speculum_render_tests
     render/renderer_api_test.cpp
     render/ground_truth_test.cpp
     render/texture_mirror_test.cpp
-    render/normal_map_test.cpp)
+    render/normal_map_test.cpp
+    render/material_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

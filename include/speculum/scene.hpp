@@ -48,6 +48,9 @@ struct Material {
     int normal_texture = -1;              // tangent-space normal map (linear), glTF 2.0 §3.9.3
     float normal_scale = 1.0f;            // glTF normalTexture.scale: scales the map's X and Y
     glm::vec2 uv_scale{1.0f};             // texture coordinates multiplied by it: textures repeat
+    int emissive_texture = -1;            // sRGB, multiplies `emissive` (glTF 2.0 §3.9.5)
+    int occlusion_texture = -1;           // ambient occlusion in R (linear), glTF 2.0 §3.9.4
+    float occlusion_strength = 1.0f;      // glTF occlusionTexture.strength: mix(1, ao, strength)
 };
 
 struct Vertex {

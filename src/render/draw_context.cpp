@@ -138,6 +138,11 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
             program.set("u_normal_scale", mat.normal_scale);
             program.set("u_normal_offset", object.normal_offset);
             gl::bindTextureUnit(gpu::kNormalUnit, mat.normal_texture >= 0 ? ctx.gpu.texture(mat.normal_texture) : 0);
+            program.set("u_has_emissive_texture", mat.emissive_texture >= 0 ? 1 : 0);
+            gl::bindTextureUnit(gpu::kEmissiveUnit, mat.emissive_texture >= 0 ? ctx.gpu.texture(mat.emissive_texture) : 0);
+            program.set("u_has_occlusion_texture", mat.occlusion_texture >= 0 ? 1 : 0);
+            program.set("u_occlusion_strength", mat.occlusion_strength);
+            gl::bindTextureUnit(gpu::kOcclusionUnit, mat.occlusion_texture >= 0 ? ctx.gpu.texture(mat.occlusion_texture) : 0);
         }
         const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
         gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);

@@ -55,12 +55,13 @@ void GpuScene::upload(const Scene& scene) {
     meshes_.clear();
     textures_.clear();
     for (std::size_t i = 0; i < scene.meshes.size(); ++i) meshes_.push_back(uploadMesh(scene.meshes[i], i));
-    // A texture used as base colour is sRGB-encoded, every other one (metallic-roughness, normal
-    // maps) linear (glTF 2.0, 3.9.2).
+    // A texture used as base colour or emission is sRGB-encoded, every other one
+    // (metallic-roughness, normal and occlusion maps) linear (glTF 2.0, 3.9.2).
     std::vector<bool> srgb(scene.textures.size(), false);
     for (const Object& o : scene.objects)
         for (const MeshPart& p : o.parts)
-            if (p.material.base_color_texture >= 0) srgb.at(p.material.base_color_texture) = true;
+            for (int t : {p.material.base_color_texture, p.material.emissive_texture})
+                if (t >= 0) srgb.at(std::size_t(t)) = true;
     for (std::size_t i = 0; i < scene.textures.size(); ++i)
         textures_.push_back(uploadTexture(scene.textures[i], srgb[i], i));
 }

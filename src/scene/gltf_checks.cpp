@@ -159,7 +159,10 @@ struct AccessorInfo {
 };
 
 // Extensions Speculum implements; any other one in extensionsRequired is refused (§3.12).
-const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit"};
+const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_materials_emissive_strength"};
+// The scene format's bound on colour components (scene_reader.cpp: kMaxColor), for emission
+// scaled by KHR_materials_emissive_strength: probes are RGBA16F.
+constexpr double kMaxEmissiveStrength = 1e4;
 
 std::string describeExtension(const std::string& name) {
     if (name == "KHR_draco_mesh_compression") return name + " (Draco mesh compression)";
@@ -382,10 +385,12 @@ private:
             for (std::size_t i = 0; i < names->size(); ++i) {
                 const json& name = (*names)[i];
                 if (!name.is_string()) fail(item(list, i), "expected a string, found " + typeName(name));
-                if (std::strcmp(list, "extensionsRequired") == 0 && !kImplementedExtensions.count(name.get<std::string>()))
+                if (std::strcmp(list, "extensionsRequired") == 0 && !kImplementedExtensions.count(name.get<std::string>())) {
+                    std::string implemented;
+                    for (const std::string& e : kImplementedExtensions) implemented += (implemented.empty() ? "" : ", ") + e;
                     fail(item(list, i), "the file requires " + describeExtension(name.get<std::string>()) +
-                                            ", which Speculum does not implement (it implements "
-                                            "KHR_materials_unlit)");
+                                            ", which Speculum does not implement (it implements " + implemented + ")");
+                }
             }
         }
     }
@@ -608,8 +613,12 @@ private:
             fail(child(key, "alphaMode"), "'" + *mode + "' is not one of OPAQUE, MASK, BLEND");
         optNumber(o, "alphaCutoff", key, 0, HUGE_VAL);
         optBool(o, "doubleSided", key);
-        if (const json* ext = member(o, "extensions"))
-            optObject(*ext, "KHR_materials_unlit", child(key, "extensions"));
+        if (const json* ext = member(o, "extensions")) {
+            const std::string ek = child(key, "extensions");
+            optObject(*ext, "KHR_materials_unlit", ek);
+            if (const json* e = optObject(*ext, "KHR_materials_emissive_strength", ek))
+                optNumber(*e, "emissiveStrength", child(ek, "KHR_materials_emissive_strength"), 0, kMaxEmissiveStrength);
+        }
     }
 
     // §3.7.2 Meshes and their primitives.

@@ -617,6 +617,16 @@ private:
             m.normal_texture = textureFor(src.normalTexture.index, key + ".normalTexture.index");
             m.normal_scale = static_cast<float>(scale);
         }
+        m.emissive_texture = textureFor(src.emissiveTexture.index, key + ".emissiveTexture.index");
+        // KHR_materials_emissive_strength scales emissiveFactor past glTF's 0..1 (HDR emission).
+        if (auto ext = src.extensions.find("KHR_materials_emissive_strength"); ext != src.extensions.end()) {
+            const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
+            if (strength.IsNumber()) m.emissive *= static_cast<float>(strength.GetNumberAsDouble());
+        }
+        if (src.occlusionTexture.index >= 0) {
+            m.occlusion_texture = textureFor(src.occlusionTexture.index, key + ".occlusionTexture.index");
+            m.occlusion_strength = static_cast<float>(src.occlusionTexture.strength);
+        }
         return m;
     }
 

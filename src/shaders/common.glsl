@@ -23,6 +23,8 @@ SPECULUM_CONST kReflectionUnit = 5;   // a texture mirror's reflection, read by 
 SPECULUM_CONST kReflectionDepthUnit = 6;    // its depth, read by the blur's radius pass
 SPECULUM_CONST kReflectionAverageUnit = 7;  // its mean blur radius (uniform blur)
 SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
+SPECULUM_CONST kEmissiveUnit = 8;     // emissive texture (sRGB)
+SPECULUM_CONST kOcclusionUnit = 9;    // ambient occlusion texture (linear, R)
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,

@@ -34,6 +34,11 @@ uniform int u_has_normal_texture;
 uniform float u_normal_scale;     // glTF normalTexture.scale
 uniform vec2 u_normal_offset;     // added to v_uv for the normal map (animate.normal_scroll)
 layout(binding = 4) uniform sampler2D u_normal_texture;  // kNormalUnit, linear
+uniform int u_has_emissive_texture;
+layout(binding = 8) uniform sampler2D u_emissive_texture;   // kEmissiveUnit, sRGB
+uniform int u_has_occlusion_texture;
+uniform float u_occlusion_strength;  // glTF occlusionTexture.strength
+layout(binding = 9) uniform sampler2D u_occlusion_texture;  // kOcclusionUnit, linear, R
 
 // The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
 // (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
@@ -149,7 +154,9 @@ vec3 environment(vec3 direction, float lod) {
     return u_env_mode == 1 ? textureLod(u_environment, direction, lod).rgb : u_env_radiance;
 }
 
-vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
+// `ao`: the occlusion map's factor, which darkens the environment's light only (glTF 2.0
+// §3.9.4: "areas that receive less indirect lighting"); the lights stay direct.
+vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao) {
     vec3 f0 = mix(vec3(0.04), base, metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
     // Point lights have no size: a floor on roughness keeps their highlights finite.
@@ -186,7 +193,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
     vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
-    return radiance_out + k_diffuse * base * irradiance + f_env * specular_env;
+    return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
 }
 
 void main() {
@@ -209,7 +216,15 @@ void main() {
             roughness *= mr.g;
             metallic *= mr.b;
         }
-        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0)) + u_emissive;
+        // glTF 2.0 §3.9.4: occluded = 1 + strength · (ao − 1).
+        float ao = 1.0;
+        if (u_has_occlusion_texture != 0)
+            ao = mix(1.0, texture(u_occlusion_texture, v_uv).r, u_occlusion_strength);
+        // §3.9.5: emissiveFactor × emissiveTexture (sRGB); KHR_materials_emissive_strength is
+        // folded into u_emissive at import.
+        vec3 emissive = u_emissive;
+        if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, v_uv).rgb;
+        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao) + emissive;
     }
     vec3 surface = radiance;
 

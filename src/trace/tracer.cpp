@@ -220,6 +220,15 @@ private:
         }
         roughness = std::clamp(roughness, 0.0f, 1.0f);
         const glm::vec3 n = sp.normal;
+        // mesh.frag: occlusion darkens the environment's terms only (glTF 2.0 §3.9.4), and the
+        // emissive texture is sRGB (§3.9.5).
+        float ao = 1.0f;
+        if (material.occlusion_texture >= 0)
+            ao = 1.0f + material.occlusion_strength *
+                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)], sp.uv, true).r - 1.0f);
+        glm::vec3 emissive = material.emissive;
+        if (material.emissive_texture >= 0)
+            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)], sp.uv, true, srgbDecodeTable());
 
         const SurfaceTerms terms(n, v, base, metallic, roughness);
         glm::vec3 direct(0.0f);
@@ -232,7 +241,7 @@ private:
         // specular lookup replaced by the integral it approximates, the irradiance by E_env(n).
         const glm::vec3 f0 = terms.f0;
         const glm::vec3 f_env = environmentFresnel(f0, terms.n_dot_v, roughness);
-        const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
+        const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base * ao;
 
         glm::vec3 specular_term(0.0f);
         // Russian roulette (Arvo and Kirk 1990): away from the pixel's own surface, a specular
@@ -261,7 +270,7 @@ private:
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
                 weight = ggxSampleWeight(n, v, h, l, f0, alpha);
             }
-            weight *= specular_scale;
+            weight *= specular_scale * ao;
             if (luminance(weight) > 0.0f)
                 specular_term = weight * incoming(sp, l, depth, path_weight * luminance(weight), rng, ray_count);
         }
@@ -269,7 +278,7 @@ private:
         if (luminance(diffuse_weight) > kNegligibleWeight)
             diffuse_term = diffuse_weight * environment_.diffuse(n, rng);
 
-        const glm::vec3 out = direct + specular_term + diffuse_term + material.emissive;
+        const glm::vec3 out = direct + specular_term + diffuse_term + emissive;
         if (reflection && luminance(specular_term) >= kReflectionShare * luminance(out)) *reflection = true;
         return out;
     }
