@@ -35,6 +35,17 @@ struct Light {
     float intensity = 1.0f;
 };
 
+// Where a texture is looked up: KHR_texture_transform's T · R · S applied to (u, v, 1) of the
+// coordinate set that the glTF textureInfo's texCoord (or the extension's) names.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+    int tex_coord = 0;      // 0: TEXCOORD_0 (Vertex::uv), 1: TEXCOORD_1 (Vertex::uv1)
+    glm::mat3 matrix() const;
+    bool operator==(const TextureTransform&) const = default;
+};
+
 // glTF 2.0 metallic-roughness.
 struct Material {
     glm::vec3 color{0.8f};
@@ -51,6 +62,8 @@ struct Material {
     int emissive_texture = -1;            // sRGB, multiplies `emissive` (glTF 2.0 §3.9.5)
     int occlusion_texture = -1;           // ambient occlusion in R (linear), glTF 2.0 §3.9.4
     float occlusion_strength = 1.0f;      // glTF occlusionTexture.strength: mix(1, ao, strength)
+    // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
+    TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
 };
 
 struct Vertex {
@@ -60,6 +73,8 @@ struct Vertex {
     // xyz: the direction of increasing u; w: the bitangent's sign, glTF's convention:
     // bitangent = cross(normal, tangent.xyz) * w.
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec2 uv1{0.0f};           // glTF TEXCOORD_1
+    glm::u8vec4 color{255};        // glTF COLOR_0 or OBJ vertex colours, linear: multiplies the base colour
 };
 
 struct Mesh {

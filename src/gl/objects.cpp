@@ -25,6 +25,12 @@ void VertexArray::floatAttribute(GLuint location, GLint components, std::size_t 
     glVertexArrayAttribBinding(id(), location, 0);
 }
 
+void VertexArray::normalizedByteAttribute(GLuint location, GLint components, std::size_t offset) {
+    glEnableVertexArrayAttrib(id(), location);
+    glVertexArrayAttribFormat(id(), location, components, GL_UNSIGNED_BYTE, GL_TRUE, static_cast<GLuint>(offset));
+    glVertexArrayAttribBinding(id(), location, 0);
+}
+
 void VertexArray::vertexBuffer(const Buffer& buffer, GLsizei stride) {
     glVertexArrayVertexBuffer(id(), 0, buffer.id(), 0, stride);
 }

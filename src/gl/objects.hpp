@@ -112,6 +112,8 @@ public:
     static VertexArray create() { return VertexArray(Object::create()); }
     // Float attribute `location` with `components` floats at `offset` in vertex buffer binding 0.
     void floatAttribute(GLuint location, GLint components, std::size_t offset);
+    // Unsigned bytes read as floats in 0..1 (normalised), as glTF's normalised colours.
+    void normalizedByteAttribute(GLuint location, GLint components, std::size_t offset);
     void vertexBuffer(const Buffer& buffer, GLsizei stride);
     void elementBuffer(const Buffer& buffer);
     void bind() const;

@@ -77,6 +77,14 @@ void Program::set(const char* name, const glm::mat3& v) const {
     glProgramUniformMatrix3fv(id(), location(name), 1, GL_FALSE, glm::value_ptr(v));
 }
 
+void Program::set(const char* name, std::span<const glm::mat3> v) const {
+    glProgramUniformMatrix3fv(id(), location(name), static_cast<GLsizei>(v.size()), GL_FALSE, glm::value_ptr(v[0]));
+}
+
+void Program::set(const char* name, std::span<const int> v) const {
+    glProgramUniform1iv(id(), location(name), static_cast<GLsizei>(v.size()), v.data());
+}
+
 void Program::set(const char* name, std::span<const glm::mat4> v) const {
     glProgramUniformMatrix4fv(id(), location(name), static_cast<GLsizei>(v.size()), GL_FALSE, glm::value_ptr(v[0]));
 }

@@ -38,6 +38,8 @@ public:
     void set(const char* name, const glm::mat3& v) const;
     // An array of matrices from element 0 (`name` is the array's first element, "u_m[0]").
     void set(const char* name, std::span<const glm::mat4> v) const;
+    void set(const char* name, std::span<const glm::mat3> v) const;
+    void set(const char* name, std::span<const int> v) const;
 
 private:
     ProgramHandle handle_;

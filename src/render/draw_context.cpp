@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <span>
 
 #include "render/frame_plan.hpp"
 
@@ -142,6 +143,20 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
             gl::bindTextureUnit(gpu::kEmissiveUnit, mat.emissive_texture >= 0 ? ctx.gpu.texture(mat.emissive_texture) : 0);
             program.set("u_has_occlusion_texture", mat.occlusion_texture >= 0 ? 1 : 0);
             program.set("u_occlusion_strength", mat.occlusion_strength);
+            const TextureTransform* transforms[gpu::kTextureSlots] = {};
+            transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
+            transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
+            transforms[gpu::kNormalSlot] = &mat.normal_uv;
+            transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
+            transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
+            glm::mat3 uv_transform[gpu::kTextureSlots];
+            int uv_set[gpu::kTextureSlots];
+            for (int s = 0; s < gpu::kTextureSlots; ++s) {
+                uv_transform[s] = transforms[s]->matrix();
+                uv_set[s] = transforms[s]->tex_coord;
+            }
+            program.set("u_uv_transform[0]", std::span<const glm::mat3>(uv_transform));
+            program.set("u_uv_set[0]", std::span<const int>(uv_set));
             gl::bindTextureUnit(gpu::kOcclusionUnit, mat.occlusion_texture >= 0 ? ctx.gpu.texture(mat.occlusion_texture) : 0);
         }
         const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);

@@ -27,6 +27,8 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     gpu.vertex_array.floatAttribute(1, 3, offsetof(Vertex, normal));
     gpu.vertex_array.floatAttribute(2, 2, offsetof(Vertex, uv));
     gpu.vertex_array.floatAttribute(3, 4, offsetof(Vertex, tangent));
+    gpu.vertex_array.floatAttribute(4, 2, offsetof(Vertex, uv1));
+    gpu.vertex_array.normalizedByteAttribute(5, 4, offsetof(Vertex, color));
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     return gpu;
 }

@@ -159,7 +159,8 @@ struct AccessorInfo {
 };
 
 // Extensions Speculum implements; any other one in extensionsRequired is refused (§3.12).
-const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_materials_emissive_strength"};
+const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_materials_emissive_strength",
+                                                        "KHR_texture_transform"};
 // The scene format's bound on colour components (scene_reader.cpp: kMaxColor), for emission
 // scaled by KHR_materials_emissive_strength: probes are RGBA16F.
 constexpr double kMaxEmissiveStrength = 1e4;

@@ -499,6 +499,25 @@ private:
                 const auto uvs = readFloats<2>(uv->second, attr_key + ".TEXCOORD_0");
                 for (std::size_t i = 0; i < std::min(uvs.size(), mesh.vertices.size()); ++i) mesh.vertices[i].uv = uvs[i];
             }
+            if (auto uv = prim.attributes.find("TEXCOORD_1"); uv != prim.attributes.end()) {
+                const auto uvs = readFloats<2>(uv->second, attr_key + ".TEXCOORD_1");
+                for (std::size_t i = 0; i < std::min(uvs.size(), mesh.vertices.size()); ++i) mesh.vertices[i].uv1 = uvs[i];
+            }
+            // COLOR_0 (§3.7.2.1): VEC3 or VEC4, float or normalised unsigned byte or short, linear;
+            // kept as 8 bits a channel (a 16-bit colour loses what no display shows).
+            if (auto col = prim.attributes.find("COLOR_0"); col != prim.attributes.end()) {
+                const std::string col_key = attr_key + ".COLOR_0";
+                const auto byte = [](float c) { return std::uint8_t(std::lround(std::clamp(c, 0.0f, 1.0f) * 255.0f)); };
+                if (accessor(col->second, col_key).type == TINYGLTF_TYPE_VEC3) {
+                    const auto colors = readFloats<3>(col->second, col_key);
+                    for (std::size_t i = 0; i < std::min(colors.size(), mesh.vertices.size()); ++i)
+                        mesh.vertices[i].color = {byte(colors[i].r), byte(colors[i].g), byte(colors[i].b), 255};
+                } else {
+                    const auto colors = readFloats<4>(col->second, col_key);
+                    for (std::size_t i = 0; i < std::min(colors.size(), mesh.vertices.size()); ++i)
+                        mesh.vertices[i].color = {byte(colors[i].r), byte(colors[i].g), byte(colors[i].b), byte(colors[i].a)};
+                }
+            }
             std::vector<std::uint32_t> indices;
             if (prim.indices >= 0) {
                 indices = readIndices(prim.indices, mesh.vertices.size(), prim_key + ".indices");
@@ -583,6 +602,39 @@ private:
         return index;
     }
 
+    // A textureInfo (§3.9.2): its texture, and in `uv` its coordinate set and KHR_texture_transform
+    // (whose texCoord, where given, replaces the textureInfo's). A set past TEXCOORD_1 drops the
+    // texture with a warning, as a missing image does.
+    template <typename Info>
+    int textureFor(const Info& info, const std::string& key, TextureTransform& uv) {
+        if (info.index < 0) return -1;
+        uv = {};
+        uv.tex_coord = info.texCoord;
+        if (auto ext = info.extensions.find("KHR_texture_transform"); ext != info.extensions.end()) {
+            const tinygltf::Value& t = ext->second;
+            const auto number = [](const tinygltf::Value& v, double fallback) { return v.IsNumber() ? v.GetNumberAsDouble() : fallback; };
+            const tinygltf::Value& offset = t.Get("offset");
+            if (offset.IsArray() && offset.ArrayLen() == 2)
+                uv.offset = {float(number(offset.Get(0), 0.0)), float(number(offset.Get(1), 0.0))};
+            uv.rotation = float(number(t.Get("rotation"), 0.0));
+            const tinygltf::Value& scale = t.Get("scale");
+            if (scale.IsArray() && scale.ArrayLen() == 2)
+                uv.scale = {float(number(scale.Get(0), 1.0)), float(number(scale.Get(1), 1.0))};
+            if (t.Has("texCoord") && t.Get("texCoord").IsInt()) uv.tex_coord = t.Get("texCoord").GetNumberAsInt();
+            if (!std::isfinite(uv.offset.x) || !std::isfinite(uv.offset.y) || !std::isfinite(uv.rotation) ||
+                !std::isfinite(uv.scale.x) || !std::isfinite(uv.scale.y))
+                throw Error(path_, key + ".extensions.KHR_texture_transform", "offset, rotation and scale must be finite floats");
+        }
+        if (uv.tex_coord < 0 || uv.tex_coord > 1) {
+            warn_(Error(path_, key + ".texCoord", "TEXCOORD_" + std::to_string(uv.tex_coord) +
+                                                     ": only TEXCOORD_0 and TEXCOORD_1 are used (texture dropped)")
+                      .what());
+            uv = {};
+            return -1;
+        }
+        return textureFor(info.index, key + ".index");
+    }
+
     Material materialFor(int material_index) {
         Material m;  // glTF's default material: white, fully metallic, fully rough
         m.color = glm::vec3(1.0f);
@@ -602,29 +654,30 @@ private:
             m.emissive = {src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]};
         m.double_sided = src.doubleSided;
         m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
-        m.base_color_texture = textureFor(pbr.baseColorTexture.index, key + ".pbrMetallicRoughness.baseColorTexture.index");
+        const std::string pbr_key = key + ".pbrMetallicRoughness";
+        m.base_color_texture = textureFor(pbr.baseColorTexture, pbr_key + ".baseColorTexture", m.base_color_uv);
         m.metallic_roughness_texture =
-            textureFor(pbr.metallicRoughnessTexture.index, key + ".pbrMetallicRoughness.metallicRoughnessTexture.index");
+            textureFor(pbr.metallicRoughnessTexture, pbr_key + ".metallicRoughnessTexture", m.metallic_roughness_uv);
         if (src.normalTexture.index >= 0) {
-            // Tangents are built from TEXCOORD_0 only: a map on another set would be misread.
-            if (src.normalTexture.texCoord != 0)
-                throw Error(path_, key + ".normalTexture.texCoord",
-                            "is " + std::to_string(src.normalTexture.texCoord) +
-                                "; normal maps on texture coordinates other than 0 are not supported");
             const double scale = src.normalTexture.scale;
             if (!std::isfinite(scale) || std::abs(scale) > 1e3)
                 throw Error(path_, key + ".normalTexture.scale", "must be a finite number of at most 1000 in size");
-            m.normal_texture = textureFor(src.normalTexture.index, key + ".normalTexture.index");
+            m.normal_texture = textureFor(src.normalTexture, key + ".normalTexture", m.normal_uv);
             m.normal_scale = static_cast<float>(scale);
+            // Tangents are built from TEXCOORD_0 only: a map on another set would be misread.
+            if (m.normal_uv.tex_coord != 0)
+                throw Error(path_, key + ".normalTexture.texCoord",
+                            "is " + std::to_string(m.normal_uv.tex_coord) +
+                                "; normal maps on texture coordinates other than 0 are not supported");
         }
-        m.emissive_texture = textureFor(src.emissiveTexture.index, key + ".emissiveTexture.index");
+        m.emissive_texture = textureFor(src.emissiveTexture, key + ".emissiveTexture", m.emissive_uv);
         // KHR_materials_emissive_strength scales emissiveFactor past glTF's 0..1 (HDR emission).
         if (auto ext = src.extensions.find("KHR_materials_emissive_strength"); ext != src.extensions.end()) {
             const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
             if (strength.IsNumber()) m.emissive *= static_cast<float>(strength.GetNumberAsDouble());
         }
         if (src.occlusionTexture.index >= 0) {
-            m.occlusion_texture = textureFor(src.occlusionTexture.index, key + ".occlusionTexture.index");
+            m.occlusion_texture = textureFor(src.occlusionTexture, key + ".occlusionTexture", m.occlusion_uv);
             m.occlusion_strength = static_cast<float>(src.occlusionTexture.strength);
         }
         return m;
@@ -890,6 +943,15 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene, const Imp
                     if (std::size_t(2 * i.texcoord_index + 1) >= attrib.texcoords.size())
                         throw Error(path, "f", "face refers to a missing texture coordinate");
                     v.uv = {attrib.texcoords[2 * i.texcoord_index], attrib.texcoords[2 * i.texcoord_index + 1]};
+                }
+                // Vertex colours (`v x y z r g b`, tinyobjloader's extension; white where a file
+                // has none), multiplying Kd as glTF's COLOR_0 does the base colour.
+                if (attrib.colors.size() == attrib.vertices.size()) {
+                    const auto byte = [](float c) {
+                        return std::uint8_t(std::lround(std::clamp(std::isfinite(c) ? c : 1.0f, 0.0f, 1.0f) * 255.0f));
+                    };
+                    v.color = {byte(attrib.colors[3 * i.vertex_index]), byte(attrib.colors[3 * i.vertex_index + 1]),
+                               byte(attrib.colors[3 * i.vertex_index + 2]), 255};
                 }
                 mesh.indices.push_back(static_cast<std::uint32_t>(mesh.vertices.size()));
                 mesh.vertices.push_back(v);

@@ -1,4 +1,6 @@
 // The scene model's derived quantities: transforms, mirror planes, bounds.
+#include <cmath>
+
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "math/plane.hpp"
@@ -6,6 +8,16 @@
 #include "util/assert.hpp"
 
 namespace speculum {
+
+glm::mat3 TextureTransform::matrix() const {
+    // KHR_texture_transform's T · R · S, its matrices written row by row there: R's first row is
+    // (cos, sin, 0), so u' = cos·u + sin·v and v' = −sin·u + cos·v before the offset.
+    const float c = std::cos(rotation), s = std::sin(rotation);
+    const glm::mat3 t(1, 0, 0, 0, 1, 0, offset.x, offset.y, 1);  // columns
+    const glm::mat3 r(c, -s, 0, s, c, 0, 0, 0, 1);
+    const glm::mat3 k(scale.x, 0, 0, 0, scale.y, 0, 0, 0, 1);
+    return t * r * k;
+}
 
 glm::mat4 Transform::matrix() const {
     // M = T · Rz · Ry · Rx · S (rotation about X first).

@@ -25,6 +25,13 @@ SPECULUM_CONST kReflectionAverageUnit = 7;  // its mean blur radius (uniform blu
 SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
 SPECULUM_CONST kEmissiveUnit = 8;     // emissive texture (sRGB)
 SPECULUM_CONST kOcclusionUnit = 9;    // ambient occlusion texture (linear, R)
+// A material's textures, as indices of mesh.frag's u_uv_transform and u_uv_set.
+SPECULUM_CONST kBaseColorSlot = 0;
+SPECULUM_CONST kMetallicRoughnessSlot = 1;
+SPECULUM_CONST kNormalSlot = 2;
+SPECULUM_CONST kEmissiveSlot = 3;
+SPECULUM_CONST kOcclusionSlot = 4;
+SPECULUM_CONST kTextureSlots = 5;
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,

@@ -10,6 +10,10 @@ in vec3 g_position;
 in vec3 g_normal;
 in vec2 g_uv;
 in vec4 g_tangent;
+in vec2 g_uv1;
+in vec4 g_color;
+#define v_uv1 g_uv1
+#define v_color g_color
 #define v_position g_position
 #define v_normal g_normal
 #define v_uv g_uv
@@ -19,7 +23,18 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
 in vec4 v_tangent;
+in vec2 v_uv1;
+in vec4 v_color;
 #endif
+
+// Each texture's coordinate set (0: v_uv, 1: v_uv1) and KHR_texture_transform, by slot
+// (kBaseColorSlot ...).
+uniform mat3 u_uv_transform[kTextureSlots];
+uniform int u_uv_set[kTextureSlots];
+vec2 textureUv(int slot) {
+    vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv;
+    return (u_uv_transform[slot] * vec3(uv, 1.0)).xy;
+}
 
 uniform vec3 u_color;
 uniform float u_metallic;
@@ -49,7 +64,7 @@ vec3 normalMapped(vec3 n) {
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
     vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 m = texture(u_normal_texture, v_uv + u_normal_offset).rgb * 2.0 - 1.0;
+    vec3 m = texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb * 2.0 - 1.0;
     m.xy *= u_normal_scale;
     vec3 mapped = mat3(t, b, n) * m;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : n;
@@ -197,8 +212,9 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
 }
 
 void main() {
-    vec3 base = u_color;
-    if (u_has_base_color_texture != 0) base *= texture(u_base_color_texture, v_uv).rgb;
+    // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
+    vec3 base = u_color * v_color.rgb;
+    if (u_has_base_color_texture != 0) base *= texture(u_base_color_texture, textureUv(kBaseColorSlot)).rgb;
     // The map perturbs the front face's normal; the back face's is its opposite (as the glTF
     // sample viewer turns the whole frame), so one map serves both sides.
     vec3 n = normalMapped(normalize(v_normal));
@@ -212,18 +228,18 @@ void main() {
         float metallic = u_metallic;
         float roughness = u_roughness;
         if (u_has_metallic_roughness_texture != 0) {
-            vec4 mr = texture(u_metallic_roughness_texture, v_uv);
+            vec4 mr = texture(u_metallic_roughness_texture, textureUv(kMetallicRoughnessSlot));
             roughness *= mr.g;
             metallic *= mr.b;
         }
         // glTF 2.0 §3.9.4: occluded = 1 + strength · (ao − 1).
         float ao = 1.0;
         if (u_has_occlusion_texture != 0)
-            ao = mix(1.0, texture(u_occlusion_texture, v_uv).r, u_occlusion_strength);
+            ao = mix(1.0, texture(u_occlusion_texture, textureUv(kOcclusionSlot)).r, u_occlusion_strength);
         // §3.9.5: emissiveFactor × emissiveTexture (sRGB); KHR_materials_emissive_strength is
         // folded into u_emissive at import.
         vec3 emissive = u_emissive;
-        if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, v_uv).rgb;
+        if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao) + emissive;
     }
     vec3 surface = radiance;

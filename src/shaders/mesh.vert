@@ -4,6 +4,8 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in vec4 a_tangent;  // xyz: ∂p/∂u; w: bitangent sign (glTF)
+layout(location = 4) in vec2 a_uv1;      // glTF TEXCOORD_1
+layout(location = 5) in vec4 a_color;    // glTF COLOR_0 (white without one)
 
 uniform mat4 u_model;
 uniform mat3 u_normal_matrix;
@@ -17,6 +19,8 @@ out vec3 v_position;  // mirror-world space
 out vec3 v_normal;
 out vec2 v_uv;
 out vec4 v_tangent;   // mirror-world space, w: the bitangent's sign
+out vec2 v_uv1;
+out vec4 v_color;
 #ifndef LAYERED
 out float gl_ClipDistance[kMaxClipPlanes];
 #endif
@@ -32,6 +36,8 @@ void main() {
     // R is orthogonal in its 3x3 part, so it also carries normals.
     v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
     v_uv = a_uv * u_uv_scale;
+    v_uv1 = a_uv1 * u_uv_scale;
+    v_color = a_color;
     // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
     // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's
     // handedness: cross(Mn, Mt) = −M(n × t) for orthogonal M, so w flips to keep b = M b.

@@ -10,10 +10,14 @@ in vec3 v_position[];
 in vec3 v_normal[];
 in vec2 v_uv[];
 in vec4 v_tangent[];
+in vec2 v_uv1[];
+in vec4 v_color[];
 out vec3 g_position;
 out vec3 g_normal;
 out vec2 g_uv;
 out vec4 g_tangent;
+out vec2 g_uv1;
+out vec4 g_color;
 
 void main() {
     if ((u_face_mask & (1 << gl_InvocationID)) == 0) return;
@@ -24,6 +28,8 @@ void main() {
         g_normal = v_normal[i];
         g_uv = v_uv[i];
         g_tangent = v_tangent[i];
+        g_uv1 = v_uv1[i];
+        g_color = v_color[i];
         EmitVertex();
     }
     EndPrimitive();

@@ -60,6 +60,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->object = int(o);
                 part->part = int(p);
                 part->indices = mesh.indices.data();
+                part->vertices = mesh.vertices.data();
                 part->back_faces_visible = drawsBackFaces(object, mesh_part);
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;

@@ -24,6 +24,7 @@ struct WorldPart {
     // By M's 3×3 part (a tangent lies in the surface); w: the bitangent's sign, flipped where
     // det(M) < 0, as mesh.vert does.
     std::vector<glm::vec4> tangents;
+    const Vertex* vertices = nullptr;  // the mesh's, for what stays in object space (uv1, colour)
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
     bool back_faces_visible = true;  // drawsBackFaces (scene.hpp), as the rasterizer culls
     // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to

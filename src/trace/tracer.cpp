@@ -79,7 +79,8 @@ struct SurfacePoint {
     glm::vec3 position;
     glm::vec3 geometric_normal;  // unit, on the side the ray came from
     glm::vec3 normal;            // shading normal: interpolated, unit, negated on a back face
-    glm::vec2 uv;
+    glm::vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1, times the material's uv_scale
+    glm::vec4 color;    // the vertex colour, interpolated
     const Object* object;
     const Material* material;
 };
@@ -169,10 +170,21 @@ private:
         const float n_length = glm::length(n);
         n = n_length > 0.0f ? n / n_length : sp.geometric_normal;
         sp.uv = (w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2]) * sp.material->uv_scale;
+        const Vertex &a = part.vertices[i0], &b = part.vertices[i1], &c = part.vertices[i2];
+        sp.uv1 = (w0 * a.uv1 + w1 * b.uv1 + w2 * c.uv1) * sp.material->uv_scale;
+        // As GL interpolates the normalised bytes: each converted to 0..1 first.
+        sp.color = (w0 * glm::vec4(a.color) + w1 * glm::vec4(b.color) + w2 * glm::vec4(c.color)) / 255.0f;
         if (sp.material->normal_texture >= 0)
             n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
+    }
+
+    // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
+    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) {
+        const glm::vec2 uv = t.tex_coord == 1 ? sp.uv1 : sp.uv;
+        if (t.rotation == 0.0f) return uv * t.scale + t.offset;  // the same, without the trigonometry
+        return glm::vec2(t.matrix() * glm::vec3(uv, 1.0f));
     }
 
     // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
@@ -183,7 +195,7 @@ private:
         t = glm::normalize(t);
         const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
         const Material& material = *sp.material;
-        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], sp.uv + sp.object->normal_offset,
+        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], textureUv(sp, material.normal_uv) + sp.object->normal_offset,
                                    /*repeat=*/true) * 2.0f - 1.0f;
         m.x *= material.normal_scale;
         m.y *= material.normal_scale;
@@ -204,16 +216,18 @@ private:
     glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, float path_weight, SampleRng& rng,
                     long long& ray_count, bool* reflection) const {
         const Material& material = *sp.material;
-        glm::vec3 base = material.color;
+        glm::vec3 base = material.color * glm::vec3(sp.color);  // COLOR_0 multiplies it
         // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
         if (material.base_color_texture >= 0)
-            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)], sp.uv, /*repeat=*/true,
+            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)],
+                                 textureUv(sp, material.base_color_uv), /*repeat=*/true,
                                  srgbDecodeTable());
         if (material.unlit) return fromDisplay(base);  // displays exactly as given
 
         float metallic = material.metallic, roughness = material.roughness;
         if (material.metallic_roughness_texture >= 0) {
-            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)], sp.uv,
+            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)],
+                                              textureUv(sp, material.metallic_roughness_uv),
                                               /*repeat=*/true);
             roughness *= mr.g;
             metallic *= mr.b;
@@ -225,10 +239,12 @@ private:
         float ao = 1.0f;
         if (material.occlusion_texture >= 0)
             ao = 1.0f + material.occlusion_strength *
-                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)], sp.uv, true).r - 1.0f);
+                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)],
+                                                         textureUv(sp, material.occlusion_uv), true).r - 1.0f);
         glm::vec3 emissive = material.emissive;
         if (material.emissive_texture >= 0)
-            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)], sp.uv, true, srgbDecodeTable());
+            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)],
+                                     textureUv(sp, material.emissive_uv), true, srgbDecodeTable());
 
         const SurfaceTerms terms(n, v, base, metallic, roughness);
         glm::vec3 direct(0.0f);

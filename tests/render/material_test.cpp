@@ -37,7 +37,8 @@ bool quadPoint(const Camera& camera, int x, int y, glm::vec2& xy) {
     if (!(ray.direction.z < 0.0f)) return false;
     const glm::vec3 p = ray.origin + ray.direction * (-ray.origin.z / ray.direction.z);
     xy = {p.x, p.y};
-    return std::abs(p.x) < 1.0f && std::abs(p.y) < 1.0f;
+    // Off the edges by a little: the tracer's samples spread about the pixel's centre.
+    return std::abs(p.x) < 0.96f && std::abs(p.y) < 0.96f;
 }
 
 // A texture of four uniform quadrants (16 × 16 texels), and whether a uv lies more than a texel
@@ -219,6 +220,226 @@ TEST_F(Materials, OcclusionMapDarkensTheAmbientTermOnly) {
         }
     EXPECT_GT(checked, 2000);
     EXPECT_EQ(traced_wrong, 0);
+}
+
+// ---- KHR_texture_transform and TEXCOORD_1 -----------------------------------------------------
+
+// A rough dielectric (metallic 0, roughness 1) under one directional light in black
+// surroundings, the light loop's terms (which the tracer computes as mesh.frag does): GGX with
+// α = 1 (D = 1/π), Smith-Schlick k = (1 + 1)² / 8, Schlick's F with f0 = 0.04, diffuse
+// (1 − F) · base / π, all times E · n·l.
+const json kRoughDielectric = {{"metallicFactor", 0}, {"roughnessFactor", 1}};
+const glm::vec3 kToLight = glm::normalize(glm::vec3(0.2f, 0.3f, 1.0f));
+constexpr float kLightIntensity = 2.5f;
+const json kLight = json::array({{{"type", "directional"}, {"direction", {-kToLight.x, -kToLight.y, -kToLight.z}}, {"intensity", kLightIntensity}}});
+glm::vec3 directLit(glm::vec3 base, glm::vec2 xy) {
+    const float pi = 3.14159265358979f;
+    const glm::vec3 n{0, 0, 1}, l = kToLight, v = glm::normalize(glm::vec3(0, 0, 3) - glm::vec3(xy, 0));
+    const float n_dot_l = glm::dot(n, l), n_dot_v = glm::dot(n, v);
+    const glm::vec3 h = glm::normalize(l + v);
+    const float f = 0.04f + 0.96f * std::pow(1.0f - glm::dot(h, v), 5.0f);
+    const float k = 0.5f;
+    const float g = (n_dot_v / (n_dot_v * (1 - k) + k)) * (n_dot_l / (n_dot_l * (1 - k) + k));
+    const float specular = (1.0f / pi) * g * f / (4.0f * n_dot_v * n_dot_l);
+    return ((1.0f - f) * base / pi + specular) * kLightIntensity * n_dot_l;
+}
+
+// KHR_texture_transform's matrices as its specification writes them, row by row, applied by hand.
+glm::vec2 transformed(glm::vec2 uv, glm::vec2 offset, float rotation, glm::vec2 scale) {
+    const glm::vec2 s = uv * scale;
+    const float c = std::cos(rotation), n = std::sin(rotation);
+    const glm::vec2 r{c * s.x + n * s.y, -n * s.x + c * s.y};
+    return r + offset;
+}
+
+// The quadrant texture repeated: the quadrant a uv reads, and whether it lies a texel and a half
+// from every quadrant boundary (in texture space, after the transform).
+bool repeatedQuadrant(glm::vec2 uv, int& quadrant) {
+    const glm::vec2 f = uv - glm::floor(uv);
+    if (!insideQuadrant(f)) return false;
+    quadrant = quadrantOf(f);
+    return true;
+}
+
+TEST_F(Materials, TextureTransformMovesTheTextureByItsOffsetRotationAndScale) {
+    const glm::u8vec4 colours[4] = {{230, 30, 30, 255}, {30, 200, 40, 255}, {40, 60, 220, 255}, {240, 240, 240, 255}};
+    const std::string image = writeImage("checker.png", quadrants(colours));
+    const glm::vec2 offset{0.3f, -0.2f}, scale{1.5f, 0.75f};
+    const float rotation = 0.6f;  // radians
+    const json transform = {{"offset", {offset.x, offset.y}}, {"rotation", rotation}, {"scale", {scale.x, scale.y}}};
+    // TEXCOORD_1 is TEXCOORD_0 mirrored left to right; the emissive texture reads it through the
+    // extension's texCoord (which replaces the textureInfo's 0), untransformed otherwise.
+    const gltf_quad::Attribute uv1{"TEXCOORD_1", "VEC2", 5126, {1, 1, 0, 1, 0, 0, 1, 0}};
+    json pbr = kRoughDielectric;
+    pbr["baseColorTexture"] = {{"index", 0}, {"extensions", {{"KHR_texture_transform", transform}}}};
+    const json lit = {{"pbrMetallicRoughness", pbr}};
+    const json emissive = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
+                           {"emissiveFactor", {1, 1, 1}},
+                           {"emissiveTexture", {{"index", 0}, {"texCoord", 0}, {"extensions", {{"KHR_texture_transform", {{"texCoord", 1}}}}}}}};
+    const json used = {{"extensionsUsed", {"KHR_texture_transform"}}};
+    const Scene base_scene = parse(quadScene(write("lit.gltf", quadGltf(lit, {image}, {uv1}, used)), glm::vec3(0.0f), kLight).dump());
+    const Scene emissive_scene = parse(quadScene(write("emissive.gltf", quadGltf(emissive, {image}, {uv1}, used))).dump());
+    {
+        const Material& m = base_scene.objects.at(0).parts.at(0).material;
+        EXPECT_EQ(m.base_color_uv.offset, offset);
+        EXPECT_FLOAT_EQ(m.base_color_uv.rotation, rotation);
+        EXPECT_EQ(m.base_color_uv.scale, scale);
+        EXPECT_EQ(emissive_scene.objects.at(0).parts.at(0).material.emissive_uv.tex_coord, 1);
+    }
+    const auto base_expected = [&](glm::vec2 xy, glm::vec3& out) {
+        int q = 0;
+        if (!repeatedQuadrant(transformed(gltf_quad::uvAt(xy), offset, rotation, scale), q)) return false;
+        out = directLit(srgbDecode(colours[q]), xy);
+        return true;
+    };
+    const auto emissive_expected = [&](glm::vec2 xy, glm::vec3& out) {
+        const glm::vec2 uv = gltf_quad::uvAt(xy);
+        int q = 0;
+        if (!repeatedQuadrant({1.0f - uv.x, uv.y}, q)) return false;
+        out = srgbDecode(colours[q]);
+        return true;
+    };
+    for (const bool tracer : {false, true}) {
+        const char* who = tracer ? "tracer" : "rasterizer";
+        const Comparison b = compare(tracer ? traced(base_scene) : render(base_scene, kW, kH), base_scene.camera, base_expected,
+                                     tracer ? 3 : kTolerance);
+        EXPECT_GT(b.compared, 1500) << who;
+        EXPECT_EQ(b.wrong, 0) << who << ": worst " << b.worst << " levels; first " << b.first_wrong;
+        const Comparison e = compare(tracer ? traced(emissive_scene) : render(emissive_scene, kW, kH), emissive_scene.camera,
+                                     emissive_expected, tracer ? 3 : kTolerance);
+        EXPECT_GT(e.compared, 1500) << who;
+        EXPECT_EQ(e.wrong, 0) << who << ": worst " << e.worst << " levels; first " << e.first_wrong;
+    }
+}
+
+TEST_F(Materials, EveryTextureOfAMaterialReadsItsTransformAndSet) {
+    const std::string image = writeImage("t.png", quadrants({{255, 255, 255, 255}, {0, 0, 0, 255}, {0, 0, 0, 255}, {255, 255, 255, 255}}));
+    const auto info = [](int tex_coord, float offset) {
+        return json{{"index", 0}, {"texCoord", tex_coord}, {"extensions", {{"KHR_texture_transform", {{"offset", {offset, 0}}}}}}};
+    };
+    const json material = {{"pbrMetallicRoughness", {{"baseColorTexture", info(1, 0.1f)}, {"metallicRoughnessTexture", info(0, 0.2f)}}},
+                           {"normalTexture", info(0, 0.3f)},
+                           {"emissiveTexture", info(1, 0.4f)},
+                           {"occlusionTexture", info(1, 0.5f)}};
+    const gltf_quad::Attribute uv1{"TEXCOORD_1", "VEC2", 5126, {0, 0, 1, 0, 1, 1, 0, 1}};
+    const Scene scene = parse(quadScene(write("all.gltf", quadGltf(material, {image}, {uv1}))).dump());
+    const Material& m = scene.objects.at(0).parts.at(0).material;
+    const TextureTransform* uv[] = {&m.base_color_uv, &m.metallic_roughness_uv, &m.normal_uv, &m.emissive_uv, &m.occlusion_uv};
+    const int sets[] = {1, 0, 0, 1, 1};
+    for (int i = 0; i < 5; ++i) {
+        EXPECT_FLOAT_EQ(uv[i]->offset.x, 0.1f * float(i + 1)) << i;
+        EXPECT_EQ(uv[i]->tex_coord, sets[i]) << i;
+    }
+    const Mesh& mesh = scene.meshes.at(std::size_t(scene.objects[0].parts[0].mesh));
+    ASSERT_EQ(mesh.vertices.size(), 4u);
+    EXPECT_EQ(mesh.vertices[2].uv1, glm::vec2(1, 1));
+    EXPECT_EQ(mesh.vertices[3].uv1, glm::vec2(0, 1));
+}
+
+// Khronos' TextureTransformTest (Debian's assimp-testmodels, where installed): six panels whose
+// base colour textures are offset, rotated and scaled. Its image must be the one where each
+// transform is applied to the vertices' texture coordinates by hand (the spec's matrices above;
+// an affine map commutes with the rasterizer's linear interpolation), and far from the image
+// that ignores the transforms (where the panels' arrows point at its "error" markers).
+TEST(RealFiles, TextureTransformTestLooksAsItsTransformsSay) {
+    const std::string path = "/usr/share/assimp/models/glTF2/textureTransform/TextureTransformTest.gltf";
+    if (!fs::exists(path)) GTEST_SKIP() << path << " not installed (Debian package assimp-testmodels)";
+    json s = quadScene(path, glm::vec3(0.9f));
+    s["camera"]["position"] = {0, 0, 3.2};
+    const Scene scene = parse(s.dump());
+    int transformed_parts = 0;
+    Scene baked = scene, ignored = scene;
+    for (std::size_t p = 0; p < scene.objects[0].parts.size(); ++p) {
+        const TextureTransform t = scene.objects[0].parts[p].material.base_color_uv;
+        if (t == TextureTransform{}) continue;
+        ++transformed_parts;
+        for (Scene* target : {&baked, &ignored}) {
+            MeshPart& part = target->objects[0].parts[p];
+            Mesh mesh = target->meshes.at(std::size_t(part.mesh));
+            if (target == &baked)
+                for (Vertex& v : mesh.vertices) v.uv = transformed(v.uv, t.offset, t.rotation, t.scale);
+            target->meshes.push_back(std::move(mesh));
+            part.mesh = int(target->meshes.size()) - 1;
+            part.material.base_color_uv = {};
+        }
+    }
+    EXPECT_EQ(transformed_parts, 6);  // Offset U, V, UV; Rotation, Scale, All
+    constexpr int w = 320, h = 240;
+    const Image image = render(scene, w, h);
+    EXPECT_LT(meanDifference(image, render(baked, w, h)), 0.5);
+    EXPECT_GT(meanDifference(image, render(ignored, w, h)), 5.0);
+}
+
+// ---- vertex colours ------------------------------------------------------------------------------
+
+// Barycentric interpolation of per-corner values over the quad's two triangles (0, 1, 2) and
+// (0, 2, 3), corners (−1,−1), (1,−1), (1,1), (−1,1); false near the diagonal and the edges.
+bool interpolate(glm::vec2 p, const glm::vec4 (&corner)[4], glm::vec4& out) {
+    const glm::vec2 c[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    if (std::abs(p.x - p.y) < 0.05f || std::abs(p.x) > 0.97f || std::abs(p.y) > 0.97f) return false;
+    const int t[3] = {0, p.y < p.x ? 1 : 2, p.y < p.x ? 2 : 3};
+    const glm::vec2 a = c[t[0]], b = c[t[1]], d = c[t[2]];
+    const float area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
+    const float wb = ((p.x - a.x) * (d.y - a.y) - (d.x - a.x) * (p.y - a.y)) / area;
+    const float wd = ((b.x - a.x) * (p.y - a.y) - (p.x - a.x) * (b.y - a.y)) / area;
+    out = (1.0f - wb - wd) * corner[t[0]] + wb * corner[t[1]] + wd * corner[t[2]];
+    return true;
+}
+
+TEST_F(Materials, VertexColoursMultiplyTheBaseColour) {
+    // Linear colours per corner, not too dark (the sRGB curve is steep there, where 8 bits a
+    // channel would show), as floats, normalised bytes and normalised shorts.
+    const glm::vec4 corner[4] = {{0.9f, 0.3f, 0.25f, 1}, {0.3f, 0.8f, 0.35f, 1}, {0.25f, 0.4f, 0.95f, 1}, {0.8f, 0.8f, 0.3f, 1}};
+    const glm::vec3 factor{0.9f, 0.7f, 1.0f};
+    json pbr = kRoughDielectric;
+    pbr["baseColorFactor"] = {factor.r, factor.g, factor.b, 1};
+    const json material = {{"pbrMetallicRoughness", pbr}};
+    struct Case {
+        const char* name;
+        gltf_quad::Attribute attribute;
+    };
+    std::vector<Case> cases = {{"VEC4 float", {"COLOR_0", "VEC4", 5126, {}}},
+                               {"VEC3 unsigned byte", {"COLOR_0", "VEC3", 5121, {}}},
+                               {"VEC4 unsigned short", {"COLOR_0", "VEC4", 5123, {}}}};
+    for (Case& c : cases) {
+        const int components = c.attribute.type == "VEC3" ? 3 : 4;
+        const double top = c.attribute.component_type == 5126 ? 1.0 : c.attribute.component_type == 5121 ? 255.0 : 65535.0;
+        for (const glm::vec4& v : corner)
+            for (int k = 0; k < components; ++k) c.attribute.values.push_back(top == 1.0 ? double(v[k]) : std::round(v[k] * top));
+        const Scene scene = parse(quadScene(write("colour.gltf", quadGltf(material, {}, {c.attribute})), glm::vec3(0.0f), kLight).dump());
+        const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+            glm::vec4 colour;
+            if (!interpolate(xy, corner, colour)) return false;
+            out = directLit(factor * glm::vec3(colour), xy);
+            return true;
+        };
+        for (const bool tracer : {false, true}) {
+            const Comparison r = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, expected, tracer ? 3 : kTolerance);
+            EXPECT_GT(r.compared, 2000) << c.name;
+            EXPECT_EQ(r.wrong, 0) << c.name << (tracer ? " (tracer)" : "") << ": worst " << r.worst << "; first " << r.first_wrong;
+        }
+    }
+
+    // An OBJ's `v x y z r g b` colours multiply its Kd the same way.
+    std::string obj = "mtllib quad.mtl\nusemtl m\n";
+    const glm::vec2 c[4] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
+    for (int i = 0; i < 4; ++i)
+        obj += "v " + std::to_string(c[i].x) + " " + std::to_string(c[i].y) + " 0 " + std::to_string(corner[i].r) + " " +
+               std::to_string(corner[i].g) + " " + std::to_string(corner[i].b) + "\n";
+    obj += "vn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n";
+    write("quad.obj", obj);
+    write("quad.mtl", "newmtl m\nKd " + std::to_string(factor.r) + " " + std::to_string(factor.g) + " " + std::to_string(factor.b) +
+                          "\nPr 1\nPm 0\n");
+    const json s = quadScene((dir_ / "quad.obj").string(), glm::vec3(0.0f), kLight);
+    const Scene scene = parse(s.dump());
+    const Comparison r = compare(render(scene, kW, kH), scene.camera, [&](glm::vec2 xy, glm::vec3& out) {
+        glm::vec4 colour;
+        if (!interpolate(xy, corner, colour)) return false;
+        out = directLit(factor * glm::vec3(colour), xy);
+        return true;
+    });
+    EXPECT_GT(r.compared, 2000);
+    EXPECT_EQ(r.wrong, 0) << "OBJ: worst " << r.worst << "; first " << r.first_wrong;
 }
 
 }  // namespace
