@@ -46,6 +46,11 @@ struct TextureTransform {
     bool operator==(const TextureTransform&) const = default;
 };
 
+// glTF 2.0 §3.9.4 alphaMode: the alpha of base colour × texture × vertex colour is ignored
+// (Opaque), cuts the surface below alpha_cutoff (Mask), or blends it over what lies behind
+// (Blend: drawn after opaque geometry, back to front, without depth writes).
+enum class AlphaMode { Opaque, Mask, Blend };
+
 // glTF 2.0 metallic-roughness.
 struct Material {
     glm::vec3 color{0.8f};
@@ -62,6 +67,9 @@ struct Material {
     int emissive_texture = -1;            // sRGB, multiplies `emissive` (glTF 2.0 §3.9.5)
     int occlusion_texture = -1;           // ambient occlusion in R (linear), glTF 2.0 §3.9.4
     float occlusion_strength = 1.0f;      // glTF occlusionTexture.strength: mix(1, ao, strength)
+    float alpha = 1.0f;                   // baseColorFactor's alpha
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;            // Mask: drawn where alpha ≥ cutoff
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
 };

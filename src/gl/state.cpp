@@ -54,6 +54,11 @@ void apply(const PipelineState& s) {
             glBlendEquation(GL_FUNC_ADD);
             glBlendFunc(GL_ONE, GL_SRC1_COLOR);
             break;
+        case BlendMode::AlphaOver:
+            glEnable(GL_BLEND);
+            glBlendEquation(GL_FUNC_ADD);
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            break;
     }
     enable(GL_SCISSOR_TEST, s.scissor.enabled);
     if (s.scissor.enabled) glScissor(s.scissor.x, s.scissor.y, s.scissor.width, s.scissor.height);

@@ -39,6 +39,9 @@ enum class BlendMode {
     // dst = src0 + src1 · dst: per-pixel, per-channel weights from dual-source blending, for a
     // mirror surface laid over its reflection (weight and tint computed in the shader).
     DualSourceOver,
+    // dst = src · src.a + dst · (1 − src.a) in colour, dst alpha kept: a transparent surface
+    // (glTF BLEND) over what was drawn behind it, with straight (not premultiplied) alpha.
+    AlphaOver,
 };
 
 struct ScissorState {
@@ -79,6 +82,14 @@ inline PipelineState sky(TargetState target) {
     PipelineState s = opaque(target);
     s.depth = {.test = true, .compare = Compare::LessEqual, .write = false};
     s.cull_back_faces = false;
+    return s;
+}
+// Transparent geometry over the opaque: depth-tested against it, writing no depth (so that the
+// transparent surfaces behind, drawn first, stay visible), both faces' culling per part.
+inline PipelineState transparent(TargetState target) {
+    PipelineState s = opaque(target);
+    s.depth = {.test = true, .compare = Compare::Less, .write = false};
+    s.blend = BlendMode::AlphaOver;
     return s;
 }
 // A full-screen triangle over everything (cube face conversion and prefiltering).

@@ -105,64 +105,107 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     gl::bindTextureUnit(gpu::kEnvironmentUnit, env.cube);
 }
 
+void drawPart(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
+              int part_index, bool set_material, bool per_part_culling) {
+    const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
+    const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
+    const glm::mat4 m = object.modelMatrix() * part.local;
+    program.set("u_model", m);
+    program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
+    program.set("u_uv_scale", part.material.uv_scale);
+    // Winding follows the sign of the whole transform's determinant, so a negative scale
+    // inside a reflection comes out right too.
+    const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
+    gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
+    if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
+    if (set_material) {
+        const Material& mat = part.material;
+        program.set("u_color", mat.color);
+        program.set("u_alpha", mat.alpha);
+        program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
+        program.set("u_alpha_cutoff", mat.alpha_cutoff);
+        program.set("u_metallic", mat.metallic);
+        program.set("u_roughness", mat.roughness);
+        program.set("u_emissive", mat.emissive);
+        program.set("u_unlit", mat.unlit ? 1 : 0);
+        program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
+        program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
+        // Unbound where unused: see bindEnvironment.
+        gl::bindTextureUnit(gpu::kBaseColorUnit,
+                            mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
+        gl::bindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
+                                                             ? ctx.gpu.texture(mat.metallic_roughness_texture)
+                                                             : 0);
+        program.set("u_has_normal_texture", mat.normal_texture >= 0 ? 1 : 0);
+        program.set("u_normal_scale", mat.normal_scale);
+        program.set("u_normal_offset", object.normal_offset);
+        gl::bindTextureUnit(gpu::kNormalUnit, mat.normal_texture >= 0 ? ctx.gpu.texture(mat.normal_texture) : 0);
+        program.set("u_has_emissive_texture", mat.emissive_texture >= 0 ? 1 : 0);
+        gl::bindTextureUnit(gpu::kEmissiveUnit, mat.emissive_texture >= 0 ? ctx.gpu.texture(mat.emissive_texture) : 0);
+        program.set("u_has_occlusion_texture", mat.occlusion_texture >= 0 ? 1 : 0);
+        program.set("u_occlusion_strength", mat.occlusion_strength);
+        const TextureTransform* transforms[gpu::kTextureSlots] = {};
+        transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
+        transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
+        transforms[gpu::kNormalSlot] = &mat.normal_uv;
+        transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
+        transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
+        glm::mat3 uv_transform[gpu::kTextureSlots];
+        int uv_set[gpu::kTextureSlots];
+        for (int s = 0; s < gpu::kTextureSlots; ++s) {
+            uv_transform[s] = transforms[s]->matrix();
+            uv_set[s] = transforms[s]->tex_coord;
+        }
+        program.set("u_uv_transform[0]", std::span<const glm::mat3>(uv_transform));
+        program.set("u_uv_set[0]", std::span<const int>(uv_set));
+        gl::bindTextureUnit(gpu::kOcclusionUnit, mat.occlusion_texture >= 0 ? ctx.gpu.texture(mat.occlusion_texture) : 0);
+    }
+    const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
+    gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
+    ctx.stats.draw_calls += 1;
+    ctx.stats.triangles += mesh.index_count / 3;
+}
+
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material, bool per_part_culling) {
+                bool set_material, bool per_part_culling, PartFilter parts) {
     const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
     if (set_material) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(object_index)));
-    const glm::mat4 model = object.modelMatrix();
-    for (const MeshPart& part : object.parts) {
-        const glm::mat4 m = model * part.local;
-        program.set("u_model", m);
-        program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
-        program.set("u_uv_scale", part.material.uv_scale);
-        // Winding follows the sign of the whole transform's determinant, so a negative scale
-        // inside a reflection comes out right too.
-        const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
-        gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
-        if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
-        if (set_material) {
-            const Material& mat = part.material;
-            program.set("u_color", mat.color);
-            program.set("u_metallic", mat.metallic);
-            program.set("u_roughness", mat.roughness);
-            program.set("u_emissive", mat.emissive);
-            program.set("u_unlit", mat.unlit ? 1 : 0);
-            program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
-            program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
-            // Unbound where unused: see bindEnvironment.
-            gl::bindTextureUnit(gpu::kBaseColorUnit,
-                                mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
-            gl::bindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
-                                                                 ? ctx.gpu.texture(mat.metallic_roughness_texture)
-                                                                 : 0);
-            program.set("u_has_normal_texture", mat.normal_texture >= 0 ? 1 : 0);
-            program.set("u_normal_scale", mat.normal_scale);
-            program.set("u_normal_offset", object.normal_offset);
-            gl::bindTextureUnit(gpu::kNormalUnit, mat.normal_texture >= 0 ? ctx.gpu.texture(mat.normal_texture) : 0);
-            program.set("u_has_emissive_texture", mat.emissive_texture >= 0 ? 1 : 0);
-            gl::bindTextureUnit(gpu::kEmissiveUnit, mat.emissive_texture >= 0 ? ctx.gpu.texture(mat.emissive_texture) : 0);
-            program.set("u_has_occlusion_texture", mat.occlusion_texture >= 0 ? 1 : 0);
-            program.set("u_occlusion_strength", mat.occlusion_strength);
-            const TextureTransform* transforms[gpu::kTextureSlots] = {};
-            transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
-            transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
-            transforms[gpu::kNormalSlot] = &mat.normal_uv;
-            transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
-            transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
-            glm::mat3 uv_transform[gpu::kTextureSlots];
-            int uv_set[gpu::kTextureSlots];
-            for (int s = 0; s < gpu::kTextureSlots; ++s) {
-                uv_transform[s] = transforms[s]->matrix();
-                uv_set[s] = transforms[s]->tex_coord;
-            }
-            program.set("u_uv_transform[0]", std::span<const glm::mat3>(uv_transform));
-            program.set("u_uv_set[0]", std::span<const int>(uv_set));
-            gl::bindTextureUnit(gpu::kOcclusionUnit, mat.occlusion_texture >= 0 ? ctx.gpu.texture(mat.occlusion_texture) : 0);
+    for (std::size_t p = 0; p < object.parts.size(); ++p) {
+        const bool blended = object.parts[p].material.alpha_mode == AlphaMode::Blend && !object.mirror;
+        if ((parts == PartFilter::Opaque && blended) || (parts == PartFilter::Blended && !blended)) continue;
+        drawPart(ctx, program, view, object_index, static_cast<int>(p), set_material, per_part_culling);
+    }
+}
+
+std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip) {
+    std::vector<BlendedPart> out;
+    const glm::vec3 eye = view.eye;
+    for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
+        const Object& object = ctx.scene.objects[i];
+        if (skip[i] || object.mirror) continue;  // a mirror's surface is drawn opaque
+        for (std::size_t p = 0; p < object.parts.size(); ++p) {
+            const MeshPart& part = object.parts[p];
+            if (part.material.alpha_mode != AlphaMode::Blend) continue;
+            const Aabb& bounds = ctx.scene.meshes.at(static_cast<std::size_t>(part.mesh)).bounds;
+            // Sorted where they are drawn: in the mirror world (R · world), seen from the real
+            // eye, so that a reflection's order reverses as the mirror reverses depth.
+            const glm::vec3 centre =
+                glm::vec3(view.reflection * object.modelMatrix() * part.local * glm::vec4((bounds.min + bounds.max) * 0.5f, 1.0f));
+            out.push_back({static_cast<int>(i), static_cast<int>(p), glm::distance(centre, eye)});
         }
-        const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
-        gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
-        ctx.stats.draw_calls += 1;
-        ctx.stats.triangles += mesh.index_count / 3;
+    }
+    // Farthest first; ties keep the scene's order (stable).
+    std::stable_sort(out.begin(), out.end(), [](const BlendedPart& a, const BlendedPart& b) { return a.distance > b.distance; });
+    return out;
+}
+
+void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const View& view,
+                      const std::vector<BlendedPart>& parts) {
+    int bound = -1;
+    for (const BlendedPart& b : parts) {
+        if (b.object != bound) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(b.object)));
+        bound = b.object;
+        drawPart(ctx, program, view, b.object, b.part, /*set_material=*/true, /*per_part_culling=*/true);
     }
 }
 

@@ -69,8 +69,26 @@ struct DrawContext {
 // each part through `set_material`), with the winding flipped where the transform mirrors.
 // With `per_part_culling`, back faces are culled part by part except for double-sided materials
 // and mirrors (seen from behind as their base material); otherwise the pass's state decides.
+// `parts`: which of the object's parts (a blended part waits for the blend pass).
+enum class PartFilter { All, Opaque, Blended };
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material, bool per_part_culling = false);
+                bool set_material, bool per_part_culling = false, PartFilter parts = PartFilter::All);
+// One part of an object, as drawObject draws it (its environment bound by the caller when
+// `set_material`).
+void drawPart(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
+              int part_index, bool set_material, bool per_part_culling);
+
+// The blended parts (glTF BLEND) of the scene's visible objects, sorted back to front by the
+// distance of each part's centre from the view's eye, in the view's mirror world; `skip(i)`
+// leaves object i out.
+struct BlendedPart {
+    int object, part;
+    float distance;
+};
+std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip);
+// Draws them with `program` (the pass's state set by the caller).
+void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const View& view,
+                      const std::vector<BlendedPart>& parts);
 
 // The environment uniforms of `program` for an object.
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);

@@ -110,7 +110,8 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
             continue;
         }
         program.set("u_face_mask", mask);
-        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true);
+        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
+                   PartFilter::Opaque);
     }
     if (ctx.sky_cube) {
         gl::apply(gl::presets::sky(target));
@@ -119,6 +120,17 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
         sky_program.set("u_face_sky_from_clip[0]", std::span<const glm::mat4>(face_sky_from_clip));
         gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
         gl::drawFullscreenTriangle(ctx.empty_vertex_array);
+    }
+    // Blended parts after the sky, back to front from the probe's centre: one eye for all six
+    // faces, so one order serves them (each face's mask as above).
+    std::vector<bool> skip(ctx.scene.objects.size(), false);
+    skip[static_cast<std::size_t>(in.state.object)] = true;
+    const std::vector<BlendedPart> parts = sortedBlendedParts(ctx, faces[0], skip);
+    if (!parts.empty()) {
+        gl::apply(gl::presets::transparent(target));
+        program.use();  // the view block bound above still holds faces[0]
+        program.set("u_face_mask", int(in.faces & 0x3F));
+        drawBlendedParts(ctx, program, faces[0], parts);
     }
 }
 

@@ -236,6 +236,7 @@ struct Renderer::Impl {
                     const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node};
                     runScenePass(ctx, in);
                     runSkyboxPass(ctx, in);
+                    runBlendPass(ctx, in);
                     break;
                 }
                 case PlanStep::Op::MirrorSurface: {

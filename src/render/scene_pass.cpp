@@ -36,8 +36,33 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
             ctx.stats.culled_objects += 1;
             continue;
         }
-        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true);
+        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
+                   PartFilter::Opaque);
     }
+}
+
+void runBlendPass(const DrawContext& ctx, const ScenePassInput& in) {
+    const View& view = in.view;
+    std::vector<bool> skip(ctx.scene.objects.size(), false);
+    for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
+        const Object& object = ctx.scene.objects[i];
+        skip[i] = static_cast<int>(i) == view.hidden_object || in.drawn_elsewhere[i] ||
+                  (ctx.options.cull && !boxMayBeVisible(ctx.scene.objectBounds(object), object.modelMatrix(),
+                                                        view.cull_planes.data(), static_cast<int>(view.cull_planes.size())));
+    }
+    const std::vector<BlendedPart> parts = sortedBlendedParts(ctx, view, skip);
+    if (parts.empty()) return;
+    gl::PipelineState state = gl::presets::transparent(ctx.target);
+    state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
+    if (ctx.options.stencil)
+        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
+                         .on_pass = gl::StencilOp::Keep};
+    state.scissor = scissorFor(view, ctx.options);
+    gl::apply(state);
+    ctx.uniforms.bindSlot(in.view_block);
+    const gl::Program& program = ctx.programs.get(ProgramId::Surface);
+    program.use();
+    drawBlendedParts(ctx, program, view, parts);
 }
 
 void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {

@@ -19,4 +19,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in);
 // The environment cube map as the background of the same view, where nothing was drawn.
 void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in);
 
+// The view's blended (glTF BLEND) parts over everything opaque and the sky, back to front.
+void runBlendPass(const DrawContext& ctx, const ScenePassInput& in);
+
 }  // namespace speculum

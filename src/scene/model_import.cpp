@@ -648,6 +648,10 @@ private:
         const auto& pbr = src.pbrMetallicRoughness;
         if (pbr.baseColorFactor.size() >= 3)
             m.color = {pbr.baseColorFactor[0], pbr.baseColorFactor[1], pbr.baseColorFactor[2]};
+        if (pbr.baseColorFactor.size() == 4) m.alpha = static_cast<float>(pbr.baseColorFactor[3]);
+        if (src.alphaMode == "MASK") m.alpha_mode = AlphaMode::Mask;
+        if (src.alphaMode == "BLEND") m.alpha_mode = AlphaMode::Blend;
+        m.alpha_cutoff = static_cast<float>(src.alphaCutoff);
         m.metallic = static_cast<float>(pbr.metallicFactor);
         m.roughness = static_cast<float>(pbr.roughnessFactor);
         if (src.emissiveFactor.size() == 3)

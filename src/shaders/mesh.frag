@@ -37,6 +37,9 @@ vec2 textureUv(int slot) {
 }
 
 uniform vec3 u_color;
+uniform float u_alpha;         // baseColorFactor's alpha
+uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
+uniform float u_alpha_cutoff;
 uniform float u_metallic;
 uniform float u_roughness;
 uniform vec3 u_emissive;
@@ -214,7 +217,16 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
 void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
     vec3 base = u_color * v_color.rgb;
-    if (u_has_base_color_texture != 0) base *= texture(u_base_color_texture, textureUv(kBaseColorSlot)).rgb;
+    float alpha = u_alpha * v_color.a;
+    if (u_has_base_color_texture != 0) {
+        vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
+        base *= texel.rgb;
+        alpha *= texel.a;
+    }
+#if !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
+    // A mirror's own surface is always opaque: its stencil mark covers all of it.
+    if (u_alpha_mode == 1 && alpha < u_alpha_cutoff) discard;
+#endif
     // The map perturbs the front face's normal; the back face's is its opposite (as the glTF
     // sample viewer turns the whole frame), so one map serves both sides.
     vec3 n = normalMapped(normalize(v_normal));
@@ -273,6 +285,6 @@ void main() {
     if (u_reflection_debug == 1) o_color = vec4(reflection.rgb, 1.0);
     if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
-    o_color = vec4(surface, 1.0);
+    o_color = vec4(surface, u_alpha_mode == 2 ? clamp(alpha, 0.0, 1.0) : 1.0);
 #endif
 }

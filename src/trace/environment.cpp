@@ -83,6 +83,25 @@ glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const floa
     return glm::mix(glm::mix(texel(x0, y0), texel(x1, y0), ax), glm::mix(texel(x0, y1), texel(x1, y1), ax), ay);
 }
 
+float bilinearAlpha8(const Image& image, glm::vec2 uv) {
+    const int w = image.width, h = image.height;
+    uv = {wrapCoordinate(uv.x, true), wrapCoordinate(uv.y, true)};
+    const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
+    const float fx = std::floor(x), fy = std::floor(y);
+    const float ax = x - fx, ay = y - fy;
+    const auto wrap = [](int i, int n) {
+        i %= n;
+        return i < 0 ? i + n : i;
+    };
+    const int x0 = wrap(int(fx), w), x1 = wrap(int(fx) + 1, w), y0 = wrap(int(fy), h), y1 = wrap(int(fy) + 1, h);
+    const auto texel = [&](int tx, int ty) {
+        return float(image.rgba[(std::size_t(ty) * std::size_t(w) + std::size_t(tx)) * 4 + 3]) * (1.0f / 255.0f);
+    };
+    const float top = texel(x0, y0) + (texel(x1, y0) - texel(x0, y0)) * ax;
+    const float bottom = texel(x0, y1) + (texel(x1, y1) - texel(x0, y1)) * ax;
+    return top + (bottom - top) * ay;
+}
+
 namespace {
 
 // GL_LINEAR on the RGB32F panorama: repeat in u, clamp to edge in v (cube_maps.cpp).

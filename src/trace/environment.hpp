@@ -37,6 +37,9 @@ int cubeFace(glm::vec3 d, glm::vec2& st);
 // texel centres at i + ½); `repeat` wraps both axes, otherwise clamps to the edge texels.
 glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode = nullptr);
 
+// The same bilinear lookup, repeated, of the alpha channel (linear: GL_SRGB8_ALPHA8's alpha is).
+float bilinearAlpha8(const Image& image, glm::vec2 uv);
+
 // The sRGB transfer function's inverse as a table of the 256 byte values (GL_SRGB8_ALPHA8).
 const float* srgbDecodeTable();
 

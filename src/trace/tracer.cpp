@@ -127,6 +127,23 @@ public:
         if (!rays_.intersect(origin, d, t_near, t_far, hit)) return environment_.radiance(d);
         const SurfacePoint sp = surfaceAt(hit, origin, d);
         const glm::vec3 v = -d;
+        // mesh.frag's alpha modes (glTF 2.0 §3.9.4) on every surface but a mirror's: MASK lets the
+        // ray through below the cutoff; BLEND composites the surface over what lies behind it
+        // along the same ray (as the rasterizer's back-to-front blending does between objects).
+        const Material& material = *sp.material;
+        if (material.alpha_mode != AlphaMode::Opaque && !sp.object->mirror) {
+            const float alpha = alphaAt(sp);
+            const float t_behind = hit.t + 1e-4f * (1.0f + hit.t);
+            if (material.alpha_mode == AlphaMode::Mask && alpha < material.alpha_cutoff)
+                return radiance(origin, d, t_behind, t_far, depth, path_weight, rng, ray_count, reflection);
+            if (material.alpha_mode == AlphaMode::Blend) {
+                const float a = std::clamp(alpha, 0.0f, 1.0f);
+                const glm::vec3 front = shade(sp, v, depth, path_weight * a, rng, ray_count, reflection);
+                const glm::vec3 behind =
+                    radiance(origin, d, t_behind, t_far, depth, path_weight * (1.0f - a), rng, ray_count, nullptr);
+                return a * front + (1.0f - a) * behind;
+            }
+        }
 
         if (sp.object->mirror) {
             const Mirror& mirror = *sp.object->mirror;
@@ -178,6 +195,15 @@ private:
             n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
+    }
+
+    // mesh.frag's alpha: baseColorFactor's × the vertex colour's × the base colour texture's.
+    float alphaAt(const SurfacePoint& sp) const {
+        const Material& material = *sp.material;
+        float alpha = material.alpha * sp.color.a;
+        if (material.base_color_texture >= 0)
+            alpha *= bilinearAlpha8(scene_.textures[std::size_t(material.base_color_texture)], textureUv(sp, material.base_color_uv));
+        return alpha;
     }
 
     // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.

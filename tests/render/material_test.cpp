@@ -1,9 +1,11 @@
 // glTF material features on a generated quad (gltf_quad.hpp), each against what its definition
 // predicts from the quad's UV layout and the texels written, in the rasterizer and, where the
 // reference tracer shades the feature too, in the tracer.
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
+#include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
 #include "../unit/test_dir.hpp"
@@ -440,6 +442,154 @@ TEST_F(Materials, VertexColoursMultiplyTheBaseColour) {
     });
     EXPECT_GT(r.compared, 2000);
     EXPECT_EQ(r.wrong, 0) << "OBJ: worst " << r.worst << "; first " << r.first_wrong;
+}
+
+// ---- alphaMode ---------------------------------------------------------------------------------
+
+// Bilinear (GL_LINEAR, repeat) of one channel of an image's stored bytes, from its definition.
+float bilinearByte(const Image& image, glm::vec2 uv, int channel) {
+    const float x = uv.x * float(image.width) - 0.5f, y = uv.y * float(image.height) - 0.5f;
+    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    const float ax = x - float(x0), ay = y - float(y0);
+    const auto at = [&](int tx, int ty) {
+        tx = (tx % image.width + image.width) % image.width;
+        ty = (ty % image.height + image.height) % image.height;
+        return float(image.rgba[std::size_t(ty * image.width + tx) * 4 + std::size_t(channel)]) / 255.0f;
+    };
+    return glm::mix(glm::mix(at(x0, y0), at(x0 + 1, y0), ax), glm::mix(at(x0, y0 + 1), at(x0 + 1, y0 + 1), ax), ay);
+}
+
+TEST_F(Materials, MaskCutsTheQuadWhereAlphaFallsBelowTheCutoff) {
+    // Alpha rises along the texture's diagonal; × baseColorFactor's 0.9 × COLOR_0's 0.8, cut at
+    // 0.35: the silhouette is the line where that product crosses the cutoff (glTF 2.0 §3.9.4).
+    const Image map = makeImage(kQuadrantSize, [](int x, int y) {
+        return glm::u8vec4(255, 255, 255, std::uint8_t(std::lround(255.0 * (x + y) / 30.0)));
+    });
+    const std::string image = writeImage("alpha.png", map);
+    const float factor = 0.9f, vertex = 0.8f, cutoff = 0.35f;
+    const glm::vec3 emission{0.9f, 0.6f, 0.3f};
+    const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, factor}}, {"metallicFactor", 0}, {"roughnessFactor", 1},
+                                                     {"baseColorTexture", {{"index", 0}}}}},
+                           {"emissiveFactor", {emission.r, emission.g, emission.b}},
+                           {"alphaMode", "MASK"},
+                           {"alphaCutoff", cutoff}};
+    const gltf_quad::Attribute colour{"COLOR_0", "VEC4", 5126, {1, 1, 1, vertex, 1, 1, 1, vertex, 1, 1, 1, vertex, 1, 1, 1, vertex}};
+    const Scene scene = parse(quadScene(write("mask.gltf", quadGltf(material, {image}, {colour}))).dump());
+    ASSERT_EQ(scene.objects.at(0).parts.at(0).material.alpha_mode, AlphaMode::Mask);
+    for (const bool tracer : {false, true}) {
+        // The tracer's samples spread over its pixel: pixels whose alpha is near the cutoff are left out.
+        const float band = tracer ? 0.06f : 0.004f;
+        int kept = 0, cut = 0;
+        const Comparison c = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, [&](glm::vec2 xy, glm::vec3& out) {
+            const glm::vec2 uv = gltf_quad::uvAt(xy);
+            if (uv.x < 0.05f || uv.y < 0.05f || uv.x > 0.95f || uv.y > 0.95f) return false;
+            const float alpha = factor * vertex * bilinearByte(map, uv, 3);
+            if (std::abs(alpha - cutoff) < band) return false;
+            (alpha >= cutoff ? kept : cut) += 1;
+            out = alpha >= cutoff ? emission : glm::vec3(0.0f);
+            return true;
+        });
+        EXPECT_GT(kept, 1000);
+        EXPECT_GT(cut, 1000);
+        EXPECT_EQ(c.wrong, 0) << (tracer ? "tracer" : "rasterizer") << ": worst " << c.worst << "; first " << c.first_wrong;
+    }
+}
+
+// Two double-sided emissive BLEND quads, one in front of the other, before a wall mirror
+// (reflectivity 1, black surface): each pixel's colour composited front to back along its ray,
+// from the definitions (straight alpha: c = a · c_front + (1 − a) · c_behind), the ray reflected
+// at the mirror, where the quad nearer the mirror comes first.
+struct BlendRect {
+    glm::vec3 centre;
+    glm::vec2 half;
+    glm::vec3 emission;
+    float alpha;
+};
+constexpr float kMirrorZ = -0.6f;
+
+glm::vec3 composite(glm::vec3 o, glm::vec3 d, const std::vector<BlendRect>& rects, bool with_mirror, int bounces = 1) {
+    struct Layer {
+        float t;
+        int rect;
+    };
+    std::vector<Layer> layers;
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        const BlendRect& r = rects[i];
+        const float t = (r.centre.z - o.z) / d.z;
+        const glm::vec3 p = o + t * d;
+        if (t > 1e-4f && std::abs(p.x - r.centre.x) < r.half.x && std::abs(p.y - r.centre.y) < r.half.y) layers.push_back({t, int(i)});
+    }
+    std::sort(layers.begin(), layers.end(), [](const Layer& a, const Layer& b) { return a.t < b.t; });
+    const float t_mirror = with_mirror ? (kMirrorZ - o.z) / d.z : -1.0f;
+    glm::vec3 colour(0.0f);
+    float transmittance = 1.0f;
+    for (const Layer& l : layers) {
+        if (t_mirror > 1e-4f && l.t > t_mirror) break;
+        colour += transmittance * rects[std::size_t(l.rect)].alpha * rects[std::size_t(l.rect)].emission;
+        transmittance *= 1.0f - rects[std::size_t(l.rect)].alpha;
+    }
+    if (t_mirror > 1e-4f && bounces > 0) {
+        const glm::vec3 p = o + t_mirror * d;
+        colour += transmittance * composite(p, {d.x, d.y, -d.z}, rects, false, bounces - 1);
+    }
+    return colour;
+}
+
+TEST_F(Materials, BlendedQuadsCompositeBackToFrontAlsoInAMirror) {
+    // Unlit (radiance fromDisplay(colour), in the tracer too: a lit quad's traced specular term
+    // would see the other quads, the rasterizer's only the environment).
+    const glm::vec3 display[2] = {{0.95f, 0.3f, 0.2f}, {0.2f, 0.9f, 0.35f}};
+    const std::vector<BlendRect> rects = {{{-0.25f, 0.0f, 0.8f}, {0.5f, 0.45f}, fromDisplay(display[0]), 0.55f},
+                                          {{0.25f, 0.15f, 0.1f}, {0.5f, 0.45f}, fromDisplay(display[1]), 0.45f}};
+    json s = quadScene("", glm::vec3(0.0f));
+    s["objects"] = json::array();
+    for (std::size_t i = 0; i < rects.size(); ++i) {
+        const BlendRect& r = rects[i];
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {display[i].r, display[i].g, display[i].b, r.alpha}}}},
+                               {"extensions", {{"KHR_materials_unlit", json::object()}}},
+                               {"alphaMode", "BLEND"},
+                               {"doubleSided", true}};
+        const std::string model = write("blend" + std::to_string(i) + ".gltf", quadGltf(material));
+        // Listed front first: drawing in the scene's order would composite them wrongly.
+        s["objects"].push_back({{"name", "quad" + std::to_string(i)}, {"shape", "mesh"}, {"model", model},
+                                {"transform", {{"translate", {r.centre.x, r.centre.y, r.centre.z}}, {"scale", {r.half.x, r.half.y, 1}}}}});
+    }
+    s["objects"].push_back({{"name", "wall"}, {"shape", "quad"}, {"size", {8, 8}},
+                            {"transform", {{"translate", {0, 0, kMirrorZ}}}},
+                            {"material", {{"color", {0, 0, 0}}, {"unlit", true}}},
+                            {"mirror", {{"reflectivity", 1}}}});
+    s["camera"] = {{"position", {1.2, 0.5, 4}}, {"target", {0, 0, 0}}, {"fov_y", 45}, {"near", 0.1}, {"far", 100}};
+    const Scene scene = parse(s.dump());
+    const glm::mat4 inverse = glm::inverse(
+        glm::perspective(glm::radians(scene.camera.fov_y_deg), float(kW) / float(kH), scene.camera.near, scene.camera.far) *
+        glm::lookAt(scene.camera.position, scene.camera.target, scene.camera.up));
+    const auto colourAt = [&](float px, float py) {
+        const glm::vec4 far = inverse * glm::vec4(px / kW * 2 - 1, 1 - py / kH * 2, 1, 1);
+        const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - scene.camera.position);
+        return composite(scene.camera.position, d, rects, true);
+    };
+    for (const bool tracer : {false, true}) {
+        const Image image = tracer ? traced(scene) : render(scene, kW, kH);
+        int compared = 0, wrong = 0;
+        std::string first;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) {
+                const glm::u8vec3 want = toDisplayBytes(colourAt(x + 0.5f, y + 0.5f));
+                // Away from every edge: the same colour over the whole pixel.
+                bool uniform = true;
+                // (The tracer's samples spread past it: a wider square.)
+                const float lo = tracer ? -0.6f : 0.02f, hi = tracer ? 1.6f : 0.98f;
+                for (const glm::vec2 o : {glm::vec2(lo, lo), glm::vec2(hi, lo), glm::vec2(lo, hi), glm::vec2(hi, hi)})
+                    uniform = uniform && toDisplayBytes(colourAt(x + o.x, y + o.y)) == want;
+                if (!uniform) continue;
+                ++compared;
+                if (maxChannelDifference(image.at(x, y), want) > (tracer ? 3 : kTolerance) && wrong++ == 0)
+                    first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): got " + std::to_string(image.at(x, y).r) + " " +
+                            std::to_string(image.at(x, y).g) + ", expected " + std::to_string(want.r) + " " + std::to_string(want.g);
+            }
+        EXPECT_GT(compared, 5000);
+        EXPECT_EQ(wrong, 0) << (tracer ? "tracer" : "rasterizer") << ": " << first;
+    }
 }
 
 }  // namespace
