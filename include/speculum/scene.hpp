@@ -70,6 +70,13 @@ struct Material {
     float alpha = 1.0f;                   // baseColorFactor's alpha
     AlphaMode alpha_mode = AlphaMode::Opaque;
     float alpha_cutoff = 0.5f;            // Mask: drawn where alpha ≥ cutoff
+    float ior = 1.5f;                     // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))² = 0.04
+    float specular = 1.0f;                // KHR_materials_specular specularFactor: scales F0 and F90
+    glm::vec3 specular_color{1.0f};       // KHR_materials_specular specularColorFactor: tints F0
+    // A dielectric's Fresnel reflectance at normal incidence and at grazing angles (F90), before
+    // metallic mixes them with the base colour and 1 (KHR_materials_specular's appendix).
+    glm::vec3 dielectricF0() const;
+    float dielectricF90() const { return specular; }
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
 };

@@ -680,6 +680,20 @@ private:
             const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
             if (strength.IsNumber()) m.emissive *= static_cast<float>(strength.GetNumberAsDouble());
         }
+        // KHR_materials_ior and KHR_materials_specular (their factors; textures are not read).
+        const auto extensionNumber = [&](const char* extension, const char* name, double fallback) {
+            auto ext = src.extensions.find(extension);
+            if (ext == src.extensions.end() || !ext->second.Get(name).IsNumber()) return fallback;
+            return ext->second.Get(name).GetNumberAsDouble();
+        };
+        m.ior = static_cast<float>(extensionNumber("KHR_materials_ior", "ior", 1.5));
+        m.specular = static_cast<float>(extensionNumber("KHR_materials_specular", "specularFactor", 1.0));
+        if (auto ext = src.extensions.find("KHR_materials_specular"); ext != src.extensions.end()) {
+            const tinygltf::Value& c = ext->second.Get("specularColorFactor");
+            if (c.IsArray() && c.ArrayLen() == 3)
+                for (int i = 0; i < 3; ++i)
+                    if (c.Get(i).IsNumber()) m.specular_color[i] = static_cast<float>(c.Get(i).GetNumberAsDouble());
+        }
         if (src.occlusionTexture.index >= 0) {
             m.occlusion_texture = textureFor(src.occlusionTexture, key + ".occlusionTexture", m.occlusion_uv);
             m.occlusion_strength = static_cast<float>(src.occlusionTexture.strength);

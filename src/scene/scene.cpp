@@ -9,6 +9,12 @@
 
 namespace speculum {
 
+glm::vec3 Material::dielectricF0() const {
+    // KHR_materials_specular: min(((ior − 1) / (ior + 1))² · specularColor, 1) · specular.
+    const float r = (ior - 1.0f) / (ior + 1.0f);
+    return glm::min(glm::vec3(r * r) * specular_color, glm::vec3(1.0f)) * specular;
+}
+
 glm::mat3 TextureTransform::matrix() const {
     // KHR_texture_transform's T · R · S, its matrices written row by row there: R's first row is
     // (cos, sin, 0), so u' = cos·u + sin·v and v' = −sin·u + cos·v before the offset.

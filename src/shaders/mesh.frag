@@ -37,6 +37,8 @@ vec2 textureUv(int slot) {
 }
 
 uniform vec3 u_color;
+uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
+uniform float u_dielectric_f90;  // Material::dielectricF90()
 uniform float u_alpha;         // baseColorFactor's alpha
 uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
 uniform float u_alpha_cutoff;
@@ -158,6 +160,11 @@ vec3 fresnelSchlick(vec3 f0, float cos_theta) {
     return f0 + (1.0 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
 }
 
+// Schlick with a reflectance F90 at grazing angles (KHR_materials_specular).
+vec3 fresnelSchlick(vec3 f0, vec3 f90, float cos_theta) {
+    return f0 + (f90 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
+}
+
 // Lagarde and Zanuttini 2012: intersect the ray from the shaded point with the proxy box (from
 // inside) and look up the direction from the probe to that hit point.
 vec3 boxProjected(vec3 position, vec3 direction) {
@@ -175,7 +182,10 @@ vec3 environment(vec3 direction, float lod) {
 // `ao`: the occlusion map's factor, which darkens the environment's light only (glTF 2.0
 // §3.9.4: "areas that receive less indirect lighting"); the lights stay direct.
 vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao) {
-    vec3 f0 = mix(vec3(0.04), base, metallic);
+    // KHR_materials_specular's appendix: the dielectric's F0 and F90, mixed by metallic with the
+    // metal's (base colour, 1). With ior 1.5 and specular 1: F0 = 0.04, F90 = 1.
+    vec3 f0 = mix(u_dielectric_f0, base, metallic);
+    vec3 f90 = mix(vec3(u_dielectric_f90), vec3(1.0), metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
     // Point lights have no size: a floor on roughness keeps their highlights finite.
     float light_roughness = max(roughness, 0.03);
@@ -189,7 +199,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
         vec3 h = normalize(l + v);
-        vec3 f = fresnelSchlick(f0, dot(h, v));
+        vec3 f = fresnelSchlick(f0, f90, dot(h, v));
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
                         geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
         vec3 diffuse = (1.0 - f) * (1.0 - metallic) * base / kPi;
@@ -206,7 +216,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
     vec3 f_env = u_env_fresnel != 0
-                     ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
+                     ? f0 + (max(f90 * (1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
                      : f0;
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);

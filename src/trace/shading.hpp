@@ -40,10 +40,15 @@ inline glm::vec3 fresnelSchlick(glm::vec3 f0, float cos_theta) {
     return f0 + (1.0f - f0) * pow5(1.0f - std::clamp(cos_theta, 0.0f, 1.0f));
 }
 
+// With a reflectance F90 at grazing angles (KHR_materials_specular): mesh.frag.
+inline glm::vec3 fresnelSchlick(glm::vec3 f0, glm::vec3 f90, float cos_theta) {
+    return f0 + (f90 - f0) * pow5(1.0f - std::clamp(cos_theta, 0.0f, 1.0f));
+}
+
 // The split-sum's roughness-aware Schlick term of mesh.frag (Fdez-Agüera's form of Karis 2013),
 // always with Fresnel: the reference ignores render.fresnel.
-inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness) {
-    return f0 + (glm::max(glm::vec3(1.0f - roughness), f0) - f0) * pow5(1.0f - n_dot_v);
+inline glm::vec3 environmentFresnel(glm::vec3 f0, glm::vec3 f90, float n_dot_v, float roughness) {
+    return f0 + (glm::max(f90 * (1.0f - roughness), f0) - f0) * pow5(1.0f - n_dot_v);
 }
 
 // What mesh.frag's shade() computes once before its light loop, and the per-surface factors of
@@ -51,7 +56,8 @@ inline glm::vec3 environmentFresnel(glm::vec3 f0, float n_dot_v, float roughness
 struct SurfaceTerms {
     glm::vec3 n, v, base;
     float metallic;
-    glm::vec3 f0;           // mix(0.04, base, metallic)
+    glm::vec3 f0;           // mix(dielectric F0, base, metallic)
+    glm::vec3 f90;          // mix(dielectric F90, 1, metallic)
     float n_dot_v;          // max(n·v, 1e-4)
     float n_dot_v_raw;      // n·v
     float light_roughness;  // max(roughness, 0.03): point lights have no size, highlights stay finite
@@ -61,8 +67,10 @@ struct SurfaceTerms {
     float specular_scale;   // α² / (4π g_v), g_v = (n·v)(1 − k) + k (see directLight)
     glm::vec3 diffuse;      // (1 − metallic) · base / π
 
-    SurfaceTerms(glm::vec3 n_, glm::vec3 v_, glm::vec3 base_, float metallic_, float roughness)
-        : n(n_), v(v_), base(base_), metallic(metallic_), f0(glm::mix(glm::vec3(0.04f), base_, metallic_)),
+    SurfaceTerms(glm::vec3 n_, glm::vec3 v_, glm::vec3 base_, float metallic_, float roughness,
+                 glm::vec3 dielectric_f0 = glm::vec3(0.04f), float dielectric_f90 = 1.0f)
+        : n(n_), v(v_), base(base_), metallic(metallic_), f0(glm::mix(dielectric_f0, base_, metallic_)),
+          f90(glm::mix(glm::vec3(dielectric_f90), glm::vec3(1.0f), metallic_)),
           n_dot_v(std::max(glm::dot(n_, v_), 1e-4f)), n_dot_v_raw(glm::dot(n_, v_)),
           light_roughness(std::max(roughness, 0.03f)),
           alpha(light_roughness * light_roughness), k((light_roughness + 1.0f) * (light_roughness + 1.0f) / 8.0f) {
@@ -92,7 +100,7 @@ inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool poi
     const float n_dot_h_q = std::max(n_dot_l + s.n_dot_v_raw, 0.0f);  // n·h · sqrt(q)
     const float d_q = n_dot_h_q * n_dot_h_q * s.a2_minus_1 + q;         // d · q
     const float g_l = n_dot_l * (1.0f - s.k) + s.k;
-    const glm::vec3 f = fresnelSchlick(s.f0, std::sqrt(std::max(0.5f + 0.5f * l_dot_v, 0.0f)));
+    const glm::vec3 f = fresnelSchlick(s.f0, s.f90, std::sqrt(std::max(0.5f + 0.5f * l_dot_v, 0.0f)));
     const glm::vec3 specular = f * (s.specular_scale * q * q / (d_q * d_q * g_l));
     const glm::vec3 diffuse = (1.0f - f) * s.diffuse;
     return (diffuse + specular) * light_color * (falloff * n_dot_l);
@@ -104,7 +112,8 @@ inline glm::vec3 directLight(const SurfaceTerms& s, glm::vec3 to_light, bool poi
 // pdf(l) = G1(v) D / (4 n·v), so f cos / pdf = F(v·h) G(l, v) / G1(v), bounded where the
 // classic D(h)(n·h) sampling's F G (v·h) / ((n·h)(n·v)) explodes at grazing views.
 // Zero for directions below the surface.
-inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec3 l, glm::vec3 f0, float alpha) {
+inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec3 l, glm::vec3 f0, glm::vec3 f90,
+                                 float alpha) {
     const float n_dot_l = glm::dot(n, l), n_dot_v = std::max(glm::dot(n, v), 1e-4f);
     const float v_dot_h = glm::dot(v, h);
     if (n_dot_l <= 0.0f || v_dot_h <= 0.0f) return glm::vec3(0.0f);
@@ -113,7 +122,7 @@ inline glm::vec3 ggxSampleWeight(glm::vec3 n, glm::vec3 v, glm::vec3 h, glm::vec
     const float k = alpha / 2.0f, a2 = alpha * alpha;
     const float g_v = n_dot_v * (1.0f - k) + k, g_l = n_dot_l * (1.0f - k) + k;
     const float ratio = n_dot_l * (n_dot_v + std::sqrt(a2 + (1.0f - a2) * n_dot_v * n_dot_v)) / (2.0f * g_v * g_l);
-    return fresnelSchlick(f0, v_dot_h) * ratio;
+    return fresnelSchlick(f0, f90, v_dot_h) * ratio;
 }
 
 }  // namespace speculum::trace

@@ -272,7 +272,7 @@ private:
             emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)],
                                      textureUv(sp, material.emissive_uv), true, srgbDecodeTable());
 
-        const SurfaceTerms terms(n, v, base, metallic, roughness);
+        const SurfaceTerms terms(n, v, base, metallic, roughness, material.dielectricF0(), material.dielectricF90());
         glm::vec3 direct(0.0f);
         for (const TraceLight& light : lights_) {
             const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
@@ -282,7 +282,7 @@ private:
         // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, the
         // specular lookup replaced by the integral it approximates, the irradiance by E_env(n).
         const glm::vec3 f0 = terms.f0;
-        const glm::vec3 f_env = environmentFresnel(f0, terms.n_dot_v, roughness);
+        const glm::vec3 f_env = environmentFresnel(f0, terms.f90, terms.n_dot_v, roughness);
         const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base * ao;
 
         glm::vec3 specular_term(0.0f);
@@ -310,7 +310,7 @@ private:
                 const float alpha = roughness * roughness;
                 const glm::vec3 h = sampleGgxVisibleNormal(n, v, alpha, rng.next2());
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
-                weight = ggxSampleWeight(n, v, h, l, f0, alpha);
+                weight = ggxSampleWeight(n, v, h, l, f0, terms.f90, alpha);
             }
             weight *= specular_scale * ao;
             if (luminance(weight) > 0.0f)

@@ -592,5 +592,63 @@ TEST_F(Materials, BlendedQuadsCompositeBackToFrontAlsoInAMirror) {
     }
 }
 
+// ---- KHR_materials_ior and KHR_materials_specular ------------------------------------------------
+
+// The light loop's radiance for any F0, F90 and roughness (metallic 0): GGX D = α² / (π d²),
+// d = (n·h)²(α² − 1) + 1, α = r²; Smith-Schlick k = (r + 1)² / 8; F = F0 + (F90 − F0)(1 − v·h)⁵;
+// diffuse (1 − F) · base / π.
+glm::vec3 directLitWith(glm::vec3 base, glm::vec2 xy, glm::vec3 f0, glm::vec3 f90, float roughness) {
+    const float pi = 3.14159265358979f;
+    const glm::vec3 n{0, 0, 1}, l = kToLight, v = glm::normalize(glm::vec3(0, 0, 3) - glm::vec3(xy, 0));
+    const float n_dot_l = glm::dot(n, l), n_dot_v = glm::dot(n, v);
+    const glm::vec3 h = glm::normalize(l + v);
+    const glm::vec3 f = f0 + (f90 - f0) * std::pow(1.0f - glm::dot(h, v), 5.0f);
+    const float a = roughness * roughness, a2 = a * a;
+    const float dd = glm::dot(n, h) * glm::dot(n, h) * (a2 - 1.0f) + 1.0f;
+    const float d = a2 / (pi * dd * dd);
+    const float k = (roughness + 1) * (roughness + 1) / 8.0f;
+    const float g = (n_dot_v / (n_dot_v * (1 - k) + k)) * (n_dot_l / (n_dot_l * (1 - k) + k));
+    const glm::vec3 specular = d * g * f / (4.0f * n_dot_v * n_dot_l);
+    return ((1.0f - f) * base / pi + specular) * kLightIntensity * n_dot_l;
+}
+
+TEST_F(Materials, IorAndSpecularSetTheFresnelReflectance) {
+    struct Case {
+        const char* name;
+        json extensions;
+        glm::vec3 f0, f90;  // KHR_materials_specular's definitions, worked out by hand
+    };
+    const float r2 = (2.0f - 1.0f) * (2.0f - 1.0f) / ((2.0f + 1.0f) * (2.0f + 1.0f));  // ior 2
+    const std::vector<Case> cases = {
+        {"default", json::object(), glm::vec3(0.04f), glm::vec3(1.0f)},
+        {"ior 1", {{"KHR_materials_ior", {{"ior", 1.0}}}}, glm::vec3(0.0f), glm::vec3(1.0f)},
+        {"specular 0", {{"KHR_materials_specular", {{"specularFactor", 0.0}}}}, glm::vec3(0.0f), glm::vec3(0.0f)},
+        {"ior 2, tinted", {{"KHR_materials_ior", {{"ior", 2.0}}}, {"KHR_materials_specular", {{"specularFactor", 0.8}, {"specularColorFactor", {1, 0.5, 0.25}}}}},
+         glm::vec3(r2, r2 * 0.5f, r2 * 0.25f) * 0.8f, glm::vec3(0.8f)},
+    };
+    const glm::vec3 base{0.3f, 0.35f, 0.4f};
+    constexpr float roughness = 0.35f;
+    for (const Case& c : cases) {
+        json pbr = {{"baseColorFactor", {base.r, base.g, base.b, 1}}, {"metallicFactor", 0}, {"roughnessFactor", roughness}};
+        json material = {{"pbrMetallicRoughness", pbr}};
+        if (!c.extensions.empty()) material["extensions"] = c.extensions;
+        const Scene scene = parse(quadScene(write("fresnel.gltf", quadGltf(material)), glm::vec3(0.0f), kLight).dump());
+        const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+            out = directLitWith(base, xy, c.f0, c.f90, roughness);
+            return true;
+        };
+        for (const bool tracer : {false, true}) {
+            const Comparison r = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, expected, tracer ? 3 : kTolerance);
+            EXPECT_GT(r.compared, 4000) << c.name;
+            EXPECT_EQ(r.wrong, 0) << c.name << (tracer ? " (tracer)" : "") << ": worst " << r.worst << "; first " << r.first_wrong;
+        }
+    }
+    // The highlight is the Fresnel term's: where the light's mirror direction meets the camera,
+    // specular 0 leaves the diffuse alone, well below the default's.
+    const glm::vec2 centre = 3.0f * glm::vec2(kToLight) / kToLight.z;  // v = (−l.x, −l.y, l.z) there: h = n
+    EXPECT_GT(toDisplayBytes(directLitWith(base, centre, glm::vec3(0.04f), glm::vec3(1.0f), roughness)).g,
+              toDisplayBytes(directLitWith(base, centre, glm::vec3(0.0f), glm::vec3(0.0f), roughness)).g + 20);
+}
+
 }  // namespace
 }  // namespace speculum::test

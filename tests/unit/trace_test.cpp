@@ -117,7 +117,7 @@ TEST(Trace, TheFoldedShadingTermsEqualTheTextbookFormulas) {
         const glm::vec3 folded_light = trace::directLight(terms, l, /*point=*/false, glm::vec3(1.0f));
         const glm::vec3 textbook_sample =
             f * (trace::geometrySmithK(nv, nl, alpha / 2.0f) / trace::smithG1Ggx(nv, alpha));
-        const glm::vec3 folded_sample = trace::ggxSampleWeight(n, v, h, l, f0, alpha);
+        const glm::vec3 folded_sample = trace::ggxSampleWeight(n, v, h, l, f0, glm::vec3(1.0f), alpha);
         for (int c = 0; c < 3; ++c) {
             EXPECT_NEAR(folded_light[c], textbook_light[c], 1e-4f + 1e-4f * textbook_light[c]) << "light, case " << i;
             EXPECT_NEAR(folded_sample[c], textbook_sample[c], 1e-5f + 1e-4f * textbook_sample[c]) << "sample, case " << i;
