@@ -73,6 +73,10 @@ struct Material {
     float ior = 1.5f;                     // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))² = 0.04
     float specular = 1.0f;                // KHR_materials_specular specularFactor: scales F0 and F90
     glm::vec3 specular_color{1.0f};       // KHR_materials_specular specularColorFactor: tints F0
+    // KHR_materials_clearcoat: a second, GGX layer over the base (F0 0.04, the surface's own
+    // normal), which attenuates the base by 1 − clearcoat · Fc (factors; textures are not read).
+    float clearcoat = 0.0f;
+    float clearcoat_roughness = 0.0f;
     // A dielectric's Fresnel reflectance at normal incidence and at grazing angles (F90), before
     // metallic mixes them with the base colour and 1 (KHR_materials_specular's appendix).
     glm::vec3 dielectricF0() const;

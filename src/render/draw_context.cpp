@@ -124,6 +124,8 @@ void drawPart(const DrawContext& ctx, const gl::Program& program, const View& vi
         program.set("u_alpha", mat.alpha);
         program.set("u_dielectric_f0", mat.dielectricF0());
         program.set("u_dielectric_f90", mat.dielectricF90());
+        program.set("u_clearcoat", mat.clearcoat);
+        program.set("u_clearcoat_roughness", mat.clearcoat_roughness);
         program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
         program.set("u_alpha_cutoff", mat.alpha_cutoff);
         program.set("u_metallic", mat.metallic);

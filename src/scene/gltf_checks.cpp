@@ -161,7 +161,7 @@ struct AccessorInfo {
 // Extensions Speculum implements; any other one in extensionsRequired is refused (§3.12).
 const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_materials_emissive_strength",
                                                         "KHR_texture_transform", "KHR_materials_ior",
-                                                        "KHR_materials_specular"};
+                                                        "KHR_materials_specular", "KHR_materials_clearcoat"};
 // The scene format's bound on colour components (scene_reader.cpp: kMaxColor), for emission
 // scaled by KHR_materials_emissive_strength: probes are RGBA16F.
 constexpr double kMaxEmissiveStrength = 1e4;
@@ -618,6 +618,11 @@ private:
         if (const json* ext = member(o, "extensions")) {
             const std::string ek = child(key, "extensions");
             optObject(*ext, "KHR_materials_unlit", ek);
+            if (const json* e = optObject(*ext, "KHR_materials_clearcoat", ek)) {
+                const std::string ck = child(ek, "KHR_materials_clearcoat");
+                optNumber(*e, "clearcoatFactor", ck, 0, 1);
+                optNumber(*e, "clearcoatRoughnessFactor", ck, 0, 1);
+            }
             if (const json* e = optObject(*ext, "KHR_materials_ior", ek))
                 optNumber(*e, "ior", child(ek, "KHR_materials_ior"), 0, 1e3);
             if (const json* e = optObject(*ext, "KHR_materials_specular", ek)) {

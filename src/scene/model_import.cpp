@@ -688,6 +688,8 @@ private:
         };
         m.ior = static_cast<float>(extensionNumber("KHR_materials_ior", "ior", 1.5));
         m.specular = static_cast<float>(extensionNumber("KHR_materials_specular", "specularFactor", 1.0));
+        m.clearcoat = static_cast<float>(extensionNumber("KHR_materials_clearcoat", "clearcoatFactor", 0.0));
+        m.clearcoat_roughness = static_cast<float>(extensionNumber("KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0));
         if (auto ext = src.extensions.find("KHR_materials_specular"); ext != src.extensions.end()) {
             const tinygltf::Value& c = ext->second.Get("specularColorFactor");
             if (c.IsArray() && c.ArrayLen() == 3)

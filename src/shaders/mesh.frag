@@ -39,6 +39,8 @@ vec2 textureUv(int slot) {
 uniform vec3 u_color;
 uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
 uniform float u_dielectric_f90;  // Material::dielectricF90()
+uniform float u_clearcoat;             // KHR_materials_clearcoat
+uniform float u_clearcoat_roughness;
 uniform float u_alpha;         // baseColorFactor's alpha
 uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
 uniform float u_alpha_cutoff;
@@ -224,6 +226,40 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
 }
 
+// KHR_materials_clearcoat: the coat's own GGX lobe (F0 0.04, F90 1, roughness
+// u_clearcoat_roughness, normal `n_coat`) under the lights and the environment, with the
+// split-sum's Fresnel as the base's has it. The caller lays it over the base:
+// base · (1 − clearcoat · Fc) + clearcoat · coat, Fc = Schlick(0.04, n·v) (the extension's
+// fresnel_coat).
+vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
+    float roughness = clamp(u_clearcoat_roughness, 0.0, 1.0);
+    float n_dot_v = max(dot(n_coat, v), 1e-4);
+    float light_roughness = max(roughness, 0.03);
+    float alpha = light_roughness * light_roughness;
+    vec3 radiance_out = vec3(0.0);
+    for (int i = 0; i < view_block.counts.x; ++i) {
+        vec4 lp = view_block.light_position[i];
+        vec3 l = lp.w > 0.5 ? lp.xyz - v_position : lp.xyz;
+        float falloff = lp.w > 0.5 ? 1.0 / max(dot(l, l), 1e-4) : 1.0;
+        l = normalize(l);
+        float n_dot_l = dot(n_coat, l);
+        if (n_dot_l <= 0.0) continue;
+        vec3 h = normalize(l + v);
+        vec3 f = fresnelSchlick(vec3(0.04), dot(h, v));
+        vec3 specular = distributionGgx(max(dot(n_coat, h), 0.0), alpha) *
+                        geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
+        radiance_out += specular * view_block.light_color[i].rgb * falloff * n_dot_l;
+    }
+    if (u_env_specular == 0) return radiance_out;
+    mat3 to_world = transpose(mat3(view_block.reflection));
+    vec3 r_world = to_world * reflect(-v, n_coat);
+    vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
+    if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
+    vec3 f0 = vec3(0.04);
+    vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0) : f0;
+    return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
+}
+
 void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
     vec3 base = u_color * v_color.rgb;
@@ -262,7 +298,14 @@ void main() {
         // folded into u_emissive at import.
         vec3 emissive = u_emissive;
         if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
-        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao) + emissive;
+        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
+        if (u_clearcoat > 0.0) {
+            // The coat's normal is the surface's, without the base's normal map.
+            vec3 n_coat = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
+            float fc = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;
+            radiance = radiance * (1.0 - u_clearcoat * fc) + u_clearcoat * clearcoatLayer(n_coat, v);
+        }
+        radiance += emissive;
     }
     vec3 surface = radiance;
 

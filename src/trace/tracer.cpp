@@ -79,6 +79,7 @@ struct SurfacePoint {
     glm::vec3 position;
     glm::vec3 geometric_normal;  // unit, on the side the ray came from
     glm::vec3 normal;            // shading normal: interpolated, unit, negated on a back face
+    glm::vec3 coat_normal;       // the same without the normal map (KHR_materials_clearcoat)
     glm::vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1, times the material's uv_scale
     glm::vec4 color;    // the vertex colour, interpolated
     const Object* object;
@@ -191,6 +192,7 @@ private:
         sp.uv1 = (w0 * a.uv1 + w1 * b.uv1 + w2 * c.uv1) * sp.material->uv_scale;
         // As GL interpolates the normalised bytes: each converted to 0..1 first.
         sp.color = (w0 * glm::vec4(a.color) + w1 * glm::vec4(b.color) + w2 * glm::vec4(c.color)) / 255.0f;
+        sp.coat_normal = front ? n : -n;
         if (sp.material->normal_texture >= 0)
             n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
@@ -320,8 +322,38 @@ private:
         if (luminance(diffuse_weight) > kNegligibleWeight)
             diffuse_term = diffuse_weight * environment_.diffuse(n, rng);
 
-        const glm::vec3 out = direct + specular_term + diffuse_term + emissive;
-        if (reflection && luminance(specular_term) >= kReflectionShare * luminance(out)) *reflection = true;
+        glm::vec3 base_out = direct + specular_term + diffuse_term;
+        glm::vec3 reflected = specular_term;
+        if (material.clearcoat > 0.0f) {
+            // mesh.frag clearcoatLayer(): the coat's GGX lobe (F0 0.04, F90 1) under the lights and
+            // its environment lobe traced as the base's is, over base · (1 − clearcoat · Fc).
+            const glm::vec3 nc = sp.coat_normal;
+            const float cc = material.clearcoat, rc = std::clamp(material.clearcoat_roughness, 0.0f, 1.0f);
+            const float fc = fresnelSchlick(glm::vec3(0.04f), glm::dot(nc, v)).r;
+            const SurfaceTerms coat(nc, v, glm::vec3(0.0f), 0.0f, rc);  // no base: its specular alone
+            glm::vec3 coat_out(0.0f);
+            for (const TraceLight& light : lights_) {
+                const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
+                coat_out += directLight(coat, to_light, light.point, light.color);
+            }
+            glm::vec3 l, weight;
+            if (rc < kMirrorRoughness) {
+                l = glm::reflect(-v, nc);
+                weight = environmentFresnel(glm::vec3(0.04f), glm::vec3(1.0f), coat.n_dot_v, rc);
+            } else {
+                const float alpha = rc * rc;
+                const glm::vec3 h = sampleGgxVisibleNormal(nc, v, alpha, rng.next2());
+                l = 2.0f * glm::dot(v, h) * h - v;
+                weight = ggxSampleWeight(nc, v, h, l, glm::vec3(0.04f), glm::vec3(1.0f), alpha);
+            }
+            glm::vec3 coat_env(0.0f);
+            if (luminance(weight) > 0.0f)
+                coat_env = weight * incoming(sp, l, depth, path_weight * cc * luminance(weight), rng, ray_count);
+            base_out = base_out * (1.0f - cc * fc) + cc * (coat_out + coat_env);
+            reflected = specular_term * (1.0f - cc * fc) + cc * coat_env;
+        }
+        const glm::vec3 out = base_out + emissive;
+        if (reflection && luminance(reflected) >= kReflectionShare * luminance(out)) *reflection = true;
         return out;
     }
 

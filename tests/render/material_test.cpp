@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
@@ -648,6 +650,84 @@ TEST_F(Materials, IorAndSpecularSetTheFresnelReflectance) {
     const glm::vec2 centre = 3.0f * glm::vec2(kToLight) / kToLight.z;  // v = (−l.x, −l.y, l.z) there: h = n
     EXPECT_GT(toDisplayBytes(directLitWith(base, centre, glm::vec3(0.04f), glm::vec3(1.0f), roughness)).g,
               toDisplayBytes(directLitWith(base, centre, glm::vec3(0.0f), glm::vec3(0.0f), roughness)).g + 20);
+}
+
+// ---- KHR_materials_clearcoat --------------------------------------------------------------------
+
+TEST_F(Materials, ClearcoatAddsTheCoatsFresnelReflectionOverTheBase) {
+    // A base without a specular lobe of its own (specularFactor 0: F0 = F90 = 0), so that what
+    // reflects is the coat alone: base · (1 − c · Fc) + c · coat, Fc = 0.04 + 0.96 (1 − n·v)⁵
+    // (KHR_materials_clearcoat's fresnel_coat with the coat's F0 0.04).
+    const glm::vec3 base{0.5f, 0.3f, 0.2f};
+    constexpr float coat = 0.8f;
+    const auto quad = [&](float coat_roughness) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {base.r, base.g, base.b, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
+                               {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0}}},
+                                               {"KHR_materials_clearcoat", {{"clearcoatFactor", coat}, {"clearcoatRoughnessFactor", coat_roughness}}}}}};
+        return write("coat.gltf", quadGltf(material));
+    };
+    const auto fresnelCoat = [](glm::vec2 xy) {
+        const float n_dot_v = glm::normalize(glm::vec3(0, 0, 3) - glm::vec3(xy, 0)).z;
+        return 0.04f + 0.96f * std::pow(1.0f - n_dot_v, 5.0f);
+    };
+    // A uniform environment L, a sharp coat: the coat reflects L with the split-sum's Fresnel,
+    // which for roughness 0 is Fc itself; the base gives base · L.
+    const glm::vec3 ambient{0.8f, 0.8f, 0.85f};
+    const glm::vec3 L = fromDisplay(ambient);
+    const Scene sharp = parse(quadScene(quad(0.0f), ambient).dump());
+    ASSERT_FLOAT_EQ(sharp.objects.at(0).parts.at(0).material.clearcoat, coat);
+    const auto sharp_expected = [&](glm::vec2 xy, glm::vec3& out) {
+        const float fc = fresnelCoat(xy);
+        out = base * L * (1.0f - coat * fc) + coat * fc * L;
+        return true;
+    };
+    // One light, a black environment, a rougher coat: the coat's GGX highlight over the diffuse.
+    const Scene lit = parse(quadScene(quad(0.3f), glm::vec3(0.0f), kLight).dump());
+    const auto lit_expected = [&](glm::vec2 xy, glm::vec3& out) {
+        const float fc = fresnelCoat(xy);
+        out = directLitWith(base, xy, glm::vec3(0.0f), glm::vec3(0.0f), 1.0f) * (1.0f - coat * fc) +
+              coat * directLitWith(glm::vec3(0.0f), xy, glm::vec3(0.04f), glm::vec3(1.0f), 0.3f);
+        return true;
+    };
+    for (const bool tracer : {false, true}) {
+        for (const auto& [scene, expected] : {std::pair{&sharp, std::function<bool(glm::vec2, glm::vec3&)>(sharp_expected)},
+                                              std::pair{&lit, std::function<bool(glm::vec2, glm::vec3&)>(lit_expected)}}) {
+            const Comparison r = compare(tracer ? traced(*scene) : render(*scene, kW, kH), scene->camera, expected, tracer ? 3 : kTolerance);
+            EXPECT_GT(r.compared, 4000);
+            EXPECT_EQ(r.wrong, 0) << (scene == &sharp ? "environment" : "light") << (tracer ? " (tracer)" : "") << ": worst "
+                                  << r.worst << "; first " << r.first_wrong;
+        }
+    }
+}
+
+// Khronos' ClearCoatTest (assimp-testmodels): its coated spheres and labels load with their
+// factors, and under a bright sky a coat adds its reflection on top: each coated part, drawn
+// with its coat removed, is darker.
+TEST(RealFiles, ClearCoatTestsCoatsReflect) {
+    const std::string path = "/usr/share/assimp/models/glTF2/ClearCoat-glTF/ClearCoatTest.gltf";
+    if (!fs::exists(path)) GTEST_SKIP() << path << " not installed (Debian package assimp-testmodels)";
+    json s = quadScene(path, glm::vec3(0.9f));
+    s["camera"] = {{"position", {0, 0, 14}}, {"target", {0, 0, 0}}, {"fov_y", 45}, {"near", 0.1}, {"far", 100}};
+    const Scene scene = parse(s.dump());
+    Scene uncoated = scene;
+    int coated = 0;
+    for (MeshPart& part : uncoated.objects[0].parts)
+        if (part.material.clearcoat > 0.0f) {
+            ++coated;
+            part.material.clearcoat = 0.0f;
+        }
+    EXPECT_GE(coated, 6);
+    constexpr int w = 320, h = 240;
+    const Image with = render(scene, w, h), without = render(uncoated, w, h);
+    long brighter = 0, darker = 0;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const int d = int(with.at(x, y).g) - int(without.at(x, y).g);
+            if (d > 2) ++brighter;
+            if (d < -2) ++darker;
+        }
+    EXPECT_GT(brighter, 500);
+    EXPECT_LT(darker, brighter / 20);
 }
 
 }  // namespace
