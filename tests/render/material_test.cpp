@@ -660,7 +660,7 @@ TEST_F(Materials, ClearcoatAddsTheCoatsFresnelReflectionOverTheBase) {
     // (KHR_materials_clearcoat's fresnel_coat with the coat's F0 0.04).
     const glm::vec3 base{0.5f, 0.3f, 0.2f};
     constexpr float coat = 0.8f;
-    const auto quad = [&](float coat_roughness) {
+    const auto quad = [&](float coat_roughness, glm::vec3 base) {
         const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {base.r, base.g, base.b, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
                                {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0}}},
                                                {"KHR_materials_clearcoat", {{"clearcoatFactor", coat}, {"clearcoatRoughnessFactor", coat_roughness}}}}}};
@@ -671,18 +671,20 @@ TEST_F(Materials, ClearcoatAddsTheCoatsFresnelReflectionOverTheBase) {
         return 0.04f + 0.96f * std::pow(1.0f - n_dot_v, 5.0f);
     };
     // A uniform environment L, a sharp coat: the coat reflects L with the split-sum's Fresnel,
-    // which for roughness 0 is Fc itself; the base gives base · L.
+    // which for roughness 0 is Fc itself; the base gives base · L. A dark base, so that the
+    // coat's few per cent are most of the pixel.
     const glm::vec3 ambient{0.8f, 0.8f, 0.85f};
     const glm::vec3 L = fromDisplay(ambient);
-    const Scene sharp = parse(quadScene(quad(0.0f), ambient).dump());
+    const glm::vec3 dark{0.03f, 0.02f, 0.01f};
+    const Scene sharp = parse(quadScene(quad(0.0f, dark), ambient).dump());
     ASSERT_FLOAT_EQ(sharp.objects.at(0).parts.at(0).material.clearcoat, coat);
     const auto sharp_expected = [&](glm::vec2 xy, glm::vec3& out) {
         const float fc = fresnelCoat(xy);
-        out = base * L * (1.0f - coat * fc) + coat * fc * L;
+        out = dark * L * (1.0f - coat * fc) + coat * fc * L;
         return true;
     };
     // One light, a black environment, a rougher coat: the coat's GGX highlight over the diffuse.
-    const Scene lit = parse(quadScene(quad(0.3f), glm::vec3(0.0f), kLight).dump());
+    const Scene lit = parse(quadScene(quad(0.3f, base), glm::vec3(0.0f), kLight).dump());
     const auto lit_expected = [&](glm::vec2 xy, glm::vec3& out) {
         const float fc = fresnelCoat(xy);
         out = directLitWith(base, xy, glm::vec3(0.0f), glm::vec3(0.0f), 1.0f) * (1.0f - coat * fc) +
