@@ -865,4 +865,6 @@ void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::
     Checker(doc, glb, file, base_dir).run();
 }
 
+bool implementsExtension(const std::string& name) { return kImplementedExtensions.count(name) > 0; }
+
 }  // namespace speculum::gltf

@@ -48,4 +48,7 @@ void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::
 // "1,234,567": byte counts in messages.
 std::string withThousands(std::uint64_t n);
 
+// Whether Speculum implements a glTF extension (those in extensionsRequired must be).
+bool implementsExtension(const std::string& name);
+
 }  // namespace speculum::gltf

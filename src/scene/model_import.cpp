@@ -252,6 +252,15 @@ private:
                                             static_cast<unsigned>(bytes.size()), base);
         }
         if (!ok) throw Error(path_, "", "cannot load glTF: " + tinygltfMessage(err.empty() ? warn : err));
+        // Extensions the file uses but does not require (the checks refused required ones that
+        // Speculum lacks): drawn without them, as the specification allows, with one warning.
+        std::string ignored;
+        for (const std::string& name : model_.extensionsUsed)
+            if (!gltf::implementsExtension(name)) ignored += (ignored.empty() ? "" : ", ") + name;
+        if (!ignored.empty())
+            warn_(Error(path_, "extensionsUsed", ignored + ": not implemented; the model is drawn without " +
+                                                     (ignored.find(',') == std::string::npos ? "it" : "them"))
+                      .what());
     }
 
     std::vector<int> rootNodes() const {

@@ -172,6 +172,17 @@ class ModelImportHardening : public testing::Test {
     testing::AssertionResult loadsWithOneWarning(const json& doc, const std::string& start) const {
         return loadsWithOneWarning(writeGltf(doc), start);
     }
+    testing::AssertionResult loadsWithNoWarning(const json& doc) const {
+        Scene scene;
+        std::vector<std::string> warnings;
+        try {
+            importModel(writeGltf(doc), scene, [&](const std::string& w) { warnings.push_back(w); });
+        } catch (const std::exception& e) {
+            return testing::AssertionFailure() << "did not load: " << e.what();
+        }
+        if (!warnings.empty()) return testing::AssertionFailure() << "warned: " << warnings[0];
+        return testing::AssertionSuccess();
+    }
 
     fs::path dir_;
 };
@@ -426,9 +437,19 @@ TEST_F(ModelImportHardening, RequiredExtensionsMustBeImplemented) {
     EXPECT_TRUE(gltfFailsWith(quantization, "extensionsRequired[1]", {"KHR_mesh_quantization"}));
 
     json used_only = triangleGltf();
-    used_only["extensionsUsed"] = {"KHR_draco_mesh_compression", "EXT_meshopt_compression"};
-    Scene scene;
-    EXPECT_NO_THROW(importModel(writeGltf(used_only), scene));
+    used_only["extensionsUsed"] = {"KHR_draco_mesh_compression", "KHR_materials_unlit", "EXT_meshopt_compression"};
+    // Loads, with one line naming the unimplemented ones (and not the implemented one).
+    EXPECT_TRUE(loadsWithOneWarning(used_only, "extensionsUsed: KHR_draco_mesh_compression, EXT_meshopt_compression: not implemented"));
+
+    // Every material extension Speculum implements may be required.
+    json required = triangleGltf();
+    required["extensionsRequired"] = {"KHR_materials_unlit", "KHR_texture_transform", "KHR_materials_ior", "KHR_materials_specular",
+                                      "KHR_materials_clearcoat", "KHR_materials_emissive_strength"};
+    required["extensionsUsed"] = required["extensionsRequired"];
+    EXPECT_TRUE(loadsWithNoWarning(required));
+    json transmission = triangleGltf();
+    transmission["extensionsRequired"] = {"KHR_materials_transmission"};
+    EXPECT_TRUE(gltfFailsWith(transmission, "extensionsRequired[0]", {"KHR_materials_transmission", "does not implement"}));
 }
 
 TEST_F(ModelImportHardening, MaterialFactorsOutOfRangeAreRefused) {
