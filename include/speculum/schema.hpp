@@ -42,6 +42,7 @@ const EnumSchema<DebugView>& enumSchema(DebugView);
 const EnumSchema<ProbeUpdate>& enumSchema(ProbeUpdate);
 const EnumSchema<MirrorMethod>& enumSchema(MirrorMethod);
 const EnumSchema<MirrorBlur>& enumSchema(MirrorBlur);
+const EnumSchema<AlphaMode>& enumSchema(AlphaMode);
 
 // An integer that takes only listed values (msaa: 1, 2, 4, 8), each with a panel label.
 struct IntValue {

@@ -84,8 +84,16 @@ struct MaterialSettings {
     std::optional<int> normal_texture;  // index into Scene::textures, decoded by readMaterial
     std::optional<float> normal_scale;
     std::optional<glm::vec2> uv_scale;
+    std::optional<float> alpha, alpha_cutoff, ior, clearcoat, clearcoat_roughness;
+    std::optional<AlphaMode> alpha_mode;
 
     void applyTo(Material& m) const {
+        if (alpha) m.alpha = *alpha;
+        if (alpha_mode) m.alpha_mode = *alpha_mode;
+        if (alpha_cutoff) m.alpha_cutoff = *alpha_cutoff;
+        if (ior) m.ior = *ior;
+        if (clearcoat) m.clearcoat = *clearcoat;
+        if (clearcoat_roughness) m.clearcoat_roughness = *clearcoat_roughness;
         if (color) m.color = *color;
         if (metallic) m.metallic = *metallic;
         if (roughness) m.roughness = *roughness;
@@ -655,7 +663,8 @@ class SceneReader {
     MaterialSettings readMaterial(const json& j, const std::string& key, Scene& scene) const {
         expectObject(j, key);
         checkKeys(j, key, {"color", "metallic", "roughness", "emissive", "unlit", "double_sided", "normal_texture",
-                           "normal_scale", "uv_scale"});
+                           "normal_scale", "uv_scale", "alpha", "alpha_mode", "alpha_cutoff", "ior", "clearcoat",
+                           "clearcoat_roughness"});
         MaterialSettings m;
         if (const json* v = find(j, "color")) m.color = color(*v, childKey(key, "color"));
         if (const json* v = find(j, "metallic"))
@@ -680,6 +689,15 @@ class SceneReader {
                 fail(scale_key, "expected a number or [u, v] above 0 and at most 10000 (how often textures repeat)");
             m.uv_scale = scale;
         }
+        // glTF's alphaMode, KHR_materials_ior and KHR_materials_clearcoat (docs/scene-format.md).
+        if (const json* v = find(j, "alpha")) m.alpha = numberInRange(*v, childKey(key, "alpha"), 0, 1);
+        if (const json* v = find(j, "alpha_mode")) m.alpha_mode = choice<AlphaMode>(*v, childKey(key, "alpha_mode"));
+        if (const json* v = find(j, "alpha_cutoff"))
+            m.alpha_cutoff = numberInRange(*v, childKey(key, "alpha_cutoff"), 0, 1);
+        if (const json* v = find(j, "ior")) m.ior = numberInRange(*v, childKey(key, "ior"), 1, 10);
+        if (const json* v = find(j, "clearcoat")) m.clearcoat = numberInRange(*v, childKey(key, "clearcoat"), 0, 1);
+        if (const json* v = find(j, "clearcoat_roughness"))
+            m.clearcoat_roughness = numberInRange(*v, childKey(key, "clearcoat_roughness"), 0, 1);
         return m;
     }
 

@@ -34,6 +34,12 @@ constexpr EnumName<MirrorBlur> kMirrorBlurs[] = {
     {MirrorBlur::Uniform, "uniform", "uniform"},
 };
 
+constexpr EnumName<AlphaMode> kAlphaModes[] = {
+    {AlphaMode::Opaque, "opaque", "opaque"},
+    {AlphaMode::Mask, "mask", "mask (cut at alpha_cutoff)"},
+    {AlphaMode::Blend, "blend", "blend"},
+};
+
 constexpr IntValue kMsaaSamples[] = {{1, "off"}, {2, "2x"}, {4, "4x"}, {8, "8x"}};
 
 using R = RenderOptions;
@@ -113,6 +119,11 @@ const EnumSchema<MirrorMethod>& enumSchema(MirrorMethod) {
 }
 const EnumSchema<MirrorBlur>& enumSchema(MirrorBlur) {
     static const EnumSchema<MirrorBlur> schema{"blur", kMirrorBlurs};
+    return schema;
+}
+
+const EnumSchema<AlphaMode>& enumSchema(AlphaMode) {
+    static const EnumSchema<AlphaMode> schema{"alpha mode", kAlphaModes};
     return schema;
 }
 

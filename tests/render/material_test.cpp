@@ -732,5 +732,48 @@ TEST(RealFiles, ClearCoatTestsCoatsReflect) {
     EXPECT_LT(darker, brighter / 20);
 }
 
+// ---- the scene format's keys -------------------------------------------------------------------
+
+TEST(SceneMaterials, AlphaIorAndClearcoatKeysReachTheMaterial) {
+    // An unlit blended quad half over an unlit one: where they overlap, 0.4 · front + 0.6 · back
+    // in radiance (straight alpha), elsewhere each alone.
+    const glm::vec3 front{0.9f, 0.2f, 0.1f}, back{0.1f, 0.3f, 0.9f};
+    const json s = {{"camera", {{"position", {0, 0, 3}}, {"target", {0, 0, 0}}, {"fov_y", 50}}},
+                    {"environment", {{"color", {0, 0, 0}}}},
+                    {"objects", {{{"name", "front"}, {"shape", "quad"}, {"size", {1, 1}}, {"transform", {{"translate", {-0.3, 0, 0.5}}}},
+                                  {"material", {{"color", {front.r, front.g, front.b}}, {"unlit", true}, {"alpha", 0.4},
+                                                {"alpha_mode", "blend"}, {"ior", 1.4}, {"clearcoat", 0.5}, {"clearcoat_roughness", 0.2},
+                                                {"alpha_cutoff", 0.3}}}},
+                                 {{"name", "back"}, {"shape", "quad"}, {"size", {1, 1}}, {"transform", {{"translate", {0.3, 0, 0}}}},
+                                  {"material", {{"color", {back.r, back.g, back.b}}, {"unlit", true}}}}}},
+                    {"render", {{"msaa", 1}}}};
+    const Scene scene = parse(s.dump());
+    const Material& m = scene.objects.at(0).parts.at(0).material;
+    EXPECT_EQ(m.alpha_mode, AlphaMode::Blend);
+    EXPECT_FLOAT_EQ(m.alpha, 0.4f);
+    EXPECT_FLOAT_EQ(m.alpha_cutoff, 0.3f);
+    EXPECT_FLOAT_EQ(m.ior, 1.4f);
+    EXPECT_FLOAT_EQ(m.clearcoat, 0.5f);
+    EXPECT_FLOAT_EQ(m.clearcoat_roughness, 0.2f);
+    json unlit_front = s;
+    unlit_front["objects"][0]["material"].erase("clearcoat");  // unlit ignores it anyway
+    const Scene blend = parse(unlit_front.dump());
+    const Image image = render(blend, kW, kH);
+    const glm::vec2 overlap = project(blend.camera, kW, kH, {0.0f, 0.0f, 0.5f});
+    const glm::vec2 front_only = project(blend.camera, kW, kH, {-0.65f, 0.0f, 0.5f});
+    const glm::vec3 rf = fromDisplay(front), rb = fromDisplay(back);
+    // Behind the front quad at (0, 0, 0.5) the ray meets the back quad at x ≈ 0 · 3 / 2.5 = 0: inside it.
+    EXPECT_LE(maxChannelDifference(pixelAt(image, overlap), toDisplayBytes(0.4f * rf + 0.6f * rb)), kTolerance);
+    EXPECT_LE(maxChannelDifference(pixelAt(image, front_only), toDisplayBytes(0.4f * rf)), kTolerance);
+    json bad = s;
+    bad["objects"][0]["material"]["alpha_mode"] = "glass";
+    try {
+        parse(bad.dump());
+        ADD_FAILURE() << "alpha_mode 'glass' loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.key(), "objects[0].material.alpha_mode");
+    }
+}
+
 }  // namespace
 }  // namespace speculum::test
