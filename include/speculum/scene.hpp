@@ -48,6 +48,22 @@ struct Light {
     bool positional() const { return type != LightType::Directional; }
 };
 
+// Where a texture is looked up: KHR_texture_transform's T · R · S applied to (u, v, 1) of the
+// coordinate set that the glTF textureInfo's texCoord (or the extension's) names.
+struct TextureTransform {
+    glm::vec2 offset{0.0f};
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+    int tex_coord = 0;      // 0: TEXCOORD_0 (Vertex::uv), 1: TEXCOORD_1 (Vertex::uv1)
+    glm::mat3 matrix() const;
+    bool operator==(const TextureTransform&) const = default;
+};
+
+// glTF 2.0 §3.9.4 alphaMode: the alpha of base colour × texture × vertex colour is ignored
+// (Opaque), cuts the surface below alpha_cutoff (Mask), or blends it over what lies behind
+// (Blend: drawn after opaque geometry, back to front, without depth writes).
+enum class AlphaMode { Opaque, Mask, Blend };
+
 // glTF 2.0 metallic-roughness.
 struct Material {
     glm::vec3 color{0.8f};
@@ -61,6 +77,25 @@ struct Material {
     int normal_texture = -1;              // tangent-space normal map (linear), glTF 2.0 §3.9.3
     float normal_scale = 1.0f;            // glTF normalTexture.scale: scales the map's X and Y
     glm::vec2 uv_scale{1.0f};             // texture coordinates multiplied by it: textures repeat
+    int emissive_texture = -1;            // sRGB, multiplies `emissive` (glTF 2.0 §3.9.5)
+    int occlusion_texture = -1;           // ambient occlusion in R (linear), glTF 2.0 §3.9.4
+    float occlusion_strength = 1.0f;      // glTF occlusionTexture.strength: mix(1, ao, strength)
+    float alpha = 1.0f;                   // baseColorFactor's alpha
+    AlphaMode alpha_mode = AlphaMode::Opaque;
+    float alpha_cutoff = 0.5f;            // Mask: drawn where alpha ≥ cutoff
+    float ior = 1.5f;                     // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))² = 0.04
+    float specular = 1.0f;                // KHR_materials_specular specularFactor: scales F0 and F90
+    glm::vec3 specular_color{1.0f};       // KHR_materials_specular specularColorFactor: tints F0
+    // KHR_materials_clearcoat: a second, GGX layer over the base (F0 0.04, the surface's own
+    // normal), which attenuates the base by 1 − clearcoat · Fc (factors; textures are not read).
+    float clearcoat = 0.0f;
+    float clearcoat_roughness = 0.0f;
+    // A dielectric's Fresnel reflectance at normal incidence and at grazing angles (F90), before
+    // metallic mixes them with the base colour and 1 (KHR_materials_specular's appendix).
+    glm::vec3 dielectricF0() const;
+    float dielectricF90() const { return specular; }
+    // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
+    TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
 };
 
 struct Vertex {
@@ -70,6 +105,8 @@ struct Vertex {
     // xyz: the direction of increasing u; w: the bitangent's sign, glTF's convention:
     // bitangent = cross(normal, tangent.xyz) * w.
     glm::vec4 tangent{1.0f, 0.0f, 0.0f, 1.0f};
+    glm::vec2 uv1{0.0f};           // glTF TEXCOORD_1
+    glm::u8vec4 color{255};        // glTF COLOR_0 or OBJ vertex colours, linear: multiplies the base colour
 };
 
 struct Mesh {

@@ -159,7 +159,13 @@ struct AccessorInfo {
 };
 
 // Extensions Speculum implements; any other one in extensionsRequired is refused (§3.12).
-const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit", "KHR_lights_punctual"};
+const std::set<std::string> kImplementedExtensions = {"KHR_materials_unlit",    "KHR_lights_punctual",
+                                                        "KHR_materials_emissive_strength", "KHR_texture_transform",
+                                                        "KHR_materials_ior",      "KHR_materials_specular",
+                                                        "KHR_materials_clearcoat"};
+// The scene format's bound on colour components (scene_reader.cpp: kMaxColor), for emission
+// scaled by KHR_materials_emissive_strength: probes are RGBA16F.
+constexpr double kMaxEmissiveStrength = 1e4;
 
 std::string describeExtension(const std::string& name) {
     if (name == "KHR_draco_mesh_compression") return name + " (Draco mesh compression)";
@@ -382,10 +388,12 @@ private:
             for (std::size_t i = 0; i < names->size(); ++i) {
                 const json& name = (*names)[i];
                 if (!name.is_string()) fail(item(list, i), "expected a string, found " + typeName(name));
-                if (std::strcmp(list, "extensionsRequired") == 0 && !kImplementedExtensions.count(name.get<std::string>()))
+                if (std::strcmp(list, "extensionsRequired") == 0 && !kImplementedExtensions.count(name.get<std::string>())) {
+                    std::string implemented;
+                    for (const std::string& e : kImplementedExtensions) implemented += (implemented.empty() ? "" : ", ") + e;
                     fail(item(list, i), "the file requires " + describeExtension(name.get<std::string>()) +
-                                            ", which Speculum does not implement (it implements "
-                                            "KHR_materials_unlit)");
+                                            ", which Speculum does not implement (it implements " + implemented + ")");
+                }
             }
         }
     }
@@ -608,8 +616,24 @@ private:
             fail(child(key, "alphaMode"), "'" + *mode + "' is not one of OPAQUE, MASK, BLEND");
         optNumber(o, "alphaCutoff", key, 0, HUGE_VAL);
         optBool(o, "doubleSided", key);
-        if (const json* ext = member(o, "extensions"))
-            optObject(*ext, "KHR_materials_unlit", child(key, "extensions"));
+        if (const json* ext = member(o, "extensions")) {
+            const std::string ek = child(key, "extensions");
+            optObject(*ext, "KHR_materials_unlit", ek);
+            if (const json* e = optObject(*ext, "KHR_materials_clearcoat", ek)) {
+                const std::string ck = child(ek, "KHR_materials_clearcoat");
+                optNumber(*e, "clearcoatFactor", ck, 0, 1);
+                optNumber(*e, "clearcoatRoughnessFactor", ck, 0, 1);
+            }
+            if (const json* e = optObject(*ext, "KHR_materials_ior", ek))
+                optNumber(*e, "ior", child(ek, "KHR_materials_ior"), 0, 1e3);
+            if (const json* e = optObject(*ext, "KHR_materials_specular", ek)) {
+                const std::string sk = child(ek, "KHR_materials_specular");
+                optNumber(*e, "specularFactor", sk, 0, 1);
+                numberArray(*e, "specularColorFactor", sk, 3, 0, kMaxEmissiveStrength);
+            }
+            if (const json* e = optObject(*ext, "KHR_materials_emissive_strength", ek))
+                optNumber(*e, "emissiveStrength", child(ek, "KHR_materials_emissive_strength"), 0, kMaxEmissiveStrength);
+        }
     }
 
     // §3.7.2 Meshes and their primitives.
@@ -841,5 +865,7 @@ void checkGltfJson(std::string_view json_text, const GlbChunks* glb, const std::
     const json doc = parseJson(json_text, file);
     Checker(doc, glb, file, base_dir).run();
 }
+
+bool implementsExtension(const std::string& name) { return kImplementedExtensions.count(name) > 0; }
 
 }  // namespace speculum::gltf

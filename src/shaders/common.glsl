@@ -23,6 +23,15 @@ SPECULUM_CONST kReflectionUnit = 5;   // a texture mirror's reflection, read by 
 SPECULUM_CONST kReflectionDepthUnit = 6;    // its depth, read by the blur's radius pass
 SPECULUM_CONST kReflectionAverageUnit = 7;  // its mean blur radius (uniform blur)
 SPECULUM_CONST kNormalUnit = 4;       // tangent-space normal map (linear)
+SPECULUM_CONST kEmissiveUnit = 8;     // emissive texture (sRGB)
+SPECULUM_CONST kOcclusionUnit = 9;    // ambient occlusion texture (linear, R)
+// A material's textures, as indices of mesh.frag's u_uv_transform and u_uv_set.
+SPECULUM_CONST kBaseColorSlot = 0;
+SPECULUM_CONST kMetallicRoughnessSlot = 1;
+SPECULUM_CONST kNormalSlot = 2;
+SPECULUM_CONST kEmissiveSlot = 3;
+SPECULUM_CONST kOcclusionSlot = 4;
+SPECULUM_CONST kTextureSlots = 5;
 SPECULUM_CONST kShadowCubeUnit = 14;  // point lights' cube shadow maps (a cube map array)
 SPECULUM_CONST kShadowUnit = 15;      // directional and spot lights' shadow maps (a 2D array)
 SPECULUM_CONST kShadowBlockBinding = 1;

@@ -10,6 +10,10 @@ in vec3 g_position;
 in vec3 g_normal;
 in vec2 g_uv;
 in vec4 g_tangent;
+in vec2 g_uv1;
+in vec4 g_color;
+#define v_uv1 g_uv1
+#define v_color g_color
 #define v_position g_position
 #define v_normal g_normal
 #define v_uv g_uv
@@ -19,9 +23,27 @@ in vec3 v_position;
 in vec3 v_normal;
 in vec2 v_uv;
 in vec4 v_tangent;
+in vec2 v_uv1;
+in vec4 v_color;
 #endif
 
+// Each texture's coordinate set (0: v_uv, 1: v_uv1) and KHR_texture_transform, by slot
+// (kBaseColorSlot ...).
+uniform mat3 u_uv_transform[kTextureSlots];
+uniform int u_uv_set[kTextureSlots];
+vec2 textureUv(int slot) {
+    vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv;
+    return (u_uv_transform[slot] * vec3(uv, 1.0)).xy;
+}
+
 uniform vec3 u_color;
+uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
+uniform float u_dielectric_f90;  // Material::dielectricF90()
+uniform float u_clearcoat;             // KHR_materials_clearcoat
+uniform float u_clearcoat_roughness;
+uniform float u_alpha;         // baseColorFactor's alpha
+uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
+uniform float u_alpha_cutoff;
 uniform float u_metallic;
 uniform float u_roughness;
 uniform vec3 u_emissive;
@@ -34,6 +56,11 @@ uniform int u_has_normal_texture;
 uniform float u_normal_scale;     // glTF normalTexture.scale
 uniform vec2 u_normal_offset;     // added to v_uv for the normal map (animate.normal_scroll)
 layout(binding = 4) uniform sampler2D u_normal_texture;  // kNormalUnit, linear
+uniform int u_has_emissive_texture;
+layout(binding = 8) uniform sampler2D u_emissive_texture;   // kEmissiveUnit, sRGB
+uniform int u_has_occlusion_texture;
+uniform float u_occlusion_strength;  // glTF occlusionTexture.strength
+layout(binding = 9) uniform sampler2D u_occlusion_texture;  // kOcclusionUnit, linear, R
 
 // The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
 // (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
@@ -44,7 +71,7 @@ vec3 normalMapped(vec3 n) {
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
     vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 m = texture(u_normal_texture, v_uv + u_normal_offset).rgb * 2.0 - 1.0;
+    vec3 m = texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb * 2.0 - 1.0;
     m.xy *= u_normal_scale;
     vec3 mapped = mat3(t, b, n) * m;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : n;
@@ -135,6 +162,11 @@ vec3 fresnelSchlick(vec3 f0, float cos_theta) {
     return f0 + (1.0 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
 }
 
+// Schlick with a reflectance F90 at grazing angles (KHR_materials_specular).
+vec3 fresnelSchlick(vec3 f0, vec3 f90, float cos_theta) {
+    return f0 + (f90 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
+}
+
 // Lagarde and Zanuttini 2012: intersect the ray from the shaded point with the proxy box (from
 // inside) and look up the direction from the probe to that hit point.
 vec3 boxProjected(vec3 position, vec3 direction) {
@@ -147,6 +179,21 @@ vec3 boxProjected(vec3 position, vec3 direction) {
 
 vec3 environment(vec3 direction, float lod) {
     return u_env_mode == 1 ? textureLod(u_environment, direction, lod).rgb : u_env_radiance;
+}
+
+// Light i as it arrives at this fragment: the unit direction `l` towards it (mirror world) and
+// its attenuation (1 for directional lights; KHR_lights_punctual's for point and spot lights).
+float lightArriving(int i, out vec3 l) {
+    vec4 lp = view_block.light_position[i];
+    if (lp.w < 0.5) {
+        l = lp.xyz;
+        return 1.0;
+    }
+    vec3 to_light = lp.xyz - v_position;
+    float d2 = dot(to_light, to_light);
+    l = to_light * inversesqrt(max(d2, 1e-12));
+    vec4 spot = view_block.light_spot[i];
+    return lightAttenuation(d2, spot.w, dot(-l, spot.xyz), view_block.light_cone[i].xy);
 }
 
 // Shadow maps (render/shadow_maps.hpp), bound only while render.shadows is on.
@@ -184,8 +231,13 @@ float shadowVisibility(int i, vec3 p, vec3 n) {
                    texture(u_shadow_maps, vec4(c.xy + vec2(texel.x, texel.y), map.x, c.z)));
 }
 
-vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
-    vec3 f0 = mix(vec3(0.04), base, metallic);
+// `ao`: the occlusion map's factor, which darkens the environment's light only (glTF 2.0
+// §3.9.4: "areas that receive less indirect lighting"); the lights stay direct.
+vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao) {
+    // KHR_materials_specular's appendix: the dielectric's F0 and F90, mixed by metallic with the
+    // metal's (base colour, 1). With ior 1.5 and specular 1: F0 = 0.04, F90 = 1.
+    vec3 f0 = mix(u_dielectric_f0, base, metallic);
+    vec3 f90 = mix(vec3(u_dielectric_f90), vec3(1.0), metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
     // Point lights have no size: a floor on roughness keeps their highlights finite.
     float light_roughness = max(roughness, 0.03);
@@ -197,17 +249,13 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
     vec3 radiance_out = vec3(0.0);
     for (int i = 0; i < view_block.counts.x; ++i) {
-        vec4 lp = view_block.light_position[i];
-        vec3 l = lp.w > 0.5 ? lp.xyz - v_position : lp.xyz;
-        float d2 = dot(l, l);
-        l = normalize(l);
-        vec4 spot = view_block.light_spot[i];
-        float falloff = lp.w > 0.5 ? lightAttenuation(d2, spot.w, dot(-l, spot.xyz), view_block.light_cone[i].xy) : 1.0;
+        vec3 l;
+        float falloff = lightArriving(i, l);
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
         falloff *= shadowVisibility(i, position_world, n_world);
         vec3 h = normalize(l + v);
-        vec3 f = fresnelSchlick(f0, dot(h, v));
+        vec3 f = fresnelSchlick(f0, f90, dot(h, v));
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
                         geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
         vec3 diffuse = (1.0 - f) * (1.0 - metallic) * base / kPi;
@@ -220,17 +268,60 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness) {
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
     vec3 f_env = u_env_fresnel != 0
-                     ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
+                     ? f0 + (max(f90 * (1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
                      : f0;
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
     vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
-    return radiance_out + k_diffuse * base * irradiance + f_env * specular_env;
+    return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
+}
+
+// KHR_materials_clearcoat: the coat's own GGX lobe (F0 0.04, F90 1, roughness
+// u_clearcoat_roughness, normal `n_coat`) under the lights and the environment, with the
+// split-sum's Fresnel as the base's has it. The caller lays it over the base:
+// base · (1 − clearcoat · Fc) + clearcoat · coat, Fc = Schlick(0.04, n·v) (the extension's
+// fresnel_coat).
+vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
+    float roughness = clamp(u_clearcoat_roughness, 0.0, 1.0);
+    float n_dot_v = max(dot(n_coat, v), 1e-4);
+    float light_roughness = max(roughness, 0.03);
+    float alpha = light_roughness * light_roughness;
+    vec3 radiance_out = vec3(0.0);
+    mat3 to_world = transpose(mat3(view_block.reflection));
+    vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
+    for (int i = 0; i < view_block.counts.x; ++i) {
+        vec3 l;
+        float falloff = lightArriving(i, l);
+        float n_dot_l = dot(n_coat, l);
+        if (n_dot_l <= 0.0) continue;
+        falloff *= shadowVisibility(i, position_world, to_world * n_coat);
+        vec3 h = normalize(l + v);
+        vec3 f = fresnelSchlick(vec3(0.04), dot(h, v));
+        vec3 specular = distributionGgx(max(dot(n_coat, h), 0.0), alpha) *
+                        geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
+        radiance_out += specular * view_block.light_color[i].rgb * falloff * n_dot_l;
+    }
+    if (u_env_specular == 0) return radiance_out;
+    vec3 r_world = to_world * reflect(-v, n_coat);
+    if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
+    vec3 f0 = vec3(0.04);
+    vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0) : f0;
+    return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
 }
 
 void main() {
-    vec3 base = u_color;
-    if (u_has_base_color_texture != 0) base *= texture(u_base_color_texture, v_uv).rgb;
+    // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
+    vec3 base = u_color * v_color.rgb;
+    float alpha = u_alpha * v_color.a;
+    if (u_has_base_color_texture != 0) {
+        vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
+        base *= texel.rgb;
+        alpha *= texel.a;
+    }
+#if !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
+    // A mirror's own surface is always opaque: its stencil mark covers all of it.
+    if (u_alpha_mode == 1 && alpha < u_alpha_cutoff) discard;
+#endif
     // The map perturbs the front face's normal; the back face's is its opposite (as the glTF
     // sample viewer turns the whole frame), so one map serves both sides.
     vec3 n = normalMapped(normalize(v_normal));
@@ -244,11 +335,26 @@ void main() {
         float metallic = u_metallic;
         float roughness = u_roughness;
         if (u_has_metallic_roughness_texture != 0) {
-            vec4 mr = texture(u_metallic_roughness_texture, v_uv);
+            vec4 mr = texture(u_metallic_roughness_texture, textureUv(kMetallicRoughnessSlot));
             roughness *= mr.g;
             metallic *= mr.b;
         }
-        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0)) + u_emissive;
+        // glTF 2.0 §3.9.4: occluded = 1 + strength · (ao − 1).
+        float ao = 1.0;
+        if (u_has_occlusion_texture != 0)
+            ao = mix(1.0, texture(u_occlusion_texture, textureUv(kOcclusionSlot)).r, u_occlusion_strength);
+        // §3.9.5: emissiveFactor × emissiveTexture (sRGB); KHR_materials_emissive_strength is
+        // folded into u_emissive at import.
+        vec3 emissive = u_emissive;
+        if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
+        radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
+        if (u_clearcoat > 0.0) {
+            // The coat's normal is the surface's, without the base's normal map.
+            vec3 n_coat = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
+            float fc = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;
+            radiance = radiance * (1.0 - u_clearcoat * fc) + u_clearcoat * clearcoatLayer(n_coat, v);
+        }
+        radiance += emissive;
     }
     vec3 surface = radiance;
 
@@ -281,6 +387,6 @@ void main() {
     if (u_reflection_debug == 1) o_color = vec4(reflection.rgb, 1.0);
     if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
-    o_color = vec4(surface, 1.0);
+    o_color = vec4(surface, u_alpha_mode == 2 ? clamp(alpha, 0.0, 1.0) : 1.0);
 #endif
 }

@@ -66,6 +66,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->object = int(o);
                 part->part = int(p);
                 part->indices = mesh.indices.data();
+                part->vertices = mesh.vertices.data();
                 part->back_faces_visible = drawsBackFaces(object, mesh_part);
                 part->casts_shadows = !mesh_part.material.unlit;
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).

@@ -83,7 +83,9 @@ struct SurfacePoint {
     glm::vec3 position;
     glm::vec3 geometric_normal;  // unit, on the side the ray came from
     glm::vec3 normal;            // shading normal: interpolated, unit, negated on a back face
-    glm::vec2 uv;
+    glm::vec3 coat_normal;       // the same without the normal map (KHR_materials_clearcoat)
+    glm::vec2 uv, uv1;  // TEXCOORD_0 and TEXCOORD_1, times the material's uv_scale
+    glm::vec4 color;    // the vertex colour, interpolated
     const Object* object;
     const Material* material;
 };
@@ -130,6 +132,23 @@ public:
         if (!rays_.intersect(origin, d, t_near, t_far, hit)) return environment_.radiance(d);
         const SurfacePoint sp = surfaceAt(hit, origin, d);
         const glm::vec3 v = -d;
+        // mesh.frag's alpha modes (glTF 2.0 §3.9.4) on every surface but a mirror's: MASK lets the
+        // ray through below the cutoff; BLEND composites the surface over what lies behind it
+        // along the same ray (as the rasterizer's back-to-front blending does between objects).
+        const Material& material = *sp.material;
+        if (material.alpha_mode != AlphaMode::Opaque && !sp.object->mirror) {
+            const float alpha = alphaAt(sp);
+            const float t_behind = hit.t + 1e-4f * (1.0f + hit.t);
+            if (material.alpha_mode == AlphaMode::Mask && alpha < material.alpha_cutoff)
+                return radiance(origin, d, t_behind, t_far, depth, path_weight, rng, ray_count, reflection);
+            if (material.alpha_mode == AlphaMode::Blend) {
+                const float a = std::clamp(alpha, 0.0f, 1.0f);
+                const glm::vec3 front = shade(sp, v, depth, path_weight * a, rng, ray_count, reflection);
+                const glm::vec3 behind =
+                    radiance(origin, d, t_behind, t_far, depth, path_weight * (1.0f - a), rng, ray_count, nullptr);
+                return a * front + (1.0f - a) * behind;
+            }
+        }
 
         if (sp.object->mirror) {
             const Mirror& mirror = *sp.object->mirror;
@@ -173,10 +192,31 @@ private:
         const float n_length = glm::length(n);
         n = n_length > 0.0f ? n / n_length : sp.geometric_normal;
         sp.uv = (w0 * part.uvs[i0] + w1 * part.uvs[i1] + w2 * part.uvs[i2]) * sp.material->uv_scale;
+        const Vertex &a = part.vertices[i0], &b = part.vertices[i1], &c = part.vertices[i2];
+        sp.uv1 = (w0 * a.uv1 + w1 * b.uv1 + w2 * c.uv1) * sp.material->uv_scale;
+        // As GL interpolates the normalised bytes: each converted to 0..1 first.
+        sp.color = (w0 * glm::vec4(a.color) + w1 * glm::vec4(b.color) + w2 * glm::vec4(c.color)) / 255.0f;
+        sp.coat_normal = front ? n : -n;
         if (sp.material->normal_texture >= 0)
             n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
+    }
+
+    // mesh.frag's alpha: baseColorFactor's × the vertex colour's × the base colour texture's.
+    float alphaAt(const SurfacePoint& sp) const {
+        const Material& material = *sp.material;
+        float alpha = material.alpha * sp.color.a;
+        if (material.base_color_texture >= 0)
+            alpha *= bilinearAlpha8(scene_.textures[std::size_t(material.base_color_texture)], textureUv(sp, material.base_color_uv));
+        return alpha;
+    }
+
+    // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
+    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) {
+        const glm::vec2 uv = t.tex_coord == 1 ? sp.uv1 : sp.uv;
+        if (t.rotation == 0.0f) return uv * t.scale + t.offset;  // the same, without the trigonometry
+        return glm::vec2(t.matrix() * glm::vec3(uv, 1.0f));
     }
 
     // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
@@ -187,7 +227,7 @@ private:
         t = glm::normalize(t);
         const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
         const Material& material = *sp.material;
-        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], sp.uv + sp.object->normal_offset,
+        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], textureUv(sp, material.normal_uv) + sp.object->normal_offset,
                                    /*repeat=*/true) * 2.0f - 1.0f;
         m.x *= material.normal_scale;
         m.y *= material.normal_scale;
@@ -204,48 +244,74 @@ private:
         return sp.position + sp.geometric_normal * (side * epsilon);
     }
 
+    // Towards the light from the point: unnormalised for point and spot lights.
+    static glm::vec3 towards(const TraceLight& light, const SurfacePoint& sp) {
+        return light.point ? light.position_or_direction - sp.position : light.position_or_direction;
+    }
+
+    // mesh.frag's lightArriving × shadowVisibility: the light's attenuation where it reaches a
+    // surface facing it (normal n), 0 where something lies between. The shadow ray answers
+    // exactly what the shadow maps approximate.
+    float arriving(const TraceLight& light, const SurfacePoint& sp, glm::vec3 n, glm::vec3 to_light,
+                   long long& ray_count) const {
+        const float attenuation = light.point ? lightAttenuation(to_light, light.axis, light.range, light.cone) : 1.0f;
+        if (attenuation <= 0.0f || glm::dot(n, to_light) <= 0.0f) return 0.0f;
+        if (light.casts_shadows) {
+            ray_count += 1;
+            const float distance = light.point ? glm::length(to_light) : std::numeric_limits<float>::infinity();
+            const glm::vec3 l = glm::normalize(to_light);
+            if (rays_.occluded(offsetOrigin(sp, l), l, 0.0f, distance)) return 0.0f;
+        }
+        return attenuation;
+    }
+
     // mesh.frag main() and shade(), with the specular environment term traced.
     glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, float path_weight, SampleRng& rng,
                     long long& ray_count, bool* reflection) const {
         const Material& material = *sp.material;
-        glm::vec3 base = material.color;
+        glm::vec3 base = material.color * glm::vec3(sp.color);  // COLOR_0 multiplies it
         // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
         if (material.base_color_texture >= 0)
-            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)], sp.uv, /*repeat=*/true,
+            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)],
+                                 textureUv(sp, material.base_color_uv), /*repeat=*/true,
                                  srgbDecodeTable());
         if (material.unlit) return fromDisplay(base);  // displays exactly as given
 
         float metallic = material.metallic, roughness = material.roughness;
         if (material.metallic_roughness_texture >= 0) {
-            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)], sp.uv,
+            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)],
+                                              textureUv(sp, material.metallic_roughness_uv),
                                               /*repeat=*/true);
             roughness *= mr.g;
             metallic *= mr.b;
         }
         roughness = std::clamp(roughness, 0.0f, 1.0f);
         const glm::vec3 n = sp.normal;
+        // mesh.frag: occlusion darkens the environment's terms only (glTF 2.0 §3.9.4), and the
+        // emissive texture is sRGB (§3.9.5).
+        float ao = 1.0f;
+        if (material.occlusion_texture >= 0)
+            ao = 1.0f + material.occlusion_strength *
+                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)],
+                                                         textureUv(sp, material.occlusion_uv), true).r - 1.0f);
+        glm::vec3 emissive = material.emissive;
+        if (material.emissive_texture >= 0)
+            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)],
+                                     textureUv(sp, material.emissive_uv), true, srgbDecodeTable());
 
-        const SurfaceTerms terms(n, v, base, metallic, roughness);
+        const SurfaceTerms terms(n, v, base, metallic, roughness, material.dielectricF0(), material.dielectricF90());
         glm::vec3 direct(0.0f);
         for (const TraceLight& light : lights_) {
-            const glm::vec3 to_light = light.point ? light.position_or_direction - sp.position : light.position_or_direction;
-            const float attenuation = light.point ? lightAttenuation(to_light, light.axis, light.range, light.cone) : 1.0f;
-            if (attenuation <= 0.0f || glm::dot(n, to_light) <= 0.0f) continue;
-            // The shadow maps' answer, exactly: is anything between the point and the light?
-            if (light.casts_shadows) {
-                ray_count += 1;
-                const float distance = light.point ? glm::length(to_light) : std::numeric_limits<float>::infinity();
-                const glm::vec3 l = glm::normalize(to_light);
-                if (rays_.occluded(offsetOrigin(sp, l), l, 0.0f, distance)) continue;
-            }
-            direct += directLight(terms, to_light, attenuation, light.color);
+            const glm::vec3 to_light = towards(light, sp);
+            const float share = arriving(light, sp, n, to_light, ray_count);
+            if (share > 0.0f) direct += directLight(terms, to_light, share, light.color);
         }
 
         // The environment term: mesh.frag's f_env · specular_env + k_d · base · irradiance, the
         // specular lookup replaced by the integral it approximates, the irradiance by E_env(n).
         const glm::vec3 f0 = terms.f0;
-        const glm::vec3 f_env = environmentFresnel(f0, terms.n_dot_v, roughness);
-        const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base;
+        const glm::vec3 f_env = environmentFresnel(f0, terms.f90, terms.n_dot_v, roughness);
+        const glm::vec3 diffuse_weight = (1.0f - f_env) * (1.0f - metallic) * base * ao;
 
         glm::vec3 specular_term(0.0f);
         // Russian roulette (Arvo and Kirk 1990): away from the pixel's own surface, a specular
@@ -272,9 +338,9 @@ private:
                 const float alpha = roughness * roughness;
                 const glm::vec3 h = sampleGgxVisibleNormal(n, v, alpha, rng.next2());
                 l = 2.0f * glm::dot(v, h) * h - v;  // reflect(−v, h)
-                weight = ggxSampleWeight(n, v, h, l, f0, alpha);
+                weight = ggxSampleWeight(n, v, h, l, f0, terms.f90, alpha);
             }
-            weight *= specular_scale;
+            weight *= specular_scale * ao;
             if (luminance(weight) > 0.0f)
                 specular_term = weight * incoming(sp, l, depth, path_weight * luminance(weight), rng, ray_count);
         }
@@ -282,8 +348,39 @@ private:
         if (luminance(diffuse_weight) > kNegligibleWeight)
             diffuse_term = diffuse_weight * environment_.diffuse(n, rng);
 
-        const glm::vec3 out = direct + specular_term + diffuse_term + material.emissive;
-        if (reflection && luminance(specular_term) >= kReflectionShare * luminance(out)) *reflection = true;
+        glm::vec3 base_out = direct + specular_term + diffuse_term;
+        glm::vec3 reflected = specular_term;
+        if (material.clearcoat > 0.0f) {
+            // mesh.frag clearcoatLayer(): the coat's GGX lobe (F0 0.04, F90 1) under the lights and
+            // its environment lobe traced as the base's is, over base · (1 − clearcoat · Fc).
+            const glm::vec3 nc = sp.coat_normal;
+            const float cc = material.clearcoat, rc = std::clamp(material.clearcoat_roughness, 0.0f, 1.0f);
+            const float fc = fresnelSchlick(glm::vec3(0.04f), glm::dot(nc, v)).r;
+            const SurfaceTerms coat(nc, v, glm::vec3(0.0f), 0.0f, rc);  // no base: its specular alone
+            glm::vec3 coat_out(0.0f);
+            for (const TraceLight& light : lights_) {
+                const glm::vec3 to_light = towards(light, sp);
+                const float share = arriving(light, sp, nc, to_light, ray_count);
+                if (share > 0.0f) coat_out += directLight(coat, to_light, share, light.color);
+            }
+            glm::vec3 l, weight;
+            if (rc < kMirrorRoughness) {
+                l = glm::reflect(-v, nc);
+                weight = environmentFresnel(glm::vec3(0.04f), glm::vec3(1.0f), coat.n_dot_v, rc);
+            } else {
+                const float alpha = rc * rc;
+                const glm::vec3 h = sampleGgxVisibleNormal(nc, v, alpha, rng.next2());
+                l = 2.0f * glm::dot(v, h) * h - v;
+                weight = ggxSampleWeight(nc, v, h, l, glm::vec3(0.04f), glm::vec3(1.0f), alpha);
+            }
+            glm::vec3 coat_env(0.0f);
+            if (luminance(weight) > 0.0f)
+                coat_env = weight * incoming(sp, l, depth, path_weight * cc * luminance(weight), rng, ray_count);
+            base_out = base_out * (1.0f - cc * fc) + cc * (coat_out + coat_env);
+            reflected = specular_term * (1.0f - cc * fc) + cc * coat_env;
+        }
+        const glm::vec3 out = base_out + emissive;
+        if (reflection && luminance(reflected) >= kReflectionShare * luminance(out)) *reflection = true;
         return out;
     }
 
