@@ -176,7 +176,11 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
     if (set_material) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(object_index)));
     for (std::size_t p = 0; p < object.parts.size(); ++p) {
         const bool blended = object.parts[p].material.alpha_mode == AlphaMode::Blend && !object.mirror;
-        if ((parts == PartFilter::Opaque && blended) || (parts == PartFilter::Blended && !blended)) continue;
+        const bool coat = coated(object.parts[p]);
+        if (parts != PartFilter::All && parts != PartFilter::Blended && blended) continue;
+        if ((parts == PartFilter::Blended && !blended) || (parts == PartFilter::OpaqueUncoated && coat) ||
+            (parts == PartFilter::OpaqueCoated && !coat))
+            continue;
         drawPart(ctx, program, view, object_index, static_cast<int>(p), set_material, per_part_culling);
     }
 }
@@ -203,13 +207,16 @@ std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& 
     return out;
 }
 
-void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const View& view,
-                      const std::vector<BlendedPart>& parts) {
-    int bound = -1;
+void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const gl::Program& coat_program,
+                      const View& view, const std::vector<BlendedPart>& parts) {
+    const gl::Program* in_use = nullptr;
     for (const BlendedPart& b : parts) {
-        if (b.object != bound) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(b.object)));
-        bound = b.object;
-        drawPart(ctx, program, view, b.object, b.part, /*set_material=*/true, /*per_part_culling=*/true);
+        const MeshPart& part = ctx.scene.objects.at(static_cast<std::size_t>(b.object)).parts.at(static_cast<std::size_t>(b.part));
+        const gl::Program& p = coated(part) ? coat_program : program;
+        if (&p != in_use) p.use();
+        in_use = &p;
+        bindEnvironment(ctx, p, ctx.environments.at(static_cast<std::size_t>(b.object)));
+        drawPart(ctx, p, view, b.object, b.part, /*set_material=*/true, /*per_part_culling=*/true);
     }
 }
 

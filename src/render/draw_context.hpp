@@ -69,8 +69,11 @@ struct DrawContext {
 // each part through `set_material`), with the winding flipped where the transform mirrors.
 // With `per_part_culling`, back faces are culled part by part except for double-sided materials
 // and mirrors (seen from behind as their base material); otherwise the pass's state decides.
-// `parts`: which of the object's parts (a blended part waits for the blend pass).
-enum class PartFilter { All, Opaque, Blended };
+// `parts`: which of the object's parts (a blended part waits for the blend pass; a coated one,
+// KHR_materials_clearcoat, is drawn with the clearcoat variant of the pass's program).
+enum class PartFilter { All, Opaque, OpaqueUncoated, OpaqueCoated, Blended };
+// Whether a part needs the clearcoat variant.
+inline bool coated(const MeshPart& part) { return part.material.clearcoat > 0.0f; }
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
                 bool set_material, bool per_part_culling = false, PartFilter parts = PartFilter::All);
 // One part of an object, as drawObject draws it (its environment bound by the caller when
@@ -86,9 +89,10 @@ struct BlendedPart {
     float distance;
 };
 std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip);
-// Draws them with `program` (the pass's state set by the caller).
-void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const View& view,
-                      const std::vector<BlendedPart>& parts);
+// Draws them with `program`, or `coat_program` for coated parts (the pass's state set by the
+// caller).
+void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const gl::Program& coat_program,
+                      const View& view, const std::vector<BlendedPart>& parts);
 
 // The environment uniforms of `program` for an object.
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);

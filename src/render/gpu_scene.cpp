@@ -12,6 +12,9 @@ namespace speculum {
 
 namespace {
 
+// The vertex layout below, and the memory figure in docs/scene-format.md (limits).
+static_assert(sizeof(Vertex) == 60, "Vertex: position, normal, uv, tangent, uv1, 8-bit colour");
+
 GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     GpuMesh gpu;
     gpu.vertex_array = gl::VertexArray::create();

@@ -95,6 +95,9 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     const gl::Program& program = ctx.programs.get(ProgramId::SurfaceLayered);
     program.use();
     program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
+    const gl::Program& coat_program = ctx.programs.get(ProgramId::SurfaceLayeredClearcoat);
+    coat_program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
+    coat_program.set("u_face_mask", int(in.faces & 0x3F));
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         if (static_cast<int>(i) == in.state.object) continue;
         const Object& object = ctx.scene.objects[i];
@@ -110,8 +113,16 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
             continue;
         }
         program.set("u_face_mask", mask);
+        const bool any_coated = std::any_of(object.parts.begin(), object.parts.end(), coated);
         drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                   PartFilter::Opaque);
+                   any_coated ? PartFilter::OpaqueUncoated : PartFilter::Opaque);
+        if (any_coated) {
+            coat_program.use();
+            coat_program.set("u_face_mask", mask);
+            drawObject(ctx, coat_program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
+                       PartFilter::OpaqueCoated);
+            program.use();
+        }
     }
     if (ctx.sky_cube) {
         gl::apply(gl::presets::sky(target));
@@ -130,7 +141,8 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
         gl::apply(gl::presets::transparent(target));
         program.use();  // the view block bound above still holds faces[0]
         program.set("u_face_mask", int(in.faces & 0x3F));
-        drawBlendedParts(ctx, program, faces[0], parts);
+        coat_program.set("u_face_mask", int(in.faces & 0x3F));
+        drawBlendedParts(ctx, program, coat_program, faces[0], parts);
     }
 }
 

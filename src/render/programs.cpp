@@ -18,6 +18,9 @@ gl::Program build(ProgramId id) {
     switch (id) {
         case ProgramId::Surface: return gl::Program({mesh_vert, mesh_frag});
         case ProgramId::SurfaceLayered: return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"LAYERED"});
+        case ProgramId::SurfaceClearcoat: return gl::Program({mesh_vert, mesh_frag}, {"CLEARCOAT"});
+        case ProgramId::SurfaceLayeredClearcoat:
+            return gl::Program({mesh_vert, layered_geom, mesh_frag}, {"CLEARCOAT", "LAYERED"});
         case ProgramId::MirrorSurface: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_SURFACE"});
         case ProgramId::MirrorTexture: return gl::Program({mesh_vert, mesh_frag}, {"MIRROR_TEXTURE"});
         case ProgramId::ReflectionRadius: return gl::Program({fullscreen, blur_frag}, {"RADIUS"});

@@ -15,6 +15,8 @@ enum class Output { Image, ProbeFace };
 enum class ProgramId {
     Surface,
     SurfaceLayered,        // single-pass cube capture
+    SurfaceClearcoat,      // Surface for coated parts (KHR_materials_clearcoat)
+    SurfaceLayeredClearcoat,
     MirrorSurface,
     MirrorTexture,         // a texture mirror's surface, reading its reflection texture
     ReflectionRadius,      // a rough texture mirror's blur: radii from depth

@@ -1,6 +1,8 @@
 // The scene pass.
 #include "render/scene_pass.hpp"
 
+#include <algorithm>
+
 #include "gl/state.hpp"
 #include "shaders/common.glsl"
 
@@ -36,8 +38,17 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
             ctx.stats.culled_objects += 1;
             continue;
         }
+        // Coated parts with the clearcoat variant, the others with the plain one.
+        const bool any_coated = std::any_of(object.parts.begin(), object.parts.end(), coated);
         drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                   PartFilter::Opaque);
+                   any_coated ? PartFilter::OpaqueUncoated : PartFilter::Opaque);
+        if (any_coated) {
+            const gl::Program& coat_program = ctx.programs.get(ProgramId::SurfaceClearcoat);
+            coat_program.use();
+            drawObject(ctx, coat_program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
+                       PartFilter::OpaqueCoated);
+            program.use();
+        }
     }
 }
 
@@ -60,9 +71,7 @@ void runBlendPass(const DrawContext& ctx, const ScenePassInput& in) {
     state.scissor = scissorFor(view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::Surface);
-    program.use();
-    drawBlendedParts(ctx, program, view, parts);
+    drawBlendedParts(ctx, ctx.programs.get(ProgramId::Surface), ctx.programs.get(ProgramId::SurfaceClearcoat), view, parts);
 }
 
 void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {

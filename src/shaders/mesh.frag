@@ -4,7 +4,10 @@
 // dual-source blending: result = surface · (1 − F) + reflection · F · tint.
 // With MIRROR_TEXTURE, the same blend with the reflection read from the mirror's own texture.
 // Every variant writes radiance: the display transform comes once, at the end (display.frag).
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE
+// With CLEARCOAT, KHR_materials_clearcoat's layer over the base: a variant of its own, drawn for
+// coated parts only, since llvmpipe pays for the layer's code on every fragment even where a
+// uniform switches it off (the default scene measured 30 % slower).
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -39,8 +42,10 @@ vec2 textureUv(int slot) {
 uniform vec3 u_color;
 uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
 uniform float u_dielectric_f90;  // Material::dielectricF90()
+#ifdef CLEARCOAT
 uniform float u_clearcoat;             // KHR_materials_clearcoat
 uniform float u_clearcoat_roughness;
+#endif
 uniform float u_alpha;         // baseColorFactor's alpha
 uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
 uniform float u_alpha_cutoff;
@@ -226,6 +231,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
 }
 
+#ifdef CLEARCOAT
 // KHR_materials_clearcoat: the coat's own GGX lobe (F0 0.04, F90 1, roughness
 // u_clearcoat_roughness, normal `n_coat`) under the lights and the environment, with the
 // split-sum's Fresnel as the base's has it. The caller lays it over the base:
@@ -259,6 +265,7 @@ vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
     vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0) : f0;
     return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
 }
+#endif
 
 void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
@@ -299,12 +306,14 @@ void main() {
         vec3 emissive = u_emissive;
         if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
-        if (u_clearcoat > 0.0) {
+#ifdef CLEARCOAT
+        {
             // The coat's normal is the surface's, without the base's normal map.
             vec3 n_coat = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
             float fc = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;
             radiance = radiance * (1.0 - u_clearcoat * fc) + u_clearcoat * clearcoatLayer(n_coat, v);
         }
+#endif
         radiance += emissive;
     }
     vec3 surface = radiance;
