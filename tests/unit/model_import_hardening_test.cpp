@@ -452,6 +452,23 @@ TEST_F(ModelImportHardening, RequiredExtensionsMustBeImplemented) {
     EXPECT_TRUE(gltfFailsWith(transmission, "extensionsRequired[0]", {"KHR_materials_transmission", "does not implement"}));
 }
 
+TEST_F(ModelImportHardening, TextureCoordinateSetsPastOneDropTheTextureWithAWarning) {
+    // TEXCOORD_0 and TEXCOORD_1 are read; a texture on another set (from the textureInfo or from
+    // KHR_texture_transform's texCoord, which replaces it) is dropped, named by its key.
+    for (const bool through_extension : {false, true}) {
+        json doc = triangleGltf();
+        doc["images"] = json::parse(R"([{"uri": "never_read.png"}])");
+        doc["textures"] = json::parse(R"([{"source": 0}])");
+        json info = {{"index", 0}};
+        if (through_extension) info["extensions"] = {{"KHR_texture_transform", {{"texCoord", 2}}}};
+        else info["texCoord"] = 2;
+        doc["materials"][0]["emissiveTexture"] = info;
+        Scene scene;
+        EXPECT_TRUE(loadsWithOneWarning(writeGltf(doc), "materials[0].emissiveTexture.texCoord: TEXCOORD_2", &scene));
+        EXPECT_TRUE(scene.textures.empty());
+    }
+}
+
 TEST_F(ModelImportHardening, MaterialFactorsOutOfRangeAreRefused) {
     struct Case {
         const char* pointer;
