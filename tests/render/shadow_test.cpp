@@ -188,5 +188,22 @@ TEST(Shadows, PointLightShadowsTheFloorBehindTheSphere) {
     EXPECT_GT(luma(pixelAt(traced, project(s.camera, kW, kH, beside))), 40.0f);
 }
 
+// The same with a spot light, whose map is one perspective view over its cone.
+TEST(Shadows, SpotLightShadowsTheFloorBehindTheSphere) {
+    const glm::vec3 light{-1.0f, 2.0f, 0.0f}, centre{0.0f, 1.0f, 0.0f};
+    json scene = baseScene({0.5f, 6.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, {0, 0, -1});
+    scene["lights"].push_back({{"type", "spot"}, {"position", vec(light)}, {"direction", vec(centre - light)},
+                               {"outer_cone_deg", 40}, {"inner_cone_deg", 30}, {"intensity", 12}});
+    scene["objects"].push_back(floorQuad(8));
+    scene["objects"].push_back(litSphere(centre, 0.3f));
+    const Scene s = parse(scene.dump());
+    const Image image = render(s, kW, kH);
+    const glm::vec3 d = centre - light;
+    const glm::vec3 behind = light + d * (light.y / -d.y);   // (1, 0, 0), on the spot's axis
+    const glm::vec3 beside = behind + glm::vec3(0.0f, 0.0f, 0.8f);  // 16° off the axis: inside the cone
+    EXPECT_LT(luma(pixelAt(image, project(s.camera, kW, kH, behind))), 3.0f);
+    EXPECT_GT(luma(pixelAt(image, project(s.camera, kW, kH, beside))), 40.0f);
+}
+
 }  // namespace
 }  // namespace speculum::test
