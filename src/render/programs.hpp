@@ -37,10 +37,15 @@ enum class ProgramId {
 
 class Programs {
 public:
+    // The program `id`; the surface programs in their SHADOWS variant while shadows are on.
     const gl::Program& get(ProgramId id);
+    // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
+    void setShadows(bool on) { shadows_ = on; }
 
 private:
-    std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)> programs_;
+    using Slots = std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)>;
+    std::array<Slots, 2> programs_;  // without, with shadows
+    bool shadows_ = false;
 };
 
 }  // namespace speculum

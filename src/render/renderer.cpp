@@ -86,7 +86,8 @@ struct Renderer::Impl {
                                    Output::Image, environments, sky, empty_vao};
             std::optional<ScopedPass> pass;
             if (options.shadows) pass.emplace(profiler, "shadow_maps");
-            shadow_maps.render(shadow_ctx);
+            // Surfaces read shadows only where a map was drawn: the lookups cost even when unused.
+            programs.setShadows(shadow_maps.render(shadow_ctx));
         }
         if (options.reflections && options.probes) {
             DrawContext probe_ctx{scene, gpu, options, programs, uniforms, profiler, stats,

@@ -136,7 +136,7 @@ void ShadowMaps::ensure(int size, int layers, int cubes) {
     }
 }
 
-void ShadowMaps::render(const DrawContext& ctx) {
+bool ShadowMaps::render(const DrawContext& ctx) {
     const Scene& scene = ctx.scene;
     gpu::ShadowBlock block{};
     for (glm::vec4& m : block.shadow_map) m = glm::vec4(-1.0f, 0.0f, 0.0f, 0.0f);
@@ -199,6 +199,7 @@ void ShadowMaps::render(const DrawContext& ctx) {
     // Unbound when unused: a software rasteriser sets up every bound sampler on every draw.
     gl::bindTextureUnit(gpu::kShadowUnit, layers > 0 ? maps_.id() : 0);
     gl::bindTextureUnit(gpu::kShadowCubeUnit, cubes > 0 ? cubes_.id() : 0);
+    return !casters.empty();
 }
 
 }  // namespace speculum

@@ -45,8 +45,8 @@ class ShadowMaps {
 public:
     // With render.shadows on, draws the map of every light with `cast_shadows` (at most
     // kMaxLights); then binds the maps and the ShadowBlock, which says "no shadow" for every
-    // light when shadows are off.
-    void render(const DrawContext& ctx);
+    // light when shadows are off. Whether any map was drawn.
+    bool render(const DrawContext& ctx);
 
 private:
     void ensure(int size, int layers, int cubes);

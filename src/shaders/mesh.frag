@@ -7,7 +7,10 @@
 // With CLEARCOAT, KHR_materials_clearcoat's layer over the base: a variant of its own, drawn for
 // coated parts only, since llvmpipe pays for the layer's code on every fragment even where a
 // uniform switches it off (the default scene measured 30 % slower).
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED
+// With SHADOWS, the shadow maps' lookups (render/shadow_maps.hpp): a variant for the same
+// reason, only while render.shadows is on (the lookups cost the default scene 1.7x its scene pass
+// when merely skipped by a uniform).
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -201,6 +204,7 @@ float lightArriving(int i, out vec3 l) {
     return lightAttenuation(d2, spot.w, dot(-l, spot.xyz), view_block.light_cone[i].xy);
 }
 
+#ifdef SHADOWS
 // Shadow maps (render/shadow_maps.hpp), bound only while render.shadows is on.
 layout(binding = 15) uniform sampler2DArrayShadow u_shadow_maps;  // kShadowUnit
 layout(binding = 14) uniform samplerCubeArrayShadow u_shadow_cubes;  // kShadowCubeUnit
@@ -235,6 +239,7 @@ float shadowVisibility(int i, vec3 p, vec3 n) {
                    texture(u_shadow_maps, vec4(c.xy + vec2(-texel.x, texel.y), map.x, c.z)) +
                    texture(u_shadow_maps, vec4(c.xy + vec2(texel.x, texel.y), map.x, c.z)));
 }
+#endif
 
 // `ao`: the occlusion map's factor, which darkens the environment's light only (glTF 2.0
 // §3.9.4: "areas that receive less indirect lighting"); the lights stay direct.
@@ -258,7 +263,9 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
         float falloff = lightArriving(i, l);
         float n_dot_l = dot(n, l);
         if (n_dot_l <= 0.0) continue;
+#ifdef SHADOWS
         falloff *= shadowVisibility(i, position_world, n_world);
+#endif
         vec3 h = normalize(l + v);
         vec3 f = fresnelSchlick(f0, f90, dot(h, v));
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
@@ -300,7 +307,9 @@ vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
         float falloff = lightArriving(i, l);
         float n_dot_l = dot(n_coat, l);
         if (n_dot_l <= 0.0) continue;
+#ifdef SHADOWS
         falloff *= shadowVisibility(i, position_world, to_world * n_coat);
+#endif
         vec3 h = normalize(l + v);
         vec3 f = fresnelSchlick(vec3(0.04), dot(h, v));
         vec3 specular = distributionGgx(max(dot(n_coat, h), 0.0), alpha) *
