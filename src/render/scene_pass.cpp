@@ -14,17 +14,21 @@ namespace {
 gl::Compare levelTest(const DrawContext& ctx) {
     return keepsStencilLevels(ctx) ? gl::Compare::LessEqual : gl::Compare::Equal;
 }
+
+// `state` confined to the view's pixels: its clip planes, its stencil level, its scissor.
+gl::PipelineState inView(const DrawContext& ctx, const ScenePassInput& in, gl::PipelineState state) {
+    state.clip_distances = static_cast<int>(in.view.clipDistancePlanes().size());
+    if (ctx.options.stencil)
+        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
+                         .on_pass = gl::StencilOp::Keep};
+    state.scissor = scissorFor(in.view, ctx.options);
+    return state;
+}
 }  // namespace
 
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
-    gl::PipelineState state = gl::presets::opaque(ctx.target);
-    state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
-    if (ctx.options.stencil)
-        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
-                         .on_pass = gl::StencilOp::Keep};
-    state.scissor = scissorFor(view, ctx.options);
-    gl::apply(state);
+    gl::apply(inView(ctx, in, gl::presets::opaque(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::Surface);
     program.use();
@@ -63,13 +67,7 @@ void runBlendPass(const DrawContext& ctx, const ScenePassInput& in) {
     }
     const std::vector<BlendedPart> parts = sortedBlendedParts(ctx, view, skip);
     if (parts.empty()) return;
-    gl::PipelineState state = gl::presets::transparent(ctx.target);
-    state.clip_distances = static_cast<int>(view.clipDistancePlanes().size());
-    if (ctx.options.stencil)
-        state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
-                         .on_pass = gl::StencilOp::Keep};
-    state.scissor = scissorFor(view, ctx.options);
-    gl::apply(state);
+    gl::apply(inView(ctx, in, gl::presets::transparent(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
     drawBlendedParts(ctx, ctx.programs.get(ProgramId::Surface), ctx.programs.get(ProgramId::SurfaceClearcoat), view, parts);
 }

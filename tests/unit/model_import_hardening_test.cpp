@@ -6,6 +6,7 @@
 // each.
 #include <gtest/gtest.h>
 
+#include "gltf_writer.hpp"
 #include "test_dir.hpp"
 
 #include <algorithm>
@@ -33,38 +34,17 @@ namespace {
 namespace fs = std::filesystem;
 using json = nlohmann::json;
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
-    static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::uint32_t n = std::uint32_t(bytes[i]) << 16 |
-                                (i + 1 < bytes.size() ? std::uint32_t(bytes[i + 1]) << 8 : 0) |
-                                (i + 2 < bytes.size() ? std::uint32_t(bytes[i + 2]) : 0);
-        out += table[n >> 18 & 63];
-        out += table[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? table[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? table[n & 63] : '=';
-    }
-    return out;
-}
-
-template <typename T>
-void append(std::vector<std::uint8_t>& bytes, std::initializer_list<T> values) {
-    for (T v : values) {
-        std::uint8_t raw[sizeof(T)];
-        std::memcpy(raw, &v, sizeof(T));
-        bytes.insert(bytes.end(), raw, raw + sizeof(T));
-    }
-}
+using test::appendBytes;
+using test::base64;
 
 // The vertex data of one triangle: positions (bytes 0-35), normals (36-71), uvs (72-95) and
 // unsigned short indices (96-101, padded to 104).
 std::vector<std::uint8_t> triangleBuffer(float first_x = 0.0f, float first_normal_y = 0.0f, float first_u = 0.0f) {
     std::vector<std::uint8_t> bytes;
-    append<float>(bytes, {first_x, 0, 0, 1, 0, 0, 0, 1, 0});
-    append<float>(bytes, {0, first_normal_y, 1, 0, 0, 1, 0, 0, 1});
-    append<float>(bytes, {first_u, 0, 1, 0, 0, 1});
-    append<std::uint16_t>(bytes, {0, 1, 2, 0});
+    appendBytes<float>(bytes, {first_x, 0, 0, 1, 0, 0, 0, 1, 0});
+    appendBytes<float>(bytes, {0, first_normal_y, 1, 0, 0, 1, 0, 0, 1});
+    appendBytes<float>(bytes, {first_u, 0, 1, 0, 0, 1});
+    appendBytes<std::uint16_t>(bytes, {0, 1, 2, 0});
     return bytes;
 }
 
@@ -317,8 +297,8 @@ TEST_F(ModelImportHardening, AttributeAndIndexTypesAreChecked) {
 TEST_F(ModelImportHardening, NormalizedUnsignedTexcoordsAreRead) {
     std::vector<std::uint8_t> buffer = triangleBuffer();
     buffer.resize(72);  // positions and normals
-    append<std::uint16_t>(buffer, {0, 0, 65535, 0, 0, 65535});
-    append<std::uint16_t>(buffer, {0, 1, 2, 0});
+    appendBytes<std::uint16_t>(buffer, {0, 0, 65535, 0, 0, 65535});
+    appendBytes<std::uint16_t>(buffer, {0, 1, 2, 0});
     json doc = triangleGltf(buffer);
     doc["accessors"][2] = {{"bufferView", 2}, {"componentType", 5123}, {"normalized", true}, {"count", 3}, {"type", "VEC2"}};
     doc["bufferViews"][2] = {{"buffer", 0}, {"byteOffset", 72}, {"byteLength", 12}};
@@ -506,7 +486,7 @@ TEST_F(ModelImportHardening, NonFiniteVertexDataIsRefused) {
 TEST_F(ModelImportHardening, StripsAndFansBecomeTriangleLists) {
     // Four and five vertices, no indices, no normals.
     std::vector<std::uint8_t> buffer;
-    append<float>(buffer, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0});
+    appendBytes<float>(buffer, {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0, 2, 1, 0});
     json doc = json::parse(R"({
       "asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
       "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "mode": 5}]}],
@@ -782,9 +762,9 @@ TEST_F(ModelImportHardening, ObjMaterialFactorsOutOfRangeAreRefused) {
 // is not empty.
 json primitiveGltf(const std::vector<float>& positions, const std::vector<std::uint16_t>& indices, int mode) {
     std::vector<std::uint8_t> buffer;
-    for (float p : positions) append<float>(buffer, {p});
+    for (float p : positions) appendBytes<float>(buffer, {p});
     const std::size_t position_bytes = buffer.size();
-    for (std::uint16_t i : indices) append<std::uint16_t>(buffer, {i});
+    for (std::uint16_t i : indices) appendBytes<std::uint16_t>(buffer, {i});
     json doc = json::parse(R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}]})");
     json primitive = {{"attributes", {{"POSITION", 0}}}, {"mode", mode}};
     doc["accessors"] = {{{"bufferView", 0}, {"componentType", 5126}, {"count", positions.size() / 3}, {"type", "VEC3"}}};
@@ -916,8 +896,8 @@ TEST(ModelImportAssets, GltfAssetGeneratorPrimitiveModes) {
 // §3.6.2.3: a sparse accessor replaces the elements it names, on a bufferView's data or on zeros.
 TEST_F(ModelImportHardening, SparseAccessorsMoveTheVerticesTheyName) {
     std::vector<std::uint8_t> buffer = triangleBuffer();  // 104 bytes
-    append<std::uint16_t>(buffer, {1, 0});                 // the sparse index (and padding): 104-107
-    append<float>(buffer, {5, 6, 7});                      // its value: 108-119
+    appendBytes<std::uint16_t>(buffer, {1, 0});                 // the sparse index (and padding): 104-107
+    appendBytes<float>(buffer, {5, 6, 7});                      // its value: 108-119
     json doc = triangleGltf(buffer);
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 104}, {"byteLength", 2}});
     doc["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", 108}, {"byteLength", 12}});
