@@ -27,18 +27,6 @@ glm::vec3 upFor(glm::vec3 forward) {
     return std::abs(forward.y) < 0.99f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
 }
 
-View lightView(const glm::mat4& view, const glm::mat4& projection, glm::vec3 eye, int size) {
-    View v;
-    v.width = v.height = size;
-    v.view = view;
-    v.projection = v.camera_projection = projection;
-    v.eye = v.virtual_eye = eye;
-    v.scissor = {0, 0, size, size};
-    const Frustum f = frustumPlanes(v.worldToClip());
-    v.cull_planes.assign(f.begin(), f.end());
-    return v;
-}
-
 // Normal offset in texels of the map: enough, with the slope-scaled bias, that a plane lit at
 // grazing angles stays clear of its own depth (the acne test in tests/render/shadow_test.cpp).
 constexpr float kNormalOffsetTexels = 1.5f;
@@ -72,7 +60,7 @@ std::optional<ShadowCaster> shadowCaster(const Light& light, const Aabb& bounds,
         const float margin = 1e-3f * glm::length(seen.max - seen.min) + 1e-4f;
         const glm::mat4 projection = glm::ortho(seen.min.x - margin, seen.max.x + margin, seen.min.y - margin,
                                                 seen.max.y + margin, -seen.max.z - margin, -seen.min.z + margin);
-        caster.views.push_back(lightView(view, projection, centre - d, size));
+        caster.views.push_back(squareView(view, projection, centre - d, size));
         caster.shadow_from_world = projection * view;
         const float extent = std::max(seen.max.x - seen.min.x, seen.max.y - seen.min.y) + 2.0f * margin;
         caster.normal_offset = kNormalOffsetTexels * extent / float(size);
@@ -94,7 +82,7 @@ std::optional<ShadowCaster> shadowCaster(const Light& light, const Aabb& bounds,
         const float fov = 2.0f * glm::radians(light.outer_cone_deg) + glm::radians(2.0f);  // a margin for PCF
         const glm::mat4 view = glm::lookAt(light.position, light.position + d, upFor(d));
         const glm::mat4 projection = glm::perspective(fov, 1.0f, caster.near, caster.far);
-        caster.views.push_back(lightView(view, projection, light.position, size));
+        caster.views.push_back(squareView(view, projection, light.position, size));
         caster.shadow_from_world = projection * view;
         caster.normal_offset = kNormalOffsetTexels * 2.0f * std::tan(0.5f * fov) / float(size);
         return caster;

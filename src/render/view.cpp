@@ -34,18 +34,23 @@ View cameraView(const Camera& camera, int width, int height) {
     return v;
 }
 
-View cubeFaceView(glm::vec3 centre, int face, int size, float near, float far) {
-    static const glm::vec3 look[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    static const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+View squareView(const glm::mat4& view, const glm::mat4& projection, glm::vec3 eye, int size) {
     View v;
     v.width = v.height = size;
-    v.view = glm::lookAt(centre, centre + look[face], up[face]);
-    v.projection = v.camera_projection = glm::perspective(glm::radians(90.0f), 1.0f, near, far);
-    v.eye = v.virtual_eye = centre;
+    v.view = view;
+    v.projection = v.camera_projection = projection;
+    v.eye = v.virtual_eye = eye;
     v.scissor = {0, 0, size, size};
     const Frustum f = frustumPlanes(v.worldToClip());
     v.cull_planes.assign(f.begin(), f.end());
     return v;
+}
+
+View cubeFaceView(glm::vec3 centre, int face, int size, float near, float far) {
+    static const glm::vec3 look[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    static const glm::vec3 up[6] = {{0, -1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}, {0, -1, 0}, {0, -1, 0}};
+    return squareView(glm::lookAt(centre, centre + look[face], up[face]),
+                      glm::perspective(glm::radians(90.0f), 1.0f, near, far), centre, size);
 }
 
 std::optional<View> reflectThrough(const View& parent, const Plane& mirror_plane, bool two_sided,

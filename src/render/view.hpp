@@ -48,6 +48,10 @@ View cameraView(const Camera& camera, int width, int height);
 // The view onto cube face `face` (+X, −X, +Y, −Y, +Z, −Z) from `centre`: a 90° square frustum
 // with the look and up vectors that make rendered faces match the OpenGL face selection table
 // (+X: look +x, up −y; +Y: look +y, up +z; −Y: look −y, up −z; ±Z: look ±z, up −y).
+// An unreflected view from `eye` through `view` and `projection` onto `size` × `size` pixels,
+// culled against its own frustum (cube faces, shadow maps).
+View squareView(const glm::mat4& view, const glm::mat4& projection, glm::vec3 eye, int size);
+
 View cubeFaceView(glm::vec3 centre, int face, int size, float near, float far);
 
 // The view through a mirror seen from `parent`, or nullopt when the mirror cannot reflect
