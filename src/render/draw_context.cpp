@@ -91,13 +91,14 @@ void ViewUniforms::bind(const View& view, const Scene& scene, const RenderOption
     bindSlot(slot);
 }
 
+namespace {
+
+// The environment uniforms of `program` for an object (its variant knows the environment's kind).
 void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env) {
-    program.set("u_env_mode", env.cube ? 1 : 0);
     program.set("u_env_radiance", env.uniform_radiance);
     program.set("u_env_max_lod", env.max_lod);
     program.set("u_env_specular", ctx.options.reflections ? 1 : 0);
     program.set("u_env_fresnel", ctx.options.fresnel ? 1 : 0);
-    program.set("u_box_projection", env.box_projection ? 1 : 0);
     program.set("u_box_min", env.box.min);
     program.set("u_box_max", env.box.max);
     program.set("u_probe_position", env.probe_position);
@@ -106,10 +107,9 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     gl::bindTextureUnit(gpu::kEnvironmentUnit, env.cube);
 }
 
-void drawPart(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-              int part_index, bool set_material, bool per_part_culling) {
-    const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
-    const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
+// The model matrices and the winding of one part, then its draw.
+void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+              const MeshPart& part) {
     const glm::mat4 m = object.modelMatrix() * part.local;
     program.set("u_model", m);
     program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
@@ -118,72 +118,103 @@ void drawPart(const DrawContext& ctx, const gl::Program& program, const View& vi
     // inside a reflection comes out right too.
     const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
     gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
-    if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
-    if (set_material) {
-        const Material& mat = part.material;
-        program.set("u_color", mat.color);
-        program.set("u_alpha", mat.alpha);
-        program.set("u_dielectric_f0", mat.dielectricF0());
-        program.set("u_dielectric_f90", mat.dielectricF90());
-        program.set("u_clearcoat", mat.clearcoat);
-        program.set("u_clearcoat_roughness", mat.clearcoat_roughness);
-        program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
-        program.set("u_alpha_cutoff", mat.alpha_cutoff);
-        program.set("u_metallic", mat.metallic);
-        program.set("u_roughness", mat.roughness);
-        program.set("u_emissive", mat.emissive);
-        program.set("u_unlit", mat.unlit ? 1 : 0);
-        program.set("u_has_base_color_texture", mat.base_color_texture >= 0 ? 1 : 0);
-        program.set("u_has_metallic_roughness_texture", mat.metallic_roughness_texture >= 0 ? 1 : 0);
-        // Unbound where unused: see bindEnvironment.
-        gl::bindTextureUnit(gpu::kBaseColorUnit,
-                            mat.base_color_texture >= 0 ? ctx.gpu.texture(mat.base_color_texture) : 0);
-        gl::bindTextureUnit(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture >= 0
-                                                             ? ctx.gpu.texture(mat.metallic_roughness_texture)
-                                                             : 0);
-        program.set("u_has_normal_texture", mat.normal_texture >= 0 ? 1 : 0);
-        program.set("u_normal_scale", mat.normal_scale);
-        program.set("u_normal_offset", object.normal_offset);
-        gl::bindTextureUnit(gpu::kNormalUnit, mat.normal_texture >= 0 ? ctx.gpu.texture(mat.normal_texture) : 0);
-        program.set("u_has_emissive_texture", mat.emissive_texture >= 0 ? 1 : 0);
-        gl::bindTextureUnit(gpu::kEmissiveUnit, mat.emissive_texture >= 0 ? ctx.gpu.texture(mat.emissive_texture) : 0);
-        program.set("u_has_occlusion_texture", mat.occlusion_texture >= 0 ? 1 : 0);
-        program.set("u_occlusion_strength", mat.occlusion_strength);
-        const TextureTransform* transforms[gpu::kTextureSlots] = {};
-        transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
-        transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
-        transforms[gpu::kNormalSlot] = &mat.normal_uv;
-        transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
-        transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
-        glm::mat3 uv_transform[gpu::kTextureSlots];
-        int uv_set[gpu::kTextureSlots];
-        for (int s = 0; s < gpu::kTextureSlots; ++s) {
-            uv_transform[s] = transforms[s]->matrix();
-            uv_set[s] = transforms[s]->tex_coord;
-        }
-        program.set("u_uv_transform[0]", std::span<const glm::mat3>(uv_transform));
-        program.set("u_uv_set[0]", std::span<const int>(uv_set));
-        gl::bindTextureUnit(gpu::kOcclusionUnit, mat.occlusion_texture >= 0 ? ctx.gpu.texture(mat.occlusion_texture) : 0);
-    }
     const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
     gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
     ctx.stats.draw_calls += 1;
     ctx.stats.triangles += mesh.index_count / 3;
 }
 
-void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material, bool per_part_culling, PartFilter parts) {
+// A material's uniforms and textures. Units a variant does not read are unbound: see
+// bindEnvironment.
+void setMaterial(const DrawContext& ctx, const gl::Program& program, const Object& object, const Material& mat) {
+    program.set("u_color", mat.color);
+    program.set("u_alpha", mat.alpha);
+    program.set("u_dielectric_f0", mat.dielectricF0());
+    program.set("u_dielectric_f90", mat.dielectricF90());
+    program.set("u_clearcoat", mat.clearcoat);
+    program.set("u_clearcoat_roughness", mat.clearcoat_roughness);
+    program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
+    program.set("u_alpha_cutoff", mat.alpha_cutoff);
+    program.set("u_metallic", mat.metallic);
+    program.set("u_roughness", mat.roughness);
+    program.set("u_emissive", mat.emissive);
+    program.set("u_normal_scale", mat.normal_scale);
+    program.set("u_normal_offset", object.normal_offset);
+    program.set("u_occlusion_strength", mat.occlusion_strength);
+    const auto bind = [&](GLuint unit, int texture) {
+        gl::bindTextureUnit(unit, texture >= 0 ? ctx.gpu.texture(texture) : 0);
+    };
+    bind(gpu::kBaseColorUnit, mat.base_color_texture);
+    bind(gpu::kMetallicRoughnessUnit, mat.metallic_roughness_texture);
+    bind(gpu::kNormalUnit, mat.normal_texture);
+    bind(gpu::kEmissiveUnit, mat.emissive_texture);
+    bind(gpu::kOcclusionUnit, mat.occlusion_texture);
+    const TextureTransform* transforms[gpu::kTextureSlots] = {};
+    transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
+    transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
+    transforms[gpu::kNormalSlot] = &mat.normal_uv;
+    transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
+    transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
+    glm::mat3 uv_transform[gpu::kTextureSlots];
+    int uv_set[gpu::kTextureSlots];
+    for (int s = 0; s < gpu::kTextureSlots; ++s) {
+        uv_transform[s] = transforms[s]->matrix();
+        uv_set[s] = transforms[s]->tex_coord;
+    }
+    program.set("u_uv_transform[0]", std::span<const glm::mat3>(uv_transform));
+    program.set("u_uv_set[0]", std::span<const int>(uv_set));
+}
+
+}  // namespace
+
+unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment) {
+    namespace f = surface_feature;
+    unsigned bits = 0;
+    if (material.base_color_texture >= 0) bits |= f::kBaseColorMap;
+    if (material.metallic_roughness_texture >= 0) bits |= f::kMetallicRoughnessMap;
+    if (material.normal_texture >= 0) bits |= f::kNormalMap;
+    if (material.emissive_texture >= 0) bits |= f::kEmissiveMap;
+    if (material.occlusion_texture >= 0) bits |= f::kOcclusionMap;
+    if (material.alpha_mode == AlphaMode::Mask) bits |= f::kAlphaMask;
+    if (material.clearcoat > 0.0f) bits |= f::kClearcoat;
+    if (material.unlit) bits |= f::kUnlit;
+    if (environment.cube) bits |= f::kEnvironmentCube;
+    if (environment.box_projection) bits |= f::kBoxProjection;
+    return bits;
+}
+
+void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index) {
     const Object& object = ctx.scene.objects.at(static_cast<std::size_t>(object_index));
-    if (set_material) bindEnvironment(ctx, program, ctx.environments.at(static_cast<std::size_t>(object_index)));
+    for (const MeshPart& part : object.parts) drawMesh(ctx, program, view, object, part);
+}
+
+SurfaceDrawer::SurfaceDrawer(const DrawContext& ctx, SurfaceKind kind, std::function<void(const gl::Program&)> prepare)
+    : ctx_(ctx), kind_(kind), prepare_(std::move(prepare)) {}
+
+void SurfaceDrawer::drawObject(const View& view, int object_index, bool per_part_culling, PartFilter parts) {
+    const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
+    in_use_ = nullptr;  // the pass's uniforms may have changed since the last object
     for (std::size_t p = 0; p < object.parts.size(); ++p) {
         const bool blended = object.parts[p].material.alpha_mode == AlphaMode::Blend && !object.mirror;
-        const bool coat = coated(object.parts[p]);
-        if (parts != PartFilter::All && parts != PartFilter::Blended && blended) continue;
-        if ((parts == PartFilter::Blended && !blended) || (parts == PartFilter::OpaqueUncoated && coat) ||
-            (parts == PartFilter::OpaqueCoated && !coat))
-            continue;
-        drawPart(ctx, program, view, object_index, static_cast<int>(p), set_material, per_part_culling);
+        if ((parts == PartFilter::Opaque && blended) || (parts == PartFilter::Blended && !blended)) continue;
+        drawPart(view, object_index, static_cast<int>(p), per_part_culling);
     }
+}
+
+void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index, bool per_part_culling) {
+    const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
+    const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
+    const EnvironmentSource& env = ctx_.environments.at(static_cast<std::size_t>(object_index));
+    const gl::Program& program = ctx_.programs.surface(kind_, surfaceFeatures(part.material, env));
+    if (&program != in_use_) {
+        program.use();
+        if (prepare_) prepare_(program);
+        bindEnvironment(ctx_, program, env);
+        in_use_ = &program;
+    }
+    if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
+    setMaterial(ctx_, program, object, part.material);
+    drawMesh(ctx_, program, view, object, part);
 }
 
 std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip) {
@@ -208,16 +239,10 @@ std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& 
     return out;
 }
 
-void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const gl::Program& coat_program,
-                      const View& view, const std::vector<BlendedPart>& parts) {
-    const gl::Program* in_use = nullptr;
+void SurfaceDrawer::drawBlended(const View& view, const std::vector<BlendedPart>& parts) {
     for (const BlendedPart& b : parts) {
-        const MeshPart& part = ctx.scene.objects.at(static_cast<std::size_t>(b.object)).parts.at(static_cast<std::size_t>(b.part));
-        const gl::Program& p = coated(part) ? coat_program : program;
-        if (&p != in_use) p.use();
-        in_use = &p;
-        bindEnvironment(ctx, p, ctx.environments.at(static_cast<std::size_t>(b.object)));
-        drawPart(ctx, p, view, b.object, b.part, /*set_material=*/true, /*per_part_culling=*/true);
+        in_use_ = nullptr;  // each part's object has its own environment
+        drawPart(view, b.object, b.part, /*per_part_culling=*/true);
     }
 }
 

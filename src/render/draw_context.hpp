@@ -2,6 +2,7 @@
 // frame's counters. Passes take it by reference; none of them owns it.
 #pragma once
 
+#include <functional>
 #include <vector>
 
 #include "gl/objects.hpp"
@@ -65,21 +66,16 @@ struct DrawContext {
     gl::TargetState target{};                            // where this view's passes draw
 };
 
-// Draws every part of an object with `program` (uniforms for the material set by the caller for
-// each part through `set_material`), with the winding flipped where the transform mirrors.
-// With `per_part_culling`, back faces are culled part by part except for double-sided materials
-// and mirrors (seen from behind as their base material); otherwise the pass's state decides.
-// `parts`: which of the object's parts (a blended part waits for the blend pass; a coated one,
-// KHR_materials_clearcoat, is drawn with the clearcoat variant of the pass's program).
-enum class PartFilter { All, Opaque, OpaqueUncoated, OpaqueCoated, Blended };
-// Whether a part needs the clearcoat variant.
-inline bool coated(const MeshPart& part) { return part.material.clearcoat > 0.0f; }
-void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-                bool set_material, bool per_part_culling = false, PartFilter parts = PartFilter::All);
-// One part of an object, as drawObject draws it (its environment bound by the caller when
-// `set_material`).
-void drawPart(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index,
-              int part_index, bool set_material, bool per_part_culling);
+// Draws every part of an object with `program`, unshaded (depth and stencil passes: no material
+// uniforms), with the winding flipped where the transform mirrors. Back faces are culled as the
+// pass's state says.
+void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index);
+
+// The surface_feature bits (render/programs.hpp) a material needs under an environment.
+unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment);
+
+// Which of an object's parts a pass draws: a blended one (glTF BLEND) waits for the blend pass.
+enum class PartFilter { All, Opaque, Blended };
 
 // The blended parts (glTF BLEND) of the scene's visible objects, sorted back to front by the
 // distance of each part's centre from the view's eye, in the view's mirror world; `skip(i)`
@@ -89,13 +85,30 @@ struct BlendedPart {
     float distance;
 };
 std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip);
-// Draws them with `program`, or `coat_program` for coated parts (the pass's state set by the
-// caller).
-void drawBlendedParts(const DrawContext& ctx, const gl::Program& program, const gl::Program& coat_program,
-                      const View& view, const std::vector<BlendedPart>& parts);
 
-// The environment uniforms of `program` for an object.
-void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const EnvironmentSource& env);
+// Draws shaded parts for one pass: each part with the mesh.frag variant of `kind` that its
+// material and its object's environment need, its material uniforms set per part, and the winding
+// flipped where the transform mirrors. `prepare` sets the pass's own uniforms on each program
+// it makes current (at every object's first part, and where a part needs another variant).
+class SurfaceDrawer {
+public:
+    SurfaceDrawer(const DrawContext& ctx, SurfaceKind kind, std::function<void(const gl::Program&)> prepare = {});
+    // With `per_part_culling`, back faces are culled part by part except for double-sided
+    // materials and mirrors (seen from behind as their base material); otherwise the pass's
+    // state decides.
+    void drawObject(const View& view, int object_index, bool per_part_culling = false,
+                    PartFilter parts = PartFilter::All);
+    // Blended parts in the order given (sortedBlendedParts), the pass's state set by the caller.
+    void drawBlended(const View& view, const std::vector<BlendedPart>& parts);
+
+private:
+    void drawPart(const View& view, int object_index, int part_index, bool per_part_culling);
+
+    const DrawContext& ctx_;
+    SurfaceKind kind_;
+    std::function<void(const gl::Program&)> prepare_;
+    const gl::Program* in_use_ = nullptr;  // the current program, for this object
+};
 
 // The stencil-levels debug view keeps each mirror's level after its surface pass (final image
 // only, not probe faces), so that the levels survive to the end of the frame for display.

@@ -37,7 +37,7 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
     program.use();
-    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
+    drawObject(ctx, program, in.view, in.mirror);
 }
 
 void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
@@ -53,7 +53,7 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
     program.use();
-    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/false);
+    drawObject(ctx, program, in.view, in.mirror);
 }
 
 void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
@@ -75,10 +75,9 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     }  // else: an ordinary depth-tested surface over the reflection, which lies behind its plane
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::MirrorSurface);
-    program.use();
-    setBlend(program, *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror);
-    drawObject(ctx, program, in.view, in.mirror, /*set_material=*/true);
+    const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;
+    SurfaceDrawer(ctx, SurfaceKind::MirrorSurface, [&](const gl::Program& program) { setBlend(program, mirror); })
+        .drawObject(in.view, in.mirror);
 }
 
 void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& in) {
@@ -92,28 +91,29 @@ void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& 
     s.scissor = scissorFor(m.view, ctx.options);
     gl::apply(s);
     ctx.uniforms.bindSlot(m.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::MirrorTexture);
-    program.use();
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(m.mirror)).mirror;
-    setBlend(program, mirror);
-    const ScreenRect& r = in.texture_rect;
-    program.set("u_reflection_rect", glm::vec4(r.x0, r.y0, r.width(), r.height()));
-    program.set("u_reflection_extent", in.extent);
-    program.set("u_distortion", mirror.distortion);
-    program.set("u_reflection_blurred", mirror.roughness > 0.0f ? 1 : 0);
     // The debug views show the texture or its radii in the image itself, not in probe faces.
     const bool image = ctx.output == Output::Image;
-    program.set("u_reflection_debug", !image                                               ? 0
-                                      : ctx.options.debug_view == DebugView::ReflectionTexture ? 1
-                                      : ctx.options.debug_view == DebugView::BlurRadius        ? 2
-                                                                                               : 0);
+    const int debug = !image                                               ? 0
+                      : ctx.options.debug_view == DebugView::ReflectionTexture ? 1
+                      : ctx.options.debug_view == DebugView::BlurRadius        ? 2
+                                                                               : 0;
     // The view shades in its mirror world (R of its chain); the texture's view takes the world.
     const glm::mat4 from_surface = in.reflection.worldToClip() * glm::inverse(m.view.reflection);
-    program.set("u_reflection_from_surface", from_surface);
-    program.set("u_surface_from_reflection", glm::inverse(from_surface));
+    const auto prepare = [&](const gl::Program& program) {
+        setBlend(program, mirror);
+        const ScreenRect& r = in.texture_rect;
+        program.set("u_reflection_rect", glm::vec4(r.x0, r.y0, r.width(), r.height()));
+        program.set("u_reflection_extent", in.extent);
+        program.set("u_distortion", mirror.distortion);
+        program.set("u_reflection_blurred", mirror.roughness > 0.0f ? 1 : 0);
+        program.set("u_reflection_debug", debug);
+        program.set("u_reflection_from_surface", from_surface);
+        program.set("u_surface_from_reflection", glm::inverse(from_surface));
+    };
     in.reflection_texture.bind(gpu::kReflectionUnit);
     in.reflection_depth.bind(gpu::kReflectionDepthUnit);
-    drawObject(ctx, program, m.view, m.mirror, /*set_material=*/true);
+    SurfaceDrawer(ctx, SurfaceKind::MirrorTexture, prepare).drawObject(m.view, m.mirror);
     gl::bindTextureUnit(gpu::kReflectionUnit, 0);
     gl::bindTextureUnit(gpu::kReflectionDepthUnit, 0);
 }

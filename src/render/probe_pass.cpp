@@ -92,17 +92,16 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     }
     gl::apply(gl::presets::opaque(target));
     ctx.uniforms.bind(faces[0], ctx.scene, ctx.options);  // eye and lights; each face's matrix below
-    const gl::Program& program = ctx.programs.get(ProgramId::SurfaceLayered);
-    program.use();
-    program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
-    const gl::Program& coat_program = ctx.programs.get(ProgramId::SurfaceLayeredClearcoat);
-    coat_program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
-    coat_program.set("u_face_mask", int(in.faces & 0x3F));
+    int mask = 0;  // the faces the object being drawn may be seen in
+    SurfaceDrawer drawer(ctx, SurfaceKind::Layered, [&](const gl::Program& program) {
+        program.set("u_face_view_projection[0]", std::span<const glm::mat4>(face_view_projection));
+        program.set("u_face_mask", mask);
+    });
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         if (static_cast<int>(i) == in.state.object) continue;
         const Object& object = ctx.scene.objects[i];
         // Only the faces whose frustum may see the object.
-        int mask = 0;
+        mask = 0;
         for (int f = 0; f < 6; ++f)
             if (in.faces & (1u << f) &&
                 (!ctx.options.cull || boxMayBeVisible(ctx.scene.objectBounds(object), object.modelMatrix(),
@@ -112,17 +111,7 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
             ctx.stats.culled_objects += 1;
             continue;
         }
-        program.set("u_face_mask", mask);
-        const bool any_coated = std::any_of(object.parts.begin(), object.parts.end(), coated);
-        drawObject(ctx, program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                   any_coated ? PartFilter::OpaqueUncoated : PartFilter::Opaque);
-        if (any_coated) {
-            coat_program.use();
-            coat_program.set("u_face_mask", mask);
-            drawObject(ctx, coat_program, faces[0], static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                       PartFilter::OpaqueCoated);
-            program.use();
-        }
+        drawer.drawObject(faces[0], static_cast<int>(i), /*per_part_culling=*/true, PartFilter::Opaque);
     }
     if (ctx.sky_cube) {
         gl::apply(gl::presets::sky(target));
@@ -139,10 +128,8 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     const std::vector<BlendedPart> parts = sortedBlendedParts(ctx, faces[0], skip);
     if (!parts.empty()) {
         gl::apply(gl::presets::transparent(target));
-        program.use();  // the view block bound above still holds faces[0]
-        program.set("u_face_mask", int(in.faces & 0x3F));
-        coat_program.set("u_face_mask", int(in.faces & 0x3F));
-        drawBlendedParts(ctx, program, coat_program, faces[0], parts);
+        mask = int(in.faces & 0x3F);  // the view block bound above still holds faces[0]
+        drawer.drawBlended(faces[0], parts);
     }
 }
 

@@ -5,19 +5,6 @@ namespace speculum {
 
 namespace {
 
-// The programs built from mesh.frag, which has a SHADOWS variant.
-bool readsShadows(ProgramId id) {
-    switch (id) {
-        case ProgramId::Surface:
-        case ProgramId::SurfaceLayered:
-        case ProgramId::SurfaceClearcoat:
-        case ProgramId::SurfaceLayeredClearcoat:
-        case ProgramId::MirrorSurface:
-        case ProgramId::MirrorTexture: return true;
-        default: return false;
-    }
-}
-
 // A program's shader files and defines.
 struct Recipe {
     std::vector<gl::ShaderSource> sources;
@@ -27,21 +14,12 @@ struct Recipe {
 Recipe recipe(ProgramId id) {
     using gl::ShaderSource;
     const ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
-    const ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
     const ShaderSource depth_frag{GL_FRAGMENT_SHADER, "shaders/depth.frag"};
-    const ShaderSource layered_geom{GL_GEOMETRY_SHADER, "shaders/mesh_layered.geom"};
     const ShaderSource fullscreen{GL_VERTEX_SHADER, "shaders/fullscreen.vert"};
     const ShaderSource skybox_frag{GL_FRAGMENT_SHADER, "shaders/skybox.frag"};
     const ShaderSource skybox_geom{GL_GEOMETRY_SHADER, "shaders/skybox_layered.geom"};
     const ShaderSource blur_frag{GL_FRAGMENT_SHADER, "shaders/reflection_blur.frag"};
     switch (id) {
-        case ProgramId::Surface: return Recipe{{mesh_vert, mesh_frag}};
-        case ProgramId::SurfaceLayered: return Recipe{{mesh_vert, layered_geom, mesh_frag}, {"LAYERED"}};
-        case ProgramId::SurfaceClearcoat: return Recipe{{mesh_vert, mesh_frag}, {"CLEARCOAT"}};
-        case ProgramId::SurfaceLayeredClearcoat:
-            return Recipe{{mesh_vert, layered_geom, mesh_frag}, {"CLEARCOAT", "LAYERED"}};
-        case ProgramId::MirrorSurface: return Recipe{{mesh_vert, mesh_frag}, {"MIRROR_SURFACE"}};
-        case ProgramId::MirrorTexture: return Recipe{{mesh_vert, mesh_frag}, {"MIRROR_TEXTURE"}};
         case ProgramId::ReflectionRadius: return Recipe{{fullscreen, blur_frag}, {"RADIUS"}};
         case ProgramId::ReflectionAverage: return Recipe{{fullscreen, blur_frag}, {"AVERAGE"}};
         case ProgramId::ReflectionDownsample: return Recipe{{fullscreen, blur_frag}, {"DOWNSAMPLE"}};
@@ -64,17 +42,46 @@ Recipe recipe(ProgramId id) {
     return {};
 }
 
+// The defines of surface_feature's bits, in bit order.
+constexpr const char* kFeatureDefines[surface_feature::kCount] = {
+    "BASE_COLOR_MAP", "METALLIC_ROUGHNESS_MAP", "NORMAL_MAP", "EMISSIVE_MAP", "OCCLUSION_MAP",
+    "ALPHA_MASK",     "CLEARCOAT",              "UNLIT",      "ENVIRONMENT_CUBE", "BOX_PROJECTION"};
+
 }  // namespace
 
 const gl::Program& Programs::get(ProgramId id) {
-    const bool shadows = shadows_ && readsShadows(id);
-    auto& slot = programs_[shadows ? 1 : 0].at(static_cast<std::size_t>(id));
+    auto& slot = programs_.at(static_cast<std::size_t>(id));
     if (!slot) {
         Recipe r = recipe(id);
-        if (shadows) r.defines.push_back("SHADOWS");
         slot.emplace(r.sources, r.defines);
     }
     return *slot;
+}
+
+const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
+    namespace f = surface_feature;
+    features &= (1u << f::kCount) - 1;
+    if (kind == SurfaceKind::MirrorSurface || kind == SurfaceKind::MirrorTexture)
+        features &= ~(f::kAlphaMask | f::kClearcoat);
+    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 2);
+    if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
+    const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
+    const gl::ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
+    std::vector<gl::ShaderSource> sources{mesh_vert, mesh_frag};
+    std::vector<std::string> defines;
+    switch (kind) {
+        case SurfaceKind::Plain: break;
+        case SurfaceKind::Layered:
+            sources.insert(sources.begin() + 1, {GL_GEOMETRY_SHADER, "shaders/mesh_layered.geom"});
+            defines.push_back("LAYERED");
+            break;
+        case SurfaceKind::MirrorSurface: defines.push_back("MIRROR_SURFACE"); break;
+        case SurfaceKind::MirrorTexture: defines.push_back("MIRROR_TEXTURE"); break;
+    }
+    for (int b = 0; b < f::kCount; ++b)
+        if (features & (1u << b)) defines.push_back(kFeatureDefines[b]);
+    if (shadows_) defines.push_back("SHADOWS");
+    return surfaces_.emplace(key, gl::Program(sources, defines)).first->second;
 }
 
 }  // namespace speculum

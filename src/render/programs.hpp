@@ -3,6 +3,7 @@
 
 #include <array>
 #include <optional>
+#include <unordered_map>
 
 #include "gl/program.hpp"
 
@@ -12,13 +13,33 @@ namespace speculum {
 // linearly; the image gets the display transform once, at the end (shaders/display.frag).
 enum class Output { Image, ProbeFace };
 
+// The programs built from mesh.frag, by the pass that draws with them.
+enum class SurfaceKind {
+    Plain,          // objects in a view
+    Layered,        // objects in all six faces of a probe at once (single-pass cube capture)
+    MirrorSurface,  // a stencil mirror's surface over its reflection (dual-source blending)
+    MirrorTexture,  // a texture mirror's surface, reading its reflection texture
+};
+
+// What a part's material and environment need of mesh.frag, compiled in rather than switched
+// by uniforms: llvmpipe executes the code a uniform `if` skips (texture reads included), and
+// an unused `discard` turns off its early depth test. Measured on the 50k-triangle knot at
+// 1280x720: the scene pass 1.8x faster with these as variants.
+namespace surface_feature {
+inline constexpr unsigned kBaseColorMap = 1u << 0;          // BASE_COLOR_MAP
+inline constexpr unsigned kMetallicRoughnessMap = 1u << 1;  // METALLIC_ROUGHNESS_MAP
+inline constexpr unsigned kNormalMap = 1u << 2;             // NORMAL_MAP
+inline constexpr unsigned kEmissiveMap = 1u << 3;           // EMISSIVE_MAP
+inline constexpr unsigned kOcclusionMap = 1u << 4;          // OCCLUSION_MAP
+inline constexpr unsigned kAlphaMask = 1u << 5;             // ALPHA_MASK: glTF MASK's discard
+inline constexpr unsigned kClearcoat = 1u << 6;             // CLEARCOAT: KHR_materials_clearcoat
+inline constexpr unsigned kUnlit = 1u << 7;                 // UNLIT: KHR_materials_unlit
+inline constexpr unsigned kEnvironmentCube = 1u << 8;       // ENVIRONMENT_CUBE: a cube, not a colour
+inline constexpr unsigned kBoxProjection = 1u << 9;         // BOX_PROJECTION: parallax-corrected probe
+inline constexpr int kCount = 10;
+}  // namespace surface_feature
+
 enum class ProgramId {
-    Surface,
-    SurfaceLayered,        // single-pass cube capture
-    SurfaceClearcoat,      // Surface for coated parts (KHR_materials_clearcoat)
-    SurfaceLayeredClearcoat,
-    MirrorSurface,
-    MirrorTexture,         // a texture mirror's surface, reading its reflection texture
     ReflectionRadius,      // a rough texture mirror's blur: radii from depth
     ReflectionAverage,     // their mean (uniform blur)
     ReflectionDownsample,  // the blur's pyramid: colour averaged, radius the minimum
@@ -37,14 +58,17 @@ enum class ProgramId {
 
 class Programs {
 public:
-    // The program `id`; the surface programs in their SHADOWS variant while shadows are on.
     const gl::Program& get(ProgramId id);
+    // mesh.frag for `kind` with `features` (surface_feature bits), in its SHADOWS variant while
+    // shadows are on. Features a kind does not use are ignored (a mirror's surface is opaque
+    // and uncoated).
+    const gl::Program& surface(SurfaceKind kind, unsigned features);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
 
 private:
-    using Slots = std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)>;
-    std::array<Slots, 2> programs_;  // without, with shadows
+    std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)> programs_;
+    std::unordered_map<unsigned, gl::Program> surfaces_;  // by kind, features and shadows (node-stable)
     bool shadows_ = false;
 };
 

@@ -30,8 +30,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
     gl::apply(inView(ctx, in, gl::presets::opaque(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::Surface);
-    program.use();
+    SurfaceDrawer drawer(ctx, SurfaceKind::Plain);
 
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         const Object& object = ctx.scene.objects[i];
@@ -42,17 +41,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
             ctx.stats.culled_objects += 1;
             continue;
         }
-        // Coated parts with the clearcoat variant, the others with the plain one.
-        const bool any_coated = std::any_of(object.parts.begin(), object.parts.end(), coated);
-        drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                   any_coated ? PartFilter::OpaqueUncoated : PartFilter::Opaque);
-        if (any_coated) {
-            const gl::Program& coat_program = ctx.programs.get(ProgramId::SurfaceClearcoat);
-            coat_program.use();
-            drawObject(ctx, coat_program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
-                       PartFilter::OpaqueCoated);
-            program.use();
-        }
+        drawer.drawObject(view, static_cast<int>(i), /*per_part_culling=*/true, PartFilter::Opaque);
     }
 }
 
@@ -69,7 +58,7 @@ void runBlendPass(const DrawContext& ctx, const ScenePassInput& in) {
     if (parts.empty()) return;
     gl::apply(inView(ctx, in, gl::presets::transparent(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
-    drawBlendedParts(ctx, ctx.programs.get(ProgramId::Surface), ctx.programs.get(ProgramId::SurfaceClearcoat), view, parts);
+    SurfaceDrawer(ctx, SurfaceKind::Plain).drawBlended(view, parts);
 }
 
 void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {

@@ -10,7 +10,11 @@
 // With SHADOWS, the shadow maps' lookups (render/shadow_maps.hpp): a variant for the same
 // reason, only while render.shadows is on (the lookups cost the default scene 1.7x its scene pass
 // when merely skipped by a uniform).
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED
+// The material's maps, MASK's discard, unlit shading and the environment's kind are variants too
+// (render/programs.hpp surface_feature), for the same reason: BASE_COLOR_MAP,
+// METALLIC_ROUGHNESS_MAP, NORMAL_MAP, EMISSIVE_MAP, OCCLUSION_MAP, ALPHA_MASK, UNLIT,
+// ENVIRONMENT_CUBE, BOX_PROJECTION.
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -55,26 +59,32 @@ uniform float u_alpha_cutoff;
 uniform float u_metallic;
 uniform float u_roughness;
 uniform vec3 u_emissive;
-uniform int u_unlit;
-uniform int u_has_base_color_texture;
-uniform int u_has_metallic_roughness_texture;
+#ifdef BASE_COLOR_MAP
 layout(binding = 0) uniform sampler2D u_base_color_texture;  // kBaseColorUnit, sRGB
+#endif
+#ifdef METALLIC_ROUGHNESS_MAP
 layout(binding = 1) uniform sampler2D u_metallic_roughness_texture;
-uniform int u_has_normal_texture;
+#endif
+#ifdef NORMAL_MAP
 uniform float u_normal_scale;     // glTF normalTexture.scale
 uniform vec2 u_normal_offset;     // added to v_uv for the normal map (animate.normal_scroll)
 layout(binding = 4) uniform sampler2D u_normal_texture;  // kNormalUnit, linear
-uniform int u_has_emissive_texture;
+#endif
+#ifdef EMISSIVE_MAP
 layout(binding = 8) uniform sampler2D u_emissive_texture;   // kEmissiveUnit, sRGB
-uniform int u_has_occlusion_texture;
+#endif
+#ifdef OCCLUSION_MAP
 uniform float u_occlusion_strength;  // glTF occlusionTexture.strength
 layout(binding = 9) uniform sampler2D u_occlusion_texture;  // kOcclusionUnit, linear, R
+#endif
 
 // The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
 // (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
 // `n`: the unit interpolated normal of the front face.
 vec3 normalMapped(vec3 n) {
-    if (u_has_normal_texture == 0) return n;
+#ifndef NORMAL_MAP
+    return n;
+#else
     vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);  // Gram-Schmidt after interpolation
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
@@ -83,19 +93,23 @@ vec3 normalMapped(vec3 n) {
     m.xy *= u_normal_scale;
     vec3 mapped = mat3(t, b, n) * m;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : n;
+#endif
 }
 
 // The environment this object reflects.
+#ifdef ENVIRONMENT_CUBE
 layout(binding = 2) uniform samplerCube u_environment;  // kEnvironmentUnit
-uniform int u_env_mode;             // 0: uniform radiance u_env_radiance; 1: the cube map
-uniform vec3 u_env_radiance;
+#else
+uniform vec3 u_env_radiance;        // a uniform radiance
+#endif
 uniform float u_env_max_lod;        // roughness 1 → the last prefiltered level
 uniform int u_env_specular;         // 0: no environment reflection (render.reflections off)
 uniform int u_env_fresnel;          // render.fresnel
-uniform int u_box_projection;       // Lagarde: parallax-corrected lookups against a box
-uniform vec3 u_box_min;
+#ifdef BOX_PROJECTION
+uniform vec3 u_box_min;             // Lagarde: parallax-corrected lookups against a box
 uniform vec3 u_box_max;
 uniform vec3 u_probe_position;
+#endif
 
 #if defined(MIRROR_SURFACE) || defined(MIRROR_TEXTURE)
 uniform float u_reflectivity;
@@ -177,6 +191,7 @@ vec3 fresnelSchlick(vec3 f0, vec3 f90, float cos_theta) {
 
 // Lagarde and Zanuttini 2012: intersect the ray from the shaded point with the proxy box (from
 // inside) and look up the direction from the probe to that hit point.
+#ifdef BOX_PROJECTION
 vec3 boxProjected(vec3 position, vec3 direction) {
     vec3 to_max = (u_box_max - position) / direction;
     vec3 to_min = (u_box_min - position) / direction;
@@ -184,9 +199,14 @@ vec3 boxProjected(vec3 position, vec3 direction) {
     float t = min(min(far_side.x, far_side.y), far_side.z);
     return position + direction * t - u_probe_position;
 }
+#endif
 
 vec3 environment(vec3 direction, float lod) {
-    return u_env_mode == 1 ? textureLod(u_environment, direction, lod).rgb : u_env_radiance;
+#ifdef ENVIRONMENT_CUBE
+    return textureLod(u_environment, direction, lod).rgb;
+#else
+    return u_env_radiance;
+#endif
 }
 
 // Light i as it arrives at this fragment: the unit direction `l` towards it (mirror world) and
@@ -276,7 +296,9 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
 
     // The environment, looked up in world space.
     vec3 r_world = to_world * reflect(-v, n);
-    if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
+#ifdef BOX_PROJECTION
+    r_world = boxProjected(position_world, r_world);
+#endif
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
     vec3 f_env = u_env_fresnel != 0
@@ -318,7 +340,9 @@ vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
     }
     if (u_env_specular == 0) return radiance_out;
     vec3 r_world = to_world * reflect(-v, n_coat);
-    if (u_box_projection != 0) r_world = boxProjected(position_world, r_world);
+#ifdef BOX_PROJECTION
+    r_world = boxProjected(position_world, r_world);
+#endif
     vec3 f0 = vec3(0.04);
     vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0) : f0;
     return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
@@ -329,14 +353,14 @@ void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
     vec3 base = u_color * v_color.rgb;
     float alpha = u_alpha * v_color.a;
-    if (u_has_base_color_texture != 0) {
-        vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
-        base *= texel.rgb;
-        alpha *= texel.a;
-    }
-#if !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
+#ifdef BASE_COLOR_MAP
+    vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
+    base *= texel.rgb;
+    alpha *= texel.a;
+#endif
+#if defined(ALPHA_MASK) && !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
     // A mirror's own surface is always opaque: its stencil mark covers all of it.
-    if (u_alpha_mode == 1 && alpha < u_alpha_cutoff) discard;
+    if (alpha < u_alpha_cutoff) discard;
 #endif
     // The map perturbs the front face's normal; the back face's is its opposite (as the glTF
     // sample viewer turns the whole frame), so one map serves both sides.
@@ -345,24 +369,28 @@ void main() {
     vec3 v = normalize(view_block.eye_position.xyz - v_position);
 
     vec3 radiance;
-    if (u_unlit != 0) {
-        radiance = fromDisplay(base);  // displays exactly as given
-    } else {
+#ifdef UNLIT
+    radiance = fromDisplay(base);  // displays exactly as given
+#else
+    {
         float metallic = u_metallic;
         float roughness = u_roughness;
-        if (u_has_metallic_roughness_texture != 0) {
-            vec4 mr = texture(u_metallic_roughness_texture, textureUv(kMetallicRoughnessSlot));
-            roughness *= mr.g;
-            metallic *= mr.b;
-        }
+#ifdef METALLIC_ROUGHNESS_MAP
+        vec4 mr = texture(u_metallic_roughness_texture, textureUv(kMetallicRoughnessSlot));
+        roughness *= mr.g;
+        metallic *= mr.b;
+#endif
         // glTF 2.0 §3.9.4: occluded = 1 + strength · (ao − 1).
         float ao = 1.0;
-        if (u_has_occlusion_texture != 0)
-            ao = mix(1.0, texture(u_occlusion_texture, textureUv(kOcclusionSlot)).r, u_occlusion_strength);
+#ifdef OCCLUSION_MAP
+        ao = mix(1.0, texture(u_occlusion_texture, textureUv(kOcclusionSlot)).r, u_occlusion_strength);
+#endif
         // §3.9.5: emissiveFactor × emissiveTexture (sRGB); KHR_materials_emissive_strength is
         // folded into u_emissive at import.
         vec3 emissive = u_emissive;
-        if (u_has_emissive_texture != 0) emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
+#ifdef EMISSIVE_MAP
+        emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
+#endif
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
 #ifdef CLEARCOAT
         {
@@ -374,6 +402,7 @@ void main() {
 #endif
         radiance += emissive;
     }
+#endif
     vec3 surface = radiance;
 
 #ifdef MIRROR_SURFACE
