@@ -14,6 +14,8 @@ packages=(
   libtinygltf-dev libtinyobjloader-dev nlohmann-json3-dev libcli11-dev
   # the reference ray tracer: rays, parallel tiles, OpenEXR output
   libembree-dev libtbb-dev libtinyexr-dev
+  # vertex-cache and overdraw order for the meshes the GPU draws
+  libmeshoptimizer-dev
   # tests and benchmarks; real model files (glTF-Asset-Generator's primitive modes) for the import tests
   libgtest-dev libgmock-dev libbenchmark-dev assimp-testmodels
   # the independent tracer the reference tracer is timed against (benchmarks/povray)

@@ -72,6 +72,7 @@ add_library(speculum
     gl/debug.cpp
     platform/egl_context.cpp
     render/gpu_scene.cpp
+    render/mesh_order.cpp
     render/programs.cpp
     render/cube_maps.cpp
     render/probe_pass.cpp
@@ -109,7 +110,8 @@ target_include_directories(speculum
 target_link_libraries(speculum
     PUBLIC glm::glm
     PRIVATE PkgConfig::EPOXY PkgConfig::EGL PkgConfig::STB nlohmann_json::nlohmann_json
-            TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree TBB::tbb tinyexr::tinyexr)
+            TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader embree TBB::tbb tinyexr::tinyexr
+            meshoptimizer::meshoptimizer)
 target_compile_options(speculum PRIVATE ${SPECULUM_WARNINGS})
 set_target_properties(speculum PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
                                           POSITION_INDEPENDENT_CODE ON)

@@ -7,6 +7,7 @@ add_executable(speculum_unit_tests
     unit/projection_test.cpp
     unit/view_test.cpp
     unit/shadow_caster_test.cpp
+    unit/mesh_order_test.cpp
     unit/frame_plan_test.cpp
     unit/shapes_test.cpp
     unit/scene_loader_test.cpp

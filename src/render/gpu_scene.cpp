@@ -6,6 +6,7 @@
 #include <string>
 
 #include "gl/debug.hpp"
+#include "render/mesh_order.hpp"
 #include "speculum/error.hpp"
 
 namespace speculum {
@@ -15,7 +16,8 @@ namespace {
 // The vertex layout below, and the memory figure in docs/scene-format.md (limits).
 static_assert(sizeof(Vertex) == 60, "Vertex: position, normal, uv, tangent, uv1, 8-bit colour");
 
-GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
+GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index) {
+    const OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.vertex_array = gl::VertexArray::create();
     gpu.vertices = gl::Buffer::create();
