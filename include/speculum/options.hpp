@@ -37,7 +37,10 @@ struct RenderOptions {
     bool probes = true;          // render dynamic probes (off: objects reflect the environment)
     ProbeMode probe_mode = ProbeMode::SixPass;
     bool fresnel = true;         // Schlick Fresnel on environment reflections (off: F0 alone)
-    bool shadows = true;         // shadow maps for every light that casts shadows
+    // Shadow maps for every light that casts shadows: off unless asked for, as in three.js
+    // (WebGLRenderer.shadowMap.enabled) and Godot (a light's shadow_enabled), since they cost
+    // every lit fragment a lookup; the default scene, the example scenes and models ask for them.
+    bool shadows = false;
     int shadow_map_size = 2048;  // texels square of a 2D shadow map; a point light's faces are half
     // StencilLevels shows each pixel's deepest reflection level; the mirror surface pass then
     // keeps its level instead of returning it (see docs/viewer.md for what that changes).

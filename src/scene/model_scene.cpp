@@ -193,6 +193,8 @@ std::string modelSceneJson(const std::string& path, const ModelSceneOptions& opt
         objects.push_back(floor);
     }
     document["objects"] = objects;
+    // A model shows its own shape best with its shadows (render.shadows is off by default).
+    document["render"] = {{"shadows", true}};
     return document.dump(2);
 }
 

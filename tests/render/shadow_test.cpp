@@ -23,7 +23,7 @@ json baseScene(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0, 1, 0}) {
             {"environment", {{"color", {0, 0, 0}}}},
             {"lights", json::array()},
             {"objects", json::array()},
-            {"render", {{"msaa", 1}}}};
+            {"render", {{"msaa", 1}, {"shadows", true}}}};
 }
 
 json grey(float roughness = 1.0f) { return {{"color", {0.7, 0.7, 0.7}}, {"roughness", roughness}}; }
