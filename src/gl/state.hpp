@@ -74,6 +74,9 @@ struct PipelineState {
     BlendMode blend = BlendMode::Off;
     ScissorState scissor;
     DepthBias depth_bias;               // none unless set
+    // Written values sRGB-encoded by the target's sRGB attachment (GL_FRAMEBUFFER_SRGB): the
+    // display pass's transfer function, done where the colour is stored.
+    bool encode_srgb = false;
 };
 
 // The states the passes start from, each named for what it draws into `target`. (Built field by

@@ -68,7 +68,10 @@ void RenderTarget::ensure(int width, int height, int samples) {
     if (!resolved_.complete()) incomplete("resolve target");
 
     displayed_color_ = gl::Renderbuffer::create();
-    displayed_color_.storage(GL_RGBA8, width, height);
+    // sRGB storage: the display pass writes tone-mapped linear values and the store encodes them
+    // (the transfer function in the shader cost llvmpipe two thirds of the pass); the bytes read
+    // back and blitted to the window are the encoded ones.
+    displayed_color_.storage(GL_SRGB8_ALPHA8, width, height);
     gl::checkAllocation("display target " + size);
     displayed_ = gl::Framebuffer::create();
     displayed_.attach(GL_COLOR_ATTACHMENT0, displayed_color_);
@@ -77,7 +80,9 @@ void RenderTarget::ensure(int width, int height, int samples) {
 
 void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {
     framebuffer_.blitColorTo(resolved_.id(), width_, height_);
-    gl::apply(gl::presets::fullscreen({displayed_.id(), width_, height_}));
+    gl::PipelineState state = gl::presets::fullscreen({displayed_.id(), width_, height_});
+    state.encode_srgb = true;
+    gl::apply(state);
     display.use();
     resolved_radiance_.bind(gpu::kSourceUnit);
     gl::drawFullscreenTriangle(empty_vertex_array);
