@@ -15,24 +15,10 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "../unit/gltf_writer.hpp"
 #include "speculum/image.hpp"
 
 namespace speculum::test::gltf_quad {
-
-inline std::string base64(const std::string& bytes) {
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const unsigned n = unsigned((unsigned char)bytes[i]) << 16 |
-                           unsigned(i + 1 < bytes.size() ? (unsigned char)bytes[i + 1] : 0) << 8 |
-                           unsigned(i + 2 < bytes.size() ? (unsigned char)bytes[i + 2] : 0);
-        out += alphabet[n >> 18 & 63];
-        out += alphabet[n >> 12 & 63];
-        out += i + 1 < bytes.size() ? alphabet[n >> 6 & 63] : '=';
-        out += i + 2 < bytes.size() ? alphabet[n & 63] : '=';
-    }
-    return out;
-}
 
 // uv of a point of the quad (see above).
 inline glm::vec2 uvAt(glm::vec2 xy) { return {(xy.x + 1.0f) * 0.5f, (1.0f - xy.y) * 0.5f}; }
@@ -96,8 +82,9 @@ inline std::string quadGltf(const nlohmann::json& material, const std::vector<st
     const std::vector<std::uint16_t> indices = {0, 1, 2, 0, 2, 3};
     const int index_accessor = add(std::string(reinterpret_cast<const char*>(indices.data()), 12),
                                    {{"componentType", 5123}, {"count", 6}, {"type", "SCALAR"}});
+    const std::string encoded = base64(std::vector<std::uint8_t>(bytes.begin(), bytes.end()));
     json doc = {{"asset", {{"version", "2.0"}}},
-                {"buffers", {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + base64(bytes)}}}},
+                {"buffers", {{{"byteLength", bytes.size()}, {"uri", "data:application/octet-stream;base64," + encoded}}}},
                 {"bufferViews", views},
                 {"accessors", accessors},
                 {"materials", {material}},

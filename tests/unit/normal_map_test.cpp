@@ -7,11 +7,13 @@
 #include "test_dir.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gltf_writer.hpp"
 #include "normal_map_card.hpp"
 #include "render/display.hpp"
 #include "speculum/error.hpp"
@@ -213,21 +215,12 @@ std::string triangleGltf(const std::string& normal_texture, bool tangents) {
     // 3 positions, 3 normals (+z), 3 UVs, then 3 tangents (−y, w = 1), all float.
     std::vector<float> data = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1,
                                0, -1, 0, 1, 0, -1, 0, 1, 0, -1, 0, 1};
-    std::string bytes(reinterpret_cast<const char*>(data.data()), data.size() * 4);
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string base64;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const unsigned n = unsigned((unsigned char)bytes[i]) << 16 |
-                           unsigned(i + 1 < bytes.size() ? (unsigned char)bytes[i + 1] : 0) << 8 |
-                           unsigned(i + 2 < bytes.size() ? (unsigned char)bytes[i + 2] : 0);
-        base64 += alphabet[n >> 18 & 63];
-        base64 += alphabet[n >> 12 & 63];
-        base64 += i + 1 < bytes.size() ? alphabet[n >> 6 & 63] : '=';
-        base64 += i + 2 < bytes.size() ? alphabet[n & 63] : '=';
-    }
+    std::vector<std::uint8_t> bytes(data.size() * 4);
+    std::memcpy(bytes.data(), data.data(), bytes.size());
+    const std::string encoded = test::base64(bytes);
     const std::string attributes = std::string(R"("POSITION": 0, "NORMAL": 1, "TEXCOORD_0": 2)") + (tangents ? R"(, "TANGENT": 3)" : "");
     return R"({"asset": {"version": "2.0"},
-        "buffers": [{"byteLength": 144, "uri": "data:application/octet-stream;base64,)" + base64 + R"("}],
+        "buffers": [{"byteLength": 144, "uri": "data:application/octet-stream;base64,)" + encoded + R"("}],
         "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36}, {"buffer": 0, "byteOffset": 36, "byteLength": 36},
                         {"buffer": 0, "byteOffset": 72, "byteLength": 24}, {"buffer": 0, "byteOffset": 96, "byteLength": 48}],
         "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
