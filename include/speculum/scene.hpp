@@ -59,6 +59,21 @@ struct TextureTransform {
     bool operator==(const TextureTransform&) const = default;
 };
 
+// glTF 2.0 §3.8.4 samplers: how coordinates past 0..1 wrap, and how texels are filtered. The
+// defaults are glTF's wrapping (REPEAT) and, where a file leaves the filters undefined,
+// trilinear filtering (what three.js and gltfio choose).
+enum class TextureWrap { Repeat, ClampToEdge, MirroredRepeat };
+enum class TextureFilter { Nearest, Linear };
+struct TextureSampler {
+    TextureWrap wrap_s = TextureWrap::Repeat;  // along u
+    TextureWrap wrap_t = TextureWrap::Repeat;  // along v
+    TextureFilter mag_filter = TextureFilter::Linear;
+    TextureFilter min_filter = TextureFilter::Linear;     // within a level
+    bool mipmaps = true;                                  // minification reads a mipmap chain
+    TextureFilter mipmap_filter = TextureFilter::Linear;  // between its levels
+    bool operator==(const TextureSampler&) const = default;
+};
+
 // glTF 2.0 §3.9.4 alphaMode: the alpha of base colour × texture × vertex colour is ignored
 // (Opaque), cuts the surface below alpha_cutoff (Mask), or blends it over what lies behind
 // (Blend: drawn after opaque geometry, back to front, without depth writes).
@@ -230,6 +245,8 @@ struct Scene {
     std::vector<Object> objects;
     std::vector<Mesh> meshes;
     std::vector<Image> textures;
+    // Each texture's sampler, by index into `textures`; a texture past its end has the default.
+    std::vector<TextureSampler> samplers;
     RenderOptions render;
     std::string source;  // the file it came from, for messages
 
@@ -238,6 +255,9 @@ struct Scene {
     // The centre of an object's bounds in world space (where its probe sits).
     glm::vec3 worldCentre(const Object& object) const;
     const Object* find(const std::string& name) const;
+    TextureSampler sampler(int texture) const {
+        return texture >= 0 && std::size_t(texture) < samplers.size() ? samplers[std::size_t(texture)] : TextureSampler{};
+    }
     Object* find(const std::string& name);
 
     // Sets every animated object's transform to its pose at `seconds` after time 0.

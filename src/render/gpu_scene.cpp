@@ -1,6 +1,8 @@
-// Uploads meshes (interleaved vertices, 32-bit indices) and textures (sRGB base colour, mipmapped).
+// Uploads meshes (interleaved vertices, 32-bit indices) and textures (sRGB base colour, with
+// their samplers' wrap and filter modes, mipmapped where minification reads mipmaps).
 #include "render/gpu_scene.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <string>
@@ -36,25 +38,47 @@ GpuMesh uploadMesh(const Mesh& mesh, std::size_t index) {
     return gpu;
 }
 
-gl::Texture uploadTexture(const Image& image, bool srgb, std::size_t index) {
+GLenum wrapMode(TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::ClampToEdge: return GL_CLAMP_TO_EDGE;
+        case TextureWrap::MirroredRepeat: return GL_MIRRORED_REPEAT;
+        case TextureWrap::Repeat: break;
+    }
+    return GL_REPEAT;
+}
+
+// glTF's minFilter codes are GL's (glTF 2.0 §5.26): the filter within a level, then between levels.
+GLenum minFilterMode(const TextureSampler& s) {
+    const bool nearest = s.min_filter == TextureFilter::Nearest;
+    if (!s.mipmaps) return nearest ? GL_NEAREST : GL_LINEAR;
+    if (s.mipmap_filter == TextureFilter::Nearest) return nearest ? GL_NEAREST_MIPMAP_NEAREST : GL_LINEAR_MIPMAP_NEAREST;
+    return nearest ? GL_NEAREST_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_LINEAR;
+}
+
+gl::Texture uploadTexture(const Image& image, const TextureSampler& sampler, bool srgb, std::size_t index) {
     const std::string what = "textures[" + std::to_string(index) + "] (" + std::to_string(image.width) + "x" +
                              std::to_string(image.height) + ")";
     const GLint max_size = gl::getInteger(GL_MAX_TEXTURE_SIZE);
     if (image.width > max_size || image.height > max_size)
         throw Error("", what, "exceeds this GL driver's limit of " + std::to_string(max_size) + " pixels a side");
     gl::Texture tex(GL_TEXTURE_2D);
-    const int levels = 1 + static_cast<int>(std::floor(std::log2(std::max(image.width, image.height))));
+    const int levels = textureLevels(sampler, image.width, image.height);
     tex.storage(levels, srgb ? GL_SRGB8_ALPHA8 : GL_RGBA8, image.width, image.height);
     gl::checkAllocation(what);
     // Image rows run top to bottom and glTF's v runs down the image: upload as is, v = 0 is row 0.
     tex.upload(-1, image.width, image.height, GL_RGBA, GL_UNSIGNED_BYTE, image.rgba.data());
-    tex.generateMipmaps();
-    tex.setFilter(GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR);
-    tex.setWrap(GL_REPEAT, GL_REPEAT);
+    if (levels > 1) tex.generateMipmaps();
+    tex.setFilter(minFilterMode(sampler), sampler.mag_filter == TextureFilter::Nearest ? GL_NEAREST : GL_LINEAR);
+    tex.setWrap(wrapMode(sampler.wrap_s), wrapMode(sampler.wrap_t));
     return tex;
 }
 
 }  // namespace
+
+int textureLevels(const TextureSampler& sampler, int width, int height) {
+    if (!sampler.mipmaps) return 1;
+    return 1 + static_cast<int>(std::floor(std::log2(std::max({width, height, 1}))));
+}
 
 void GpuScene::upload(const Scene& scene) {
     meshes_.clear();
@@ -68,7 +92,7 @@ void GpuScene::upload(const Scene& scene) {
             for (int t : {p.material.base_color_texture, p.material.emissive_texture})
                 if (t >= 0) srgb.at(std::size_t(t)) = true;
     for (std::size_t i = 0; i < scene.textures.size(); ++i)
-        textures_.push_back(uploadTexture(scene.textures[i], srgb[i], i));
+        textures_.push_back(uploadTexture(scene.textures[i], scene.sampler(int(i)), srgb[i], i));
 }
 
 }  // namespace speculum

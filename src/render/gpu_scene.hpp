@@ -15,6 +15,10 @@ struct GpuMesh {
     GLsizei index_count = 0;
 };
 
+// The mipmap levels a texture of width × height is stored with: the full chain where its
+// sampler's minification reads mipmaps, else level 0 alone (none are generated).
+int textureLevels(const TextureSampler& sampler, int width, int height);
+
 class GpuScene {
 public:
     void upload(const Scene& scene);

@@ -580,11 +580,62 @@ private:
         return result;
     }
 
+    // glTF 2.0 §3.8.4: a sampler's codes (validated by gltf_checks.cpp) as the scene's sampler;
+    // the filters a file leaves undefined are trilinear.
+    static TextureSampler samplerFor(const tinygltf::Sampler& s) {
+        TextureSampler out;
+        const auto wrap = [](int code) {
+            return code == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE     ? TextureWrap::ClampToEdge
+                   : code == TINYGLTF_TEXTURE_WRAP_MIRRORED_REPEAT ? TextureWrap::MirroredRepeat
+                                                                   : TextureWrap::Repeat;
+        };
+        out.wrap_s = wrap(s.wrapS);
+        out.wrap_t = wrap(s.wrapT);
+        if (s.magFilter == TINYGLTF_TEXTURE_FILTER_NEAREST) out.mag_filter = TextureFilter::Nearest;
+        switch (s.minFilter) {
+            case TINYGLTF_TEXTURE_FILTER_NEAREST: out.min_filter = TextureFilter::Nearest; out.mipmaps = false; break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR: out.mipmaps = false; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_NEAREST:
+                out.min_filter = out.mipmap_filter = TextureFilter::Nearest;
+                break;
+            case TINYGLTF_TEXTURE_FILTER_LINEAR_MIPMAP_NEAREST: out.mipmap_filter = TextureFilter::Nearest; break;
+            case TINYGLTF_TEXTURE_FILTER_NEAREST_MIPMAP_LINEAR: out.min_filter = TextureFilter::Nearest; break;
+            default: break;  // LINEAR_MIPMAP_LINEAR, or undefined
+        }
+        return out;
+    }
+
+    // A glTF texture is an image with a sampler: one scene texture per pair used, so that the
+    // texture object carries its sampler's state (an image used with two samplers is held twice).
     int textureFor(int texture_index, const std::string& key) {
         if (texture_index < 0) return -1;
         if (std::size_t(texture_index) >= model_.textures.size())
             throw Error(path_, key, "texture " + std::to_string(texture_index) + " does not exist");
-        const int source = model_.textures[std::size_t(texture_index)].source;
+        const tinygltf::Texture& texture = model_.textures[std::size_t(texture_index)];
+        const TextureSampler sampler = texture.sampler >= 0 && std::size_t(texture.sampler) < model_.samplers.size()
+                                           ? samplerFor(model_.samplers[std::size_t(texture.sampler)])
+                                           : TextureSampler{};
+        const int image = imageFor(texture.source, texture_index, sampler);
+        if (image < 0 || scene_.sampler(image) == sampler) return image;
+        for (const auto& [source, index] : copies_)
+            if (source == texture.source && scene_.sampler(index) == sampler) return index;
+        const std::size_t bytes = scene_.textures[std::size_t(image)].rgba.size();
+        if (bytes > texture_budget_)
+            throw Error(path_, item("textures", std::size_t(texture_index)),
+                        "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
+                            " bytes decoded, the most Speculum loads");
+        texture_budget_ -= bytes;
+        scene_.textures.push_back(scene_.textures[std::size_t(image)]);
+        scene_.samplers.resize(scene_.textures.size());
+        scene_.samplers.back() = sampler;
+        const int index = static_cast<int>(scene_.textures.size()) - 1;
+        copies_.push_back({texture.source, index});
+        return index;
+    }
+
+    // The scene texture holding image `source` decoded (with the sampler of the first texture
+    // that used it), -1 where it is missing or undecodable.
+    int imageFor(int source, int texture_index, const TextureSampler& sampler) {
         if (source < 0) return -1;
         if (auto it = images_.find(source); it != images_.end()) return it->second;
         const std::string image_key = item("images", std::size_t(source));
@@ -610,6 +661,8 @@ private:
             return -1;
         }
         index = static_cast<int>(scene_.textures.size()) - 1;
+        scene_.samplers.resize(scene_.textures.size());
+        scene_.samplers.back() = sampler;
         return index;
     }
 
@@ -720,6 +773,7 @@ private:
     std::vector<MeshPart> parts_;
     std::map<std::pair<int, int>, int> meshes_;
     std::map<int, int> images_;
+    std::vector<std::pair<int, int>> copies_;  // (image, scene texture): images again, with another sampler
     std::size_t texture_budget_ = gltf::kMaxTextureBytes;
     struct ExternalFiles {
         std::map<std::string, std::vector<std::uint8_t>> read;  // by path, within this import

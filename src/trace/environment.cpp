@@ -53,54 +53,90 @@ const float* srgbDecodeTable() {
 namespace {
 
 // Coordinates made safe to convert to texel indices: non-finite ones to 0, repeated ones into
-// [0, 1) (a uv of 1e10 must not overflow an int), clamped ones to just around the edge.
-float wrapCoordinate(float x, bool repeat) {
+// [0, 1) and mirrored ones into [0, 2) (a uv of 1e10 must not overflow an int; whole periods
+// change no lookup), clamped ones to just around the edge.
+float wrapCoordinate(float x, TextureWrap wrap) {
     if (!std::isfinite(x)) return 0.0f;
-    return repeat ? x - std::floor(x) : std::clamp(x, -1.0f, 2.0f);
+    switch (wrap) {
+        case TextureWrap::Repeat: return x - std::floor(x);
+        case TextureWrap::MirroredRepeat: return x - 2.0f * std::floor(0.5f * x);
+        case TextureWrap::ClampToEdge: break;
+    }
+    return std::clamp(x, -1.0f, 2.0f);
+}
+float wrapCoordinate(float x, bool repeat) {
+    return wrapCoordinate(x, repeat ? TextureWrap::Repeat : TextureWrap::ClampToEdge);
+}
+
+// The OpenGL 4.5 core specification's wrap of a texel index i into 0..n−1 (§8.14.2, table 8.20):
+// mirrored repeat is (n − 1) − mirror((i mod 2n) − n), mirror(a) = a ≥ 0 ? a : −(1 + a).
+int wrapIndex(int i, int n, TextureWrap wrap) {
+    switch (wrap) {
+        case TextureWrap::ClampToEdge: return std::clamp(i, 0, n - 1);
+        case TextureWrap::MirroredRepeat: {
+            int m = i % (2 * n);
+            if (m < 0) m += 2 * n;
+            return m < n ? m : 2 * n - 1 - m;
+        }
+        case TextureWrap::Repeat: break;
+    }
+    const int m = i % n;
+    return m < 0 ? m + n : m;
+}
+
+// The texels one axis of a lookup reads and the second one's weight: NEAREST the texel under
+// the coordinate (i = ⌊u·n⌋), LINEAR the two around it (§8.14.2: i0 = ⌊u·n − ½⌋).
+struct Taps {
+    int i0, i1;
+    float weight;
+};
+Taps taps(float x, int n, TextureWrap wrap, TextureFilter filter) {
+    const float u = wrapCoordinate(x, wrap) * float(n);
+    if (filter == TextureFilter::Nearest) {
+        const int i = wrapIndex(int(std::floor(u)), n, wrap);
+        return {i, i, 0.0f};
+    }
+    const float f = std::floor(u - 0.5f);
+    return {wrapIndex(int(f), n, wrap), wrapIndex(int(f) + 1, n, wrap), u - 0.5f - f};
+}
+
+// The sampler's lookup of `texel(x, y)` at level 0, by its magnification filter.
+template <typename Texel>
+auto lookup(const Image& image, glm::vec2 uv, const TextureSampler& sampler, Texel texel) {
+    const Taps x = taps(uv.x, image.width, sampler.wrap_s, sampler.mag_filter);
+    const Taps y = taps(uv.y, image.height, sampler.wrap_t, sampler.mag_filter);
+    const auto top = texel(x.i0, y.i0) + (texel(x.i1, y.i0) - texel(x.i0, y.i0)) * x.weight;
+    const auto bottom = texel(x.i0, y.i1) + (texel(x.i1, y.i1) - texel(x.i0, y.i1)) * x.weight;
+    return top + (bottom - top) * y.weight;
+}
+
+TextureSampler bilinear(bool repeat) {
+    TextureSampler s;
+    s.wrap_s = s.wrap_t = repeat ? TextureWrap::Repeat : TextureWrap::ClampToEdge;
+    return s;
 }
 
 }  // namespace
 
-glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode) {
-    const int w = image.width, h = image.height;
-    uv = {wrapCoordinate(uv.x, repeat), wrapCoordinate(uv.y, repeat)};
-    const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
-    const float fx = std::floor(x), fy = std::floor(y);
-    const float ax = x - fx, ay = y - fy;
-    const auto wrap = [repeat](int i, int n) {
-        if (repeat) {
-            i %= n;
-            return i < 0 ? i + n : i;
-        }
-        return std::clamp(i, 0, n - 1);
-    };
-    const int x0 = wrap(int(fx), w), x1 = wrap(int(fx) + 1, w), y0 = wrap(int(fy), h), y1 = wrap(int(fy) + 1, h);
-    const auto texel = [&](int tx, int ty) {
-        const std::uint8_t* p = &image.rgba[(std::size_t(ty) * std::size_t(w) + std::size_t(tx)) * 4];
+glm::vec3 textureRgb8(const Image& image, glm::vec2 uv, const TextureSampler& sampler, const float* decode) {
+    return lookup(image, uv, sampler, [&](int tx, int ty) {
+        const std::uint8_t* p = &image.rgba[(std::size_t(ty) * std::size_t(image.width) + std::size_t(tx)) * 4];
         if (decode) return glm::vec3(decode[p[0]], decode[p[1]], decode[p[2]]);
         return glm::vec3(p[0], p[1], p[2]) * (1.0f / 255.0f);
-    };
-    return glm::mix(glm::mix(texel(x0, y0), texel(x1, y0), ax), glm::mix(texel(x0, y1), texel(x1, y1), ax), ay);
+    });
 }
 
-float bilinearAlpha8(const Image& image, glm::vec2 uv) {
-    const int w = image.width, h = image.height;
-    uv = {wrapCoordinate(uv.x, true), wrapCoordinate(uv.y, true)};
-    const float x = uv.x * float(w) - 0.5f, y = uv.y * float(h) - 0.5f;
-    const float fx = std::floor(x), fy = std::floor(y);
-    const float ax = x - fx, ay = y - fy;
-    const auto wrap = [](int i, int n) {
-        i %= n;
-        return i < 0 ? i + n : i;
-    };
-    const int x0 = wrap(int(fx), w), x1 = wrap(int(fx) + 1, w), y0 = wrap(int(fy), h), y1 = wrap(int(fy) + 1, h);
-    const auto texel = [&](int tx, int ty) {
-        return float(image.rgba[(std::size_t(ty) * std::size_t(w) + std::size_t(tx)) * 4 + 3]) * (1.0f / 255.0f);
-    };
-    const float top = texel(x0, y0) + (texel(x1, y0) - texel(x0, y0)) * ax;
-    const float bottom = texel(x0, y1) + (texel(x1, y1) - texel(x0, y1)) * ax;
-    return top + (bottom - top) * ay;
+float textureAlpha8(const Image& image, glm::vec2 uv, const TextureSampler& sampler) {
+    return lookup(image, uv, sampler, [&](int tx, int ty) {
+        return float(image.rgba[(std::size_t(ty) * std::size_t(image.width) + std::size_t(tx)) * 4 + 3]) * (1.0f / 255.0f);
+    });
 }
+
+glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const float* decode) {
+    return textureRgb8(image, uv, bilinear(repeat), decode);
+}
+
+float bilinearAlpha8(const Image& image, glm::vec2 uv) { return textureAlpha8(image, uv, bilinear(true)); }
 
 namespace {
 

@@ -40,6 +40,12 @@ glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const floa
 // The same bilinear lookup, repeated, of the alpha channel (linear: GL_SRGB8_ALPHA8's alpha is).
 float bilinearAlpha8(const Image& image, glm::vec2 uv);
 
+// A texture's lookup through its sampler (glTF 2.0 §3.8.4): wrap modes per axis as GL applies
+// them, at level 0 with the magnification filter. The tracer has no pixel footprint to pick a
+// mipmap level by; its samples per pixel average what minification filters away.
+glm::vec3 textureRgb8(const Image& image, glm::vec2 uv, const TextureSampler& sampler, const float* decode = nullptr);
+float textureAlpha8(const Image& image, glm::vec2 uv, const TextureSampler& sampler);
+
 // The sRGB transfer function's inverse as a table of the 256 byte values (GL_SRGB8_ALPHA8).
 const float* srgbDecodeTable();
 

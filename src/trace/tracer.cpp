@@ -208,8 +208,14 @@ private:
         const Material& material = *sp.material;
         float alpha = material.alpha * sp.color.a;
         if (material.base_color_texture >= 0)
-            alpha *= bilinearAlpha8(scene_.textures[std::size_t(material.base_color_texture)], textureUv(sp, material.base_color_uv));
+            alpha *= textureAlpha8(scene_.textures[std::size_t(material.base_color_texture)],
+                                   textureUv(sp, material.base_color_uv), scene_.sampler(material.base_color_texture));
         return alpha;
+    }
+
+    // Texture `index` at uv through its sampler (GL_SRGB8_ALPHA8's decoding first where `decode`).
+    glm::vec3 texel(int index, glm::vec2 uv, const float* decode = nullptr) const {
+        return textureRgb8(scene_.textures[std::size_t(index)], uv, scene_.sampler(index), decode);
     }
 
     // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
@@ -227,8 +233,7 @@ private:
         t = glm::normalize(t);
         const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
         const Material& material = *sp.material;
-        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], textureUv(sp, material.normal_uv) + sp.object->normal_offset,
-                                   /*repeat=*/true) * 2.0f - 1.0f;
+        glm::vec3 m = texel(material.normal_texture, textureUv(sp, material.normal_uv) + sp.object->normal_offset) * 2.0f - 1.0f;
         m.x *= material.normal_scale;
         m.y *= material.normal_scale;
         const glm::vec3 mapped = t * m.x + b * m.y + n * m.z;
@@ -272,16 +277,12 @@ private:
         glm::vec3 base = material.color * glm::vec3(sp.color);  // COLOR_0 multiplies it
         // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
         if (material.base_color_texture >= 0)
-            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)],
-                                 textureUv(sp, material.base_color_uv), /*repeat=*/true,
-                                 srgbDecodeTable());
+            base *= texel(material.base_color_texture, textureUv(sp, material.base_color_uv), srgbDecodeTable());
         if (material.unlit) return fromDisplay(base);  // displays exactly as given
 
         float metallic = material.metallic, roughness = material.roughness;
         if (material.metallic_roughness_texture >= 0) {
-            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)],
-                                              textureUv(sp, material.metallic_roughness_uv),
-                                              /*repeat=*/true);
+            const glm::vec3 mr = texel(material.metallic_roughness_texture, textureUv(sp, material.metallic_roughness_uv));
             roughness *= mr.g;
             metallic *= mr.b;
         }
@@ -291,13 +292,10 @@ private:
         // emissive texture is sRGB (§3.9.5).
         float ao = 1.0f;
         if (material.occlusion_texture >= 0)
-            ao = 1.0f + material.occlusion_strength *
-                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)],
-                                                         textureUv(sp, material.occlusion_uv), true).r - 1.0f);
+            ao = 1.0f + material.occlusion_strength * (texel(material.occlusion_texture, textureUv(sp, material.occlusion_uv)).r - 1.0f);
         glm::vec3 emissive = material.emissive;
         if (material.emissive_texture >= 0)
-            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)],
-                                     textureUv(sp, material.emissive_uv), true, srgbDecodeTable());
+            emissive *= texel(material.emissive_texture, textureUv(sp, material.emissive_uv), srgbDecodeTable());
 
         const SurfaceTerms terms(n, v, base, metallic, roughness, material.dielectricF0(), material.dielectricF90());
         glm::vec3 direct(0.0f);

@@ -13,6 +13,7 @@
 #include "../unit/test_dir.hpp"
 #include "gltf_quad.hpp"
 #include "render/display.hpp"
+#include "render/gpu_scene.hpp"
 #include "render_fixture.hpp"
 
 namespace speculum::test {
@@ -773,6 +774,154 @@ TEST(SceneMaterials, AlphaIorAndClearcoatKeysReachTheMaterial) {
     } catch (const Error& e) {
         EXPECT_EQ(e.key(), "objects[0].material.alpha_mode");
     }
+}
+
+// ---- samplers ------------------------------------------------------------------------------------
+
+// glTF 2.0 §3.8.4: a 2 × 2 emissive texture read at uv 0..2 (TEXCOORD_1 = 2 · TEXCOORD_0) through
+// each wrap mode, the expected texel worked out here per mode for two texels: REPEAT runs 0 1 0 1,
+// CLAMP_TO_EDGE 0 1 1 1, MIRRORED_REPEAT 0 1 1 0 over the four half-units of uv.
+constexpr int kRepeat = 10497, kClamp = 33071, kMirrored = 33648, kNearest = 9728, kLinear = 9729;
+int twoTexelIndex(int i, int wrap) {
+    const int m = ((i % 4) + 4) % 4;
+    if (wrap == kClamp) return std::clamp(i, 0, 1);
+    if (wrap == kMirrored) return m == 0 || m == 3 ? 0 : 1;
+    return m % 2;
+}
+// One axis of the lookup: texels and the second one's weight (GL_NEAREST: the texel the
+// coordinate lies in; GL_LINEAR: the two whose centres, at (i + ½) / 2, lie around it).
+struct AxisTaps {
+    int i0, i1;
+    float a;
+};
+AxisTaps axisTaps(float s, int wrap, int filter) {
+    if (filter == kNearest) {
+        const int i = twoTexelIndex(int(std::floor(2.0f * s)), wrap);
+        return {i, i, 0.0f};
+    }
+    const float u = 2.0f * s - 0.5f, f = std::floor(u);
+    return {twoTexelIndex(int(f), wrap), twoTexelIndex(int(f) + 1, wrap), u - f};
+}
+// Distance of a coordinate from the nearest texel boundary (multiples of ½), in uv.
+float boundaryDistance(float s) { return std::abs(s * 2.0f - std::round(s * 2.0f)) * 0.5f; }
+
+TEST_F(Materials, SamplerWrapAndMagnificationFilterPickTheTexels) {
+    const glm::u8vec4 texels[2][2] = {{{230, 40, 40, 255}, {40, 220, 60, 255}},    // row 0: (0, 0), (1, 0)
+                                      {{50, 60, 230, 255}, {210, 200, 60, 255}}};  // row 1
+    const Image image = makeImage(2, [&](int x, int y) { return texels[y][x]; });
+    const std::string file = writeImage("two.png", image);
+    // Corner order (−1,−1), (1,−1), (1,1), (−1,1): uv = 2 · ((x + 1) / 2, (1 − y) / 2).
+    const gltf_quad::Attribute uv1{"TEXCOORD_1", "VEC2", 5126, {0, 2, 2, 2, 2, 0, 0, 0}};
+    struct Case {
+        const char* name;
+        int wrap_s, wrap_t, mag, min;
+    };
+    const Case cases[] = {{"repeat, nearest", kRepeat, kRepeat, kNearest, kNearest},
+                          {"clamp, nearest", kClamp, kClamp, kNearest, kNearest},
+                          {"mirrored, nearest", kMirrored, kMirrored, kNearest, 9984},
+                          {"repeat, linear", kRepeat, kRepeat, kLinear, kLinear},
+                          {"clamp s, mirrored t, linear", kClamp, kMirrored, kLinear, 9987}};
+    for (const Case& c : cases) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
+                               {"emissiveFactor", {1, 1, 1}},
+                               {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}};
+        const json top = {{"samplers", {{{"wrapS", c.wrap_s}, {"wrapT", c.wrap_t}, {"magFilter", c.mag}, {"minFilter", c.min}}}},
+                          {"textures", {{{"source", 0}, {"sampler", 0}}}}};
+        const Scene scene = parse(quadScene(write("sampled.gltf", quadGltf(material, {file}, {uv1}, top))).dump());
+        bool tracing = false;
+        const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+            const glm::vec2 uv = 2.0f * gltf_quad::uvAt(xy);
+            // Nearest: away from texel boundaries, where a pixel's (or a traced sample's) texel is certain.
+            if (c.mag == kNearest && std::min(boundaryDistance(uv.x), boundaryDistance(uv.y)) < 0.06f) return false;
+            // Linear, traced: away from the texel centres too, where the bilinear ramp bends and the
+            // mean over a pixel's samples is not its centre's value (a pixel is 0.023 in uv).
+            if (c.mag == kLinear && tracing && std::min(boundaryDistance(uv.x + 0.25f), boundaryDistance(uv.y + 0.25f)) < 0.03f)
+                return false;
+            const AxisTaps s = axisTaps(uv.x, c.wrap_s, c.mag), t = axisTaps(uv.y, c.wrap_t, c.mag);
+            const auto texel = [&](int x, int y) { return srgbDecode(texels[y][x]); };  // sRGB, decoded before filtering
+            out = glm::mix(glm::mix(texel(s.i0, t.i0), texel(s.i1, t.i0), s.a), glm::mix(texel(s.i0, t.i1), texel(s.i1, t.i1), s.a), t.a);
+            return true;
+        };
+        // The linear cases change by some 9 levels a pixel: the tracer's samples, stratified over
+        // the pixel, must average to its centre's value closely, so it takes 16.
+        TraceOptions options;
+        options.samples_per_pixel = 16;
+        for (const bool tracer : {false, true}) {
+            tracing = tracer;
+            const Image image = tracer ? displayImage(traceImage(scene, kW, kH, options).radiance) : render(scene, kW, kH);
+            const Comparison r = compare(image, scene.camera, expected, tracer ? 3 : kTolerance);
+            EXPECT_GT(r.compared, 1500) << c.name;
+            EXPECT_EQ(r.wrong, 0) << c.name << (tracer ? " (tracer)" : "") << ": worst " << r.worst << "; first " << r.first_wrong;
+        }
+    }
+}
+
+TEST_F(Materials, MinificationReadsMipmapsOnlyWhereTheMinFilterSaysSo) {
+    // A one-texel black and white checker, 64 × 64, repeated 16 times across the quad: a dozen
+    // texels a pixel. NEAREST reads level 0 (each pixel black or white, texels aliased);
+    // LINEAR_MIPMAP_LINEAR reads levels where the checker has averaged to grey.
+    const Image checker = makeImage(64, [](int x, int y) {
+        const std::uint8_t v = (x + y) % 2 ? 255 : 0;
+        return glm::u8vec4(v, v, v, 255);
+    });
+    const std::string file = writeImage("checker.png", checker);
+    const gltf_quad::Attribute uv1{"TEXCOORD_1", "VEC2", 5126, {0, 16, 16, 16, 16, 0, 0, 0}};
+    const glm::u8vec3 black = toDisplayBytes(glm::vec3(0.0f)), white = toDisplayBytes(glm::vec3(1.0f));
+    for (const int min : {kNearest, 9987}) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
+                               {"emissiveFactor", {1, 1, 1}},
+                               {"emissiveTexture", {{"index", 0}, {"texCoord", 1}}}};
+        const json top = {{"samplers", {{{"magFilter", kNearest}, {"minFilter", min}}}}, {"textures", {{{"source", 0}, {"sampler", 0}}}}};
+        const Scene scene = parse(quadScene(write("checker.gltf", quadGltf(material, {file}, {uv1}, top))).dump());
+        EXPECT_EQ(textureLevels(scene.sampler(0), 64, 64), min == kNearest ? 1 : 7);
+        const Image image = render(scene, kW, kH);
+        int pixels = 0, binary = 0, blacks = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) {
+                glm::vec2 xy;
+                if (!quadPoint(scene.camera, x, y, xy)) continue;
+                ++pixels;
+                const bool is_black = maxChannelDifference(image.at(x, y), black) <= kTolerance;
+                binary += is_black || maxChannelDifference(image.at(x, y), white) <= kTolerance;
+                blacks += is_black;
+            }
+        ASSERT_GT(pixels, 2000);
+        if (min == kNearest) {
+            EXPECT_EQ(binary, pixels) << "level 0 only: every pixel one texel's colour";
+            EXPECT_GT(blacks, pixels / 4);
+            EXPECT_LT(blacks, pixels * 3 / 4);
+        } else {
+            EXPECT_EQ(binary, 0) << "mipmapped: the checker averages to grey";
+        }
+    }
+}
+
+TEST(Samplers, GltfSamplersReachTheScenesTexturesAndAnImageWithTwoSamplersIsHeldTwice) {
+    const fs::path dir = freshTestDir("speculum_samplers_");
+    writePng(gltf_quad::makeImage(2, [](int, int) { return glm::u8vec4(255); }), (dir / "w.png").string());
+    // Base colour and emissive textures on one image with different samplers; occlusion shares the first.
+    const json material = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}},
+                           {"emissiveTexture", {{"index", 1}}},
+                           {"occlusionTexture", {{"index", 2}}}};
+    const json top = {{"samplers", {{{"wrapS", kClamp}, {"wrapT", kMirrored}, {"magFilter", kNearest}, {"minFilter", 9985}},
+                                    {{"minFilter", kLinear}}}},
+                      {"textures", {{{"source", 0}, {"sampler", 0}}, {{"source", 0}, {"sampler", 1}}, {{"source", 0}, {"sampler", 0}}}}};
+    gltf_quad::writeText(dir / "m.gltf", quadGltf(material, {"w.png"}, {}, top));
+    const Scene scene = parse(R"({"objects": [{"name": "m", "shape": "mesh", "model": ")" + (dir / "m.gltf").string() + R"("}]})");
+    const Material& m = scene.objects.at(0).parts.at(0).material;
+    ASSERT_EQ(scene.textures.size(), 2u);
+    EXPECT_EQ(m.occlusion_texture, m.base_color_texture);
+    EXPECT_NE(m.emissive_texture, m.base_color_texture);
+    const TextureSampler a = scene.sampler(m.base_color_texture), b = scene.sampler(m.emissive_texture);
+    EXPECT_EQ(a.wrap_s, TextureWrap::ClampToEdge);
+    EXPECT_EQ(a.wrap_t, TextureWrap::MirroredRepeat);
+    EXPECT_EQ(a.mag_filter, TextureFilter::Nearest);
+    EXPECT_EQ(a.min_filter, TextureFilter::Linear);
+    EXPECT_TRUE(a.mipmaps);
+    EXPECT_EQ(a.mipmap_filter, TextureFilter::Nearest);  // 9985 LINEAR_MIPMAP_NEAREST
+    EXPECT_EQ(b.wrap_s, TextureWrap::Repeat);            // glTF's default
+    EXPECT_EQ(b.mag_filter, TextureFilter::Linear);       // undefined: linear
+    EXPECT_FALSE(b.mipmaps);                              // LINEAR: level 0 alone
 }
 
 }  // namespace

@@ -150,6 +150,9 @@ void Session::addModel(const std::string& path) {
     // Merge: meshes and textures appended, the parts' indices moved along.
     const int mesh_base = int(scene_.meshes.size()), texture_base = int(scene_.textures.size());
     for (Mesh& m : dropped.meshes) scene_.meshes.push_back(std::move(m));
+    // Samplers by texture index: the scene's padded with defaults to its textures, then the model's.
+    scene_.samplers.resize(scene_.textures.size());
+    for (std::size_t i = 0; i < dropped.textures.size(); ++i) scene_.samplers.push_back(dropped.sampler(int(i)));
     for (Image& t : dropped.textures) scene_.textures.push_back(std::move(t));
     Object object = std::move(dropped.objects.front());
     for (MeshPart& part : object.parts) {
