@@ -27,8 +27,14 @@ ModelSceneOptions modelOptionsFromArgs(const SceneArgs& args) {
                                         (args.scene_file.empty() ? "no scene was given"
                                                                  : args.scene_file + " is a scene file: set its camera "
                                                                                      "and objects in the file or with --set"));
+    if (args.scene != -1 && !model)
+        throw Error("--scene", "", std::string("applies to a glTF model file shown as the scene; ") +
+                                       (args.scene_file.empty() ? "no scene was given"
+                                                                : args.scene_file + " is a scene file: give its mesh objects a \"scene\" key"));
+    if (args.scene < -1) throw Error("--scene", "", "expected a scene index of 0 or more, got " + std::to_string(args.scene));
     ModelSceneOptions options;
     options.camera = args.camera;
+    options.scene = args.scene;
     if (!args.floor.empty()) options.floor = parseFloorKind(args.floor);
     return options;
 }

@@ -16,9 +16,10 @@ struct SceneArgs {
     std::vector<std::string> overrides;
     std::string camera;  // a model file's camera (--camera); empty: its first, else one framing it
     std::string floor;   // under a model file (--floor): mirror, plain or none; empty: mirror
+    int scene = -1;      // a glTF model's scene (--scene); −1: the file's default
 };
 
-// --camera and --floor as the options of a scene built around a model; throws
+// --camera, --floor and --scene as the options of a scene built around a model; throws
 // speculum::Error when they are given for a scene file, or --floor is no floor kind.
 ModelSceneOptions modelOptionsFromArgs(const SceneArgs& args);
 

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
         command->add_option("--camera", args.camera,
                             "A model file's camera, by NAME or INDEX (default: its first, else one framing the model)");
         command->add_option("--floor", args.floor, "Under a model file: mirror, plain or none (default: mirror)");
+        command->add_option("--scene", args.scene, "A glTF model's scene, by INDEX (default: the file's \"scene\", else its first)");
     };
 
     RenderArgs render;

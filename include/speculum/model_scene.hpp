@@ -22,6 +22,8 @@ struct ModelSceneOptions {
     // empty: the file's first perspective camera, else one that frames the model.
     std::string camera;
     FloorKind floor = FloorKind::Mirror;
+    // Which of a glTF's scenes to show (its `scenes` index, glTF 2.0 §3.5.1); −1: the file's `scene`.
+    int scene = -1;
 };
 
 // Whether `path` names a model file (.gltf, .glb or .obj, any case) rather than a scene file.

@@ -177,8 +177,8 @@ std::vector<std::uint32_t> toTriangleList(const std::vector<std::uint32_t>& v, i
 
 class GltfImporter {
 public:
-    GltfImporter(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes = nullptr)
-        : path_(path), scene_(scene), warn_(warn), nodes_(nodes) {}
+    GltfImporter(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes, int scene_index)
+        : path_(path), scene_(scene), warn_(warn), nodes_(nodes), scene_index_(scene_index) {}
 
     std::vector<MeshPart> run() {
         load();
@@ -266,6 +266,13 @@ private:
     }
 
     std::vector<int> rootNodes() const {
+        if (scene_index_ >= 0 && std::size_t(scene_index_) >= model_.scenes.size()) {
+            const std::size_t n = model_.scenes.size();
+            throw NoSuchGltfScene(path_, "", "there is no scene " + std::to_string(scene_index_) + ": " + path_ + " has " +
+                                                 (n == 0 ? std::string("no scenes")
+                                                         : std::to_string(n) + (n == 1 ? " scene (0)" : " scenes (0 to " + std::to_string(n - 1) + ")")));
+        }
+        if (scene_index_ >= 0) return model_.scenes[std::size_t(scene_index_)].nodes;
         if (model_.scenes.empty()) {
             // No scene: every node that is nobody's child is a root.
             std::vector<bool> is_child(model_.nodes.size(), false);
@@ -782,6 +789,7 @@ private:
     ExternalFiles external_files_;
     const ImportWarning& warn_;
     ModelNodes* nodes_;
+    int scene_index_ = -1;  // which of model_.scenes; −1: the file's `scene`
     struct Skipped {  // a primitive of points or lines
         std::string key;
         int mode;
@@ -1083,13 +1091,16 @@ std::vector<MeshPart> importObj(const std::string& path, Scene& scene, const Imp
 
 void warnOnStderr(const std::string& message) { std::fprintf(stderr, "speculum: warning: %s\n", message.c_str()); }
 
-std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes) {
+std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn, ModelNodes* nodes,
+                                  int gltf_scene) {
     const std::string ext = lowerExtension(path);
     if (ext != ".gltf" && ext != ".glb" && ext != ".obj")
         throw Error(path, "", "unsupported model format '" + ext + "' (use .gltf, .glb or .obj)");
     if (!fileExists(path)) throw Error(path, "", "model file not found");
+    if (ext == ".obj" && gltf_scene >= 0)
+        throw NoSuchGltfScene(path, "", path + " is an OBJ file, which has no scenes to choose from (glTF files do)");
     if (nodes) *nodes = {};
-    return ext == ".obj" ? importObj(path, scene, warn) : GltfImporter(path, scene, warn, nodes).run();
+    return ext == ".obj" ? importObj(path, scene, warn) : GltfImporter(path, scene, warn, nodes, gltf_scene).run();
 }
 
 }  // namespace speculum

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "speculum/error.hpp"
 #include "speculum/scene.hpp"
 
 namespace speculum {
@@ -21,12 +22,20 @@ void warnOnStderr(const std::string& message);
 
 struct ModelNodes;  // scene/gltf_nodes.hpp
 
+// importModel's error when `gltf_scene` is past the file's scenes. Its reason names the model and
+// how many scenes it has; the caller names the key or option that asked.
+class NoSuchGltfScene : public Error {
+public:
+    using Error::Error;
+};
+
 // Appends the model's meshes and textures to `scene` and returns its parts (node transforms and
 // materials applied). Throws speculum::Error naming `path` when the file is missing or broken
 // (a bad index, a wrong type, not a model at all); what it can do without is reported to `warn`.
 // With `nodes`, a glTF's cameras and KHR_lights_punctual lights are read into it too (an OBJ
-// has none); a scene file's mesh objects do not ask for them.
+// has none); a scene file's mesh objects do not ask for them. `gltf_scene` ≥ 0 picks which of a
+// glTF's scenes is imported (glTF 2.0 §3.5.1), −1 the file's `scene` (or its first); an OBJ has one.
 std::vector<MeshPart> importModel(const std::string& path, Scene& scene, const ImportWarning& warn = warnOnStderr,
-                                  ModelNodes* nodes = nullptr);
+                                  ModelNodes* nodes = nullptr, int gltf_scene = -1);
 
 }  // namespace speculum

@@ -120,7 +120,11 @@ std::string modelSceneJson(const std::string& path, const ModelSceneOptions& opt
     Scene scratch;
     ModelNodes nodes;
     Object model;
-    model.parts = importModel(path, scratch, [](const std::string&) {}, &nodes);
+    try {
+        model.parts = importModel(path, scratch, [](const std::string&) {}, &nodes, options.scene);
+    } catch (const NoSuchGltfScene& e) {
+        throw Error("--scene", "", e.reason());
+    }
     for (const std::string& w : nodes.warnings) warnOnStderr(w);
     const Aabb bounds = scratch.objectBounds(model);
     const glm::vec3 centre = 0.5f * (bounds.min + bounds.max);
@@ -176,8 +180,9 @@ std::string modelSceneJson(const std::string& path, const ModelSceneOptions& opt
         lights.push_back({{"type", "directional"}, {"direction", vec(kKeyDirection)}, {"intensity", kKeyIntensity}});
     document["lights"] = lights;
     json objects = json::array();
-    objects.push_back({{"name", "model"}, {"shape", "mesh"},
-                       {"model", std::filesystem::path(path).filename().string()}});
+    json model_object = {{"name", "model"}, {"shape", "mesh"}, {"model", std::filesystem::path(path).filename().string()}};
+    if (options.scene >= 0) model_object["scene"] = options.scene;
+    objects.push_back(model_object);
     if (options.floor != FloorKind::None) {
         const float side = kFloorRadii * radius;
         json floor = {{"name", "floor"},

@@ -557,7 +557,7 @@ class SceneReader {
     Object readObject(const json& j, const std::string& key, Scene& scene) const {
         expectObject(j, key);
         checkKeys(j, key,
-                  {"name", "shape", "size", "radius", "model", "transform", "material", "mirror",
+                  {"name", "shape", "size", "radius", "model", "scene", "transform", "material", "mirror",
                    "probe", "animate"});
         Object object;
         const json* name = find(j, "name");
@@ -572,12 +572,14 @@ class SceneReader {
         // Each shape's own parameter; the others' are errors (a radius on a box is a mistake).
         const std::map<std::string, std::string> parameter_of_shape = {
             {"quad", "size"}, {"box", "size"}, {"sphere", "radius"}, {"mesh", "model"}};
+        // `scene` goes with `model` (a glTF's scene to import): a mesh's parameter too.
+        const auto parameterOf = [&](const std::string& parameter) { return parameter == "scene" ? std::string("model") : parameter; };
         const auto own = parameter_of_shape.find(object.shape);
         if (own == parameter_of_shape.end())
             fail(childKey(key, "shape"), "unknown shape " + inQuotes(object.shape) +
                                              "; expected quad, box, sphere or mesh");
-        for (const char* parameter : {"size", "radius", "model"})
-            if (find(j, parameter) && own->second != parameter)
+        for (const char* parameter : {"size", "radius", "model", "scene"})
+            if (find(j, parameter) && own->second != parameterOf(parameter))
                 fail(childKey(key, parameter), inQuotes(parameter) + " is not a parameter of a " +
                                                    object.shape + "; " + object.shape + " " +
                                                    inQuotes(object.name) + " takes " +
@@ -590,7 +592,7 @@ class SceneReader {
             material = readMaterial(*v, childKey(key, "material"), scene);
 
         if (object.shape == "mesh") {
-            object.parts = importMeshParts(j, childKey(key, "model"), scene);
+            object.parts = importMeshParts(j, key, scene);
             // The model brings its own materials; the scene's keys replace factors, textures stay.
             for (MeshPart& part : object.parts) material.applyTo(part.material);
         } else {
@@ -657,14 +659,25 @@ class SceneReader {
         return object;
     }
 
-    std::vector<MeshPart> importMeshParts(const json& j, const std::string& key,
+    // A mesh object's parts: its `model` (`key` is the object's), `scene` choosing a glTF's scene.
+    std::vector<MeshPart> importMeshParts(const json& j, const std::string& object_key,
                                           Scene& scene) const {
+        const std::string key = childKey(object_key, "model");
         const json* model = find(j, "model");
         if (!model) fail(key, "missing required key for a mesh (a .gltf, .glb or .obj file)");
         const std::string relative = filePath(*model, key);
+        // `scene`: which of a glTF's scenes (glTF 2.0 §3.5.1); without it the file's `scene`.
+        int gltf_scene = -1;
+        const std::string scene_key = childKey(object_key, "scene");
+        if (const json* v = find(j, "scene")) {
+            gltf_scene = integer(*v, scene_key);
+            if (gltf_scene < 0) fail(scene_key, "expected a scene index of 0 or more, got " + std::to_string(gltf_scene));
+        }
         // importModel checks the format, the file and its contents; its message names the file.
         try {
-            return importModel(resolvePath(base_dir_, relative), scene);
+            return importModel(resolvePath(base_dir_, relative), scene, warnOnStderr, nullptr, gltf_scene);
+        } catch (const NoSuchGltfScene& e) {
+            fail(scene_key, e.reason());
         } catch (const Error& e) {
             fail(key, e.what());
         }

@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 # `speculum render MODEL`: each model the repository ships renders as a scene of its own (a PNG
-# of the requested size, differing with and without the floor mirror), and --camera and --floor
-# are refused, before anything is written, where they name nothing or do not apply.
+# of the requested size, differing with and without the floor mirror), and --camera, --floor and
+# --scene are refused, before anything is written, where they name nothing or do not apply.
 include("${CMAKE_CURRENT_LIST_DIR}/common.cmake")
 
 set(models "${SOURCE_DIR}/assets/models")
@@ -42,6 +42,10 @@ expect_error(floor_unknown "--floor: unknown floor \"wood\"; expected \"mirror\"
              render "${models}/Box.glb" --floor wood)
 expect_error(camera_on_scene_file "--camera: applies to a model file .*scene.json is a scene file"
              render scene.json --camera 0)
+expect_error(scene_out_of_range "--scene: there is no scene 4: .*Box.glb has 1 scene \\(0\\)"
+             render "${models}/Box.glb" --scene 4)
+expect_error(scene_on_scene_file "--scene: applies to a glTF model file .*scene.json is a scene file"
+             render scene.json --scene 0)
 expect_error(floor_without_scene "--floor: applies to a model file .*no scene was given" render --floor none)
 expect_error(set_unknown_object "no element named \"lamp\"" render "${models}/Box.glb" --set objects.lamp.size=1)
 expect_error(model_missing "nothing.glb: model file not found" render nothing.glb)

@@ -13,6 +13,7 @@
 
 #include "gltf_writer.hpp"
 #include "speculum/error.hpp"
+#include "speculum/scene_loader.hpp"
 #include "test_dir.hpp"
 
 namespace speculum {
@@ -233,6 +234,57 @@ TEST(ModelScene, ObjHasNoCamerasAndSceneFilesAreNotModels) {
         ADD_FAILURE() << "an OBJ camera was chosen";
     } catch (const Error& e) {
         EXPECT_NE(e.reason().find("OBJ file, which holds no cameras"), std::string::npos) << e.what();
+    }
+}
+
+// glTF 2.0 §3.5.1: a file of two scenes placing the square at x = −3 (scene 0) and x = 4 (scene
+// 1, the file's `scene`). A mesh object shows the file's scene, or the one its `scene` key
+// names; `--scene` does the same for a model shown as the scene.
+TEST(ModelScene, SceneKeyAndOptionChooseOneOfTheFilesScenes) {
+    json doc = test::squareGltf();
+    addNode(doc, {{"mesh", 0}, {"translation", {-3, 0, 0}}});
+    const int second = addNode(doc, {{"mesh", 0}, {"translation", {4, 0, 0}}}, false);
+    doc["scenes"].push_back({{"nodes", {second}}});
+    doc["scene"] = 1;
+    const std::filesystem::path dir = test::freshTestDir("model_scenes");
+    test::writeText((dir / "two.gltf").string(), doc.dump());
+    const auto placedAt = [](const Scene& scene, const std::string& object) { return scene.find(object)->parts.at(0).local[3].x; };
+    const auto load = [&](const std::string& extra) {
+        return parseScene(R"({"objects": [{"name": "m", "shape": "mesh", "model": "two.gltf")" + extra + "}]}", "room.json",
+                          dir.string());
+    };
+    EXPECT_FLOAT_EQ(placedAt(load(""), "m"), 4.0f);  // the file's `scene`
+    EXPECT_FLOAT_EQ(placedAt(load(R"(, "scene": 0)"), "m"), -3.0f);
+    EXPECT_FLOAT_EQ(placedAt(load(R"(, "scene": 1)"), "m"), 4.0f);
+    const auto refused = [&](const std::string& extra, const std::string& key, const std::string& words) {
+        try {
+            load(extra);
+            ADD_FAILURE() << extra << " loaded";
+        } catch (const Error& e) {
+            EXPECT_EQ(e.file(), "room.json") << e.what();
+            EXPECT_EQ(e.key(), key) << e.what();
+            EXPECT_NE(e.reason().find(words), std::string::npos) << e.what();
+        }
+    };
+    refused(R"(, "scene": 2)", "objects[0].scene", "there is no scene 2: " + (dir / "two.gltf").string() + " has 2 scenes (0 to 1)");
+    refused(R"(, "scene": -1)", "objects[0].scene", "0 or more");
+    refused(R"(, "scene": 0.5)", "objects[0].scene", "expected an integer");
+    try {
+        parseScene(R"({"objects": [{"name": "b", "shape": "box", "scene": 0}]})", "room.json", dir.string());
+        ADD_FAILURE() << "a box took a scene";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.key(), "objects[0].scene") << e.what();
+    }
+
+    const std::string path = (dir / "two.gltf").string();
+    EXPECT_FLOAT_EQ(placedAt(loadModelScene(path), "model"), 4.0f);
+    EXPECT_FLOAT_EQ(placedAt(loadModelScene(path, {.scene = 0}), "model"), -3.0f);
+    try {
+        loadModelScene(path, {.scene = 5});
+        ADD_FAILURE() << "--scene 5 loaded";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.file(), "--scene");
+        EXPECT_NE(e.reason().find("there is no scene 5"), std::string::npos) << e.what();
     }
 }
 
