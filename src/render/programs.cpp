@@ -59,6 +59,7 @@ Recipe recipe(ProgramId id) {
             return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}};
         case ProgramId::DebugColor:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}}};
+        case ProgramId::DepthAlphaTest: return Recipe{{mesh_vert, depth_frag}, {"ALPHA_TEST"}};
         case ProgramId::Count: break;
     }
     return {};

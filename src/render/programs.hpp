@@ -32,6 +32,7 @@ enum class ProgramId {
     Prefilter,             // GGX prefiltering of a radiance cube map
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
+    DepthAlphaTest,        // shadow casters of MASK and BLEND parts: cut by their alpha
     Count,
 };
 

@@ -33,6 +33,24 @@ constexpr float kNormalOffsetTexels = 1.5f;
 // glPolygonOffset for the casters: two depth slopes and one depth step.
 constexpr gl::DepthBias kCasterBias{2.0f, 1.0f};
 
+// Whether a part's shadow is cut by its alpha: MASK parts where they are not drawn (glTF 2.0
+// §3.9.4), and BLEND parts as if masked at ½ (a shadow map holds no partial cover; three.js and
+// Godot cast blended surfaces' shadows by an alpha test too). A mirror's surface is opaque.
+bool alphaTested(const Object& object, const MeshPart& part) {
+    return part.material.alpha_mode != AlphaMode::Opaque && !object.mirror;
+}
+
+// The alpha-tested caster's material: mesh.frag's alpha and the base colour texture's lookup.
+void setAlphaTest(const DrawContext& ctx, const gl::Program& program, const Material& m) {
+    program.set("u_uv_scale", m.uv_scale);
+    program.set("u_alpha", m.alpha);
+    program.set("u_alpha_cutoff", m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff);
+    program.set("u_has_base_color_texture", m.base_color_texture >= 0 ? 1 : 0);
+    program.set("u_base_color_uv_transform", m.base_color_uv.matrix());
+    program.set("u_base_color_uv_set", m.base_color_uv.tex_coord);
+    gl::bindTextureUnit(gpu::kBaseColorUnit, m.base_color_texture >= 0 ? ctx.gpu.texture(m.base_color_texture) : 0);
+}
+
 }  // namespace
 
 Aabb shadowBounds(const Scene& scene) {
@@ -144,7 +162,10 @@ bool ShadowMaps::render(const DrawContext& ctx) {
     for (const auto& [light, caster] : casters) (caster.cube ? cubes : layers) += 1;
     ensure(ctx.options.shadow_map_size, layers, cubes);
 
-    const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
+    // Opaque casters draw depth alone; the alpha-tested program is fetched (and compiled) only
+    // for a scene with MASK or BLEND parts.
+    const gl::Program& opaque = ctx.programs.get(ProgramId::DepthOnly);
+    bool texture_bound = false;
     int next_layer = 0, next_cube = 0;
     for (const auto& [light, caster] : casters) {
         const int index = caster.cube ? next_cube++ : next_layer++;
@@ -158,7 +179,8 @@ bool ShadowMaps::render(const DrawContext& ctx) {
             gl::clearDepth(target);
             gl::apply(gl::presets::shadowCaster(target, kCasterBias));
             ctx.uniforms.bind(view, scene, ctx.options);
-            program.use();
+            opaque.use();
+            const gl::Program* current = &opaque;
             for (const Object& object : scene.objects) {
                 const glm::mat4 model = object.modelMatrix();
                 if (!boxMayBeVisible(scene.objectBounds(object), model, view.cull_planes.data(),
@@ -166,6 +188,16 @@ bool ShadowMaps::render(const DrawContext& ctx) {
                     continue;
                 for (const MeshPart& part : object.parts) {
                     if (part.material.unlit) continue;  // markers and light sources cast no shadow
+                    const bool tested = alphaTested(object, part);
+                    const gl::Program& program = tested ? ctx.programs.get(ProgramId::DepthAlphaTest) : opaque;
+                    if (&program != current) {
+                        program.use();
+                        current = &program;
+                    }
+                    if (tested) {
+                        setAlphaTest(ctx, program, part.material);
+                        texture_bound = true;
+                    }
                     program.set("u_model", model * part.local);
                     const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
                     gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
@@ -182,6 +214,8 @@ bool ShadowMaps::render(const DrawContext& ctx) {
         block.shadow_depth_range[light] = glm::vec4(caster.near, caster.far, 0.0f, 0.0f);
     }
 
+    // The casters' base colour texture unbound, as the shadow units below are where unused.
+    if (texture_bound) gl::bindTextureUnit(gpu::kBaseColorUnit, 0);
     block_.write(0, sizeof block, &block);
     block_.bindUniformRange(gpu::kShadowBlockBinding, 0, sizeof block);
     // Unbound when unused: a software rasteriser sets up every bound sampler on every draw.

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "speculum/error.hpp"
+#include "trace/environment.hpp"
 
 namespace speculum::trace {
 
@@ -30,6 +31,19 @@ void cullBackFaces(const RTCFilterFunctionNArguments* args) {
 // without culling, and pass through unlit parts, which cast no shadow (render/shadow_maps.cpp).
 void castNoShadow(const RTCFilterFunctionNArguments* args) {
     for (unsigned i = 0; i < args->N; ++i) args->valid[i] = 0;
+}
+
+// Shadow rays pass through MASK parts where their alpha is below the cutoff, and through BLEND
+// parts where it is below ½, as the alpha-tested shadow casters do (render/shadow_maps.cpp).
+void alphaTestedShadow(const RTCFilterFunctionNArguments* args) {
+    const auto* part = static_cast<const WorldPart*>(args->geometryUserPtr);
+    const Material& m = *part->material;
+    const float cutoff = m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff;
+    for (unsigned i = 0; i < args->N; ++i) {
+        if (args->valid[i] != -1) continue;
+        const float u = RTCHitN_u(args->hit, args->N, i), v = RTCHitN_v(args->hit, args->N, i);
+        if (part->alpha(RTCHitN_primID(args->hit, args->N, i), u, v) < cutoff) args->valid[i] = 0;
+    }
 }
 
 // Embree reports errors through this callback; the last message is kept for check().
@@ -69,6 +83,10 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 part->vertices = mesh.vertices.data();
                 part->back_faces_visible = drawsBackFaces(object, mesh_part);
                 part->casts_shadows = !mesh_part.material.unlit;
+                part->material = &mesh_part.material;
+                part->scene = &scene;
+                // A mirror's surface is opaque (mesh.frag); so is its shadow.
+                const bool alpha_tested = mesh_part.material.alpha_mode != AlphaMode::Opaque && !object.mirror;
                 // Positions by M, normals by the inverse transpose of its 3×3 part (mesh.vert).
                 const glm::mat4 m = model * mesh_part.local;
                 const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(m)));
@@ -103,6 +121,7 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
                 rtcSetGeometryUserData(geometry, part.get());
                 if (!part->back_faces_visible) rtcSetGeometryIntersectFilterFunction(geometry, cullBackFaces);
                 if (!part->casts_shadows) rtcSetGeometryOccludedFilterFunction(geometry, castNoShadow);
+                else if (alpha_tested) rtcSetGeometryOccludedFilterFunction(geometry, alphaTestedShadow);
                 rtcCommitGeometry(geometry);
                 const unsigned id = rtcAttachGeometry(scene_, geometry);
                 rtcReleaseGeometry(geometry);
@@ -118,6 +137,21 @@ EmbreeScene::EmbreeScene(const Scene& scene) {
         rtcReleaseDevice(device_);
         throw;
     }
+}
+
+float WorldPart::alpha(std::uint32_t triangle, float u, float v) const {
+    const std::uint32_t i0 = indices[3 * triangle], i1 = indices[3 * triangle + 1], i2 = indices[3 * triangle + 2];
+    const float w0 = 1.0f - u - v;
+    const Vertex &a = vertices[i0], &b = vertices[i1], &c = vertices[i2];
+    // As GL interpolates the normalised bytes: each converted to 0..1 first.
+    float result = material->alpha * (w0 * float(a.color.a) + u * float(b.color.a) + v * float(c.color.a)) / 255.0f;
+    const int t = material->base_color_texture;
+    if (t >= 0) {
+        const glm::vec2 uv = (w0 * a.uv + u * b.uv + v * c.uv) * material->uv_scale;
+        const glm::vec2 uv1 = (w0 * a.uv1 + u * b.uv1 + v * c.uv1) * material->uv_scale;
+        result *= textureAlpha8(scene->textures[std::size_t(t)], textureUv(uv, uv1, material->base_color_uv), scene->sampler(t));
+    }
+    return result;
 }
 
 EmbreeScene::~EmbreeScene() {

@@ -28,9 +28,15 @@ struct WorldPart {
     const std::uint32_t* indices = nullptr;  // the mesh's, three per triangle
     bool back_faces_visible = true;  // drawsBackFaces (scene.hpp), as the rasterizer culls
     bool casts_shadows = true;       // unlit parts cast none
+    const Material* material = nullptr;
+    const Scene* scene = nullptr;    // for its textures
     // det(M) < 0: world-space winding is reversed, and the rasterizer turns its front face to
     // clockwise for such draws (draw_context.cpp), so the object-space front stays the front.
     bool reverses_winding = false;
+
+    // mesh.frag's alpha at barycentrics (u, v) of `triangle`: baseColorFactor's × the vertex
+    // colour's × the base colour texture's (glTF 2.0 §3.9.4).
+    float alpha(std::uint32_t triangle, float u, float v) const;
 
     // Whether a hit with Embree's Ng seen along direction d is on the part's front face.
     bool frontFacing(glm::vec3 ng, glm::vec3 d) const { return (glm::dot(ng, d) < 0.0f) != reverses_winding; }

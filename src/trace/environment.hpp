@@ -40,6 +40,14 @@ glm::vec3 bilinearRgb8(const Image& image, glm::vec2 uv, bool repeat, const floa
 // The same bilinear lookup, repeated, of the alpha channel (linear: GL_SRGB8_ALPHA8's alpha is).
 float bilinearAlpha8(const Image& image, glm::vec2 uv);
 
+// mesh.frag textureUv(): the coordinate set a texture reads (uv or uv1, each times the
+// material's uv_scale) through its KHR_texture_transform.
+inline glm::vec2 textureUv(glm::vec2 uv, glm::vec2 uv1, const TextureTransform& t) {
+    const glm::vec2 c = t.tex_coord == 1 ? uv1 : uv;
+    if (t.rotation == 0.0f) return c * t.scale + t.offset;  // the same, without the trigonometry
+    return glm::vec2(t.matrix() * glm::vec3(c, 1.0f));
+}
+
 // A texture's lookup through its sampler (glTF 2.0 §3.8.4): wrap modes per axis as GL applies
 // them, at level 0 with the magnification filter. The tracer has no pixel footprint to pick a
 // mipmap level by; its samples per pixel average what minification filters away.

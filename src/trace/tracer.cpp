@@ -137,7 +137,7 @@ public:
         // along the same ray (as the rasterizer's back-to-front blending does between objects).
         const Material& material = *sp.material;
         if (material.alpha_mode != AlphaMode::Opaque && !sp.object->mirror) {
-            const float alpha = alphaAt(sp);
+            const float alpha = hit.part->alpha(hit.triangle, hit.u, hit.v);
             const float t_behind = hit.t + 1e-4f * (1.0f + hit.t);
             if (material.alpha_mode == AlphaMode::Mask && alpha < material.alpha_cutoff)
                 return radiance(origin, d, t_behind, t_far, depth, path_weight, rng, ray_count, reflection);
@@ -203,27 +203,13 @@ private:
         return sp;
     }
 
-    // mesh.frag's alpha: baseColorFactor's × the vertex colour's × the base colour texture's.
-    float alphaAt(const SurfacePoint& sp) const {
-        const Material& material = *sp.material;
-        float alpha = material.alpha * sp.color.a;
-        if (material.base_color_texture >= 0)
-            alpha *= textureAlpha8(scene_.textures[std::size_t(material.base_color_texture)],
-                                   textureUv(sp, material.base_color_uv), scene_.sampler(material.base_color_texture));
-        return alpha;
-    }
-
     // Texture `index` at uv through its sampler (GL_SRGB8_ALPHA8's decoding first where `decode`).
     glm::vec3 texel(int index, glm::vec2 uv, const float* decode = nullptr) const {
         return textureRgb8(scene_.textures[std::size_t(index)], uv, scene_.sampler(index), decode);
     }
 
     // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
-    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) {
-        const glm::vec2 uv = t.tex_coord == 1 ? sp.uv1 : sp.uv;
-        if (t.rotation == 0.0f) return uv * t.scale + t.offset;  // the same, without the trigonometry
-        return glm::vec2(t.matrix() * glm::vec3(uv, 1.0f));
-    }
+    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) { return trace::textureUv(sp.uv, sp.uv1, t); }
 
     // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
     // (t, b, n), b = cross(n, t) · w, looked up bilinearly at uv + the object's normal_offset.

@@ -2,10 +2,14 @@
 // occluder, directly and in a floor mirror; a lit plane at grazing light keeps its lit value.
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "../unit/test_dir.hpp"
+#include "gltf_quad.hpp"
 #include "render_fixture.hpp"
 
 namespace speculum::test {
@@ -203,6 +207,64 @@ TEST(Shadows, SpotLightShadowsTheFloorBehindTheSphere) {
     const glm::vec3 beside = behind + glm::vec3(0.0f, 0.0f, 0.8f);  // 16° off the axis: inside the cone
     EXPECT_LT(luma(pixelAt(image, project(s.camera, kW, kH, behind))), 3.0f);
     EXPECT_GT(luma(pixelAt(image, project(s.camera, kW, kH, beside))), 40.0f);
+}
+
+// A MASK quad whose base colour texture is a 4 × 4 checker of alpha 0 and 1, held flat one unit
+// over a floor, under a directional light: the shadow on the floor has a hole wherever the
+// light's ray from the floor point meets the quad at a texel of alpha 0 (glTF 2.0 §3.9.4: the
+// surface is not there), in the shadow maps and the tracer's shadow rays alike. A BLEND quad
+// casts the same shadow (an alpha test at ½). Seen from above, beside the quad.
+TEST(Shadows, MaskedQuadShadowHasHolesWhereItsAlphaIsBelowTheCutoff) {
+    const std::filesystem::path dir = freshTestDir("speculum_mask_shadow_");
+    writePng(gltf_quad::makeImage(4, [](int x, int y) { return glm::u8vec4(255, 255, 255, (x + y) % 2 ? 255 : 0); }),
+             (dir / "checker.png").string());
+    const glm::vec3 direction = glm::normalize(glm::vec3(2.0f, -1.0f, 0.0f));
+    for (const char* mode : {"MASK", "BLEND"}) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}, {"metallicFactor", 0}}},
+                               {"alphaMode", mode}, {"alphaCutoff", 0.5}};
+        gltf_quad::writeText(dir / "mask.gltf", gltf_quad::quadGltf(material, {"checker.png"}));
+        json scene = baseScene({2.0f, 5.0f, 0.0f}, {2.0f, 0.0f, 0.0f}, {0, 0, -1});
+        scene["lights"].push_back({{"type", "directional"}, {"direction", vec(direction)}, {"intensity", 3}});
+        scene["objects"].push_back(floorQuad(8));
+        // The quad's (x, y) at world (x, 1, −y), facing +y: uv ((x + 1) / 2, (1 + z) / 2) at (x, 1, z).
+        scene["objects"].push_back({{"name", "mask"}, {"shape", "mesh"}, {"model", (dir / "mask.gltf").string()},
+                                    {"transform", {{"translate", {0, 1, 0}}, {"rotate", {-90, 0, 0}}}}});
+        const Scene s = parse(scene.dump());
+        TraceOptions options;
+        options.samples_per_pixel = 4;
+        for (const bool tracer : {false, true}) {
+            const Image image = tracer ? displayImage(traceImage(s, kW, kH, options).radiance) : render(s, kW, kH);
+            const float lit = luma(pixelAt(image, project(s.camera, kW, kH, {2.0f, 0.0f, 1.8f})));
+            ASSERT_GT(lit, 40.0f);
+            int holes = 0, shadowed = 0, wrong = 0;
+            std::string first;
+            for (int y = 0; y < kH; ++y)
+                for (int x = 0; x < kW; ++x) {
+                    const Ray ray = pixelRay(s.camera, kW, kH, x, y);
+                    const glm::vec3 floor = ray.origin + ray.direction * (-ray.origin.y / ray.direction.y);
+                    // Where the light's ray back from the floor point crosses the quad's plane y = 1.
+                    const glm::vec3 q = floor - direction * ((1.0f - floor.y) / -direction.y);
+                    const glm::vec2 uv{(q.x + 1.0f) / 2.0f, (1.0f + q.z) / 2.0f};
+                    const glm::vec2 texel = uv * 4.0f;
+                    // Inside the quad's shadow and clear of the texel edges (a PCF kernel and a sample's spread).
+                    const float margin = 0.12f;  // texels: 0.03 units on the floor
+                    if (floor.x < 1.2f || uv.x < 0.0f || uv.x > 1.0f || uv.y < 0.0f || uv.y > 1.0f) continue;
+                    if (std::abs(texel.x - std::round(texel.x)) < margin || std::abs(texel.y - std::round(texel.y)) < margin)
+                        continue;
+                    const bool opaque = (int(texel.x) + int(texel.y)) % 2 == 1;
+                    const float l = luma(image.at(x, y));
+                    const bool ok = opaque ? l < 0.3f * lit : l > 0.7f * lit;
+                    (opaque ? shadowed : holes) += 1;
+                    if (!ok && wrong++ == 0)
+                        first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): luma " + std::to_string(l) +
+                                " of lit " + std::to_string(lit) + (opaque ? ", expected shadow" : ", expected a hole");
+                }
+            const std::string who = std::string(mode) + (tracer ? " (tracer)" : " (rasterizer)");
+            EXPECT_GT(holes, 1000) << who;
+            EXPECT_GT(shadowed, 1000) << who;
+            EXPECT_EQ(wrong, 0) << who << ": " << first;
+        }
+    }
 }
 
 }  // namespace
