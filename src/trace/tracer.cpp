@@ -137,7 +137,7 @@ public:
         // along the same ray (as the rasterizer's back-to-front blending does between objects).
         const Material& material = *sp.material;
         if (material.alpha_mode != AlphaMode::Opaque && !sp.object->mirror) {
-            const float alpha = alphaAt(sp);
+            const float alpha = hit.part->alpha(hit.triangle, hit.u, hit.v);
             const float t_behind = hit.t + 1e-4f * (1.0f + hit.t);
             if (material.alpha_mode == AlphaMode::Mask && alpha < material.alpha_cutoff)
                 return radiance(origin, d, t_behind, t_far, depth, path_weight, rng, ray_count, reflection);
@@ -203,21 +203,13 @@ private:
         return sp;
     }
 
-    // mesh.frag's alpha: baseColorFactor's × the vertex colour's × the base colour texture's.
-    float alphaAt(const SurfacePoint& sp) const {
-        const Material& material = *sp.material;
-        float alpha = material.alpha * sp.color.a;
-        if (material.base_color_texture >= 0)
-            alpha *= bilinearAlpha8(scene_.textures[std::size_t(material.base_color_texture)], textureUv(sp, material.base_color_uv));
-        return alpha;
+    // Texture `index` at uv through its sampler (GL_SRGB8_ALPHA8's decoding first where `decode`).
+    glm::vec3 texel(int index, glm::vec2 uv, const float* decode = nullptr) const {
+        return textureRgb8(scene_.textures[std::size_t(index)], uv, scene_.sampler(index), decode);
     }
 
     // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
-    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) {
-        const glm::vec2 uv = t.tex_coord == 1 ? sp.uv1 : sp.uv;
-        if (t.rotation == 0.0f) return uv * t.scale + t.offset;  // the same, without the trigonometry
-        return glm::vec2(t.matrix() * glm::vec3(uv, 1.0f));
-    }
+    static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) { return trace::textureUv(sp.uv, sp.uv1, t); }
 
     // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
     // (t, b, n), b = cross(n, t) · w, looked up bilinearly at uv + the object's normal_offset.
@@ -227,8 +219,7 @@ private:
         t = glm::normalize(t);
         const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
         const Material& material = *sp.material;
-        glm::vec3 m = bilinearRgb8(scene_.textures[std::size_t(material.normal_texture)], textureUv(sp, material.normal_uv) + sp.object->normal_offset,
-                                   /*repeat=*/true) * 2.0f - 1.0f;
+        glm::vec3 m = texel(material.normal_texture, textureUv(sp, material.normal_uv) + sp.object->normal_offset) * 2.0f - 1.0f;
         m.x *= material.normal_scale;
         m.y *= material.normal_scale;
         const glm::vec3 mapped = t * m.x + b * m.y + n * m.z;
@@ -272,16 +263,12 @@ private:
         glm::vec3 base = material.color * glm::vec3(sp.color);  // COLOR_0 multiplies it
         // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
         if (material.base_color_texture >= 0)
-            base *= bilinearRgb8(scene_.textures[std::size_t(material.base_color_texture)],
-                                 textureUv(sp, material.base_color_uv), /*repeat=*/true,
-                                 srgbDecodeTable());
+            base *= texel(material.base_color_texture, textureUv(sp, material.base_color_uv), srgbDecodeTable());
         if (material.unlit) return fromDisplay(base);  // displays exactly as given
 
         float metallic = material.metallic, roughness = material.roughness;
         if (material.metallic_roughness_texture >= 0) {
-            const glm::vec3 mr = bilinearRgb8(scene_.textures[std::size_t(material.metallic_roughness_texture)],
-                                              textureUv(sp, material.metallic_roughness_uv),
-                                              /*repeat=*/true);
+            const glm::vec3 mr = texel(material.metallic_roughness_texture, textureUv(sp, material.metallic_roughness_uv));
             roughness *= mr.g;
             metallic *= mr.b;
         }
@@ -291,13 +278,10 @@ private:
         // emissive texture is sRGB (§3.9.5).
         float ao = 1.0f;
         if (material.occlusion_texture >= 0)
-            ao = 1.0f + material.occlusion_strength *
-                            (bilinearRgb8(scene_.textures[std::size_t(material.occlusion_texture)],
-                                                         textureUv(sp, material.occlusion_uv), true).r - 1.0f);
+            ao = 1.0f + material.occlusion_strength * (texel(material.occlusion_texture, textureUv(sp, material.occlusion_uv)).r - 1.0f);
         glm::vec3 emissive = material.emissive;
         if (material.emissive_texture >= 0)
-            emissive *= bilinearRgb8(scene_.textures[std::size_t(material.emissive_texture)],
-                                     textureUv(sp, material.emissive_uv), true, srgbDecodeTable());
+            emissive *= texel(material.emissive_texture, textureUv(sp, material.emissive_uv), srgbDecodeTable());
 
         const SurfaceTerms terms(n, v, base, metallic, roughness, material.dielectricF0(), material.dielectricF90());
         glm::vec3 direct(0.0f);
