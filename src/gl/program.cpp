@@ -56,7 +56,7 @@ Program::Program(const std::vector<ShaderSource>& sources, const std::vector<std
 }
 
 GLint Program::location(const char* name) const {
-    auto it = locations_.find(name);
+    auto it = locations_.find(std::string_view(name));
     if (it == locations_.end()) it = locations_.emplace(name, glGetUniformLocation(id(), name)).first;
     return it->second;
 }

@@ -43,7 +43,12 @@ public:
 
 private:
     ProgramHandle handle_;
-    mutable std::unordered_map<std::string, GLint> locations_;
+    // Looked up by name without building a std::string (a draw sets some thirty uniforms).
+    struct NameHash {
+        using is_transparent = void;
+        std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+    };
+    mutable std::unordered_map<std::string, GLint, NameHash, std::equal_to<>> locations_;
 };
 
 }  // namespace speculum::gl
