@@ -20,6 +20,7 @@ enum class DebugView {
     ReflectedFrusta,  // each reflected camera's frustum (through its mirror) drawn as lines
     ReflectionTexture,  // texture mirrors show their reflection texture alone (no surface, no tint)
     BlurRadius,         // texture mirrors show their blur radius in false colour (0 to 48 texels)
+    ReflectionSource,   // which reflection answered each pixel, in false colour (docs/techniques.md#ssr)
 };
 
 struct RenderOptions {
@@ -39,6 +40,10 @@ struct RenderOptions {
     bool fresnel = true;         // Schlick Fresnel on environment reflections (off: F0 alone)
     bool shadows = true;         // shadow maps for every light that casts shadows
     int shadow_map_size = 2048;  // texels square of a 2D shadow map; a point light's faces are half
+    bool ssr = false;                // screen-space reflections on the camera's view (Hi-Z traced)
+    float ssr_max_roughness = 0.5f;  // surfaces rougher than this keep the probe or environment alone
+    float ssr_thickness = 0.1f;      // world units a depth-buffer surface is assumed thick
+    int ssr_max_steps = 48;          // depth lookups a ray may take in its Hi-Z traversal
     // StencilLevels shows each pixel's deepest reflection level; the mirror surface pass then
     // keeps its level instead of returning it (see docs/viewer.md for what that changes).
     DebugView debug_view = DebugView::None;

@@ -55,11 +55,12 @@ enum class SwitchKind {
     IntRange,   // an integer from min to max
     IntChoice,  // one of int_values
     Enum,       // one of the enum's names
+    FloatRange, // a number from fmin to fmax (above fmin where min_exclusive)
 };
 
 // A pointer to the RenderOptions field a switch sets.
 using RenderField = std::variant<bool RenderOptions::*, int RenderOptions::*, ClipMode RenderOptions::*,
-                                 ProbeMode RenderOptions::*, DebugView RenderOptions::*>;
+                                 ProbeMode RenderOptions::*, DebugView RenderOptions::*, float RenderOptions::*>;
 
 struct RenderSwitch {
     std::string_view key;          // in the scene file's `render` section
@@ -70,6 +71,8 @@ struct RenderSwitch {
     int min = 0, max = 0;                  // IntRange
     std::span<const IntValue> int_values = {};  // IntChoice
     std::string_view unit = {};                 // IntChoice: "samples per pixel"
+    float fmin = 0.0f, fmax = 0.0f;             // FloatRange
+    bool min_exclusive = false;                 // FloatRange: fmin itself refused (a thickness of 0)
 };
 
 // Every field of RenderOptions, in the order of the docs' table.

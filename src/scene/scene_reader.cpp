@@ -823,6 +823,14 @@ class SceneReader {
         out = x;
     }
 
+    void readSwitch(const schema::RenderSwitch& s, const json& v, const std::string& key, float& out) const {
+        const float x = number(v, key);
+        if (s.min_exclusive ? !(x > s.fmin && x <= s.fmax) : !(x >= s.fmin && x <= s.fmax))
+            fail(key, std::string("expected a number ") + (s.min_exclusive ? "above " : "from ") + format(s.fmin) +
+                          (s.min_exclusive ? " and at most " : " to ") + format(s.fmax) + ", found " + format(x));
+        out = x;
+    }
+
     template <typename Enum>
     void readSwitch(const schema::RenderSwitch&, const json& v, const std::string& key, Enum& out) const {
         out = choice<Enum>(v, key);

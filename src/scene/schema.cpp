@@ -18,6 +18,7 @@ constexpr EnumName<DebugView> kDebugViews[] = {
     {DebugView::ReflectedFrusta, "reflected_frusta", "reflected frusta"},
     {DebugView::ReflectionTexture, "reflection_texture", "reflection texture"},
     {DebugView::BlurRadius, "blur_radius", "blur radius"},
+    {DebugView::ReflectionSource, "reflection_source", "reflection source"},
 };
 constexpr EnumName<ProbeUpdate> kProbeUpdates[] = {
     {ProbeUpdate::EveryFrame, "every_frame", "every frame"},
@@ -96,8 +97,20 @@ const RenderSwitch kRenderSwitches[] = {
     {.key = "shadow_map_size", .label = "shadow map size",
      .description = "texels square of a 2D shadow map; a point light's cube faces are half as wide",
      .kind = K::IntChoice, .field = &R::shadow_map_size, .int_values = kShadowMapSizes, .unit = "texels"},
+    {.key = "ssr", .label = "ssr",
+     .description = "screen-space reflections on the camera's view (Hi-Z traced, probe or environment as fallback)",
+     .kind = K::Bool, .field = &R::ssr},
+    {.key = "ssr_max_roughness", .label = "ssr max roughness",
+     .description = "surfaces rougher than this keep the probe or environment alone",
+     .kind = K::FloatRange, .field = &R::ssr_max_roughness, .fmin = 0.0f, .fmax = 1.0f},
+    {.key = "ssr_thickness", .label = "ssr thickness",
+     .description = "world units a depth-buffer surface is assumed thick (hits deeper behind it are misses)",
+     .kind = K::FloatRange, .field = &R::ssr_thickness, .fmin = 0.0f, .fmax = 100.0f, .min_exclusive = true},
+    {.key = "ssr_max_steps", .label = "ssr max steps",
+     .description = "depth lookups a ray may take in its Hi-Z traversal",
+     .kind = K::IntRange, .field = &R::ssr_max_steps, .min = 1, .max = 256},
     {.key = "debug_view", .label = "debug view",
-     .description = "an overlay: stencil levels or reflected frusta",
+     .description = "an overlay: stencil levels, reflected frusta, reflection textures, blur radii or reflection sources",
      .kind = K::Enum, .field = &R::debug_view},
 };
 

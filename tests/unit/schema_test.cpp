@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -70,6 +71,7 @@ std::string typeInDocs(schema::SwitchKind kind) {
         case schema::SwitchKind::IntRange:
         case schema::SwitchKind::IntChoice: return "integer";
         case schema::SwitchKind::Enum: return "string";
+        case schema::SwitchKind::FloatRange: return "number";
     }
     return "?";
 }
@@ -83,7 +85,11 @@ std::string defaultInDocs(const schema::RenderSwitch& s) {
             using T = std::remove_cv_t<decltype(value)>;
             if constexpr (std::is_same_v<T, bool>) return value ? "`true`" : "`false`";
             else if constexpr (std::is_same_v<T, int>) return "`" + std::to_string(value) + "`";
-            else {
+            else if constexpr (std::is_same_v<T, float>) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, "`%g`", double(value));
+                return buf;
+            } else {
                 for (const auto& n : schema::enumSchema(T{}).names)
                     if (n.value == value) return "`" + inQuotes(n.name) + "`";
                 return "?";
@@ -117,6 +123,12 @@ TEST(Schema, DocsListEveryRenderKeyWithItsTypeDefaultAndNames) {
         for (const std::string& name : enumNames(s))
             EXPECT_NE(row->second.meaning.find(inQuotes(name)), std::string::npos)
                 << key << "'s row does not name " << inQuotes(name);
+        if (s.kind == schema::SwitchKind::FloatRange) {
+            char range[64];
+            std::snprintf(range, sizeof range, s.min_exclusive ? "above %g, at most %g" : "%g to %g", double(s.fmin),
+                          double(s.fmax));
+            EXPECT_NE(row->second.meaning.find(range), std::string::npos) << key << "'s row does not give " << range;
+        }
         if (s.kind == schema::SwitchKind::IntRange)
             EXPECT_NE(row->second.meaning.find(std::to_string(s.min) + " to " + std::to_string(s.max)),
                       std::string::npos)
@@ -171,6 +183,17 @@ TEST(Schema, LoaderAcceptsExactlyWhatTheSchemaAllows) {
                     EXPECT_EQ(accepted(key + "=" + std::to_string(x)), listed) << key << "=" << x;
                 }
                 break;
+            case schema::SwitchKind::FloatRange: {
+                const auto field = std::get<float RenderOptions::*>(s.field);
+                EXPECT_FLOAT_EQ(withRender(key + "=" + std::to_string(s.fmax)).render.*field, s.fmax) << key;
+                EXPECT_FLOAT_EQ(withRender(key + "=" + std::to_string((s.fmin + s.fmax) / 2)).render.*field,
+                                (s.fmin + s.fmax) / 2) << key;
+                EXPECT_EQ(accepted(key + "=" + std::to_string(s.fmin)), !s.min_exclusive) << key;
+                EXPECT_FALSE(accepted(key + "=" + std::to_string(s.fmin - 0.5f))) << key;
+                EXPECT_FALSE(accepted(key + "=" + std::to_string(s.fmax + 0.5f))) << key;
+                EXPECT_FALSE(accepted(key + "=true")) << key;
+                break;
+            }
             case schema::SwitchKind::Enum: {
                 const std::vector<std::string> names = enumNames(s);
                 ASSERT_FALSE(names.empty()) << key;
@@ -187,7 +210,7 @@ TEST(Schema, UnknownEnumNameMessageListsTheSchemaNames) {
         withRender("debug_view=frusta");
         FAIL() << "accepted an unknown debug view";
     } catch (const Error& e) {
-        EXPECT_NE(std::string(e.what()).find(R"(unknown debug view "frusta"; expected "none", "stencil_levels", "reflected_frusta", "reflection_texture" or "blur_radius")"),
+        EXPECT_NE(std::string(e.what()).find(R"(unknown debug view "frusta"; expected "none", "stencil_levels", "reflected_frusta", "reflection_texture", "blur_radius" or "reflection_source")"),
                   std::string::npos)
             << e.what();
     }

@@ -114,9 +114,10 @@ TEST(RenderChoiceSettings, ChoicesListTheSceneFileNames) {
         }
         if (s.key == "render.debug_view") {
             EXPECT_EQ(choiceNames(s), (std::vector<std::string>{"none", "stencil_levels", "reflected_frusta",
-                                                                 "reflection_texture", "blur_radius"}));
+                                                                 "reflection_texture", "blur_radius",
+                                                                 "reflection_source"}));
             EXPECT_EQ(choiceIndex(s), 0);
-            EXPECT_EQ(choiceLabels(s).size(), 5u);
+            EXPECT_EQ(choiceLabels(s).size(), 6u);
         }
         if (s.key == "render.stencil") {
             EXPECT_TRUE(choiceNames(s).empty());
@@ -142,6 +143,13 @@ TEST(RenderSettings, FollowTheSchema) {
             EXPECT_EQ(settings[i].max, float(sw.max));
             setSetting(scene, settings[i].key, sw.max);
             EXPECT_THROW(setSetting(scene, settings[i].key, sw.max + 1), Error);
+        }
+        if (sw.kind == schema::SwitchKind::FloatRange) {
+            EXPECT_EQ(settings[i].min, sw.fmin);
+            EXPECT_EQ(settings[i].max, sw.fmax);
+            setSetting(scene, settings[i].key, sw.fmax);
+            EXPECT_THROW(setSetting(scene, settings[i].key, sw.fmax + 1.0f), Error);
+            if (sw.min_exclusive) EXPECT_THROW(setSetting(scene, settings[i].key, sw.fmin), Error);
         }
         if (sw.kind == schema::SwitchKind::IntChoice) {
             ASSERT_EQ(intChoices(settings[i]).size(), sw.int_values.size());

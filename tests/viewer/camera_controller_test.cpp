@@ -256,8 +256,8 @@ TEST(Settings, BadKeysAndValuesAreErrorsNamingTheKey) {
 TEST(Settings, EveryRenderOptionHasASetting) {
     RenderOptions options;
     const auto settings = renderSettings(options);
-    // RenderOptions has 17 fields (options.hpp); a new one needs a widget and a key here.
-    EXPECT_EQ(settings.size(), 17u);
+    // RenderOptions has 21 fields (options.hpp); a new one needs a widget and a key here.
+    EXPECT_EQ(settings.size(), 21u);
     for (const Setting& s : settings) EXPECT_TRUE(s.key.starts_with("render."));
 }
 

@@ -79,6 +79,9 @@ void assign(const Setting& s, const json& v) {
     } else if (auto* f = std::get_if<float*>(&s.value)) {
         const float x = number(v, s.key);
         checkRange(s, x);
+        // A range open at its minimum (render.ssr_thickness: above 0), as the loader has it.
+        if (const schema::RenderSwitch* sw = renderSwitch(s); sw && sw->min_exclusive && !(x > sw->fmin))
+            throw Error("", s.key, "expected a number above " + std::to_string(sw->fmin) + ", got " + std::to_string(x));
         **f = x;
     } else if (auto* c = std::get_if<glm::vec3*>(&s.value)) {
         const glm::vec3 x = vec3(v, s.key, s.key.ends_with(".scale"));
@@ -191,6 +194,10 @@ std::vector<Setting> renderSettings(RenderOptions& o) {
             s.max = float(sw.int_values.back().value);
         } else if (sw.kind == schema::SwitchKind::Enum) {
             s.widget = Widget::Choice;
+        } else if (sw.kind == schema::SwitchKind::FloatRange) {
+            s.widget = Widget::Slider;
+            s.min = sw.fmin;
+            s.max = sw.fmax;
         }
         out.push_back(std::move(s));
     }
