@@ -97,6 +97,12 @@ void Texture::copyFaceTo(const Texture& to, int face, int size) const {
                        size, 1);
 }
 
+void Texture::readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const {
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glGetTextureImage(id(), level, format, type, GLsizei(bytes), out);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+}
+
 void bindTextureUnit(GLuint unit, GLuint texture) { glBindTextureUnit(unit, texture); }
 
 void Renderbuffer::storage(GLenum internal_format, int width, int height, int samples) {
@@ -121,6 +127,31 @@ void Framebuffer::setNoColorBuffers() {
 
 bool Framebuffer::complete() const {
     return glCheckNamedFramebufferStatus(id(), GL_DRAW_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+void Framebuffer::setDrawBuffers(int count) {
+    GLenum buffers[8];
+    for (int i = 0; i < count && i < 8; ++i) buffers[i] = GLenum(GL_COLOR_ATTACHMENT0 + i);
+    glNamedFramebufferDrawBuffers(id(), count < 8 ? count : 8, buffers);
+}
+
+void Framebuffer::clearDrawBuffer(int index, const float rgba[4]) {
+    glDisable(GL_SCISSOR_TEST);
+    glColorMaski(GLuint(index), GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glClearNamedFramebufferfv(id(), GL_COLOR, index, rgba);
+}
+
+void Framebuffer::blitAttachmentTo(int index, GLuint to, int width, int height) const {
+    glDisable(GL_SCISSOR_TEST);
+    glNamedFramebufferReadBuffer(id(), GLenum(GL_COLOR_ATTACHMENT0 + index));
+    glBlitNamedFramebuffer(id(), to, 0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glNamedFramebufferReadBuffer(id(), GL_COLOR_ATTACHMENT0);
+}
+
+void Framebuffer::blitDepthTo(GLuint to, int width, int height) const {
+    glDisable(GL_SCISSOR_TEST);
+    glBlitNamedFramebuffer(id(), to, 0, 0, width, height, 0, 0, width, height,
+                           GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT, GL_NEAREST);
 }
 
 void Framebuffer::blitColorTo(GLuint to, int width, int height) const {

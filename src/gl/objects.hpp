@@ -143,6 +143,8 @@ public:
     // below restricts sampling to that one, so that no level is both read and written.
     void setLevelRange(int base, int max);
     void clearLevel(int level);  // to zero (RGBA floats)
+    // Texels of `level` in `format`/`type` (GL_RED, GL_FLOAT), bottom row first, tightly packed.
+    void readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const;
     // Level 0 of cube face `face` as RGBA floats.
     void readFace(int face, int size, float* out, std::size_t bytes) const;
     void bind(GLuint unit) const;
@@ -173,8 +175,18 @@ public:
     // A depth-only framebuffer: no colour is drawn or read.
     void setNoColorBuffers();
     bool complete() const;
+    // Draws into colour attachments 0 .. count − 1 (a pass writing several outputs), or 0 alone.
+    void setDrawBuffers(int count);
+    // Clears draw buffer `index` (set by setDrawBuffers) to `rgba`, whatever the scissor and the
+    // colour mask: they are opened first.
+    void clearDrawBuffer(int index, const float rgba[4]);
     // Copies colour into `to` (0: the default framebuffer), nearest, the scissor off.
     void blitColorTo(GLuint to, int width, int height) const;
+    // The same from colour attachment `index` (a multisampled one: its samples averaged); reads
+    // from attachment 0 again afterwards.
+    void blitAttachmentTo(int index, GLuint to, int width, int height) const;
+    // Copies depth and stencil into `to` (multisampled: one sample each).
+    void blitDepthTo(GLuint to, int width, int height) const;
     // Copies colour and depth into `to`: a multisampled target's resolve (depth takes one sample).
     void blitColorDepthTo(GLuint to, int width, int height) const;
     // RGBA8 pixels of colour attachment 0, bottom row first, rows tightly packed.

@@ -42,6 +42,9 @@ enum class BlendMode {
     // dst = src · src.a + dst · (1 − src.a) in colour, dst alpha kept: a transparent surface
     // (glTF BLEND) over what was drawn behind it, with straight (not premultiplied) alpha.
     AlphaOver,
+    // dst = src + dst, signed in a float target: a correction added to what was drawn (SSR's
+    // resolve swaps the fallback reflection for the traced one).
+    Add,
 };
 
 // glPolygonOffset: depth pushed away by factor · (depth slope) + units · (the smallest depth
