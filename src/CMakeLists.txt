@@ -15,7 +15,10 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/reflection_blur.frag
-    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/display.frag)
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/display.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ssr_pyramid.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ssr_trace.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/ssr_resolve.frag)
 speculum_validate_shaders(TARGET speculum_shader_check FILES ${SHADER_FILES})
 
 # The default scene and the model it shows travel inside the library.
@@ -85,6 +88,7 @@ add_library(speculum
     render/reflection_texture.cpp
     render/shadow_maps.cpp
     render/debug_pass.cpp
+    render/ssr_pass.cpp
     render/renderer.cpp
     # ---- reference tracer (src/trace): begin
     trace/embree_scene.cpp

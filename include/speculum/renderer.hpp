@@ -68,6 +68,9 @@ public:
     // Each probe's current cube map, named by its object in `scene`: the scene last rendered.
     // Throws speculum::Error when `scene` does not hold the probes that frame rendered.
     std::vector<ProbeImages> probeImages(const Scene& scene);
+    // Depth lookups each pixel's screen-space reflection ray took in the last frame with
+    // render.ssr, one per traced pixel (a read-back: for tests and benchmarks).
+    std::vector<float> ssrLookups() const;
 
     // Waits until the GL has finished every frame rendered so far.
     void finish();

@@ -101,6 +101,7 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     program.set("u_box_min", env.box.min);
     program.set("u_box_max", env.box.max);
     program.set("u_probe_position", env.probe_position);
+    program.set("u_env_is_probe", env.probe ? 1 : 0);  // SSR's reflection-source view
     // Unbind for uniform environments too: a texture left bound costs every later draw on
     // software rasterisers, which set up each bound sampler per draw.
     gl::bindTextureUnit(gpu::kEnvironmentUnit, env.cube);

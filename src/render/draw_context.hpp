@@ -25,6 +25,7 @@ struct EnvironmentSource {
     bool box_projection = false;
     Aabb box;
     glm::vec3 probe_position{0.0f};
+    bool probe = false;  // the object's own probe (not the scene's environment)
 };
 
 struct FramePlan;

@@ -13,7 +13,9 @@ bool readsShadows(ProgramId id) {
         case ProgramId::SurfaceClearcoat:
         case ProgramId::SurfaceLayeredClearcoat:
         case ProgramId::MirrorSurface:
-        case ProgramId::MirrorTexture: return true;
+        case ProgramId::MirrorTexture:
+        case ProgramId::SurfaceSsrGbuffer:
+        case ProgramId::SurfaceClearcoatSsrGbuffer: return true;
         default: return false;
     }
 }
@@ -59,6 +61,11 @@ Recipe recipe(ProgramId id) {
             return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}};
         case ProgramId::DebugColor:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}}};
+        case ProgramId::SurfaceSsrGbuffer: return Recipe{{mesh_vert, mesh_frag}, {"SSR_GBUFFER"}};
+        case ProgramId::SurfaceClearcoatSsrGbuffer: return Recipe{{mesh_vert, mesh_frag}, {"CLEARCOAT", "SSR_GBUFFER"}};
+        case ProgramId::SsrPyramid: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_pyramid.frag"}}};
+        case ProgramId::SsrTrace: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_trace.frag"}}};
+        case ProgramId::SsrResolve: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_resolve.frag"}}};
         case ProgramId::Count: break;
     }
     return {};

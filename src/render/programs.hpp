@@ -32,6 +32,11 @@ enum class ProgramId {
     Prefilter,             // GGX prefiltering of a radiance cube map
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
+    SurfaceSsrGbuffer,     // Surface for the camera's scene pass with render.ssr: also SSR's inputs
+    SurfaceClearcoatSsrGbuffer,
+    SsrPyramid,            // one level of the Hi-Z (min-depth) pyramid from the level below
+    SsrTrace,              // the Hi-Z ray march: reflected radiance and confidence
+    SsrResolve,            // the traced reflection swapped for the fallback, or the source view
     Count,
 };
 

@@ -16,7 +16,7 @@
 
 namespace speculum {
 
-void RenderTarget::ensure(int width, int height, int samples) {
+void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) {
     const GLint max_samples = gl::getInteger(GL_MAX_SAMPLES), max_size = gl::getInteger(GL_MAX_RENDERBUFFER_SIZE),
                 max_fb_width = gl::getInteger(GL_MAX_FRAMEBUFFER_WIDTH),
                 max_fb_height = gl::getInteger(GL_MAX_FRAMEBUFFER_HEIGHT);
@@ -26,13 +26,14 @@ void RenderTarget::ensure(int width, int height, int samples) {
                                 std::to_string(std::min(max_size, max_fb_width)) + "x" +
                                 std::to_string(std::min(max_size, max_fb_height)) + " pixels");
     samples = std::clamp(samples, 1, std::max(max_samples, 1));
-    if (width == width_ && height == height_ && samples == samples_ && framebuffer_) return;
+    if (width == width_ && height == height_ && samples == samples_ && framebuffer_ && ssr_gbuffer == hasSsrGbuffer())
+        return;
 
     // Radiance (RGBA16F) and depth-stencil (D24S8) per sample, the resolved radiance, the
     // displayed image and the image read back: refused up front where a software rasteriser
     // could not hold them in memory.
     const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
-    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * 12 + 8 + 4 + 4);
+    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * (ssr_gbuffer ? 36 : 12) + 8 + 4 + 4);
     const std::string what = size + " with " + std::to_string(samples) + "x MSAA";
     if (currentRendererIsSoftware()) {
         const std::uint64_t available = availablePhysicalMemory();
@@ -52,6 +53,18 @@ void RenderTarget::ensure(int width, int height, int samples) {
     framebuffer_ = gl::Framebuffer::create();
     framebuffer_.attach(GL_COLOR_ATTACHMENT0, color_);
     framebuffer_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
+    ssr_normal_.reset();
+    ssr_weight_.reset();
+    ssr_fallback_.reset();
+    if (ssr_gbuffer) {
+        gl::Renderbuffer* gbuffer[] = {&ssr_normal_, &ssr_weight_, &ssr_fallback_};
+        for (int i = 0; i < 3; ++i) {
+            *gbuffer[i] = gl::Renderbuffer::create();
+            gbuffer[i]->storage(GL_RGBA16F, width, height, s);
+            framebuffer_.attach(GLenum(GL_COLOR_ATTACHMENT1 + i), *gbuffer[i]);
+        }
+        gl::checkAllocation("SSR inputs " + what);
+    }
     const auto incomplete = [&](const char* which) {
         framebuffer_.reset();  // the next frame tries again rather than drawing into nothing
         throw Error("", "", "the GL driver could not make a " + what + " " + which + " (" + formatGib(bytes) +
@@ -73,6 +86,18 @@ void RenderTarget::ensure(int width, int height, int samples) {
     displayed_ = gl::Framebuffer::create();
     displayed_.attach(GL_COLOR_ATTACHMENT0, displayed_color_);
     if (!displayed_.complete()) incomplete("display target");
+}
+
+void RenderTarget::setSsrGbufferWrites(bool on) {
+    if (hasSsrGbuffer()) framebuffer_.setDrawBuffers(on ? 4 : 1);
+}
+
+void RenderTarget::clearSsrGbuffer() {
+    if (!hasSsrGbuffer()) return;
+    framebuffer_.setDrawBuffers(4);
+    const float zero[4] = {0.0f, 0.0f, 0.0f, 0.0f};
+    for (int i = 1; i < 4; ++i) framebuffer_.clearDrawBuffer(i, zero);
+    framebuffer_.setDrawBuffers(1);
 }
 
 void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {

@@ -13,7 +13,16 @@ class RenderTarget {
 public:
     // Recreates the attachments when the size or sample count changes. Throws speculum::Error
     // when the framebuffer is incomplete (e.g. the size exceeds GL_MAX_RENDERBUFFER_SIZE).
-    void ensure(int width, int height, int samples);
+    // With `ssr_gbuffer`, three more colour attachments (RGBA16F, same samples) for the
+    // screen-space reflections' inputs, which only the camera's scene pass writes (SsrGbuffer).
+    void ensure(int width, int height, int samples, bool ssr_gbuffer = false);
+    bool hasSsrGbuffer() const { return static_cast<bool>(ssr_normal_); }
+    // Passes draw into attachment 0 alone, except the one that writes the SSR inputs too (all four).
+    void setSsrGbufferWrites(bool on);
+    // The SSR inputs cleared to zero (no surface): sky, mirrors and reflected views stay so.
+    void clearSsrGbuffer();
+    // The multisampled framebuffer: attachment 0 radiance, 1..3 the SSR inputs (when made).
+    const gl::Framebuffer& framebuffer() const { return framebuffer_; }
     // The multisampled framebuffer as the passes' target.
     gl::TargetState drawTarget() const { return {framebuffer_.id(), width_, height_}; }
     // Averages the samples' radiance, then applies the display transform (`display`: the
@@ -30,6 +39,7 @@ private:
     int width_ = 0, height_ = 0, samples_ = 0;
     gl::Framebuffer framebuffer_;
     gl::Renderbuffer color_, depth_stencil_;
+    gl::Renderbuffer ssr_normal_, ssr_weight_, ssr_fallback_;  // see ensure()
     gl::Framebuffer resolved_;        // the samples averaged: radiance
     gl::Texture resolved_radiance_;
     gl::Framebuffer displayed_;       // the display transform applied: RGBA8

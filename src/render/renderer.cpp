@@ -13,6 +13,7 @@
 #include "render/render_target.hpp"
 #include "render/scene_pass.hpp"
 #include "render/shadow_maps.hpp"
+#include "render/ssr_pass.hpp"
 #include "speculum/context.hpp"
 #include "speculum/error.hpp"
 
@@ -38,6 +39,7 @@ struct Renderer::Impl {
     // that neither reallocates the other's every frame).
     ReflectionTexturePool camera_reflections, probe_reflections;
     ShadowMaps shadow_maps;  // once per frame, read by every view
+    SsrPass ssr;             // the camera's screen-space reflections (render.ssr)
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
 
@@ -98,10 +100,18 @@ struct Renderer::Impl {
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                         Output::Image, environments, sky, empty_vao};
         const FramePlan plan = planCamera(scene, width, height);
-        target.ensure(width, height, options.msaa);
+        const bool ssr = options.ssr && options.reflections;
+        target.ensure(width, height, options.msaa, /*ssr_gbuffer=*/ssr);
         ctx.target = target.drawTarget();
+        if (ssr) target.clearSsrGbuffer();
         execute(ctx, plan);
         const View& camera = plan.nodes.front().view;
+        // Over the camera's finished opaque image and its mirrors: the traced reflections replace
+        // the probe's or environment's where they are confident (before any debug overlay).
+        if (ssr)
+            this->ssr.run(ctx, {target.framebuffer(), camera});
+        else
+            this->ssr.skip();
         if (options.debug_view == DebugView::ReflectedFrusta) {
             ScopedPass pass(profiler, "debug_reflected_frusta");
             std::vector<View> reflected_views;
@@ -154,6 +164,7 @@ struct Renderer::Impl {
                            glm::all(glm::greaterThan(e.probe_position, o.probe->box.min)) &&
                            glm::all(glm::lessThan(e.probe_position, o.probe->box.max));
         e.box = o.probe->box;
+        e.probe = true;
         return e;
     }
 
@@ -243,8 +254,13 @@ struct Renderer::Impl {
                 case PlanStep::Op::DrawView: {
                     ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
                     const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
-                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node};
+                    // Only the camera's own view writes SSR's inputs (its attachments 1 to 3).
+                    const bool ssr_gbuffer = !probe && node.kind == NodeKind::Camera && target.hasSsrGbuffer();
+                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node,
+                                            ssr_gbuffer};
+                    if (ssr_gbuffer) target.setSsrGbufferWrites(true);
                     runScenePass(ctx, in);
+                    if (ssr_gbuffer) target.setSsrGbufferWrites(false);
                     runSkyboxPass(ctx, in);
                     runBlendPass(ctx, in);
                     break;
@@ -358,6 +374,8 @@ std::vector<ProbeImages> Renderer::probeImages(const Scene& scene) {
     }
     return out;
 }
+
+std::vector<float> Renderer::ssrLookups() const { return impl_->ssr.lookups(); }
 
 void Renderer::setTimer(TimerKind kind) { impl_->profiler.setKind(kind); }
 

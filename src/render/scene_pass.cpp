@@ -30,7 +30,8 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
     gl::apply(inView(ctx, in, gl::presets::opaque(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::Surface);
+    const gl::Program& program =
+        ctx.programs.get(in.ssr_gbuffer ? ProgramId::SurfaceSsrGbuffer : ProgramId::Surface);
     program.use();
 
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
@@ -47,7 +48,8 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
         drawObject(ctx, program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
                    any_coated ? PartFilter::OpaqueUncoated : PartFilter::Opaque);
         if (any_coated) {
-            const gl::Program& coat_program = ctx.programs.get(ProgramId::SurfaceClearcoat);
+            const gl::Program& coat_program =
+                ctx.programs.get(in.ssr_gbuffer ? ProgramId::SurfaceClearcoatSsrGbuffer : ProgramId::SurfaceClearcoat);
             coat_program.use();
             drawObject(ctx, coat_program, view, static_cast<int>(i), /*set_material=*/true, /*per_part_culling=*/true,
                        PartFilter::OpaqueCoated);

@@ -12,6 +12,7 @@ struct ScenePassInput {
     int stencil_level;                       // draw where stencil == level (with the stencil on)
     const std::vector<bool>& drawn_elsewhere;  // mirrors whose surface their own pass drew
     int view_block;                          // the uniform slot holding `view` (ViewUniforms::writePlan)
+    bool ssr_gbuffer = false;                // the camera's view with render.ssr: also write SSR's inputs
 };
 
 void runScenePass(const DrawContext& ctx, const ScenePassInput& in);

@@ -10,7 +10,10 @@
 // With SHADOWS, the shadow maps' lookups (render/shadow_maps.hpp): a variant for the same
 // reason, only while render.shadows is on (the lookups cost the default scene 1.7x its scene pass
 // when merely skipped by a uniform).
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED
+// With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
+// the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
+// environment reflection's weight F_env with the source that answered, and that reflection.
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -107,6 +110,14 @@ layout(location = 0, index = 0) out vec4 o_color;
 layout(location = 0, index = 1) out vec4 o_reflection_weight;
 #else
 layout(location = 0) out vec4 o_color;
+#endif
+#ifdef SSR_GBUFFER
+layout(location = 1) out vec4 o_ssr_normal;    // world normal, roughness
+layout(location = 2) out vec4 o_ssr_weight;    // F_env · ao (what the environment reflection was weighted by), source
+layout(location = 3) out vec4 o_ssr_fallback;  // the environment reflection's radiance (probe or environment)
+uniform int u_env_is_probe;                    // the object's environment is its own probe
+vec3 ssr_f_env = vec3(0.0), ssr_fallback = vec3(0.0);
+float ssr_roughness = 1.0;
 #endif
 #ifdef MIRROR_TEXTURE
 // The reflection drawn into a texture (render/reflection_texture.hpp), covering this view's
@@ -285,6 +296,11 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
     vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
+#ifdef SSR_GBUFFER
+    ssr_f_env = f_env * ao;
+    ssr_fallback = specular_env;
+    ssr_roughness = roughness;
+#endif
     return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
 }
 
@@ -406,5 +422,17 @@ void main() {
     if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
     o_color = vec4(surface, u_alpha_mode == 2 ? clamp(alpha, 0.0, 1.0) : 1.0);
+#endif
+#ifdef SSR_GBUFFER
+    // Source: 0.25 unlit (no reflection), 0.5 a uniform environment, 0.75 the environment's cube,
+    // 1 the object's probe; 0 (the clear value) where this pass drew nothing: sky, mirrors.
+    float source = u_unlit != 0 ? 0.25 : u_env_mode == 0 ? 0.5 : u_env_is_probe != 0 ? 1.0 : 0.75;
+#ifdef CLEARCOAT
+    // The base's reflection lies under the coat, dimmed by it as above.
+    ssr_f_env *= 1.0 - u_clearcoat * fresnelSchlick(vec3(0.04), dot(gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal), v)).r;
+#endif
+    o_ssr_normal = vec4(u_unlit != 0 ? vec3(0.0) : n, ssr_roughness);
+    o_ssr_weight = vec4(u_env_specular != 0 ? ssr_f_env : vec3(0.0), source);
+    o_ssr_fallback = vec4(ssr_fallback, 1.0);
 #endif
 }

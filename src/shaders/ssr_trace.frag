@@ -1,0 +1,143 @@
+// The screen-space reflection trace (render/ssr_pass.hpp): each pixel's reflected ray marched
+// through the Hi-Z pyramid in screen space (x, y in [0, 1], z the window depth, which is affine
+// along the projected ray), after Uludag (GPU Pro 5) and FidelityFX SSSR's hierarchical raymarch:
+// the ray advances to the nearer of its cell's far boundary and the cell's nearest depth; it
+// climbs a level when it crossed the cell without meeting that depth and descends when it met it,
+// and it has hit when it meets the depth at level 0 (the refinement at the finest level). At
+// most u_max_steps lookups; then the hit is validated (on screen, away from its origin, not the
+// sky, not a back face, within u_thickness of the surface) into a confidence that also fades at
+// the screen's edges. Reads this frame's lit opaque colour, blurred by roughness and distance.
+layout(binding = 0) uniform sampler2D u_hiz;     // R32F, u_levels levels
+layout(binding = 1) uniform sampler2D u_normal;  // world normal, roughness (0 normal: no surface)
+layout(binding = 2) uniform sampler2D u_color;   // lit radiance and its box-filtered mip chain
+uniform mat4 u_view;
+uniform mat4 u_projection;
+uniform mat4 u_inverse_projection;
+uniform float u_near;
+uniform vec2 u_size;
+uniform int u_levels;
+uniform int u_color_levels;
+uniform float u_thickness;
+uniform int u_max_steps;
+uniform float u_max_roughness;
+
+layout(location = 0) out vec4 o_reflection;  // rgb radiance, a confidence
+layout(location = 1) out float o_lookups;    // depth lookups this pixel's ray took (0: no ray)
+
+vec3 viewFromScreen(vec2 uv, float depth) {
+    vec4 p = u_inverse_projection * vec4(uv * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
+    return p.xyz / p.w;
+}
+
+vec3 screenFromView(vec3 p) {
+    vec4 c = u_projection * vec4(p, 1.0);
+    return c.xyz / c.w * 0.5 + 0.5;
+}
+
+float hiz(vec2 uv, int level) {
+    ivec2 size = textureSize(u_hiz, level);
+    ivec2 texel = clamp(ivec2(uv * u_size * exp2(-float(level))), ivec2(0), size - 1);
+    return texelFetch(u_hiz, texel, level).r;
+}
+
+void main() {
+    o_reflection = vec4(0.0);
+    o_lookups = 0.0;
+    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    vec4 nr = texelFetch(u_normal, pixel, 0);
+    if (dot(nr.xyz, nr.xyz) < 0.01 || nr.w > u_max_roughness) return;
+    float depth = texelFetch(u_hiz, pixel, 0).r;
+    if (depth >= 1.0) return;
+
+    vec2 uv = (vec2(pixel) + 0.5) / u_size;
+    vec3 p = viewFromScreen(uv, depth);
+    vec3 n = normalize(mat3(u_view) * normalize(nr.xyz));
+    vec3 r = reflect(normalize(p), n);
+    // The origin lifted off its surface by a pixel and a half's footprint: the depth buffer holds
+    // one depth per pixel, a step the ray leaving a surface at a grazing angle would otherwise
+    // meet within its first pixels (rows of false self-hits). Half a pixel's worth is the least
+    // that clears the step, whatever the angle.
+    p += n * (1.5 * 2.0 * -p.z / (u_projection[1][1] * u_size.y));
+    // A point further along the ray, kept in front of the near plane, gives the screen direction.
+    float len = -p.z;
+    if (r.z > 0.0) len = min(len, 0.5 * (-p.z - u_near) / r.z);
+    vec3 origin = screenFromView(p);
+    vec3 direction = screenFromView(p + r * len) - origin;
+
+    vec3 inv = vec3(direction.x != 0.0 ? 1.0 / direction.x : 1e30, direction.y != 0.0 ? 1.0 / direction.y : 1e30,
+                    direction.z != 0.0 ? 1.0 / direction.z : 1e30);
+    // The boundary the ray leaves a cell by, and a nudge past it (0.5 % of a pixel) so that the
+    // next lookup lands in the next cell rather than back on the boundary (Uludag's crossing offset).
+    vec2 floor_offset = vec2(direction.x < 0.0 ? 0.0 : 1.0, direction.y < 0.0 ? 0.0 : 1.0);
+    vec2 uv_offset = 0.005 / u_size * vec2(direction.x < 0.0 ? -1.0 : 1.0, direction.y < 0.0 ? -1.0 : 1.0);
+
+    // Out of the origin's own pixel first, so that it does not hit itself.
+    vec2 plane = (floor(origin.xy * u_size) + floor_offset) / u_size + uv_offset;
+    vec2 t_xy = (plane - origin.xy) * inv.xy;
+    float t = min(t_xy.x, t_xy.y);
+    vec3 position = origin + t * direction;
+
+    int level = 0;
+    int lookups = 0;
+    bool left = false;
+    while (lookups < u_max_steps && level >= 0) {
+        if (any(lessThan(position, vec3(0.0))) || any(greaterThan(position, vec3(1.0)))) {
+            left = true;  // off screen, or past the near or the far plane
+            break;
+        }
+        vec2 resolution = u_size * exp2(-float(level));
+        float surface = hiz(position.xy, level);
+        ++lookups;
+        vec2 cell_plane = (floor(position.xy * resolution) + floor_offset) / resolution + uv_offset;
+        vec3 ts = (vec3(cell_plane, surface) - origin) * inv;
+        if (direction.z <= 0.0) ts.z = 1e30;  // a ray coming towards the eye never meets a depth from above
+        float t_min = min(min(ts.x, ts.y), ts.z);
+        bool above = surface > position.z;
+        bool crossed = t_min != ts.z && above;
+        if (above) t = t_min;
+        position = origin + t * direction;
+        if (crossed) {
+            level = min(level + 1, u_levels - 1);
+        } else if (level > 0) {
+            --level;
+        } else {
+            // At the finest level the ray met the depth. Further behind it than the thickness,
+            // it passes behind that surface (a thin or floating object) and goes on, a pixel at a
+            // time, instead of stopping there as a miss (FidelityFX stops: a hole behind objects).
+            float behind = viewFromScreen(position.xy, surface).z - viewFromScreen(position.xy, position.z).z;
+            // The ray's own surface met again (a grazing ray under the depth buffer's one depth
+            // per pixel: a back face turned as the origin's) is no hit either: it goes on over it.
+            vec3 met = texelFetch(u_normal, clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1), 0).xyz;
+            bool own_surface = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0 &&
+                               dot(normalize(met), normalize(nr.xyz)) > 0.95;
+            if (behind <= u_thickness && !own_surface) {
+                level = -1;
+            } else {
+                t = min(ts.x, ts.y);
+                position = origin + t * direction;
+            }
+        }
+    }
+    o_lookups = float(lookups + 1);  // and the validation's
+    if (left || level >= 0) return;  // off screen, or out of steps
+    if (any(lessThan(position.xy, vec2(0.0))) || any(greaterThan(position.xy, vec2(1.0)))) return;
+    // Not from the origin's own surface: at least two pixels away.
+    if (all(lessThan(abs(position.xy - uv) * u_size, vec2(2.0)))) return;
+    ivec2 hit_pixel = clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+    float hit_depth = texelFetch(u_hiz, hit_pixel, 0).r;
+    if (hit_depth >= 1.0) return;  // the sky: the environment answers
+    vec3 hit_normal = texelFetch(u_normal, hit_pixel, 0).xyz;
+    if (dot(hit_normal, hit_normal) > 0.01 && dot(mat3(u_view) * hit_normal, r) > 0.0) return;  // its back
+    // How far behind the surface the ray was found: within the thickness it is the surface.
+    float behind = length(viewFromScreen(position.xy, hit_depth) - viewFromScreen(position.xy, position.z));
+    float confidence = 1.0 - smoothstep(0.0, u_thickness, behind);
+    confidence *= confidence;
+    vec2 fade = 0.05 * vec2(u_size.y / u_size.x, 1.0);
+    vec2 border = smoothstep(vec2(0.0), fade, position.xy) * (1.0 - smoothstep(1.0 - fade, vec2(1.0), position.xy));
+    confidence *= border.x * border.y;
+    // The lobe's footprint where it lands: about distance × roughness² pixels across.
+    float distance_px = length((position.xy - uv) * u_size);
+    float footprint = distance_px * nr.w * nr.w;
+    float lod = clamp(log2(max(footprint, 1.0)), 0.0, float(u_color_levels - 1));
+    o_reflection = vec4(textureLod(u_color, position.xy, lod).rgb, confidence);
+}
