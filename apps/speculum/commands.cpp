@@ -212,6 +212,14 @@ int runBench(const BenchArgs& args) {
                      {"triangles", stats.triangles},
                      {"culled_objects", stats.culled_objects},
                      {"mirrors_drawn", stats.mirrors_drawn}};
+    // Depth lookups per screen-space reflection ray in the last frame (a read-back after timing).
+    if (scene.render.ssr && scene.render.reflections) {
+        const std::vector<float> lookups = renderer.ssrLookups();
+        const std::vector<double> values(lookups.begin(), lookups.end());
+        out["ssr_lookups"] = {{"rays", values.size()},
+                              {"median", values.empty() ? 0.0 : percentile(values, 0.5)},
+                              {"max", values.empty() ? 0.0 : *std::max_element(values.begin(), values.end())}};
+    }
     out["renderer"] = context.renderer();
     std::cout << out.dump(2) << std::endl;
     return 0;
