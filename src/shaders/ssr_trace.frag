@@ -101,16 +101,15 @@ void main() {
         } else if (level > 0) {
             --level;
         } else {
-            // At the finest level the ray met the depth. Further behind it than the thickness,
-            // it passes behind that surface (a thin or floating object) and goes on, a pixel at a
-            // time, instead of stopping there as a miss (FidelityFX stops: a hole behind objects).
-            float behind = viewFromScreen(position.xy, surface).z - viewFromScreen(position.xy, position.z).z;
-            // The ray's own surface met again (a grazing ray under the depth buffer's one depth
-            // per pixel: a back face turned as the origin's) is no hit either: it goes on over it.
+            // At the finest level the ray met the depth: a hit, which the validation below
+            // weighs by how far behind the surface it was found (FidelityFX stops here too, so a
+            // floating object hides what lies behind it: a hole, not a streak). But the ray's own
+            // surface met again (a grazing ray under the depth buffer's one depth per pixel: a
+            // back face turned as the origin's) is no hit: the ray goes on over it.
             vec3 met = texelFetch(u_normal, clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1), 0).xyz;
             bool own_surface = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0 &&
                                dot(normalize(met), normalize(nr.xyz)) > 0.95;
-            if (behind <= u_thickness && !own_surface) {
+            if (!own_surface) {
                 level = -1;
             } else {
                 t = min(ts.x, ts.y);
