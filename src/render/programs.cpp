@@ -38,6 +38,9 @@ Recipe recipe(ProgramId id) {
         case ProgramId::DebugColor:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}}};
         case ProgramId::DepthAlphaTest: return Recipe{{mesh_vert, depth_frag}, {"ALPHA_TEST"}};
+        case ProgramId::SsrPyramid: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_pyramid.frag"}}};
+        case ProgramId::SsrTrace: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_trace.frag"}}};
+        case ProgramId::SsrResolve: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_resolve.frag"}}};
         case ProgramId::Count: break;
     }
     return {};
@@ -64,7 +67,7 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
     features &= (1u << f::kCount) - 1;
     if (kind == SurfaceKind::MirrorSurface || kind == SurfaceKind::MirrorTexture)
         features &= ~(f::kAlphaMask | f::kClearcoat);
-    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 2);
+    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3);
     if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
     const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
     const gl::ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
@@ -78,6 +81,7 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
             break;
         case SurfaceKind::MirrorSurface: defines.push_back("MIRROR_SURFACE"); break;
         case SurfaceKind::MirrorTexture: defines.push_back("MIRROR_TEXTURE"); break;
+        case SurfaceKind::SsrGbuffer: defines.push_back("SSR_GBUFFER"); break;
     }
     for (int b = 0; b < f::kCount; ++b)
         if (features & (1u << b)) defines.push_back(kFeatureDefines[b]);

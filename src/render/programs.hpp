@@ -19,6 +19,7 @@ enum class SurfaceKind {
     Layered,        // objects in all six faces of a probe at once (single-pass cube capture)
     MirrorSurface,  // a stencil mirror's surface over its reflection (dual-source blending)
     MirrorTexture,  // a texture mirror's surface, reading its reflection texture
+    SsrGbuffer,     // Plain in the camera's view with render.ssr: also writes SSR's inputs
 };
 
 // What a part's material and environment need of mesh.frag, compiled in rather than switched
@@ -54,6 +55,9 @@ enum class ProgramId {
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
     DepthAlphaTest,        // shadow casters of MASK and BLEND parts: cut by their alpha
+    SsrPyramid,            // one level of the Hi-Z (min-depth) pyramid from the level below
+    SsrTrace,              // the Hi-Z ray march: reflected radiance and confidence
+    SsrResolve,            // the traced reflection swapped for the fallback, or the source view
     Count,
 };
 

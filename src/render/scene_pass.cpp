@@ -30,7 +30,7 @@ void runScenePass(const DrawContext& ctx, const ScenePassInput& in) {
     const View& view = in.view;
     gl::apply(inView(ctx, in, gl::presets::opaque(ctx.target)));
     ctx.uniforms.bindSlot(in.view_block);
-    SurfaceDrawer drawer(ctx, SurfaceKind::Plain);
+    SurfaceDrawer drawer(ctx, in.ssr_gbuffer ? SurfaceKind::SsrGbuffer : SurfaceKind::Plain);
 
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         const Object& object = ctx.scene.objects[i];

@@ -14,7 +14,10 @@
 // (render/programs.hpp surface_feature), for the same reason: BASE_COLOR_MAP,
 // METALLIC_ROUGHNESS_MAP, NORMAL_MAP, EMISSIVE_MAP, OCCLUSION_MAP, ALPHA_MASK, UNLIT,
 // ENVIRONMENT_CUBE, BOX_PROJECTION.
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK
+// With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
+// the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
+// environment reflection's weight F_env with the source that answered, and that reflection.
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -121,6 +124,14 @@ layout(location = 0, index = 0) out vec4 o_color;
 layout(location = 0, index = 1) out vec4 o_reflection_weight;
 #else
 layout(location = 0) out vec4 o_color;
+#endif
+#ifdef SSR_GBUFFER
+layout(location = 1) out vec4 o_ssr_normal;    // world normal, roughness
+layout(location = 2) out vec4 o_ssr_weight;    // F_env · ao (what the environment reflection was weighted by), source
+layout(location = 3) out vec4 o_ssr_fallback;  // the environment reflection's radiance (probe or environment)
+uniform int u_env_is_probe;                    // the object's environment is its own probe
+vec3 ssr_f_env = vec3(0.0), ssr_fallback = vec3(0.0);
+float ssr_roughness = 1.0;
 #endif
 #ifdef MIRROR_TEXTURE
 // The reflection drawn into a texture (render/reflection_texture.hpp), covering this view's
@@ -307,6 +318,11 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
     vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
+#ifdef SSR_GBUFFER
+    ssr_f_env = f_env * ao;
+    ssr_fallback = specular_env;
+    ssr_roughness = roughness;
+#endif
     return radiance_out + (k_diffuse * base * irradiance + f_env * specular_env) * ao;
 }
 
@@ -435,5 +451,27 @@ void main() {
     if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
     o_color = vec4(surface, u_alpha_mode == 2 ? clamp(alpha, 0.0, 1.0) : 1.0);
+#endif
+#ifdef SSR_GBUFFER
+    // Source: 0.25 unlit (no reflection), 0.5 a uniform environment, 0.75 the environment's cube,
+    // 1 the object's probe; 0 (the clear value) where this pass drew nothing: sky, mirrors.
+#if defined(UNLIT)
+    float source = 0.25;
+#elif defined(ENVIRONMENT_CUBE)
+    float source = u_env_is_probe != 0 ? 1.0 : 0.75;
+#else
+    float source = 0.5;
+#endif
+#ifdef CLEARCOAT
+    // The base's reflection lies under the coat, dimmed by it as above.
+    ssr_f_env *= 1.0 - u_clearcoat * fresnelSchlick(vec3(0.04), dot(gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal), v)).r;
+#endif
+#ifdef UNLIT
+    o_ssr_normal = vec4(vec3(0.0), ssr_roughness);
+#else
+    o_ssr_normal = vec4(n, ssr_roughness);
+#endif
+    o_ssr_weight = vec4(u_env_specular != 0 ? ssr_f_env : vec3(0.0), source);
+    o_ssr_fallback = vec4(ssr_fallback, 1.0);
 #endif
 }
