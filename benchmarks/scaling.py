@@ -31,7 +31,7 @@ MIRROR = {"name": "mirror", "shape": "quad", "size": [14.0487, 14.0487],
 def scene(objects):
     return {"camera": CAMERA, "environment": {"color": [0.2, 0.2, 0.4]},
             "lights": [{"type": "directional", "direction": [0, -0.707107, -0.707107], "intensity": 2.5}],
-            "objects": objects + [MIRROR], "render": {"msaa": 1, "max_depth": 1}}
+            "objects": objects + [MIRROR], "render": {"msaa": 1, "max_depth": 1, "shadows": False}}
 
 
 def knot_scene(work, triangles):

@@ -45,13 +45,25 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
     height_ = height;
     samples_ = samples;
     const GLsizei s = samples > 1 ? samples : 0;
-    color_ = gl::Renderbuffer::create();
+    resolved_radiance_ = gl::Texture(GL_TEXTURE_2D);
+    resolved_radiance_.storage(1, GL_RGBA16F, width, height);
+    resolved_radiance_.setFilter(GL_NEAREST, GL_NEAREST);
+    gl::checkAllocation("resolve target " + size);
+    color_.reset();
+    if (samples > 1) {
+        color_ = gl::Renderbuffer::create();
+        color_.storage(GL_RGBA16F, width, height, s);
+    }
     depth_stencil_ = gl::Renderbuffer::create();
-    color_.storage(GL_RGBA16F, width, height, s);
     depth_stencil_.storage(GL_DEPTH24_STENCIL8, width, height, s);
     gl::checkAllocation("render target " + what);
     framebuffer_ = gl::Framebuffer::create();
-    framebuffer_.attach(GL_COLOR_ATTACHMENT0, color_);
+    // One sample: the passes draw straight into the texture the display pass reads, with no copy
+    // between (a full-screen blit a frame on a software rasteriser).
+    if (samples > 1)
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, color_);
+    else
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, resolved_radiance_, 0);
     framebuffer_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
     ssr_normal_.reset();
     ssr_weight_.reset();
@@ -72,10 +84,6 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
     };
     if (!framebuffer_.complete()) incomplete("render target");
 
-    resolved_radiance_ = gl::Texture(GL_TEXTURE_2D);
-    resolved_radiance_.storage(1, GL_RGBA16F, width, height);
-    resolved_radiance_.setFilter(GL_NEAREST, GL_NEAREST);
-    gl::checkAllocation("resolve target " + size);
     resolved_ = gl::Framebuffer::create();
     resolved_.attach(GL_COLOR_ATTACHMENT0, resolved_radiance_, 0);
     if (!resolved_.complete()) incomplete("resolve target");
@@ -104,7 +112,7 @@ void RenderTarget::clearSsrGbuffer() {
 }
 
 void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {
-    framebuffer_.blitColorTo(resolved_.id(), width_, height_);
+    if (samples_ > 1) framebuffer_.blitColorTo(resolved_.id(), width_, height_);
     gl::PipelineState state = gl::presets::fullscreen({displayed_.id(), width_, height_});
     state.encode_srgb = true;
     gl::apply(state);

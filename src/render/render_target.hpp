@@ -1,5 +1,6 @@
 // The renderer's own framebuffer: multisampled radiance (RGBA16F) with depth and an 8-bit
-// stencil; its resolve (single-sampled radiance), and the displayed image (RGBA8) made from it.
+// stencil; its resolve (single-sampled radiance; with one sample, the framebuffer's own colour),
+// and the displayed image (sRGB-encoded RGBA8) made from it.
 #pragma once
 
 #include "gl/objects.hpp"
@@ -38,7 +39,7 @@ public:
 private:
     int width_ = 0, height_ = 0, samples_ = 0;
     gl::Framebuffer framebuffer_;
-    gl::Renderbuffer color_, depth_stencil_;
+    gl::Renderbuffer color_, depth_stencil_;  // colour: with MSAA only (else resolved_radiance_)
     gl::Renderbuffer ssr_normal_, ssr_weight_, ssr_fallback_;  // see ensure()
     gl::Framebuffer resolved_;        // the samples averaged: radiance
     gl::Texture resolved_radiance_;
