@@ -46,7 +46,7 @@ struct RenderOptions {
     bool ssr = false;                // screen-space reflections on the camera's view (Hi-Z traced)
     float ssr_max_roughness = 0.5f;  // surfaces rougher than this keep the probe or environment alone
     float ssr_thickness = 0.1f;      // world units a depth-buffer surface is assumed thick
-    int ssr_max_steps = 48;          // depth lookups a ray may take in its Hi-Z traversal
+    int ssr_max_steps = 128;         // depth lookups a ray may take in its Hi-Z traversal (FidelityFX SSSR: 128)
     // StencilLevels shows each pixel's deepest reflection level; the mirror surface pass then
     // keeps its level instead of returning it (see docs/viewer.md for what that changes).
     DebugView debug_view = DebugView::None;

@@ -40,6 +40,34 @@ float hiz(vec2 uv, int level) {
     return texelFetch(u_hiz, texel, level).r;
 }
 
+// The depth under screen point uv of the surface seen at pixel px: the plane through the pixel's
+// depth with its stored normal, whose window depth is affine in screen space (1/z is, under a
+// perspective projection). A ray leaving a surface at a grazing angle gains depth much faster per
+// pixel than the surface does, so against the one depth at a pixel's centre it would pass behind
+// its own surface within a pixel's footprint (rows of false hits); against the plane it does not.
+// Returns the depth at uv and its gradient per unit of uv; without a normal (no surface), the
+// pixel's depth, flat.
+float planeDepth(vec3 p, vec3 n, vec2 uv) {
+    vec3 d = viewFromScreen(uv, 0.5);  // a point on the eye ray through uv (the eye at the origin)
+    float dn = dot(n, d);
+    if (abs(dn) < 1e-6) return -1.0;
+    return screenFromView(d * (dot(n, p) / dn)).z;
+}
+float surfaceDepth(ivec2 px, vec2 uv, out vec2 gradient) {
+    gradient = vec2(0.0);
+    float depth = texelFetch(u_hiz, px, 0).r;
+    vec3 normal = texelFetch(u_normal, px, 0).xyz;
+    if (depth >= 1.0 || dot(normal, normal) < 0.01) return depth;
+    vec2 centre = (vec2(px) + 0.5) / u_size;
+    vec3 n = normalize(mat3(u_view) * normal);
+    vec3 p = viewFromScreen(centre, depth);
+    float dx = planeDepth(p, n, centre + vec2(1.0 / u_size.x, 0.0));
+    float dy = planeDepth(p, n, centre + vec2(0.0, 1.0 / u_size.y));
+    if (dx < 0.0 || dy < 0.0) return depth;  // seen edge on
+    gradient = vec2((dx - depth) * u_size.x, (dy - depth) * u_size.y);
+    return depth + dot(gradient, uv - centre);
+}
+
 void main() {
     o_reflection = vec4(0.0);
     o_lookups = 0.0;
@@ -86,11 +114,23 @@ void main() {
             break;
         }
         vec2 resolution = u_size * exp2(-float(level));
-        float surface = hiz(position.xy, level);
+        float surface;
         ++lookups;
         vec2 cell_plane = (floor(position.xy * resolution) + floor_offset) / resolution + uv_offset;
-        vec3 ts = (vec3(cell_plane, surface) - origin) * inv;
-        if (direction.z <= 0.0) ts.z = 1e30;  // a ray coming towards the eye never meets a depth from above
+        vec3 ts;
+        if (level == 0) {
+            // The pixel's surface as a plane: where the ray meets it, if it approaches it.
+            ivec2 px = clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+            vec2 g;
+            surface = surfaceDepth(px, position.xy, g);
+            ts.xy = (cell_plane - origin.xy) * inv.xy;
+            float approach = direction.z - dot(g, direction.xy);
+            ts.z = approach > 0.0 ? t + (surface - position.z) / approach : 1e30;
+        } else {
+            surface = hiz(position.xy, level);
+            ts = (vec3(cell_plane, surface) - origin) * inv;
+            if (direction.z <= 0.0) ts.z = 1e30;  // a ray coming towards the eye never meets a depth from above
+        }
         float t_min = min(min(ts.x, ts.y), ts.z);
         bool above = surface > position.z;
         bool crossed = t_min != ts.z && above;
@@ -123,8 +163,9 @@ void main() {
     // Not from the origin's own surface: at least two pixels away.
     if (all(lessThan(abs(position.xy - uv) * u_size, vec2(2.0)))) return;
     ivec2 hit_pixel = clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1);
-    float hit_depth = texelFetch(u_hiz, hit_pixel, 0).r;
-    if (hit_depth >= 1.0) return;  // the sky: the environment answers
+    vec2 hit_gradient;
+    float hit_depth = surfaceDepth(hit_pixel, position.xy, hit_gradient);
+    if (texelFetch(u_hiz, hit_pixel, 0).r >= 1.0) return;  // the sky: the environment answers
     vec3 hit_normal = texelFetch(u_normal, hit_pixel, 0).xyz;
     if (dot(hit_normal, hit_normal) > 0.01 && dot(mat3(u_view) * hit_normal, r) > 0.0) return;  // its back
     // How far behind the surface the ray was found: within the thickness it is the surface.
