@@ -48,6 +48,9 @@ void apply(const PipelineState& s) {
     switch (s.blend) {
         case BlendMode::Off:
             glDisable(GL_BLEND);
+            // A dual-source factor left set fails every later draw into several draw buffers
+            // (SSR's inputs), blending on or off (INVALID_OPERATION in Mesa).
+            glBlendFunc(GL_ONE, GL_ZERO);
             break;
         case BlendMode::DualSourceOver:
             glEnable(GL_BLEND);

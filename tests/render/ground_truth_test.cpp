@@ -328,4 +328,46 @@ TEST(GroundTruth, DistanceDrivenBlurOfARoughFloorBeatsAUniformBlurOfTheSameAvera
 }
 
 }  // namespace
+TEST(GroundTruth, SsrWithItsFallbackBeatsTheProbeAloneAndThePlanarMirrorBeatsBoth) {
+    // A perfectly smooth metal floor (F = 1: it reflects exactly what the reference's one bounce
+    // sees) with its probe at its own centre, and unlit things standing on it. The probe is right
+    // only at that point: everywhere else its lookups are off by the parallax (the board and the
+    // boxes fill the probe's lower hemisphere far too large). SSR finds what is on screen where
+    // it is; the probe answers the rest. A planar mirror is exact wherever it is, so it must
+    // score best.
+    constexpr int kW = 240, kH = 160;
+    json s = {{"camera", {{"position", {0, 1.4, 4.2}}, {"target", {0, 0.5, 0}}, {"fov_y", 50}}},
+              {"environment", {{"color", {0.1, 0.1, 0.12}}}},
+              {"lights", json::array()},
+              {"render", {{"max_depth", 1}}},
+              {"objects", json::array()}};
+    auto add = [&](json o) { s["objects"].push_back(std::move(o)); };
+    auto box = [&](const std::string& name, glm::vec3 at, glm::vec3 size, glm::vec3 color) {
+        add({{"name", name}, {"shape", "box"}, {"size", vec(size)}, {"transform", {{"translate", vec(at)}}},
+             {"material", unlit(color)}});
+    };
+    add({{"name", "floor"}, {"shape", "quad"}, {"size", {8, 8}}, {"transform", {{"rotate", {-90, 0, 0}}}},
+         {"material", {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0}}},
+         {"probe", {{"resolution", 128}}}});
+    box("back_wall", {0, 1.5f, -3}, {8, 3, 0.1f}, {0.55f, 0.5f, 0.45f});
+    box("left_wall", {-3, 1.5f, 0}, {0.1f, 3, 6}, {0.2f, 0.3f, 0.5f});
+    box("board", {0.8f, 0.7f, -1.2f}, {1.0f, 1.4f, 0.06f}, {0.1f, 0.3f, 0.8f});
+    box("block", {-0.9f, 0.3f, 0.4f}, {0.6f, 0.6f, 0.6f}, {0.1f, 0.6f, 0.2f});
+    add(sphere("ball", {0.3f, 0.35f, 0.9f}, 0.35f, unlit({0.85f, 0.1f, 0.08f})));
+    const Scene probe_only = parse(s.dump());
+    const Comparison c = reference(probe_only, kW, kH, 16);
+    const Scored probe = score(c, probe_only);
+    const Scored ssr = score(c, parse(s.dump(), {"render.ssr=true"}));
+    // The same floor as a stencil mirror reflecting everything: the same image in the reference.
+    const Scored planar = score(c, parse(s.dump(), {"objects.floor.mirror={\"reflectivity\": 1}"}));
+    print("probe alone", probe);
+    print("SSR + probe", ssr);
+    print("planar mirror", planar);
+    ASSERT_GT(ssr.reflection.pixels, 5000) << "the floor must fill a good part of the image";
+    EXPECT_LT(ssr.reflection.delta_e_mean, probe.reflection.delta_e_mean);
+    EXPECT_GT(ssr.reflection.psnr, probe.reflection.psnr);
+    EXPECT_LT(planar.reflection.delta_e_mean, ssr.reflection.delta_e_mean);
+    EXPECT_GT(planar.reflection.psnr, ssr.reflection.psnr);
+}
+
 }  // namespace speculum::test

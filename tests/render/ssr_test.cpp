@@ -164,6 +164,58 @@ TEST(Ssr, RaysBehindAThinPlateOrIntoTheSkyAreMisses) {
     EXPECT_LE(sorted.back(), float(parsed.render.ssr_max_steps + 1));  // the cap, and the validation's lookup
 }
 
+// The resolver's first rule: where the surface is a planar mirror, its own reflection answers.
+// A stencil floor mirror (blended with dual-source factors, then the camera's view writes SSR's
+// four draw buffers: a leftover dual-source blend function failed that draw) shows the same
+// image with SSR on as off, while a glossy metal ball beside it gains SSR's reflection of the
+// green board beside it.
+TEST(Ssr, AStencilMirrorKeepsItsOwnReflectionInAnSsrFrame) {
+    const glm::vec3 eye{0.0f, 1.2f, 4.0f};
+    json scene = floorScene(eye, {0.0f, 0.3f, 0.0f});
+    scene["objects"][0]["mirror"] = {{"reflectivity", 1.0}};
+    // A green board to the ball's left, facing it (and seen by the camera).
+    scene["objects"].push_back({{"name", "board"}, {"shape", "box"}, {"size", {0.05, 1.0, 1.6}},
+                                {"transform", {{"translate", {-0.5, 0.5, 0.0}}}},
+                                {"material", {{"color", {0, 1, 0}}, {"unlit", true}}}});
+    scene["objects"].push_back({{"name", "metal"}, {"shape", "sphere"}, {"radius", 0.3},
+                                {"transform", {{"translate", {0.2, 0.5, 0.0}}}},
+                                {"material", {{"color", {1, 1, 1}}, {"metallic", 1}, {"roughness", 0}}}});
+    const Scene parsed = parse(scene.dump());
+    const Image off = renderSsr(scene, false);
+    const Image on = renderSsr(scene, true);
+    // Floor pixels: those whose camera ray meets the floor before either sphere's bounds.
+    int floor = 0, worst = 0, metal = 0, metal_changed = 0;
+    const glm::vec2 metal_centre = project(parsed.camera, kW, kH, {0.2f, 0.5f, 0.0f});
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const Ray ray = pixelRay(parsed.camera, kW, kH, x, y);
+            const float t = ray.direction.y < 0.0f ? -ray.origin.y / ray.direction.y : -1.0f;
+            const auto hitsSphere = [&](glm::vec3 c, float r) {
+                const glm::vec3 oc = ray.origin - c;
+                const float b = glm::dot(oc, ray.direction), disc = b * b - (glm::dot(oc, oc) - r * r);
+                return disc > 0.0f && -b - std::sqrt(disc) < t;
+            };
+            const float t_board = (-0.5f + 0.03f - ray.origin.x) / ray.direction.x;  // the board's +x face
+            const glm::vec3 b = ray.origin + t_board * ray.direction;
+            const bool board = t_board > 0.0f && t_board < t && b.y < 1.05f && std::abs(b.z) < 0.85f;
+            if (t > 0.0f && !board && !hitsSphere({0.2f, 0.5f, 0.0f}, 0.33f)) {
+                ++floor;
+                worst = std::max(worst, maxDifference(on.at(x, y), off.at(x, y)));
+            }
+            if (glm::length(glm::vec2(x, y) - metal_centre) < 15.0f) {
+                ++metal;
+                metal_changed += on.at(x, y).g > off.at(x, y).g + 8;
+            }
+        }
+    std::printf("  floor mirror: %d px, largest difference SSR on/off %d levels; metal ball: %d of %d px changed\n",
+                floor, worst, metal_changed, metal);
+    ASSERT_GT(floor, 20000);
+    EXPECT_LE(worst, 2);
+    // The board's face is seen nearly edge on, so SSR finds it for part of the ball's left side
+    // only (measured: 96 of 709 pixels); with SSR off the ball shows the grey environment alone.
+    EXPECT_GT(metal_changed, 0.05 * metal) << "SSR must still answer on the ball: the board's green";
+}
+
 // The pyramid built from a known depth image of odd size: level 0 is the image, and each texel
 // above is the minimum of the 2 × 2 below it, with the extra row and column where the level
 // below is odd.
