@@ -6,15 +6,14 @@
 
 #include <glm/glm.hpp>
 
+#include "math/srgb.hpp"
+
 namespace speculum {
 
 // Narkowicz's ACES fit, then sRGB encoding.
 inline glm::vec3 toDisplay(glm::vec3 x) {
     x = glm::max(x, glm::vec3(0.0f));
-    glm::vec3 y = glm::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
-    for (int i = 0; i < 3; ++i)
-        y[i] = y[i] < 0.0031308f ? y[i] * 12.92f : 1.055f * std::pow(y[i], 1.0f / 2.4f) - 0.055f;
-    return y;
+    return srgbEncode(glm::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f));
 }
 
 // toDisplay as 8-bit values, rounded to nearest as GL stores a float in a normalised byte.
@@ -25,8 +24,7 @@ inline glm::u8vec3 toDisplayBytes(glm::vec3 radiance) {
 
 // The exact inverse: the radiance that displays as `display`.
 inline glm::vec3 fromDisplay(glm::vec3 display) {
-    glm::vec3 y = glm::clamp(display, 0.0f, 1.0f);
-    for (int i = 0; i < 3; ++i) y[i] = y[i] < 0.04045f ? y[i] / 12.92f : std::pow((y[i] + 0.055f) / 1.055f, 2.4f);
+    const glm::vec3 y = srgbDecode(glm::clamp(display, 0.0f, 1.0f));
     const glm::vec3 a = 2.43f * y - 2.51f, b = 0.59f * y - 0.03f, c = 0.14f * y;
     return (-b - glm::sqrt(glm::max(b * b - 4.0f * a * c, glm::vec3(0.0f)))) / (2.0f * a);
 }

@@ -19,6 +19,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "math/srgb.hpp"
 #include "scene/files.hpp"
 #include "scene/gltf_checks.hpp"
 #include "scene/gltf_nodes.hpp"
@@ -729,6 +730,8 @@ private:
             m.emissive = {src.emissiveFactor[0], src.emissiveFactor[1], src.emissiveFactor[2]};
         m.double_sided = src.doubleSided;
         m.unlit = src.extensions.count("KHR_materials_unlit") > 0;
+        // An unlit colour is a display value (docs/scene-format.md); glTF's factor is linear.
+        if (m.unlit) m.color = srgbEncode(glm::clamp(m.color, 0.0f, 1.0f));
         const std::string pbr_key = key + ".pbrMetallicRoughness";
         m.base_color_texture = textureFor(pbr.baseColorTexture, pbr_key + ".baseColorTexture", m.base_color_uv);
         m.metallic_roughness_texture =

@@ -367,13 +367,14 @@ vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
 
 void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour.
-    vec3 base = u_color * v_color.rgb;
+    vec3 linear_factors = v_color.rgb;
     float alpha = u_alpha * v_color.a;
 #ifdef BASE_COLOR_MAP
     vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
-    base *= texel.rgb;
+    linear_factors *= texel.rgb;
     alpha *= texel.a;
 #endif
+    vec3 base = u_color * linear_factors;
 #if defined(ALPHA_MASK) && !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
     // A mirror's own surface is always opaque: its stencil mark covers all of it.
     if (alpha < u_alpha_cutoff) discard;
@@ -386,7 +387,10 @@ void main() {
 
     vec3 radiance;
 #ifdef UNLIT
-    radiance = fromDisplay(base);  // displays exactly as given
+    // The colour is a display value (docs/scene-format.md); the map's texels and COLOR_0 are
+    // linear (the map decoded from sRGB), so they scale its linear value: a texel under a white
+    // colour displays as stored, as glTF's KHR_materials_unlit shows it.
+    radiance = fromDisplay(srgbEncode(srgbDecode(u_color) * linear_factors));
 #else
     {
         float metallic = u_metallic;

@@ -41,10 +41,7 @@ int cubeFace(glm::vec3 d, glm::vec2& st) {
 const float* srgbDecodeTable() {
     static const std::array<float, 256> table = [] {
         std::array<float, 256> t{};
-        for (int i = 0; i < 256; ++i) {
-            const float c = float(i) / 255.0f;
-            t[std::size_t(i)] = c < 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
-        }
+        for (int i = 0; i < 256; ++i) t[std::size_t(i)] = srgbDecode(float(i) / 255.0f);
         return t;
     }();
     return table.data();

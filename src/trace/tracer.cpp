@@ -260,11 +260,13 @@ private:
     glm::vec3 shade(const SurfacePoint& sp, glm::vec3 v, int depth, float path_weight, SampleRng& rng,
                     long long& ray_count, bool* reflection) const {
         const Material& material = *sp.material;
-        glm::vec3 base = material.color * glm::vec3(sp.color);  // COLOR_0 multiplies it
+        glm::vec3 linear_factors = glm::vec3(sp.color);  // COLOR_0 multiplies the base colour
         // Base colour textures are sRGB (GL_SRGB8_ALPHA8: decoded before filtering); v = 0 is row 0.
         if (material.base_color_texture >= 0)
-            base *= texel(material.base_color_texture, textureUv(sp, material.base_color_uv), srgbDecodeTable());
-        if (material.unlit) return fromDisplay(base);  // displays exactly as given
+            linear_factors *= texel(material.base_color_texture, textureUv(sp, material.base_color_uv), srgbDecodeTable());
+        // Unlit: the colour is a display value and the factors scale its linear value (mesh.frag).
+        if (material.unlit) return fromDisplay(srgbEncode(srgbDecode(material.color) * linear_factors));
+        const glm::vec3 base = material.color * linear_factors;
 
         float metallic = material.metallic, roughness = material.roughness;
         if (material.metallic_roughness_texture >= 0) {

@@ -116,6 +116,41 @@ protected:
     fs::path dir_;
 };
 
+// ---- unlit --------------------------------------------------------------------------------------
+
+TEST_F(Materials, UnlitTextureDisplaysItsTexelsScaledByTheLinearFactor) {
+    // KHR_materials_unlit: the colour is baseColorFactor × the texel, both linear (the texel
+    // sRGB-decoded), written without lighting or tone mapping, so the display shows
+    // sRGB(factor · decode(texel)): under a white factor, the texel exactly as stored.
+    const glm::u8vec4 colours[4] = {{255, 40, 0, 255}, {0, 200, 90, 255}, {30, 60, 255, 255}, {128, 128, 128, 255}};
+    const std::string image = writeImage("unlit.png", quadrants(colours));
+    for (const glm::vec3 factor : {glm::vec3(1.0f), glm::vec3(0.5f, 1.0f, 0.25f)}) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {factor.r, factor.g, factor.b, 1}},
+                                                         {"baseColorTexture", {{"index", 0}}}}},
+                               {"extensions", {{"KHR_materials_unlit", json::object()}}}};
+        const std::string model =
+            write("unlit.gltf", quadGltf(material, {image}, {}, {{"extensionsUsed", {"KHR_materials_unlit"}}}));
+        const Scene scene = parse(quadScene(model).dump());
+        ASSERT_TRUE(scene.objects.at(0).parts.at(0).material.unlit);
+        const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+            const glm::vec2 uv = gltf_quad::uvAt(xy);
+            if (!insideQuadrant(uv)) return false;
+            const glm::vec3 linear = factor * srgbDecode(colours[quadrantOf(uv)]);
+            glm::vec3 display;
+            for (int i = 0; i < 3; ++i)
+                display[i] = linear[i] < 0.0031308f ? 12.92f * linear[i] : 1.055f * std::pow(linear[i], 1.0f / 2.4f) - 0.055f;
+            out = fromDisplay(display);
+            return true;
+        };
+        for (const bool tracer : {false, true}) {
+            const Comparison r = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, expected);
+            EXPECT_GT(r.compared, 2000);
+            EXPECT_EQ(r.wrong, 0) << "factor " << factor.r << " " << factor.g << " " << factor.b
+                                  << (tracer ? " (tracer)" : "") << ": worst " << r.worst << "; first " << r.first_wrong;
+        }
+    }
+}
+
 // ---- emissive ------------------------------------------------------------------------------------
 
 TEST_F(Materials, EmissiveTextureShowsItsTexelsTimesFactorAndStrength) {
@@ -548,7 +583,9 @@ TEST_F(Materials, BlendedQuadsCompositeBackToFrontAlsoInAMirror) {
     s["objects"] = json::array();
     for (std::size_t i = 0; i < rects.size(); ++i) {
         const BlendRect& r = rects[i];
-        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {display[i].r, display[i].g, display[i].b, r.alpha}}}},
+        // glTF's factor is linear: the one that displays as display[i].
+        const glm::vec3 f{srgbDecode(display[i].r), srgbDecode(display[i].g), srgbDecode(display[i].b)};
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {f.r, f.g, f.b, r.alpha}}}},
                                {"extensions", {{"KHR_materials_unlit", json::object()}}},
                                {"alphaMode", "BLEND"},
                                {"doubleSided", true}};

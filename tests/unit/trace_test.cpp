@@ -429,8 +429,9 @@ TEST(Trace, EquirectBackgroundReadsThePanoramaWhereCubeConvertDoes) {
 TEST(Trace, BaseColourTexturesAreSrgbWithVZeroAtRowZero) {
     // A 2×2 texture, row 0 mid-grey red, row 1 green, on an unlit white quad facing the camera:
     // the quad's v runs up from its bottom edge and v = 0 is row 0 (gpu_scene.cpp uploads rows
-    // as they are), so the lower half shows row 0. The sampler decodes sRGB before the shader:
-    // an unlit texel of 128 displays as its linear value.
+    // as they are), so the lower half shows row 0. The sampler decodes sRGB before the shader
+    // and the unlit display encodes it again: a texel of 128 displays as 128 (undecoded, it
+    // would show as sRGB(128 / 255) = 188).
     Scene scene;
     scene.environment.color = glm::vec3(0.0f);
     scene.camera.position = {0, 0, 3};
@@ -439,24 +440,27 @@ TEST(Trace, BaseColourTexturesAreSrgbWithVZeroAtRowZero) {
     texture.width = texture.height = 2;
     texture.rgba = {128, 0, 0, 255, 128, 0, 0, 255, 0, 255, 0, 255, 0, 255, 0, 255};
     scene.textures.push_back(texture);
+    // Nearest texels: the display's encoding turns a little of the other row, mixed in by
+    // bilinear filtering near black, into some 25 levels.
+    TextureSampler nearest;
+    nearest.mag_filter = nearest.min_filter = TextureFilter::Nearest;
+    scene.samplers.push_back(nearest);
     Material material;
     material.color = glm::vec3(1.0f);
     material.unlit = true;
     material.base_color_texture = 0;
     addObject(scene, "card", makeQuad({2, 2}), material);
     const Image img = displayImage(traceImage(scene, 64, 64, samples(4)).radiance);
-    const double decoded = std::pow((128 / 255.0 + 0.055) / 1.055, 2.4);  // the sRGB curve
     const glm::vec2 lower = projectToImage(scene.camera, 64, 64, {0, -0.5f, 0});
     const glm::vec2 upper = projectToImage(scene.camera, 64, 64, {0, 0.5f, 0});
-    // Within 3: the pixel's samples spread about the texel centre, and bilinear filtering with
-    // repeat wrap mixes in a little of the other row.
+    // Within 3: the sampling of the 8-bit texture and the display's rounding.
     const auto near = [](glm::u8vec4 got, glm::ivec3 want) {
         for (int c = 0; c < 3; ++c)
             if (std::abs(int(got[c]) - want[c]) > 3) return false;
         return true;
     };
     const glm::u8vec4 low = img.at(int(lower.x), int(lower.y)), high = img.at(int(upper.x), int(upper.y));
-    EXPECT_TRUE(near(low, {int(std::lround(decoded * 255)), 0, 0})) << int(low.r) << " " << int(low.g) << " " << int(low.b);
+    EXPECT_TRUE(near(low, {128, 0, 0})) << int(low.r) << " " << int(low.g) << " " << int(low.b);
     EXPECT_TRUE(near(high, {0, 255, 0})) << int(high.r) << " " << int(high.g) << " " << int(high.b);
 }
 
