@@ -79,6 +79,14 @@ render glossy-uniform-0.3 scenes/glossy_floor.json --set 'objects.floor.mirror.b
 render glossy-radius scenes/glossy_floor.json --set 'render.debug_view="blur_radius"'
 render water scenes/water.json
 render water-flat scenes/water.json --set objects.water.mirror.distortion=0 --set objects.water.material.normal_scale=0
+# Screen-space reflections (docs/techniques.md#ssr): a smooth metal floor with its probe at its
+# centre, under the probe alone, SSR over the probe, SSR alone (no probes, a black environment)
+# and the source of each pixel's reflection; the SSR scene with no probe.
+render ssr-probe-only scenes/ssr_parallax.json
+render ssr-with-probe scenes/ssr_parallax.json --set render.ssr=true
+render ssr-only scenes/ssr_parallax.json --set render.ssr=true --set render.probes=false --set 'environment.color=[0,0,0]'
+render ssr-source scenes/ssr_parallax.json --set render.ssr=true --set 'render.debug_view="reflection_source"'
+render ssr-floor scenes/ssr_floor.json
 
 # Ground truth (docs/ground-truth.md): the reference tracer against the rasterizer, per switch.
 # Each comparison's picture goes to docs/images, its table to docs/images/compare-NAME.md.
@@ -99,6 +107,8 @@ compare probes scenes/probe_room.json --variant probes_off:render.probes=false \
     --variant probe_32:objects.chrome_ball.probe.resolution=32
 compare environment scenes/environment_spheres.json --variant fresnel_off:render.fresnel=false \
     --variant reflections_off:render.reflections=false
+compare ssr scenes/ssr_parallax.json --variant ssr:render.ssr=true \
+    --variant planar:'objects.floor.mirror={"reflectivity":1}'
 # The viewer (docs/viewer.md), under a virtual display: the panel with the floor mirror switched
 # to a rough texture mirror.
 if command -v xvfb-run > /dev/null; then

@@ -3,8 +3,9 @@
 // along the projected ray), after Uludag (GPU Pro 5) and FidelityFX SSSR's hierarchical raymarch:
 // the ray advances to the nearer of its cell's far boundary and the cell's nearest depth; it
 // climbs a level when it crossed the cell without meeting that depth and descends when it met it,
-// and it has hit when it meets the depth at level 0 (the refinement at the finest level). At
-// most u_max_steps lookups; then the hit is validated (on screen, away from its origin, not the
+// and it has hit when it meets the depth at level 0 (the refinement at the finest level). A ray
+// the hierarchy cannot finish in half of u_max_steps, or meets behind an object, is marched on
+// linearly in the lookups left (the tail, below). Then the hit is validated (on screen, away from its origin, not the
 // sky, not a back face, within u_thickness of the surface) into a confidence that also fades at
 // the screen's edges. Reads this frame's lit opaque colour, blurred by roughness and distance.
 layout(binding = 0) uniform sampler2D u_hiz;     // R32F, u_levels levels
@@ -68,6 +69,11 @@ float surfaceDepth(ivec2 px, vec2 uv, out vec2 gradient) {
     return depth + dot(gradient, uv - centre);
 }
 
+// How far behind the surface of depth `surface` the screen point q lies, in view space.
+float behindBy(vec3 q, float surface) {
+    return length(viewFromScreen(q.xy, surface) - viewFromScreen(q.xy, q.z));
+}
+
 void main() {
     o_reflection = vec4(0.0);
     o_lookups = 0.0;
@@ -108,7 +114,10 @@ void main() {
     int level = 0;
     int lookups = 0;
     bool left = false;
-    while (lookups < u_max_steps && level >= 0) {
+    bool passed_behind = false;  // the hierarchy met the ray behind an object
+    // Half the lookups for the hierarchy, the rest for the linear tail below.
+    int hiz_steps = u_max_steps / 2;
+    while (lookups < hiz_steps && level >= 0) {
         if (any(lessThan(position, vec3(0.0))) || any(greaterThan(position, vec3(1.0)))) {
             left = true;  // off screen, or past the near or the far plane
             break;
@@ -151,10 +160,76 @@ void main() {
                                dot(normalize(met), normalize(nr.xyz)) > 0.95;
             if (!own_surface) {
                 level = -1;
+                // Met further behind than the thickness: it passed behind an object; the linear
+                // tail follows it on.
+                if (behindBy(position, surface) > u_thickness) {
+                    level = 0;
+                    passed_behind = true;
+                    break;
+                }
             } else {
                 t = min(ts.x, ts.y);
                 position = origin + t * direction;
             }
+        }
+    }
+    if (!left && level >= 0) {
+        // The linear tail, for the rays the hierarchy cannot finish. A ray leaving a floor at a
+        // grazing angle stays within a fraction of a pixel's depth of the floor row below it, the
+        // nearest depth of every coarser cell on its way: the hierarchy descends and climbs about
+        // once a pixel and runs out with most of the screen still ahead (rows of misses over the
+        // nearer part of a glossy floor). And a ray met behind a surface by more than the
+        // thickness has passed behind that object (the depth buffer has no back), where the
+        // min-depth hierarchy cannot follow it. The rest of the ray, to where it leaves the screen
+        // or the depth range, is marched in equal steps against each pixel's plane (surfaceDepth);
+        // a crossing is refined by bisection, and it is a hit within the thickness, else the ray
+        // goes on behind. Steps longer than a pixel can step over what is thinner than they are.
+        vec3 exit_t = max((step(0.0, direction) - origin) * inv, (step(direction, vec3(0.0)) - origin) * inv);
+        float t_exit = min(min(exit_t.x, exit_t.y), exit_t.z);
+        const int kBisections = 6;
+        int march = max((u_max_steps - lookups) * 3 / 4, 1);
+        float dt = max((t_exit - t) / float(march), 0.0);
+        float t_front = t;  // the last point found in front of the surfaces
+        bool was_behind = passed_behind;
+        while (lookups < u_max_steps) {
+            float t_next = t + dt;
+            if (t_next >= t_exit || dt <= 0.0) {
+                left = true;
+                break;
+            }
+            vec3 q = origin + t_next * direction;
+            ivec2 px = clamp(ivec2(q.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+            vec2 g;
+            float surface = surfaceDepth(px, q.xy, g);
+            ++lookups;
+            vec3 met = texelFetch(u_normal, px, 0).xyz;
+            // Behind a back face (the floor it left, met again under its one depth a pixel): the
+            // ray goes on.
+            bool back = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0;
+            bool behind = q.z > surface && surface < 1.0 && !back;
+            // A crossing from in front: refine it. While the ray stays behind (after an object it
+            // passed behind), there is nothing to refine.
+            if (behind && !was_behind) {
+                float t_behind = t_next;
+                for (int i = 0; i < kBisections && lookups < u_max_steps; ++i) {
+                    float t_mid = 0.5 * (t_front + t_behind);
+                    vec3 m = origin + t_mid * direction;
+                    float d = surfaceDepth(clamp(ivec2(m.xy * u_size), ivec2(0), ivec2(u_size) - 1), m.xy, g);
+                    ++lookups;
+                    if (m.z > d) t_behind = t_mid; else t_front = t_mid;
+                }
+                vec3 b = origin + t_behind * direction;
+                float d = surfaceDepth(clamp(ivec2(b.xy * u_size), ivec2(0), ivec2(u_size) - 1), b.xy, g);
+                if (behindBy(b, d) <= u_thickness) {
+                    t = t_behind;
+                    position = b;
+                    level = -1;
+                    break;
+                }
+            }
+            if (!behind) t_front = t_next;
+            was_behind = behind;
+            t = t_next;
         }
     }
     o_lookups = float(lookups + 1);  // and the validation's
@@ -169,7 +244,7 @@ void main() {
     vec3 hit_normal = texelFetch(u_normal, hit_pixel, 0).xyz;
     if (dot(hit_normal, hit_normal) > 0.01 && dot(mat3(u_view) * hit_normal, r) > 0.0) return;  // its back
     // How far behind the surface the ray was found: within the thickness it is the surface.
-    float behind = length(viewFromScreen(position.xy, hit_depth) - viewFromScreen(position.xy, position.z));
+    float behind = behindBy(position, hit_depth);
     float confidence = 1.0 - smoothstep(0.0, u_thickness, behind);
     confidence *= confidence;
     vec2 fade = 0.05 * vec2(u_size.y / u_size.x, 1.0);

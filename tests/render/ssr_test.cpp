@@ -153,9 +153,9 @@ TEST(Ssr, RaysBehindAThinPlateOrIntoTheSkyAreMisses) {
                 reflected, red_reflected, under, red_under, sky, worst_sky,
                 sorted.empty() ? 0.0f : sorted[sorted.size() / 2], sorted.empty() ? 0.0f : sorted.back(), sorted.size());
     ASSERT_GT(reflected, 200);
-    // Known short-fall: rows of these rays find the plate with low confidence (about a quarter
-    // of them on llvmpipe); see docs/techniques.md#ssr.
-    EXPECT_GE(red_reflected, 0.7 * reflected);
+    // Measured: 1210 of 1224 (before the linear tail, rows of these rays ran out of steps and
+    // about a quarter showed the fallback).
+    EXPECT_GE(red_reflected, 0.95 * reflected);
     ASSERT_GT(under, 200);
     EXPECT_LE(red_under, 0.01 * under) << "a streak behind the plate";
     ASSERT_GT(sky, 10000);
