@@ -101,16 +101,24 @@ struct Material {
     float ior = 1.5f;                     // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))² = 0.04
     float specular = 1.0f;                // KHR_materials_specular specularFactor: scales F0 and F90
     glm::vec3 specular_color{1.0f};       // KHR_materials_specular specularColorFactor: tints F0
-    // KHR_materials_clearcoat: a second, GGX layer over the base (F0 0.04, the surface's own
-    // normal), which attenuates the base by 1 − clearcoat · Fc (factors; textures are not read).
+    // KHR_materials_clearcoat: a second, GGX layer over the base (F0 0.04, the surface's normal
+    // before the base's normal map, or its own map), which attenuates the base by
+    // 1 − clearcoat · Fc. Its textures (linear): clearcoatTexture's R scales `clearcoat`,
+    // clearcoatRoughnessTexture's G scales `clearcoat_roughness`, clearcoatNormalTexture is the
+    // coat's tangent-space normal map (X and Y scaled by clearcoat_normal_scale).
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
+    int clearcoat_texture = -1;
+    int clearcoat_roughness_texture = -1;
+    int clearcoat_normal_texture = -1;
+    float clearcoat_normal_scale = 1.0f;
     // A dielectric's Fresnel reflectance at normal incidence and at grazing angles (F90), before
     // metallic mixes them with the base colour and 1 (KHR_materials_specular's appendix).
     glm::vec3 dielectricF0() const;
     float dielectricF90() const { return specular; }
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
+    TextureTransform clearcoat_uv, clearcoat_roughness_uv, clearcoat_normal_uv;
 };
 
 struct Vertex {

@@ -134,6 +134,9 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
     program.set("u_dielectric_f90", mat.dielectricF90());
     program.set("u_clearcoat", mat.clearcoat);
     program.set("u_clearcoat_roughness", mat.clearcoat_roughness);
+    program.set("u_clearcoat_maps", (mat.clearcoat_texture >= 0 ? 1 : 0) | (mat.clearcoat_roughness_texture >= 0 ? 2 : 0) |
+                                        (mat.clearcoat_normal_texture >= 0 ? 4 : 0));
+    program.set("u_clearcoat_normal_scale", mat.clearcoat_normal_scale);
     program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
     program.set("u_alpha_cutoff", mat.alpha_cutoff);
     program.set("u_metallic", mat.metallic);
@@ -150,12 +153,18 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
     bind(gpu::kNormalUnit, mat.normal_texture);
     bind(gpu::kEmissiveUnit, mat.emissive_texture);
     bind(gpu::kOcclusionUnit, mat.occlusion_texture);
+    bind(gpu::kClearcoatUnit, mat.clearcoat_texture);
+    bind(gpu::kClearcoatRoughnessUnit, mat.clearcoat_roughness_texture);
+    bind(gpu::kClearcoatNormalUnit, mat.clearcoat_normal_texture);
     const TextureTransform* transforms[gpu::kTextureSlots] = {};
     transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
     transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
     transforms[gpu::kNormalSlot] = &mat.normal_uv;
     transforms[gpu::kEmissiveSlot] = &mat.emissive_uv;
     transforms[gpu::kOcclusionSlot] = &mat.occlusion_uv;
+    transforms[gpu::kClearcoatSlot] = &mat.clearcoat_uv;
+    transforms[gpu::kClearcoatRoughnessSlot] = &mat.clearcoat_roughness_uv;
+    transforms[gpu::kClearcoatNormalSlot] = &mat.clearcoat_normal_uv;
     glm::mat3 uv_transform[gpu::kTextureSlots];
     int uv_set[gpu::kTextureSlots];
     for (int s = 0; s < gpu::kTextureSlots; ++s) {

@@ -623,6 +623,11 @@ private:
                 const std::string ck = child(ek, "KHR_materials_clearcoat");
                 optNumber(*e, "clearcoatFactor", ck, 0, 1);
                 optNumber(*e, "clearcoatRoughnessFactor", ck, 0, 1);
+                checkTextureInfo(*e, "clearcoatTexture", ck);
+                checkTextureInfo(*e, "clearcoatRoughnessTexture", ck);
+                checkTextureInfo(*e, "clearcoatNormalTexture", ck);
+                if (const json* normal = member(*e, "clearcoatNormalTexture"))
+                    optNumber(*normal, "scale", child(ck, "clearcoatNormalTexture"), -HUGE_VAL, HUGE_VAL);
             }
             if (const json* e = optObject(*ext, "KHR_materials_ior", ek))
                 optNumber(*e, "ior", child(ek, "KHR_materials_ior"), 0, 1e3);

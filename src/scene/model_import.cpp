@@ -674,6 +674,20 @@ private:
         return index;
     }
 
+    // A textureInfo inside an extension, which tinygltf leaves as JSON, as tinygltf's own (with
+    // the normal texture's scale); index −1 where there is none. gltf_checks.cpp checked the types.
+    static tinygltf::NormalTextureInfo extensionTexture(const tinygltf::Value& v) {
+        tinygltf::NormalTextureInfo info;
+        if (!v.IsObject()) return info;
+        if (v.Get("index").IsInt()) info.index = v.Get("index").GetNumberAsInt();
+        if (v.Get("texCoord").IsInt()) info.texCoord = v.Get("texCoord").GetNumberAsInt();
+        if (v.Get("scale").IsNumber()) info.scale = v.Get("scale").GetNumberAsDouble();
+        const tinygltf::Value& extensions = v.Get("extensions");
+        if (extensions.IsObject())
+            for (const std::string& name : extensions.Keys()) info.extensions[name] = extensions.Get(name);
+        return info;
+    }
+
     // A textureInfo (§3.9.2): its texture, and in `uv` its coordinate set and KHR_texture_transform
     // (whose texCoord, where given, replaces the textureInfo's). A set past TEXCOORD_1 drops the
     // texture with a warning, as a missing image does.
@@ -754,7 +768,7 @@ private:
             const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
             if (strength.IsNumber()) m.emissive *= static_cast<float>(strength.GetNumberAsDouble());
         }
-        // KHR_materials_ior and KHR_materials_specular (their factors; textures are not read).
+        // KHR_materials_ior and KHR_materials_specular (their factors; specular's textures are not read).
         const auto extensionNumber = [&](const char* extension, const char* name, double fallback) {
             auto ext = src.extensions.find(extension);
             if (ext == src.extensions.end() || !ext->second.Get(name).IsNumber()) return fallback;
@@ -773,6 +787,25 @@ private:
         if (src.occlusionTexture.index >= 0) {
             m.occlusion_texture = textureFor(src.occlusionTexture, key + ".occlusionTexture", m.occlusion_uv);
             m.occlusion_strength = static_cast<float>(src.occlusionTexture.strength);
+        }
+        if (auto ext = src.extensions.find("KHR_materials_clearcoat"); ext != src.extensions.end()) {
+            const std::string coat_key = key + ".extensions.KHR_materials_clearcoat";
+            m.clearcoat_texture =
+                textureFor(extensionTexture(ext->second.Get("clearcoatTexture")), coat_key + ".clearcoatTexture", m.clearcoat_uv);
+            m.clearcoat_roughness_texture = textureFor(extensionTexture(ext->second.Get("clearcoatRoughnessTexture")),
+                                                       coat_key + ".clearcoatRoughnessTexture", m.clearcoat_roughness_uv);
+            const tinygltf::NormalTextureInfo coat_normal = extensionTexture(ext->second.Get("clearcoatNormalTexture"));
+            if (coat_normal.index >= 0) {
+                const std::string normal_key = coat_key + ".clearcoatNormalTexture";
+                if (!std::isfinite(coat_normal.scale) || std::abs(coat_normal.scale) > 1e3)
+                    throw Error(path_, normal_key + ".scale", "must be a finite number of at most 1000 in size");
+                m.clearcoat_normal_texture = textureFor(coat_normal, normal_key, m.clearcoat_normal_uv);
+                m.clearcoat_normal_scale = static_cast<float>(coat_normal.scale);
+                if (m.clearcoat_normal_texture >= 0 && m.clearcoat_normal_uv.tex_coord != 0)
+                    throw Error(path_, normal_key + ".texCoord",
+                                "is " + std::to_string(m.clearcoat_normal_uv.tex_coord) +
+                                    "; normal maps on texture coordinates other than 0 are not supported");
+            }
         }
         return m;
     }

@@ -55,6 +55,13 @@ uniform float u_dielectric_f90;  // Material::dielectricF90()
 #ifdef CLEARCOAT
 uniform float u_clearcoat;             // KHR_materials_clearcoat
 uniform float u_clearcoat_roughness;
+// Which of its textures the material has: 1 clearcoatTexture, 2 clearcoatRoughnessTexture,
+// 4 clearcoatNormalTexture (a uniform, not variants: coated materials are few).
+uniform int u_clearcoat_maps;
+uniform float u_clearcoat_normal_scale;
+layout(binding = 10) uniform sampler2D u_clearcoat_texture;            // kClearcoatUnit, R
+layout(binding = 11) uniform sampler2D u_clearcoat_roughness_texture;  // kClearcoatRoughnessUnit, G
+layout(binding = 12) uniform sampler2D u_clearcoat_normal_texture;     // kClearcoatNormalUnit
 #endif
 uniform float u_alpha;         // baseColorFactor's alpha
 uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
@@ -84,20 +91,44 @@ layout(binding = 9) uniform sampler2D u_occlusion_texture;  // kOcclusionUnit, l
 // The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
 // (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
 // `n`: the unit interpolated normal of the front face.
-vec3 normalMapped(vec3 n) {
-#ifndef NORMAL_MAP
-    return n;
-#else
+vec3 tangentFrameNormal(vec3 n, vec3 texel, float scale) {
     vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);  // Gram-Schmidt after interpolation
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
     vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
-    vec3 m = texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb * 2.0 - 1.0;
-    m.xy *= u_normal_scale;
+    vec3 m = texel * 2.0 - 1.0;
+    m.xy *= scale;
     vec3 mapped = mat3(t, b, n) * m;
     return dot(mapped, mapped) > 1e-12 ? normalize(mapped) : n;
+}
+vec3 normalMapped(vec3 n) {
+#ifndef NORMAL_MAP
+    return n;
+#else
+    return tangentFrameNormal(n, texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb, u_normal_scale);
 #endif
 }
+
+#ifdef CLEARCOAT
+// The coat's strength, roughness and normal (of the front face) where the fragment lies: the
+// factors times their textures' R and G, and the coat's own normal map or else the surface's
+// normal without the base's map.
+struct Coat {
+    float factor, roughness;
+    vec3 normal;
+};
+Coat coatHere() {
+    Coat c = Coat(u_clearcoat, u_clearcoat_roughness, normalize(v_normal));
+    if ((u_clearcoat_maps & 1) != 0) c.factor *= texture(u_clearcoat_texture, textureUv(kClearcoatSlot)).r;
+    if ((u_clearcoat_maps & 2) != 0)
+        c.roughness *= texture(u_clearcoat_roughness_texture, textureUv(kClearcoatRoughnessSlot)).g;
+    if ((u_clearcoat_maps & 4) != 0)
+        c.normal = tangentFrameNormal(c.normal, texture(u_clearcoat_normal_texture, textureUv(kClearcoatNormalSlot)).rgb,
+                                      u_clearcoat_normal_scale);
+    c.roughness = clamp(c.roughness, 0.0, 1.0);
+    return c;
+}
+#endif
 
 // The environment this object reflects.
 #ifdef ENVIRONMENT_CUBE
@@ -327,13 +358,11 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
 }
 
 #ifdef CLEARCOAT
-// KHR_materials_clearcoat: the coat's own GGX lobe (F0 0.04, F90 1, roughness
-// u_clearcoat_roughness, normal `n_coat`) under the lights and the environment, with the
-// split-sum's Fresnel as the base's has it. The caller lays it over the base:
-// base · (1 − clearcoat · Fc) + clearcoat · coat, Fc = Schlick(0.04, n·v) (the extension's
-// fresnel_coat).
-vec3 clearcoatLayer(vec3 n_coat, vec3 v) {
-    float roughness = clamp(u_clearcoat_roughness, 0.0, 1.0);
+// KHR_materials_clearcoat: the coat's own GGX lobe (F0 0.04, F90 1, its roughness and normal
+// `n_coat`) under the lights and the environment, with the split-sum's Fresnel as the base's has
+// it. The caller lays it over the base: base · (1 − clearcoat · Fc) + clearcoat · coat,
+// Fc = Schlick(0.04, n·v) (the extension's fresnel_coat).
+vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
     float n_dot_v = max(dot(n_coat, v), 1e-4);
     float light_roughness = max(roughness, 0.03);
     float alpha = light_roughness * light_roughness;
@@ -414,10 +443,10 @@ void main() {
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
 #ifdef CLEARCOAT
         {
-            // The coat's normal is the surface's, without the base's normal map.
-            vec3 n_coat = gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal);
+            Coat coat = coatHere();
+            vec3 n_coat = gl_FrontFacing ? coat.normal : -coat.normal;
             float fc = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;
-            radiance = radiance * (1.0 - u_clearcoat * fc) + u_clearcoat * clearcoatLayer(n_coat, v);
+            radiance = radiance * (1.0 - coat.factor * fc) + coat.factor * clearcoatLayer(n_coat, coat.roughness, v);
         }
 #endif
         radiance += emissive;
@@ -468,7 +497,10 @@ void main() {
 #endif
 #ifdef CLEARCOAT
     // The base's reflection lies under the coat, dimmed by it as above.
-    ssr_f_env *= 1.0 - u_clearcoat * fresnelSchlick(vec3(0.04), dot(gl_FrontFacing ? normalize(v_normal) : -normalize(v_normal), v)).r;
+    {
+        Coat coat = coatHere();
+        ssr_f_env *= 1.0 - coat.factor * fresnelSchlick(vec3(0.04), dot(gl_FrontFacing ? coat.normal : -coat.normal, v)).r;
+    }
 #endif
 #ifdef UNLIT
     o_ssr_normal = vec4(vec3(0.0), ssr_roughness);

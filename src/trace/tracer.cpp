@@ -196,9 +196,18 @@ private:
         sp.uv1 = (w0 * a.uv1 + w1 * b.uv1 + w2 * c.uv1) * sp.material->uv_scale;
         // As GL interpolates the normalised bytes: each converted to 0..1 first.
         sp.color = (w0 * glm::vec4(a.color) + w1 * glm::vec4(b.color) + w2 * glm::vec4(c.color)) / 255.0f;
-        sp.coat_normal = front ? n : -n;
-        if (sp.material->normal_texture >= 0)
-            n = normalMapped(n, w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2], sp);
+        const Material& material = *sp.material;
+        const auto tangent = [&] { return w0 * part.tangents[i0] + w1 * part.tangents[i1] + w2 * part.tangents[i2]; };
+        // The coat's normal: its own map's, or the surface's without the base's map.
+        glm::vec3 coat = n;
+        if (material.clearcoat_normal_texture >= 0)
+            coat = tangentFrameNormal(n, tangent(), texel(material.clearcoat_normal_texture, textureUv(sp, material.clearcoat_normal_uv)),
+                                      material.clearcoat_normal_scale);
+        sp.coat_normal = front ? coat : -coat;
+        if (material.normal_texture >= 0)
+            n = tangentFrameNormal(n, tangent(),
+                                   texel(material.normal_texture, textureUv(sp, material.normal_uv) + sp.object->normal_offset),
+                                   material.normal_scale);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
     }
@@ -211,17 +220,16 @@ private:
     // mesh.frag textureUv(): a texture's coordinate set through its KHR_texture_transform.
     static glm::vec2 textureUv(const SurfacePoint& sp, const TextureTransform& t) { return trace::textureUv(sp.uv, sp.uv1, t); }
 
-    // mesh.frag normalMapped(): the tangent-space normal map (glTF 2.0 §3.9.3) in the frame
-    // (t, b, n), b = cross(n, t) · w, looked up bilinearly at uv + the object's normal_offset.
-    glm::vec3 normalMapped(glm::vec3 n, glm::vec4 tangent, const SurfacePoint& sp) const {
+    // mesh.frag tangentFrameNormal(): a tangent-space normal map's texel (glTF 2.0 §3.9.3), its
+    // (2c − 1) with X and Y scaled, in the frame (t, b, n), b = cross(n, t) · w.
+    static glm::vec3 tangentFrameNormal(glm::vec3 n, glm::vec4 tangent, glm::vec3 texel, float scale) {
         glm::vec3 t = glm::vec3(tangent) - n * glm::dot(n, glm::vec3(tangent));
         if (glm::dot(t, t) < 1e-12f) return n;
         t = glm::normalize(t);
         const glm::vec3 b = glm::cross(n, t) * (tangent.w < 0.0f ? -1.0f : 1.0f);
-        const Material& material = *sp.material;
-        glm::vec3 m = texel(material.normal_texture, textureUv(sp, material.normal_uv) + sp.object->normal_offset) * 2.0f - 1.0f;
-        m.x *= material.normal_scale;
-        m.y *= material.normal_scale;
+        glm::vec3 m = texel * 2.0f - 1.0f;
+        m.x *= scale;
+        m.y *= scale;
         const glm::vec3 mapped = t * m.x + b * m.y + n * m.z;
         return glm::dot(mapped, mapped) > 1e-12f ? glm::normalize(mapped) : n;
     }
@@ -340,7 +348,12 @@ private:
             // mesh.frag clearcoatLayer(): the coat's GGX lobe (F0 0.04, F90 1) under the lights and
             // its environment lobe traced as the base's is, over base · (1 − clearcoat · Fc).
             const glm::vec3 nc = sp.coat_normal;
-            const float cc = material.clearcoat, rc = std::clamp(material.clearcoat_roughness, 0.0f, 1.0f);
+            // mesh.frag coatHere(): the factors times their textures' R and G.
+            float cc = material.clearcoat, rc = material.clearcoat_roughness;
+            if (material.clearcoat_texture >= 0) cc *= texel(material.clearcoat_texture, textureUv(sp, material.clearcoat_uv)).r;
+            if (material.clearcoat_roughness_texture >= 0)
+                rc *= texel(material.clearcoat_roughness_texture, textureUv(sp, material.clearcoat_roughness_uv)).g;
+            rc = std::clamp(rc, 0.0f, 1.0f);
             const float fc = fresnelSchlick(glm::vec3(0.04f), glm::dot(nc, v)).r;
             const SurfaceTerms coat(nc, v, glm::vec3(0.0f), 0.0f, rc);  // no base: its specular alone
             glm::vec3 coat_out(0.0f);

@@ -740,6 +740,80 @@ TEST_F(Materials, ClearcoatAddsTheCoatsFresnelReflectionOverTheBase) {
     }
 }
 
+TEST_F(Materials, ClearcoatTexturesScaleTheCoatAndItsRoughnessAndTiltItsNormal) {
+    // The coat alone over a black base without a specular lobe (specularFactor 0), in a uniform
+    // environment L, seen at a grazing angle so that the Fresnel term varies: the pixel is
+    // c · F_env(n_c·v, r_c) · L, F_env = 0.04 + (max(1 − r_c, 0.04) − 0.04)(1 − n_c·v)⁵ (the
+    // split sum's roughness-aware Schlick; at r_c = 0, Fc itself). KHR_materials_clearcoat:
+    // c = clearcoatFactor × clearcoatTexture's R, r_c = clearcoatRoughnessFactor ×
+    // clearcoatRoughnessTexture's G, n_c the clearcoatNormalTexture's normal in the quad's frame
+    // (tangent +x, bitangent +y: the quad's v runs down the image, glTF's bitangent up it).
+    const glm::vec3 ambient{0.8f, 0.8f, 0.85f};
+    const glm::vec3 L = fromDisplay(ambient);
+    const auto fEnv = [](glm::vec3 n, glm::vec3 v, float roughness) {
+        const float n_dot_v = std::max(glm::dot(n, v), 1e-4f);
+        return 0.04f + (std::max(1.0f - roughness, 0.04f) - 0.04f) * std::pow(1.0f - n_dot_v, 5.0f);
+    };
+    const glm::vec3 eye{0.0f, -2.6f, 1.1f};
+    const auto sceneWith = [&](const json& coat, const std::string& image) {
+        const json material = {{"pbrMetallicRoughness", {{"baseColorFactor", {0, 0, 0, 1}}, {"metallicFactor", 0}, {"roughnessFactor", 1}}},
+                               {"extensions", {{"KHR_materials_specular", {{"specularFactor", 0}}}, {"KHR_materials_clearcoat", coat}}}};
+        json s = quadScene(write("coat-maps.gltf", quadGltf(material, {image}, {},
+                                                            {{"extensionsUsed", {"KHR_materials_specular", "KHR_materials_clearcoat"}}})),
+                           ambient);
+        s["camera"] = {{"position", {eye.x, eye.y, eye.z}}, {"target", {0, 0, 0}}, {"fov_y", 50}, {"near", 0.1}, {"far", 100}};
+        return parse(s.dump());
+    };
+    const auto check = [&](const char* what, const Scene& scene, const std::function<void(glm::u8vec4, glm::vec3&, float&, float&)>& texel,
+                           const glm::u8vec4 (&colours)[4], bool tracer) {
+        const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+            const glm::vec2 uv = gltf_quad::uvAt(xy);
+            if (!insideQuadrant(uv)) return false;
+            glm::vec3 n{0, 0, 1};
+            float coat = 1.0f, roughness = 0.0f;
+            texel(colours[quadrantOf(uv)], n, coat, roughness);
+            out = coat * fEnv(n, glm::normalize(eye - glm::vec3(xy, 0.0f)), roughness) * L;
+            return true;
+        };
+        const Comparison r = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, expected, tracer ? 3 : kTolerance);
+        EXPECT_GT(r.compared, 1500) << what;
+        EXPECT_EQ(r.wrong, 0) << what << (tracer ? " (tracer)" : "") << ": worst " << r.worst << "; first " << r.first_wrong;
+    };
+    // clearcoatTexture: R scales the factor (0.9 here).
+    {
+        const glm::u8vec4 colours[4] = {{255, 0, 0, 255}, {128, 255, 255, 255}, {0, 255, 255, 255}, {64, 0, 0, 255}};
+        const Scene scene = sceneWith({{"clearcoatFactor", 0.9}, {"clearcoatTexture", {{"index", 0}}}},
+                                      writeImage("coat.png", quadrants(colours)));
+        ASSERT_GE(scene.objects.at(0).parts.at(0).material.clearcoat_texture, 0);
+        for (const bool tracer : {false, true})
+            check("clearcoatTexture", scene, [](glm::u8vec4 c, glm::vec3&, float& coat, float&) { coat = 0.9f * c.r / 255.0f; },
+                  colours, tracer);
+    }
+    // clearcoatRoughnessTexture: G scales the factor (1 here). The rasterizer only: at a rough
+    // coat the reference integrates the GGX lobe, which the split sum approximates.
+    {
+        const glm::u8vec4 colours[4] = {{255, 0, 0, 255}, {0, 96, 255, 255}, {0, 255, 0, 255}, {255, 192, 0, 255}};
+        const Scene scene = sceneWith({{"clearcoatFactor", 1}, {"clearcoatRoughnessFactor", 1}, {"clearcoatRoughnessTexture", {{"index", 0}}}},
+                                      writeImage("coat-roughness.png", quadrants(colours)));
+        ASSERT_GE(scene.objects.at(0).parts.at(0).material.clearcoat_roughness_texture, 0);
+        check("clearcoatRoughnessTexture", scene, [](glm::u8vec4 c, glm::vec3&, float&, float& roughness) { roughness = c.g / 255.0f; },
+              colours, false);
+    }
+    // clearcoatNormalTexture: the coat's normal, (2c − 1) with X and Y scaled by its scale.
+    {
+        const glm::u8vec4 colours[4] = {{128, 128, 255, 255}, {128, 40, 200, 255}, {200, 128, 220, 255}, {90, 180, 230, 255}};
+        constexpr float kScale = 0.8f;
+        const Scene scene = sceneWith({{"clearcoatFactor", 1}, {"clearcoatNormalTexture", {{"index", 0}, {"scale", kScale}}}},
+                                      writeImage("coat-normal.png", quadrants(colours)));
+        ASSERT_GE(scene.objects.at(0).parts.at(0).material.clearcoat_normal_texture, 0);
+        const auto normal = [&](glm::u8vec4 c, glm::vec3& n, float&, float&) {
+            const glm::vec3 m = glm::vec3(c) / 255.0f * 2.0f - 1.0f;
+            n = glm::normalize(glm::vec3(m.x * kScale, m.y * kScale, m.z));
+        };
+        for (const bool tracer : {false, true}) check("clearcoatNormalTexture", scene, normal, colours, tracer);
+    }
+}
+
 // Khronos' ClearCoatTest (assimp-testmodels): its coated spheres and labels load with their
 // factors, and under a bright sky a coat adds its reflection on top: each coated part, drawn
 // with its coat removed, is darker.

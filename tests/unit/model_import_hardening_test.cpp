@@ -389,6 +389,18 @@ TEST_F(ModelImportHardening, SchemaTypesAreChecked) {
     scale["textures"] = json::parse(R"([{}])");
     EXPECT_TRUE(gltfFailsWith(scale, "materials[0].normalTexture.scale", {"expected a number", "a string"}));
 
+    // The clearcoat extension's textures: checked as the core's are.
+    json coat = triangleGltf();
+    coat["textures"] = json::parse(R"([{}])");
+    coat["materials"][0]["extensions"]["KHR_materials_clearcoat"] = json::parse(R"({"clearcoatTexture": {"index": 3}})");
+    EXPECT_TRUE(gltfFailsWith(coat, "materials[0].extensions.KHR_materials_clearcoat.clearcoatTexture.index", {"3"}));
+    json coat_normal = triangleGltf();
+    coat_normal["textures"] = json::parse(R"([{}])");
+    coat_normal["materials"][0]["extensions"]["KHR_materials_clearcoat"] =
+        json::parse(R"({"clearcoatNormalTexture": {"index": 0, "scale": "big"}})");
+    EXPECT_TRUE(gltfFailsWith(coat_normal, "materials[0].extensions.KHR_materials_clearcoat.clearcoatNormalTexture.scale",
+                              {"expected a number"}));
+
     json transform = triangleGltf();
     transform["textures"] = json::parse(R"([{}])");
     transform["materials"][0]["pbrMetallicRoughness"]["baseColorTexture"] =
