@@ -101,6 +101,8 @@ struct Material {
     float ior = 1.5f;                     // KHR_materials_ior: F0 = ((ior − 1) / (ior + 1))² = 0.04
     float specular = 1.0f;                // KHR_materials_specular specularFactor: scales F0 and F90
     glm::vec3 specular_color{1.0f};       // KHR_materials_specular specularColorFactor: tints F0
+    int specular_texture = -1;            // its specularTexture: A scales `specular` (linear)
+    int specular_color_texture = -1;      // its specularColorTexture: RGB scales specular_color (sRGB)
     // KHR_materials_clearcoat: a second, GGX layer over the base (F0 0.04, the surface's normal
     // before the base's normal map, or its own map), which attenuates the base by
     // 1 − clearcoat · Fc. Its textures (linear): clearcoatTexture's R scales `clearcoat`,
@@ -118,7 +120,7 @@ struct Material {
     float dielectricF90() const { return specular; }
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
-    TextureTransform clearcoat_uv, clearcoat_roughness_uv, clearcoat_normal_uv;
+    TextureTransform clearcoat_uv, clearcoat_roughness_uv, clearcoat_normal_uv, specular_uv, specular_color_uv;
 };
 
 struct Vertex {

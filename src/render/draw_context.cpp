@@ -137,6 +137,11 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
     program.set("u_clearcoat_maps", (mat.clearcoat_texture >= 0 ? 1 : 0) | (mat.clearcoat_roughness_texture >= 0 ? 2 : 0) |
                                         (mat.clearcoat_normal_texture >= 0 ? 4 : 0));
     program.set("u_clearcoat_normal_scale", mat.clearcoat_normal_scale);
+    program.set("u_specular_maps", (mat.specular_texture >= 0 ? 1 : 0) | (mat.specular_color_texture >= 0 ? 2 : 0));
+    const float r = (mat.ior - 1.0f) / (mat.ior + 1.0f);
+    program.set("u_ior_f0", r * r);
+    program.set("u_specular", mat.specular);
+    program.set("u_specular_color", mat.specular_color);
     program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));
     program.set("u_alpha_cutoff", mat.alpha_cutoff);
     program.set("u_metallic", mat.metallic);
@@ -156,6 +161,8 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
     bind(gpu::kClearcoatUnit, mat.clearcoat_texture);
     bind(gpu::kClearcoatRoughnessUnit, mat.clearcoat_roughness_texture);
     bind(gpu::kClearcoatNormalUnit, mat.clearcoat_normal_texture);
+    bind(gpu::kSpecularUnit, mat.specular_texture);
+    bind(gpu::kSpecularColorUnit, mat.specular_color_texture);
     const TextureTransform* transforms[gpu::kTextureSlots] = {};
     transforms[gpu::kBaseColorSlot] = &mat.base_color_uv;
     transforms[gpu::kMetallicRoughnessSlot] = &mat.metallic_roughness_uv;
@@ -165,6 +172,8 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
     transforms[gpu::kClearcoatSlot] = &mat.clearcoat_uv;
     transforms[gpu::kClearcoatRoughnessSlot] = &mat.clearcoat_roughness_uv;
     transforms[gpu::kClearcoatNormalSlot] = &mat.clearcoat_normal_uv;
+    transforms[gpu::kSpecularSlot] = &mat.specular_uv;
+    transforms[gpu::kSpecularColorSlot] = &mat.specular_color_uv;
     glm::mat3 uv_transform[gpu::kTextureSlots];
     int uv_set[gpu::kTextureSlots];
     for (int s = 0; s < gpu::kTextureSlots; ++s) {
@@ -190,6 +199,7 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
     if (material.unlit) bits |= f::kUnlit;
     if (environment.cube) bits |= f::kEnvironmentCube;
     if (environment.box_projection) bits |= f::kBoxProjection;
+    if (material.specular_texture >= 0 || material.specular_color_texture >= 0) bits |= f::kSpecularMaps;
     return bits;
 }
 

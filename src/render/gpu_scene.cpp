@@ -91,7 +91,7 @@ void GpuScene::upload(const Scene& scene) {
     std::vector<bool> srgb(scene.textures.size(), false);
     for (const Object& o : scene.objects)
         for (const MeshPart& p : o.parts)
-            for (int t : {p.material.base_color_texture, p.material.emissive_texture})
+            for (int t : {p.material.base_color_texture, p.material.emissive_texture, p.material.specular_color_texture})
                 if (t >= 0) srgb.at(std::size_t(t)) = true;
     for (std::size_t i = 0; i < scene.textures.size(); ++i)
         textures_.push_back(uploadTexture(scene.textures[i], scene.sampler(int(i)), srgb[i], i));

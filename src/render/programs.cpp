@@ -49,7 +49,8 @@ Recipe recipe(ProgramId id) {
 // The defines of surface_feature's bits, in bit order.
 constexpr const char* kFeatureDefines[surface_feature::kCount] = {
     "BASE_COLOR_MAP", "METALLIC_ROUGHNESS_MAP", "NORMAL_MAP", "EMISSIVE_MAP", "OCCLUSION_MAP",
-    "ALPHA_MASK",     "CLEARCOAT",              "UNLIT",      "ENVIRONMENT_CUBE", "BOX_PROJECTION"};
+    "ALPHA_MASK",     "CLEARCOAT",              "UNLIT",      "ENVIRONMENT_CUBE", "BOX_PROJECTION",
+    "SPECULAR_MAPS"};
 
 }  // namespace
 

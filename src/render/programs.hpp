@@ -37,7 +37,8 @@ inline constexpr unsigned kClearcoat = 1u << 6;             // CLEARCOAT: KHR_ma
 inline constexpr unsigned kUnlit = 1u << 7;                 // UNLIT: KHR_materials_unlit
 inline constexpr unsigned kEnvironmentCube = 1u << 8;       // ENVIRONMENT_CUBE: a cube, not a colour
 inline constexpr unsigned kBoxProjection = 1u << 9;         // BOX_PROJECTION: parallax-corrected probe
-inline constexpr int kCount = 10;
+inline constexpr unsigned kSpecularMaps = 1u << 10;         // SPECULAR_MAPS: KHR_materials_specular's textures
+inline constexpr int kCount = 11;
 }  // namespace surface_feature
 
 enum class ProgramId {

@@ -635,6 +635,8 @@ private:
                 const std::string sk = child(ek, "KHR_materials_specular");
                 optNumber(*e, "specularFactor", sk, 0, 1);
                 numberArray(*e, "specularColorFactor", sk, 3, 0, kMaxEmissiveStrength);
+                checkTextureInfo(*e, "specularTexture", sk);
+                checkTextureInfo(*e, "specularColorTexture", sk);
             }
             if (const json* e = optObject(*ext, "KHR_materials_emissive_strength", ek))
                 optNumber(*e, "emissiveStrength", child(ek, "KHR_materials_emissive_strength"), 0, kMaxEmissiveStrength);

@@ -768,7 +768,7 @@ private:
             const tinygltf::Value& strength = ext->second.Get("emissiveStrength");
             if (strength.IsNumber()) m.emissive *= static_cast<float>(strength.GetNumberAsDouble());
         }
-        // KHR_materials_ior and KHR_materials_specular (their factors; specular's textures are not read).
+        // KHR_materials_ior and KHR_materials_specular's factors (its textures below).
         const auto extensionNumber = [&](const char* extension, const char* name, double fallback) {
             auto ext = src.extensions.find(extension);
             if (ext == src.extensions.end() || !ext->second.Get(name).IsNumber()) return fallback;
@@ -779,6 +779,11 @@ private:
         m.clearcoat = static_cast<float>(extensionNumber("KHR_materials_clearcoat", "clearcoatFactor", 0.0));
         m.clearcoat_roughness = static_cast<float>(extensionNumber("KHR_materials_clearcoat", "clearcoatRoughnessFactor", 0.0));
         if (auto ext = src.extensions.find("KHR_materials_specular"); ext != src.extensions.end()) {
+            const std::string specular_key = key + ".extensions.KHR_materials_specular";
+            m.specular_texture = textureFor(extensionTexture(ext->second.Get("specularTexture")),
+                                            specular_key + ".specularTexture", m.specular_uv);
+            m.specular_color_texture = textureFor(extensionTexture(ext->second.Get("specularColorTexture")),
+                                                  specular_key + ".specularColorTexture", m.specular_color_uv);
             const tinygltf::Value& c = ext->second.Get("specularColorFactor");
             if (c.IsArray() && c.ArrayLen() == 3)
                 for (int i = 0; i < 3; ++i)

@@ -28,6 +28,9 @@ SPECULUM_CONST kOcclusionUnit = 9;    // ambient occlusion texture (linear, R)
 SPECULUM_CONST kClearcoatUnit = 10;          // KHR_materials_clearcoat's textures (linear):
 SPECULUM_CONST kClearcoatRoughnessUnit = 11; // clearcoatTexture (R), clearcoatRoughnessTexture (G),
 SPECULUM_CONST kClearcoatNormalUnit = 12;    // clearcoatNormalTexture
+SPECULUM_CONST kSpecularUnit = 13;       // KHR_materials_specular's specularTexture (linear, A)
+SPECULUM_CONST kSpecularColorUnit = 3;   // and its specularColorTexture (sRGB); shares kSourceUnit,
+                                         // which only the conversion passes read
 // A material's textures, as indices of mesh.frag's u_uv_transform and u_uv_set.
 SPECULUM_CONST kBaseColorSlot = 0;
 SPECULUM_CONST kMetallicRoughnessSlot = 1;
@@ -37,7 +40,9 @@ SPECULUM_CONST kOcclusionSlot = 4;
 SPECULUM_CONST kClearcoatSlot = 5;
 SPECULUM_CONST kClearcoatRoughnessSlot = 6;
 SPECULUM_CONST kClearcoatNormalSlot = 7;
-SPECULUM_CONST kTextureSlots = 8;
+SPECULUM_CONST kSpecularSlot = 8;
+SPECULUM_CONST kSpecularColorSlot = 9;
+SPECULUM_CONST kTextureSlots = 10;
 SPECULUM_CONST kShadowCubeUnit = 14;  // point lights' cube shadow maps (a cube map array)
 SPECULUM_CONST kShadowUnit = 15;      // directional and spot lights' shadow maps (a 2D array)
 SPECULUM_CONST kShadowBlockBinding = 1;

@@ -17,7 +17,7 @@
 // With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
 // the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
 // environment reflection's weight F_env with the source that answered, and that reflection.
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP | SPECULAR_MAPS | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -52,6 +52,16 @@ vec2 textureUv(int slot) {
 uniform vec3 u_color;
 uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
 uniform float u_dielectric_f90;  // Material::dielectricF90()
+#ifdef SPECULAR_MAPS
+// KHR_materials_specular's textures: 1 specularTexture (A scales u_specular), 2
+// specularColorTexture (RGB, sRGB-decoded, scales u_specular_color).
+uniform int u_specular_maps;
+uniform float u_ior_f0;  // ((ior − 1) / (ior + 1))²
+uniform float u_specular;
+uniform vec3 u_specular_color;
+layout(binding = 13) uniform sampler2D u_specular_texture;        // kSpecularUnit
+layout(binding = 3) uniform sampler2D u_specular_color_texture;   // kSpecularColorUnit
+#endif
 #ifdef CLEARCOAT
 uniform float u_clearcoat;             // KHR_materials_clearcoat
 uniform float u_clearcoat_roughness;
@@ -305,11 +315,29 @@ float shadowVisibility(int i, vec3 p, vec3 n) {
 
 // `ao`: the occlusion map's factor, which darkens the environment's light only (glTF 2.0
 // §3.9.4: "areas that receive less indirect lighting"); the lights stay direct.
+// A dielectric's F0 and F90 here: Material::dielectricF0() and dielectricF90() with the
+// extension's textures, F0 = min(f0_ior · specularColor, 1) · specular, F90 = specular.
+void dielectricFresnel(out vec3 f0, out float f90) {
+    f0 = u_dielectric_f0;
+    f90 = u_dielectric_f90;
+#ifdef SPECULAR_MAPS
+    float specular = u_specular;
+    vec3 color = u_specular_color;
+    if ((u_specular_maps & 1) != 0) specular *= texture(u_specular_texture, textureUv(kSpecularSlot)).a;
+    if ((u_specular_maps & 2) != 0) color *= texture(u_specular_color_texture, textureUv(kSpecularColorSlot)).rgb;
+    f0 = min(vec3(u_ior_f0) * color, vec3(1.0)) * specular;
+    f90 = specular;
+#endif
+}
+
 vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao) {
     // KHR_materials_specular's appendix: the dielectric's F0 and F90, mixed by metallic with the
     // metal's (base colour, 1). With ior 1.5 and specular 1: F0 = 0.04, F90 = 1.
-    vec3 f0 = mix(u_dielectric_f0, base, metallic);
-    vec3 f90 = mix(vec3(u_dielectric_f90), vec3(1.0), metallic);
+    vec3 dielectric_f0;
+    float dielectric_f90;
+    dielectricFresnel(dielectric_f0, dielectric_f90);
+    vec3 f0 = mix(dielectric_f0, base, metallic);
+    vec3 f90 = mix(vec3(dielectric_f90), vec3(1.0), metallic);
     float n_dot_v = max(dot(n, v), 1e-4);
     // Point lights have no size: a floor on roughness keeps their highlights finite.
     float light_roughness = max(roughness, 0.03);

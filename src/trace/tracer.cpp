@@ -293,7 +293,22 @@ private:
         if (material.emissive_texture >= 0)
             emissive *= texel(material.emissive_texture, textureUv(sp, material.emissive_uv), srgbDecodeTable());
 
-        const SurfaceTerms terms(n, v, base, metallic, roughness, material.dielectricF0(), material.dielectricF90());
+        // mesh.frag dielectricFresnel(): KHR_materials_specular's textures scale its factors.
+        glm::vec3 dielectric_f0 = material.dielectricF0();
+        float dielectric_f90 = material.dielectricF90();
+        if (material.specular_texture >= 0 || material.specular_color_texture >= 0) {
+            float specular = material.specular;
+            glm::vec3 color = material.specular_color;
+            if (material.specular_texture >= 0)
+                specular *= textureAlpha8(scene_.textures[std::size_t(material.specular_texture)],
+                                          textureUv(sp, material.specular_uv), scene_.sampler(material.specular_texture));
+            if (material.specular_color_texture >= 0)
+                color *= texel(material.specular_color_texture, textureUv(sp, material.specular_color_uv), srgbDecodeTable());
+            const float r = (material.ior - 1.0f) / (material.ior + 1.0f);
+            dielectric_f0 = glm::min(glm::vec3(r * r) * color, glm::vec3(1.0f)) * specular;
+            dielectric_f90 = specular;
+        }
+        const SurfaceTerms terms(n, v, base, metallic, roughness, dielectric_f0, dielectric_f90);
         glm::vec3 direct(0.0f);
         for (const TraceLight& light : lights_) {
             const glm::vec3 to_light = towards(light, sp);

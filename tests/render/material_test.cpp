@@ -690,6 +690,46 @@ TEST_F(Materials, IorAndSpecularSetTheFresnelReflectance) {
               toDisplayBytes(directLitWith(base, centre, glm::vec3(0.0f), glm::vec3(0.0f), roughness)).g + 20);
 }
 
+TEST_F(Materials, SpecularTexturesScaleTheSpecularAndItsColour) {
+    // KHR_materials_specular's textures: specular = specularFactor × specularTexture's A,
+    // specularColor = specularColorFactor × specularColorTexture's RGB (sRGB-decoded), then
+    // F0 = min(((ior − 1) / (ior + 1))² · specularColor, 1) · specular and F90 = specular, under
+    // one light (the same light loop as IorAndSpecularSetTheFresnelReflectance's).
+    const glm::u8vec4 strength[4] = {{0, 0, 0, 255}, {0, 0, 0, 128}, {0, 0, 0, 0}, {0, 0, 0, 200}};
+    const glm::u8vec4 tint[4] = {{255, 255, 255, 255}, {255, 128, 64, 255}, {0, 255, 0, 255}, {128, 128, 255, 255}};
+    const glm::vec3 colour_factor{1.0f, 0.8f, 0.6f};
+    constexpr float kSpecularFactor = 0.9f, kIor = 2.0f, roughness = 0.35f;
+    const glm::vec3 base{0.3f, 0.35f, 0.4f};
+    const json material = {
+        {"pbrMetallicRoughness", {{"baseColorFactor", {base.r, base.g, base.b, 1}}, {"metallicFactor", 0}, {"roughnessFactor", roughness}}},
+        {"extensions",
+         {{"KHR_materials_ior", {{"ior", kIor}}},
+          {"KHR_materials_specular", {{"specularFactor", kSpecularFactor},
+                                      {"specularColorFactor", {colour_factor.r, colour_factor.g, colour_factor.b}},
+                                      {"specularTexture", {{"index", 0}}},
+                                      {"specularColorTexture", {{"index", 1}}}}}}}};
+    const std::string model = write("specular-maps.gltf", quadGltf(material, {writeImage("strength.png", quadrants(strength)),
+                                                                             writeImage("tint.png", quadrants(tint))}));
+    const Scene scene = parse(quadScene(model, glm::vec3(0.0f), kLight).dump());
+    ASSERT_GE(scene.objects.at(0).parts.at(0).material.specular_texture, 0);
+    ASSERT_GE(scene.objects.at(0).parts.at(0).material.specular_color_texture, 0);
+    const float r = (kIor - 1.0f) / (kIor + 1.0f);
+    const auto expected = [&](glm::vec2 xy, glm::vec3& out) {
+        const glm::vec2 uv = gltf_quad::uvAt(xy);
+        if (!insideQuadrant(uv)) return false;
+        const int q = quadrantOf(uv);
+        const float specular = kSpecularFactor * strength[q].a / 255.0f;
+        const glm::vec3 f0 = glm::min(glm::vec3(r * r) * colour_factor * srgbDecode(tint[q]), glm::vec3(1.0f)) * specular;
+        out = directLitWith(base, xy, f0, glm::vec3(specular), roughness);
+        return true;
+    };
+    for (const bool tracer : {false, true}) {
+        const Comparison c = compare(tracer ? traced(scene) : render(scene, kW, kH), scene.camera, expected, tracer ? 3 : kTolerance);
+        EXPECT_GT(c.compared, 2000);
+        EXPECT_EQ(c.wrong, 0) << (tracer ? "tracer" : "rasterizer") << ": worst " << c.worst << "; first " << c.first_wrong;
+    }
+}
+
 // ---- KHR_materials_clearcoat --------------------------------------------------------------------
 
 TEST_F(Materials, ClearcoatAddsTheCoatsFresnelReflectionOverTheBase) {
