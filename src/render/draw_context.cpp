@@ -108,23 +108,6 @@ void bindEnvironment(const DrawContext& ctx, const gl::Program& program, const E
     gl::bindTextureUnit(gpu::kEnvironmentUnit, env.cube);
 }
 
-// The model matrices and the winding of one part, then its draw.
-void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
-              const MeshPart& part) {
-    const glm::mat4 m = object.modelMatrix() * part.local;
-    program.set("u_model", m);
-    program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
-    program.set("u_uv_scale", part.material.uv_scale);
-    // Winding follows the sign of the whole transform's determinant, so a negative scale
-    // inside a reflection comes out right too.
-    const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
-    gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
-    const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
-    gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
-    ctx.stats.draw_calls += 1;
-    ctx.stats.triangles += mesh.index_count / 3;
-}
-
 // A material's uniforms and textures. Units a variant does not read are unbound: see
 // bindEnvironment.
 void setMaterial(const DrawContext& ctx, const gl::Program& program, const Object& object, const Material& mat) {
@@ -201,6 +184,23 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
     if (environment.box_projection) bits |= f::kBoxProjection;
     if (material.specular_texture >= 0 || material.specular_color_texture >= 0) bits |= f::kSpecularMaps;
     return bits;
+}
+
+// The model matrices and the winding of one part, then its draw.
+void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+              const MeshPart& part) {
+    const glm::mat4 m = object.modelMatrix() * part.local;
+    program.set("u_model", m);
+    program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
+    program.set("u_uv_scale", part.material.uv_scale);
+    // Winding follows the sign of the whole transform's determinant, so a negative scale
+    // inside a reflection comes out right too.
+    const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
+    gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
+    const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
+    gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
+    ctx.stats.draw_calls += 1;
+    ctx.stats.triangles += mesh.index_count / 3;
 }
 
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index) {

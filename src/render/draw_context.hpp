@@ -71,6 +71,10 @@ struct DrawContext {
 // uniforms), with the winding flipped where the transform mirrors. Back faces are culled as the
 // pass's state says.
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index);
+// One part with `program` in use: its model and normal matrices, uv scale and winding, the draw
+// and its count in ctx.stats.
+void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
+              const MeshPart& part);
 
 // The surface_feature bits (render/programs.hpp) a material needs under an environment.
 unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment);

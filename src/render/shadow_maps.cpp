@@ -42,7 +42,6 @@ bool alphaTested(const Object& object, const MeshPart& part) {
 
 // The alpha-tested caster's material: mesh.frag's alpha and the base colour texture's lookup.
 void setAlphaTest(const DrawContext& ctx, const gl::Program& program, const Material& m) {
-    program.set("u_uv_scale", m.uv_scale);
     program.set("u_alpha", m.alpha);
     program.set("u_alpha_cutoff", m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff);
     program.set("u_has_base_color_texture", m.base_color_texture >= 0 ? 1 : 0);
@@ -198,11 +197,7 @@ bool ShadowMaps::render(const DrawContext& ctx) {
                         setAlphaTest(ctx, program, part.material);
                         texture_bound = true;
                     }
-                    program.set("u_model", model * part.local);
-                    const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
-                    gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
-                    ctx.stats.draw_calls += 1;
-                    ctx.stats.triangles += mesh.index_count / 3;
+                    drawMesh(ctx, program, view, object, part);  // both faces: the winding does not matter
                 }
             }
         }
