@@ -161,7 +161,7 @@ void main() {
             if (!own_surface) {
                 level = -1;
                 // Met further behind than the thickness: it passed behind an object; the linear
-                // tail follows it on.
+                // tail follows it on. (Within it, a back face met is a miss: the validation.)
                 if (behindBy(position, surface) > u_thickness) {
                     level = 0;
                     passed_behind = true;
@@ -203,12 +203,16 @@ void main() {
             float surface = surfaceDepth(px, q.xy, g);
             ++lookups;
             vec3 met = texelFetch(u_normal, px, 0).xyz;
-            // Behind a back face (the floor it left, met again under its one depth a pixel): the
-            // ray goes on.
+            bool under = q.z > surface && surface < 1.0;
             bool back = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0;
-            bool behind = q.z > surface && surface < 1.0 && !back;
-            // A crossing from in front: refine it. While the ray stays behind (after an object it
-            // passed behind), there is nothing to refine.
+            // Under a back face turned as the origin's: the ray's own surface met again under its
+            // one depth a pixel, over which it goes on, as in front.
+            bool own = back && dot(normalize(met), normalize(nr.xyz)) > 0.95;
+            bool behind = under && !own;
+            // A crossing from in front, refined: within the thickness, a front face is a hit and a
+            // back face a miss, as in the validation (what the ray meets is the back, not on
+            // screen); further behind, the ray passed behind an object. While it stays behind,
+            // there is nothing to meet.
             if (behind && !was_behind) {
                 float t_behind = t_next;
                 for (int i = 0; i < kBisections && lookups < u_max_steps; ++i) {
@@ -221,6 +225,7 @@ void main() {
                 vec3 b = origin + t_behind * direction;
                 float d = surfaceDepth(clamp(ivec2(b.xy * u_size), ivec2(0), ivec2(u_size) - 1), b.xy, g);
                 if (behindBy(b, d) <= u_thickness) {
+                    if (back) break;
                     t = t_behind;
                     position = b;
                     level = -1;
