@@ -79,10 +79,13 @@ std::vector<float> HiZPyramid::read(int level) const {
     return out;
 }
 
-void SsrPass::ensure(int width, int height) {
-    if (width == width_ && height == height_ && color_) return;
+void SsrPass::ensure(int width, int height, int trace_scale) {
+    if (width == width_ && height == height_ && trace_scale == trace_scale_ && color_) return;
     width_ = width;
     height_ = height;
+    trace_scale_ = trace_scale;
+    trace_width_ = (width + trace_scale - 1) / trace_scale;
+    trace_height_ = (height + trace_scale - 1) / trace_scale;
     color_levels_ = 1;
     while (color_levels_ < 8 && std::max(width, height) >> color_levels_ > 0) ++color_levels_;
     color_ = texture2d(color_levels_, GL_RGBA16F, width, height, GL_LINEAR_MIPMAP_LINEAR);
@@ -91,8 +94,8 @@ void SsrPass::ensure(int width, int height) {
     normal_ = texture2d(1, GL_RGBA16F, width, height, GL_NEAREST);
     weight_ = texture2d(1, GL_RGBA16F, width, height, GL_NEAREST);
     fallback_ = texture2d(1, GL_RGBA16F, width, height, GL_NEAREST);
-    reflection_ = texture2d(1, GL_RGBA16F, width, height, GL_NEAREST);
-    steps_ = texture2d(1, GL_R32F, width, height, GL_NEAREST);
+    reflection_ = texture2d(1, GL_RGBA16F, trace_width_, trace_height_, GL_NEAREST);
+    steps_ = texture2d(1, GL_R32F, trace_width_, trace_height_, GL_NEAREST);
     gl::checkAllocation("SSR targets");
     color_fb_ = colorTarget(color_);
     normal_fb_ = colorTarget(normal_);
@@ -112,7 +115,7 @@ void SsrPass::ensure(int width, int height) {
 void SsrPass::run(const DrawContext& ctx, const SsrInput& in) {
     const int w = in.camera.width, h = in.camera.height;
     const RenderOptions& o = ctx.options;
-    ensure(w, h);
+    ensure(w, h, o.ssr_half_resolution ? 2 : 1);
     ran_ = true;
     {
         // This frame's lit opaque colour (with the sky and mirrors), before any SSR: no history
@@ -132,7 +135,7 @@ void SsrPass::run(const DrawContext& ctx, const SsrInput& in) {
     const glm::mat4& p = in.camera.projection;
     {
         ScopedPass pass(ctx.profiler, "ssr_trace");
-        gl::apply(gl::presets::fullscreen({trace_fb_.id(), w, h}));
+        gl::apply(gl::presets::fullscreen({trace_fb_.id(), trace_width_, trace_height_}));
         const gl::Program& program = ctx.programs.get(ProgramId::SsrTrace);
         program.use();
         program.set("u_view", in.camera.view);
@@ -145,6 +148,7 @@ void SsrPass::run(const DrawContext& ctx, const SsrInput& in) {
         program.set("u_thickness", o.ssr_thickness);
         program.set("u_max_steps", o.ssr_max_steps);
         program.set("u_max_roughness", o.ssr_max_roughness);
+        program.set("u_trace_scale", trace_scale_);
         pyramid_.texture().bind(kDepthUnit);
         normal_.bind(kNormalUnit);
         color_.bind(kColorUnit);
@@ -160,6 +164,7 @@ void SsrPass::run(const DrawContext& ctx, const SsrInput& in) {
         program.use();
         program.set("u_max_roughness", o.ssr_max_roughness);
         program.set("u_debug", debug ? 1 : 0);
+        program.set("u_trace_scale", trace_scale_);
         pyramid_.texture().bind(kDepthUnit);
         normal_.bind(kNormalUnit);
         weight_.bind(kWeightUnit);
@@ -173,7 +178,7 @@ void SsrPass::run(const DrawContext& ctx, const SsrInput& in) {
 
 std::vector<float> SsrPass::lookups() const {
     if (!ran_) return {};
-    std::vector<float> all(std::size_t(width_) * std::size_t(height_));
+    std::vector<float> all(std::size_t(trace_width_) * std::size_t(trace_height_));
     steps_.readLevel(0, GL_RED, GL_FLOAT, all.size() * sizeof(float), all.data());
     std::vector<float> out;
     for (float x : all)

@@ -54,14 +54,15 @@ public:
     const HiZPyramid& pyramid() const { return pyramid_; }
 
 private:
-    void ensure(int width, int height);
+    void ensure(int width, int height, int trace_scale);
     int width_ = 0, height_ = 0, color_levels_ = 0;
+    int trace_scale_ = 1, trace_width_ = 0, trace_height_ = 0;  // 2: one ray per 2 × 2 pixels
     bool ran_ = false;  // in the last frame
     // Single-sampled copies of the camera target: colour (with its mip chain), depth and the inputs.
     gl::Texture color_, depth_, normal_, weight_, fallback_;
     gl::Framebuffer color_fb_, depth_fb_, normal_fb_, weight_fb_, fallback_fb_;
     HiZPyramid pyramid_;
-    gl::Texture reflection_, steps_;  // the trace's output: radiance and confidence; lookups
+    gl::Texture reflection_, steps_;  // the trace's output, one texel a ray: radiance and confidence; lookups
     gl::Framebuffer trace_fb_;
 };
 

@@ -12,13 +12,14 @@ layout(binding = 4) uniform sampler2D u_fallback;    // the probe or environment
 layout(binding = 5) uniform sampler2D u_reflection;  // the trace: radiance, confidence
 uniform float u_max_roughness;
 uniform int u_debug;
+uniform int u_trace_scale;  // the trace's texels are u_trace_scale pixels square
 layout(location = 0) out vec4 o_color;
 
 void main() {
     ivec2 pixel = ivec2(gl_FragCoord.xy);
     vec4 nr = texelFetch(u_normal, pixel, 0);
     vec4 weight = texelFetch(u_weight, pixel, 0);
-    vec4 traced = texelFetch(u_reflection, pixel, 0);
+    vec4 traced = texelFetch(u_reflection, pixel / u_trace_scale, 0);
     float source = weight.a;  // averaged over samples at edges: read to the nearest
     bool lit = source > 0.375 && dot(nr.xyz, nr.xyz) > 0.01;
     float fade = u_max_roughness > 0.0 ? 1.0 - smoothstep(0.75 * u_max_roughness, u_max_roughness, nr.w)

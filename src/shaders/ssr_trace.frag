@@ -21,6 +21,7 @@ uniform int u_color_levels;
 uniform float u_thickness;
 uniform int u_max_steps;
 uniform float u_max_roughness;
+uniform int u_trace_scale;  // 2: this target is half the image's size, a ray per 2 × 2 pixels
 
 layout(location = 0) out vec4 o_reflection;  // rgb radiance, a confidence
 layout(location = 1) out float o_lookups;    // depth lookups this pixel's ray took (0: no ray)
@@ -77,7 +78,8 @@ float behindBy(vec3 q, float surface) {
 void main() {
     o_reflection = vec4(0.0);
     o_lookups = 0.0;
-    ivec2 pixel = ivec2(gl_FragCoord.xy);
+    // The ray of the block's first pixel (render.ssr_half_resolution: the four share it).
+    ivec2 pixel = min(ivec2(gl_FragCoord.xy) * u_trace_scale, ivec2(u_size) - 1);
     vec4 nr = texelFetch(u_normal, pixel, 0);
     if (dot(nr.xyz, nr.xyz) < 0.01 || nr.w > u_max_roughness) return;
     float depth = texelFetch(u_hiz, pixel, 0).r;

@@ -59,19 +59,26 @@ TEST(Ssr, SphereReflectionLiesAtTheProjectionOfItsMirroredCentre) {
     ASSERT_GT(mirrored.y, direct.y + 20.0f);
     const float radius = 0.45f * (mirrored.y - direct.y);  // a disc around the reflection, short of the sphere
     const Image off = renderSsr(scene, false);
-    const Image on = renderSsr(scene, true);
-    const Blob reflection = findColor(on, {0, 255, 0}, 60, mirrored, radius);
-    const Blob sphere = findColor(on, {0, 255, 0}, 60, direct, radius);
-    std::printf("  sphere %d px at (%.2f, %.2f); reflection %d px at (%.2f, %.2f), expected (%.2f, %.2f)\n", sphere.count,
-                sphere.centroid.x, sphere.centroid.y, reflection.count, reflection.centroid.x, reflection.centroid.y,
-                mirrored.x, mirrored.y);
-    ASSERT_GT(sphere.count, 50);
-    // SSR sees only what the camera sees: the underside the floor shows is not on screen.
-    ASSERT_GT(reflection.count, 0.4 * sphere.count);
-    EXPECT_LT(glm::length(reflection.centroid - mirrored), 2.0f);
+    // At full resolution, and at half (render.ssr_half_resolution: a ray per 2 × 2 pixels).
+    for (const bool half : {false, true}) {
+        const Image on = renderSsr(scene, true, {std::string("render.ssr_half_resolution=") + (half ? "true" : "false")});
+        const Blob reflection = findColor(on, {0, 255, 0}, 60, mirrored, radius);
+        const Blob sphere = findColor(on, {0, 255, 0}, 60, direct, radius);
+        std::printf("  %s: sphere %d px at (%.2f, %.2f); reflection %d px at (%.2f, %.2f), expected (%.2f, %.2f)\n",
+                    half ? "half resolution" : "full resolution", sphere.count, sphere.centroid.x, sphere.centroid.y,
+                    reflection.count, reflection.centroid.x, reflection.centroid.y, mirrored.x, mirrored.y);
+        ASSERT_GT(sphere.count, 50);
+        // SSR sees only what the camera sees: the underside the floor shows is not on screen.
+        ASSERT_GT(reflection.count, 0.4 * sphere.count) << (half ? "half" : "full");
+        EXPECT_LT(glm::length(reflection.centroid - mirrored), 2.0f) << (half ? "half" : "full");
+        // One ray per traced pixel of the floor, at most one per 2 × 2 at half resolution.
+        const std::size_t rays = sharedRenderer().ssrLookups().size();
+        const std::size_t cap = half ? std::size_t((kW + 1) / 2) * ((kH + 1) / 2) : std::size_t(kW) * kH;
+        EXPECT_GT(rays, cap / 4) << (half ? "half" : "full");
+        EXPECT_LE(rays, cap) << (half ? "half" : "full");
+    }
     // Without SSR the floor reflects the environment only.
     EXPECT_EQ(findColor(off, {0, 255, 0}, 60, mirrored, radius).count, 0);
-    EXPECT_FALSE(sharedRenderer().ssrLookups().empty());
     renderSsr(scene, false);
     EXPECT_TRUE(sharedRenderer().ssrLookups().empty());  // the last frame had SSR off
 }
