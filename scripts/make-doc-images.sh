@@ -87,6 +87,8 @@ render ssr-with-probe scenes/ssr_parallax.json --set render.ssr=true
 render ssr-only scenes/ssr_parallax.json --set render.ssr=true --set render.probes=false --set 'environment.color=[0,0,0]'
 render ssr-source scenes/ssr_parallax.json --set render.ssr=true --set 'render.debug_view="reflection_source"'
 render ssr-floor scenes/ssr_floor.json
+render ssr-floor-source scenes/ssr_floor.json --set 'render.debug_view="reflection_source"'
+render ssr-thickness-1.5 scenes/ssr_floor.json --set render.ssr_thickness=1.5
 
 # Ground truth (docs/ground-truth.md): the reference tracer against the rasterizer, per switch.
 # Each comparison's picture goes to docs/images, its table to docs/images/compare-NAME.md.
