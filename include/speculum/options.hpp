@@ -46,7 +46,7 @@ struct RenderOptions {
     bool ssr = false;                // screen-space reflections on the camera's view (Hi-Z traced)
     float ssr_max_roughness = 0.5f;  // surfaces rougher than this keep the probe or environment alone
     float ssr_thickness = 0.1f;      // world units a depth-buffer surface is assumed thick
-    int ssr_max_steps = 128;         // depth lookups a ray may take in its Hi-Z traversal (FidelityFX SSSR: 128)
+    int ssr_max_steps = 128;         // depth lookups a ray may take: half Hi-Z, then a linear march (FidelityFX SSSR: 128)
     bool ssr_half_resolution = false;  // one ray per 2 × 2 pixels, shared by the four
     // StencilLevels shows each pixel's deepest reflection level; the mirror surface pass then
     // keeps its level instead of returning it (see docs/viewer.md for what that changes).

@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "math/srgb.hpp"
 #include "scene/files.hpp"
 #include "scene/json_document.hpp"
 #include "scene/model_import.hpp"
@@ -98,6 +99,10 @@ struct MaterialSettings {
         if (metallic) m.metallic = *metallic;
         if (roughness) m.roughness = *roughness;
         if (emissive) m.emissive = *emissive;
+        // Switching a model's material to or from unlit without a colour keeps what its colour
+        // means: an unlit colour is a display value, a lit one linear.
+        if (unlit && *unlit != m.unlit && !color)
+            m.color = *unlit ? srgbEncode(glm::clamp(m.color, 0.0f, 1.0f)) : srgbDecode(m.color);
         if (unlit) m.unlit = *unlit;
         if (double_sided) m.double_sided = *double_sided;
         if (normal_texture) m.normal_texture = *normal_texture;

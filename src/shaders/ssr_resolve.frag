@@ -25,6 +25,14 @@ void main() {
     float fade = u_max_roughness > 0.0 ? 1.0 - smoothstep(0.75 * u_max_roughness, u_max_roughness, nr.w)
                                        : (nr.w <= 0.0 ? 1.0 : 0.0);
     float confidence = lit && nr.w <= u_max_roughness ? traced.a * fade : 0.0;
+    if (u_trace_scale > 1) {
+        // The block's ray left from its first pixel (ssr_trace.frag): a pixel of another surface
+        // in the block (across an object's edge) does not take it, and keeps its fallback.
+        ivec2 traced_pixel = min((pixel / u_trace_scale) * u_trace_scale, textureSize(u_normal, 0) - 1);
+        vec3 traced_normal = texelFetch(u_normal, traced_pixel, 0).xyz;
+        if (dot(traced_normal, traced_normal) < 0.01 || dot(normalize(traced_normal), normalize(nr.xyz)) < 0.95)
+            confidence = 0.0;
+    }
     if (u_debug == 0) {
         o_color = vec4(confidence * weight.rgb * (traced.rgb - texelFetch(u_fallback, pixel, 0).rgb), 0.0);
         return;

@@ -216,18 +216,28 @@ void main() {
             // screen); further behind, the ray passed behind an object. While it stays behind,
             // there is nothing to meet.
             if (behind && !was_behind) {
-                float t_behind = t_next;
+                // The bisection keeps the depth under its point behind, so that no lookup is
+                // taken twice; the face is judged where the refined point lies.
+                float t_behind = t_next, d_behind = surface;
+                ivec2 px_behind = px;
                 for (int i = 0; i < kBisections && lookups < u_max_steps; ++i) {
                     float t_mid = 0.5 * (t_front + t_behind);
                     vec3 m = origin + t_mid * direction;
-                    float d = surfaceDepth(clamp(ivec2(m.xy * u_size), ivec2(0), ivec2(u_size) - 1), m.xy, g);
+                    ivec2 mpx = clamp(ivec2(m.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+                    float d = surfaceDepth(mpx, m.xy, g);
                     ++lookups;
-                    if (m.z > d) t_behind = t_mid; else t_front = t_mid;
+                    if (m.z > d) {
+                        t_behind = t_mid;
+                        d_behind = d;
+                        px_behind = mpx;
+                    } else {
+                        t_front = t_mid;
+                    }
                 }
                 vec3 b = origin + t_behind * direction;
-                float d = surfaceDepth(clamp(ivec2(b.xy * u_size), ivec2(0), ivec2(u_size) - 1), b.xy, g);
-                if (behindBy(b, d) <= u_thickness) {
-                    if (back) break;
+                if (behindBy(b, d_behind) <= u_thickness) {
+                    vec3 met_behind = texelFetch(u_normal, px_behind, 0).xyz;
+                    if (dot(met_behind, met_behind) > 0.01 && dot(mat3(u_view) * met_behind, r) > 0.0) break;
                     t = t_behind;
                     position = b;
                     level = -1;

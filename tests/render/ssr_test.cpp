@@ -60,6 +60,7 @@ TEST(Ssr, SphereReflectionLiesAtTheProjectionOfItsMirroredCentre) {
     const float radius = 0.45f * (mirrored.y - direct.y);  // a disc around the reflection, short of the sphere
     const Image off = renderSsr(scene, false);
     // At full resolution, and at half (render.ssr_half_resolution: a ray per 2 × 2 pixels).
+    double full_rays = 0.0;
     for (const bool half : {false, true}) {
         const Image on = renderSsr(scene, true, {std::string("render.ssr_half_resolution=") + (half ? "true" : "false")});
         const Blob reflection = findColor(on, {0, 255, 0}, 60, mirrored, radius);
@@ -71,11 +72,15 @@ TEST(Ssr, SphereReflectionLiesAtTheProjectionOfItsMirroredCentre) {
         // SSR sees only what the camera sees: the underside the floor shows is not on screen.
         ASSERT_GT(reflection.count, 0.4 * sphere.count) << (half ? "half" : "full");
         EXPECT_LT(glm::length(reflection.centroid - mirrored), 2.0f) << (half ? "half" : "full");
-        // One ray per traced pixel of the floor, at most one per 2 × 2 at half resolution.
-        const std::size_t rays = sharedRenderer().ssrLookups().size();
-        const std::size_t cap = half ? std::size_t((kW + 1) / 2) * ((kH + 1) / 2) : std::size_t(kW) * kH;
-        EXPECT_GT(rays, cap / 4) << (half ? "half" : "full");
-        EXPECT_LE(rays, cap) << (half ? "half" : "full");
+        // One ray per floor pixel at full resolution (the floor fills the image below its
+        // horizon), one per 2 × 2 block at half resolution: a quarter as many.
+        const double rays = double(sharedRenderer().ssrLookups().size());
+        if (!half) {
+            full_rays = rays;
+            EXPECT_GT(rays, 0.4 * kW * kH);
+        } else {
+            EXPECT_NEAR(rays / full_rays, 0.25, 0.02);
+        }
     }
     // Without SSR the floor reflects the environment only.
     EXPECT_EQ(findColor(off, {0, 255, 0}, 60, mirrored, radius).count, 0);

@@ -288,5 +288,38 @@ TEST(ModelScene, SceneKeyAndOptionChooseOneOfTheFilesScenes) {
     }
 }
 
+// An unlit colour is a display value, glTF's factor linear (docs/scene-format.md): the import
+// converts an unlit model's factor, and a scene that switches a model's material to or from
+// unlit without giving a colour converts it back, so that the colour keeps its meaning.
+TEST(ModelScene, UnlitColoursAreDisplayValuesEitherWayTheSceneSwitchesThem) {
+    const float linear = 0.2f;
+    const float display = 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;  // IEC 61966-2-1
+    const std::filesystem::path dir = test::freshTestDir("model_scene_unlit");
+    const auto modelWith = [&](const std::string& name, bool unlit) {
+        json doc = test::squareGltf();
+        addNode(doc, {{"mesh", 0}});
+        doc["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] = {linear, linear, linear, 1};
+        if (!unlit) doc["materials"][0].erase("extensions");
+        const std::string path = (dir / name).string();
+        test::writeText(path, doc.dump());
+        return path;
+    };
+    const std::string unlit_model = modelWith("unlit.gltf", true), lit_model = modelWith("lit.gltf", false);
+    const auto colour = [](const std::string& model, const json& material) {
+        json s = {{"objects", {{{"name", "m"}, {"shape", "mesh"}, {"model", model}}}}};
+        if (!material.is_null()) s["objects"][0]["material"] = material;
+        const Scene scene = parseScene(s.dump(), "test.json", ".");
+        const Material& m = scene.objects.at(0).parts.at(0).material;
+        return std::pair{m.color.r, m.unlit};
+    };
+    EXPECT_NEAR(colour(unlit_model, nullptr).first, display, 1e-5f);
+    EXPECT_TRUE(colour(unlit_model, nullptr).second);
+    EXPECT_NEAR(colour(lit_model, nullptr).first, linear, 1e-6f);
+    EXPECT_NEAR(colour(lit_model, {{"unlit", true}}).first, display, 1e-5f);
+    EXPECT_NEAR(colour(unlit_model, {{"unlit", false}}).first, linear, 1e-5f);
+    // A colour given with the switch is taken as given.
+    EXPECT_NEAR(colour(lit_model, {{"unlit", true}, {"color", {0.7, 0.7, 0.7}}}).first, 0.7f, 1e-6f);
+}
+
 }  // namespace
 }  // namespace speculum
