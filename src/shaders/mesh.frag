@@ -441,6 +441,12 @@ void main() {
     vec3 n = normalMapped(normalize(v_normal));
     if (!gl_FrontFacing) n = -n;  // double-sided surfaces and the back of mirrors
     vec3 v = normalize(view_block.eye_position.xyz - v_position);
+#ifdef CLEARCOAT
+    // The coat here, once for its layer and for SSR's weight below.
+    Coat coat = coatHere();
+    vec3 n_coat = gl_FrontFacing ? coat.normal : -coat.normal;
+    float coat_fresnel = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;  // Fc
+#endif
 
     vec3 radiance;
 #ifdef UNLIT
@@ -470,12 +476,7 @@ void main() {
 #endif
         radiance = shade(n, v, base, metallic, clamp(roughness, 0.0, 1.0), ao);
 #ifdef CLEARCOAT
-        {
-            Coat coat = coatHere();
-            vec3 n_coat = gl_FrontFacing ? coat.normal : -coat.normal;
-            float fc = fresnelSchlick(vec3(0.04), dot(n_coat, v)).r;
-            radiance = radiance * (1.0 - coat.factor * fc) + coat.factor * clearcoatLayer(n_coat, coat.roughness, v);
-        }
+        radiance = radiance * (1.0 - coat.factor * coat_fresnel) + coat.factor * clearcoatLayer(n_coat, coat.roughness, v);
 #endif
         radiance += emissive;
     }
@@ -525,10 +526,7 @@ void main() {
 #endif
 #ifdef CLEARCOAT
     // The base's reflection lies under the coat, dimmed by it as above.
-    {
-        Coat coat = coatHere();
-        ssr_f_env *= 1.0 - coat.factor * fresnelSchlick(vec3(0.04), dot(gl_FrontFacing ? coat.normal : -coat.normal, v)).r;
-    }
+    ssr_f_env *= 1.0 - coat.factor * coat_fresnel;
 #endif
 #ifdef UNLIT
     o_ssr_normal = vec4(vec3(0.0), ssr_roughness);

@@ -70,6 +70,15 @@ float surfaceDepth(ivec2 px, vec2 uv, out vec2 gradient) {
     return depth + dot(gradient, uv - centre);
 }
 
+// The pixel under screen point uv, kept on the image.
+ivec2 pixelAt(vec2 uv) { return clamp(ivec2(uv * u_size), ivec2(0), ivec2(u_size) - 1); }
+
+// Whether the stored world normal at a pixel is a back face for the view-space ray direction r
+// (no normal: no surface, not a back face).
+bool backFaceFor(vec3 world_normal, vec3 r) {
+    return dot(world_normal, world_normal) > 0.01 && dot(mat3(u_view) * world_normal, r) > 0.0;
+}
+
 // How far behind the surface of depth `surface` the screen point q lies, in view space.
 float behindBy(vec3 q, float surface) {
     return length(viewFromScreen(q.xy, surface) - viewFromScreen(q.xy, q.z));
@@ -131,7 +140,7 @@ void main() {
         vec3 ts;
         if (level == 0) {
             // The pixel's surface as a plane: where the ray meets it, if it approaches it.
-            ivec2 px = clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+            ivec2 px = pixelAt(position.xy);
             vec2 g;
             surface = surfaceDepth(px, position.xy, g);
             ts.xy = (cell_plane - origin.xy) * inv.xy;
@@ -157,8 +166,8 @@ void main() {
             // floating object hides what lies behind it: a hole, not a streak). But the ray's own
             // surface met again (a grazing ray under the depth buffer's one depth per pixel: a
             // back face turned as the origin's) is no hit: the ray goes on over it.
-            vec3 met = texelFetch(u_normal, clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1), 0).xyz;
-            bool own_surface = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0 &&
+            vec3 met = texelFetch(u_normal, pixelAt(position.xy), 0).xyz;
+            bool own_surface = backFaceFor(met, r) &&
                                dot(normalize(met), normalize(nr.xyz)) > 0.95;
             if (!own_surface) {
                 level = -1;
@@ -200,13 +209,13 @@ void main() {
                 break;
             }
             vec3 q = origin + t_next * direction;
-            ivec2 px = clamp(ivec2(q.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+            ivec2 px = pixelAt(q.xy);
             vec2 g;
             float surface = surfaceDepth(px, q.xy, g);
             ++lookups;
             vec3 met = texelFetch(u_normal, px, 0).xyz;
             bool under = q.z > surface && surface < 1.0;
-            bool back = dot(met, met) > 0.01 && dot(mat3(u_view) * met, r) > 0.0;
+            bool back = backFaceFor(met, r);
             // Under a back face turned as the origin's: the ray's own surface met again under its
             // one depth a pixel, over which it goes on, as in front.
             bool own = back && dot(normalize(met), normalize(nr.xyz)) > 0.95;
@@ -223,7 +232,7 @@ void main() {
                 for (int i = 0; i < kBisections && lookups < u_max_steps; ++i) {
                     float t_mid = 0.5 * (t_front + t_behind);
                     vec3 m = origin + t_mid * direction;
-                    ivec2 mpx = clamp(ivec2(m.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+                    ivec2 mpx = pixelAt(m.xy);
                     float d = surfaceDepth(mpx, m.xy, g);
                     ++lookups;
                     if (m.z > d) {
@@ -237,7 +246,7 @@ void main() {
                 vec3 b = origin + t_behind * direction;
                 if (behindBy(b, d_behind) <= u_thickness) {
                     vec3 met_behind = texelFetch(u_normal, px_behind, 0).xyz;
-                    if (dot(met_behind, met_behind) > 0.01 && dot(mat3(u_view) * met_behind, r) > 0.0) break;
+                    if (backFaceFor(met_behind, r)) break;
                     t = t_behind;
                     position = b;
                     level = -1;
@@ -254,12 +263,12 @@ void main() {
     if (any(lessThan(position.xy, vec2(0.0))) || any(greaterThan(position.xy, vec2(1.0)))) return;
     // Not from the origin's own surface: at least two pixels away.
     if (all(lessThan(abs(position.xy - uv) * u_size, vec2(2.0)))) return;
-    ivec2 hit_pixel = clamp(ivec2(position.xy * u_size), ivec2(0), ivec2(u_size) - 1);
+    ivec2 hit_pixel = pixelAt(position.xy);
     vec2 hit_gradient;
     float hit_depth = surfaceDepth(hit_pixel, position.xy, hit_gradient);
     if (texelFetch(u_hiz, hit_pixel, 0).r >= 1.0) return;  // the sky: the environment answers
     vec3 hit_normal = texelFetch(u_normal, hit_pixel, 0).xyz;
-    if (dot(hit_normal, hit_normal) > 0.01 && dot(mat3(u_view) * hit_normal, r) > 0.0) return;  // its back
+    if (backFaceFor(hit_normal, r)) return;  // its back
     // How far behind the surface the ray was found: within the thickness it is the surface.
     float behind = behindBy(position, hit_depth);
     float confidence = 1.0 - smoothstep(0.0, u_thickness, behind);
