@@ -102,7 +102,7 @@ if(SPECULUM_BUILD_VIEWER AND TARGET speculum_viewer_core)
     target_link_libraries(speculum_image_diff PRIVATE speculum::speculum)
 
     set(VIEWER_TEST_ENVIRONMENT "${GL_TEST_ENVIRONMENT};LIBGL_ALWAYS_SOFTWARE=1")
-    foreach(name IN ITEMS screenshot_matches_render behind_mirror scene_time)
+    foreach(name IN ITEMS screenshot_matches_render behind_mirror scene_time model_matches_render)
         add_test(NAME viewer.${name} COMMAND ${CMAKE_COMMAND}
                  -DSPECULUM=$<TARGET_FILE:speculum_cli> -DIMAGE_DIFF=$<TARGET_FILE:speculum_image_diff>
                  -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/viewer-${name}
@@ -111,7 +111,8 @@ if(SPECULUM_BUILD_VIEWER AND TARGET speculum_viewer_core)
     add_test(NAME viewer.reload COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/viewer/reload_test.sh
              $<TARGET_FILE:speculum_cli> $<TARGET_FILE:speculum_image_diff> ${PROJECT_SOURCE_DIR}
              ${CMAKE_CURRENT_BINARY_DIR}/viewer-reload)
-    set_tests_properties(viewer.screenshot_matches_render viewer.behind_mirror viewer.scene_time viewer.reload PROPERTIES
+    set_tests_properties(viewer.screenshot_matches_render viewer.behind_mirror viewer.scene_time viewer.model_matches_render
+                         viewer.reload PROPERTIES
                          ENVIRONMENT "${VIEWER_TEST_ENVIRONMENT}" SKIP_REGULAR_EXPRESSION "SKIPPED:"
                          LABELS "viewer;render" TIMEOUT 600)
     add_test(NAME viewer.no_display COMMAND ${CMAKE_COMMAND} -DSPECULUM=$<TARGET_FILE:speculum_cli>
