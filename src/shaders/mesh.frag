@@ -100,12 +100,25 @@ layout(binding = 9) uniform sampler2D u_occlusion_texture;  // kOcclusionUnit, l
 
 // The shading normal from the tangent-space normal map (glTF 2.0 §3.9.3): the texel's
 // (2c − 1), X and Y scaled by u_normal_scale, in the frame (t, b, n), b = cross(n, t) · w.
-// `n`: the unit interpolated normal of the front face.
-vec3 tangentFrameNormal(vec3 n, vec3 texel, float scale) {
+// `n`: the unit interpolated normal of the front face. `slot`: the map's texture slot, whose
+// KHR_texture_transform turns and scales the coordinates and so the frame the map is drawn in.
+vec3 tangentFrameNormal(vec3 n, vec3 texel, float scale, int slot) {
     vec3 t = v_tangent.xyz - n * dot(n, v_tangent.xyz);  // Gram-Schmidt after interpolation
     if (dot(t, t) < 1e-12) return n;
     t = normalize(t);
-    vec3 b = cross(n, t) * (v_tangent.w < 0.0 ? -1.0 : 1.0);
+    float w = v_tangent.w < 0.0 ? -1.0 : 1.0;
+    vec3 b = cross(n, t) * w;
+    // The transformed u' = L·(u, v) + offset runs along ∂P/∂u' = ∂P/∂u·∂u/∂u' + ∂P/∂v·∂v/∂u',
+    // L⁻¹'s first column; ∂P/∂u is along t and ∂P/∂v along −b (glTF's green points to −v).
+    // The bitangent follows MikkTSpace's rule, b' = cross(n, t')·w, its sign flipped where L
+    // mirrors. Exact where the mesh's own mapping is conformal (MikkTSpace keeps unit frames).
+    mat2 uv_linear = mat2(u_uv_transform[slot]);
+    float det = determinant(uv_linear);
+    if (abs(det) > 1e-12) {
+        vec2 du = vec2(uv_linear[1][1], -uv_linear[0][1]) / det;  // L⁻¹'s first column: adj(L)/det
+        t = normalize(du.x * t - du.y * b);  // t and b are orthonormal: never zero
+        b = cross(n, t) * w * sign(det);
+    }
     vec3 m = texel * 2.0 - 1.0;
     m.xy *= scale;
     vec3 mapped = mat3(t, b, n) * m;
@@ -115,7 +128,8 @@ vec3 normalMapped(vec3 n) {
 #ifndef NORMAL_MAP
     return n;
 #else
-    return tangentFrameNormal(n, texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb, u_normal_scale);
+    return tangentFrameNormal(n, texture(u_normal_texture, textureUv(kNormalSlot) + u_normal_offset).rgb, u_normal_scale,
+                              kNormalSlot);
 #endif
 }
 
@@ -134,7 +148,7 @@ Coat coatHere() {
         c.roughness *= texture(u_clearcoat_roughness_texture, textureUv(kClearcoatRoughnessSlot)).g;
     if ((u_clearcoat_maps & 4) != 0)
         c.normal = tangentFrameNormal(c.normal, texture(u_clearcoat_normal_texture, textureUv(kClearcoatNormalSlot)).rgb,
-                                      u_clearcoat_normal_scale);
+                                      u_clearcoat_normal_scale, kClearcoatNormalSlot);
     c.roughness = clamp(c.roughness, 0.0, 1.0);
     return c;
 }

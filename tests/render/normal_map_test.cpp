@@ -77,6 +77,28 @@ TEST(NormalMap, AQuadTurnedAboutItsNormalShadesAsItsMapSays) {
     expectShadedAsTheMapSays(-135.0f);
 }
 
+// The KHR_texture_transforms of the map that the transform tests apply: a turn with a uniform
+// scale and an offset, and a turn with a mirroring scale (det < 0 flips the bitangent).
+inline std::vector<card::MapTransform> mapTransforms() {
+    return {{1.0f, glm::vec2(1.5f), {0.2f, -0.1f}}, {-2.3f, {-1.0f, 1.0f}, {0.0f, 0.3f}}};
+}
+
+TEST(NormalMap, ATransformedMapTurnsItsNormalsWithIt) {
+    // KHR_texture_transform turns and scales the map on the card; its bumps turn with it, so the
+    // frame the map is decoded in is ∂P/∂u', not the mesh's ∂P/∂u.
+    for (const card::MapTransform& t : mapTransforms()) {
+        Scene scene = parse(card::scene(mapPath()).dump());
+        scene.objects.at(0).parts.at(0).material.normal_uv = TextureTransform{t.offset, t.rotation, t.scale};
+        const Image image = render(scene, kW, kH);
+        const Comparison c = compare(image, [&](int x, int y, float& out) {
+            const Ray ray = pixelRay(scene.camera, kW, kH, x, y);
+            return card::expectedAlong(ray.origin, ray.direction, 0.0f, out, 0.0f, t);
+        });
+        EXPECT_GT(c.compared, 1500) << "rotation " << t.rotation;
+        EXPECT_EQ(c.wrong, 0) << "rotation " << t.rotation << ": worst " << c.worst << " levels; first " << c.first_wrong;
+    }
+}
+
 TEST(NormalMap, NormalScrollMovesTheMapAcrossTheCard) {
     // Half a tile a second, after one second: the halves have changed places.
     json s = card::scene(mapPath());

@@ -42,9 +42,6 @@ inline Image map() {
 // The map's normal at u in tangent space, from its stored bytes (away from the middle seam).
 inline glm::vec3 tangentSpaceNormal(float u) { return glm::normalize(decode(encode(u < 0.5f ? kLeft : kRight))); }
 
-// In the quad's object space. Its u runs along +x and v along +y (speculum/shapes.hpp: uv (0, 0)
-// at the corner (−x, −y)), and image row 0 is v = 0 (gpu_scene.cpp), so up the image is −y.
-inline glm::vec3 objectNormal(glm::vec3 m) { return glm::normalize(m.x * glm::vec3(1, 0, 0) - m.y * glm::vec3(0, 1, 0) + m.z * glm::vec3(0, 0, 1)); }
 
 // mesh.frag's shade() for this material under the one light and a black environment: metallic 0,
 // roughness 1 (α = 1, so D = 1/π; Smith-Schlick k = (1 + 1)² / 8), Schlick's F with f0 = 0.04.
@@ -83,20 +80,53 @@ inline nlohmann::json scene(const std::string& map_path, float rotate_z_deg = 0.
             {"render", {{"msaa", 1}}}};
 }
 
+// A KHR_texture_transform on the map: u' = cos·(sx·u) + sin·(sy·v) + ox and
+// v' = −sin·(sx·u) + cos·(sy·v) + oy (the extension's T · R · S, written out).
+struct MapTransform {
+    float rotation = 0.0f;  // radians
+    glm::vec2 scale{1.0f};
+    glm::vec2 offset{0.0f};
+    glm::vec2 apply(glm::vec2 uv) const {
+        const float c = std::cos(rotation), s = std::sin(rotation);
+        const glm::vec2 k = uv * scale;
+        return {c * k.x + s * k.y + offset.x, -s * k.x + c * k.y + offset.y};
+    }
+};
+
 // Where a ray from `origin` along `d` meets the card (rotated by `rotate_z_deg`) at uv safely
 // inside one half (away from the seam and the edges, where filtering mixes texels): its expected
-// radiance seen along −d, the map looked up at u + `u_offset` (0 or 0.5: the seams stay put).
+// radiance seen along −d, the map looked up at u' + `u_offset` (the scroll, after `transform`).
 // False where it misses or lands near a seam.
-inline bool expectedAlong(glm::vec3 origin, glm::vec3 d, float rotate_z_deg, float& out, float u_offset = 0.0f) {
+//
+// In the quad's object space, u runs along +x and v along +y (speculum/shapes.hpp: uv (0, 0) at
+// the corner (−x, −y)), and image row 0 is v = 0 (gpu_scene.cpp), so up the map is −y untransformed.
+// Under a transform the map is drawn turned: its +X runs where u' grows with v' held, i.e. along
+// the card's line of constant v', perpendicular to v''s gradient; its +Y runs against v', along
+// the line of constant u'. Worked out from the gradients of the map above, not from L⁻¹. (The
+// two are perpendicular, and so the frame orthonormal, for the turns and uniform or mirroring
+// scales the tests use.)
+inline bool expectedAlong(glm::vec3 origin, glm::vec3 d, float rotate_z_deg, float& out, float u_offset = 0.0f,
+                          const MapTransform& transform = {}) {
     if (!(d.z < 0.0f) || !(origin.z > 0.0f)) return false;
     const glm::vec3 p = origin + d * (-origin.z / d.z);
     const float a = glm::radians(rotate_z_deg), c = std::cos(a), s = std::sin(a);
     const glm::vec2 local{c * p.x + s * p.y, -s * p.x + c * p.y};  // Rz(−a) p
     const glm::vec2 uv = (local + 1.0f) * 0.5f;
-    const bool inside_half = (uv.x > 0.1f && uv.x < 0.4f) || (uv.x > 0.6f && uv.x < 0.9f);
-    if (!inside_half || uv.y < 0.1f || uv.y > 0.9f) return false;
-    const float u = uv.x + u_offset;
-    const glm::vec3 n_object = objectNormal(tangentSpaceNormal(u - std::floor(u)));
+    if (uv.x < 0.1f || uv.x > 0.9f || uv.y < 0.1f || uv.y > 0.9f) return false;
+    const float u = transform.apply(uv).x + u_offset;
+    const float tile_u = u - std::floor(u);
+    if (!((tile_u > 0.1f && tile_u < 0.4f) || (tile_u > 0.6f && tile_u < 0.9f))) return false;
+    // Gradients over the card's local (x, y), where uv = (local + 1) / 2.
+    const glm::vec2 origin_uv = transform.apply({0, 0});
+    const glm::vec2 grad_u = (glm::vec2(transform.apply({1, 0}).x, transform.apply({0, 1}).x) - origin_uv.x) * 0.5f;
+    const glm::vec2 grad_v = (glm::vec2(transform.apply({1, 0}).y, transform.apply({0, 1}).y) - origin_uv.y) * 0.5f;
+    glm::vec2 along_u{grad_v.y, -grad_v.x};  // ⊥ ∇v'
+    if (glm::dot(along_u, grad_u) < 0.0f) along_u = -along_u;
+    glm::vec2 along_v{grad_u.y, -grad_u.x};  // ⊥ ∇u'
+    if (glm::dot(along_v, grad_v) < 0.0f) along_v = -along_v;
+    const glm::vec3 tangent(glm::normalize(along_u), 0.0f), up_the_map(-glm::normalize(along_v), 0.0f);
+    const glm::vec3 m = tangentSpaceNormal(tile_u);
+    const glm::vec3 n_object = glm::normalize(m.x * tangent + m.y * up_the_map + m.z * glm::vec3(0, 0, 1));
     const glm::vec3 n{c * n_object.x - s * n_object.y, s * n_object.x + c * n_object.y, n_object.z};  // Rz(a)
     out = radiance(n, -d, toLight());
     return true;

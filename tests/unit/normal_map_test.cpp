@@ -264,33 +264,59 @@ TEST_F(NormalMapFiles, GltfNormalTextureAndTangentsAreRead) {
 
 // ---- The reference tracer -----------------------------------------------------------------------
 
+// The card traced (64×48, 4 spp): pixels whose expected radiance `expected(d, out)` gives along
+// the camera ray d, and how many of them differ by more than three levels (the pixel's samples
+// spread about its centre).
+struct TracedCard {
+    int compared = 0, wrong = 0;
+};
+template <typename Expected>
+TracedCard traceCard(const Scene& scene, Expected expected) {
+    constexpr int kW = 64, kH = 48;
+    TraceOptions options;
+    options.samples_per_pixel = 4;
+    const Image image = displayImage(traceImage(scene, kW, kH, options).radiance);
+    const glm::mat4 inverse = glm::inverse(
+        glm::perspective(glm::radians(scene.camera.fov_y_deg), float(kW) / float(kH), scene.camera.near, scene.camera.far) *
+        glm::lookAt(scene.camera.position, scene.camera.target, scene.camera.up));
+    TracedCard result;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            glm::vec4 far = inverse * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
+            const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - scene.camera.position);
+            float radiance = 0.0f;
+            if (!expected(d, radiance)) continue;
+            ++result.compared;
+            if (std::abs(int(image.at(x, y).r) - int(toDisplayBytes(glm::vec3(radiance)).r)) > 3) ++result.wrong;
+        }
+    return result;
+}
+
 TEST_F(NormalMapFiles, TheTracerShadesTheCardAsItsMapSays) {
     for (const float rotate : {0.0f, 90.0f}) {
         nlohmann::json s = card::scene("map.png", rotate);
         s["objects"][0]["animate"] = {{"normal_scroll", {0.25, 0}}};
         Scene scene = parseScene(s.dump(), "test.json", dir_.string());
         scene.animate(rotate == 0.0f ? 0.0 : 2.0);  // at 90°, the halves swapped by the scroll
-        constexpr int kW = 64, kH = 48;
-        TraceOptions options;
-        options.samples_per_pixel = 4;
-        const Image image = displayImage(traceImage(scene, kW, kH, options).radiance);
-        const glm::mat4 inverse = glm::inverse(
-            glm::perspective(glm::radians(scene.camera.fov_y_deg), float(kW) / float(kH), scene.camera.near, scene.camera.far) *
-            glm::lookAt(scene.camera.position, scene.camera.target, scene.camera.up));
-        int compared = 0, wrong = 0;
-        for (int y = 0; y < kH; ++y)
-            for (int x = 0; x < kW; ++x) {
-                glm::vec4 far = inverse * glm::vec4((x + 0.5f) / kW * 2 - 1, 1 - (y + 0.5f) / kH * 2, 1, 1);
-                const glm::vec3 d = glm::normalize(glm::vec3(far) / far.w - scene.camera.position);
-                float radiance = 0.0f;
-                if (!card::expectedAlong(scene.camera.position, d, rotate, radiance, scene.objects[0].normal_offset.x)) continue;
-                const int want = toDisplayBytes(glm::vec3(radiance)).r;
-                ++compared;
-                // Three levels: the pixel's samples spread about its centre.
-                if (std::abs(int(image.at(x, y).r) - want) > 3) ++wrong;
-            }
-        EXPECT_GT(compared, 300) << rotate;
-        EXPECT_EQ(wrong, 0) << "rotated " << rotate << ": " << wrong << " of " << compared << " pixels off";
+        const TracedCard c = traceCard(scene, [&](glm::vec3 d, float& out) {
+            return card::expectedAlong(scene.camera.position, d, rotate, out, scene.objects[0].normal_offset.x);
+        });
+        EXPECT_GT(c.compared, 300) << rotate;
+        EXPECT_EQ(c.wrong, 0) << "rotated " << rotate << ": " << c.wrong << " of " << c.compared << " pixels off";
+    }
+}
+
+TEST_F(NormalMapFiles, TheTracerTurnsATransformedMapsNormalsWithIt) {
+    // As tests/render/normal_map_test.cpp's ATransformedMapTurnsItsNormalsWithIt.
+    const card::MapTransform transforms[] = {{1.0f, glm::vec2(1.5f), {0.2f, -0.1f}}, {-2.3f, {-1.0f, 1.0f}, {0.0f, 0.3f}}};
+    for (const card::MapTransform& t : transforms) {
+        Scene scene = parseScene(card::scene("map.png").dump(), "test.json", dir_.string());
+        scene.objects.at(0).parts.at(0).material.normal_uv = TextureTransform{t.offset, t.rotation, t.scale};
+        const TracedCard c = traceCard(scene, [&](glm::vec3 d, float& out) {
+            return card::expectedAlong(scene.camera.position, d, 0.0f, out, 0.0f, t);
+        });
+        EXPECT_GT(c.compared, 200) << t.rotation;
+        EXPECT_EQ(c.wrong, 0) << "rotation " << t.rotation << ": " << c.wrong << " of " << c.compared << " pixels off";
     }
 }
 
