@@ -116,8 +116,11 @@ struct Material {
     float clearcoat_normal_scale = 1.0f;
     // A dielectric's Fresnel reflectance at normal incidence and at grazing angles (F90), before
     // metallic mixes them with the base colour and 1 (KHR_materials_specular's appendix).
-    glm::vec3 dielectricF0() const;
+    glm::vec3 dielectricF0() const { return dielectricF0(specular, specular_color); }
     float dielectricF90() const { return specular; }
+    // The same where specularTexture and specularColorTexture have scaled the factors.
+    glm::vec3 dielectricF0(float specular_here, glm::vec3 specular_color_here) const;
+    float iorF0() const;  // ((ior − 1) / (ior + 1))²: KHR_materials_ior's F0 before specular
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
     TextureTransform clearcoat_uv, clearcoat_roughness_uv, clearcoat_normal_uv, specular_uv, specular_color_uv;

@@ -121,8 +121,7 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
                                         (mat.clearcoat_normal_texture >= 0 ? 4 : 0));
     program.set("u_clearcoat_normal_scale", mat.clearcoat_normal_scale);
     program.set("u_specular_maps", (mat.specular_texture >= 0 ? 1 : 0) | (mat.specular_color_texture >= 0 ? 2 : 0));
-    const float r = (mat.ior - 1.0f) / (mat.ior + 1.0f);
-    program.set("u_ior_f0", r * r);
+    program.set("u_ior_f0", mat.iorF0());
     program.set("u_specular", mat.specular);
     program.set("u_specular_color", mat.specular_color);
     program.set("u_alpha_mode", static_cast<int>(mat.alpha_mode));

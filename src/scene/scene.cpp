@@ -10,10 +10,15 @@
 
 namespace speculum {
 
-glm::vec3 Material::dielectricF0() const {
-    // KHR_materials_specular: min(((ior − 1) / (ior + 1))² · specularColor, 1) · specular.
+float Material::iorF0() const {
+    // Fresnel's reflectance at normal incidence from air: ((ior − 1) / (ior + 1))².
     const float r = (ior - 1.0f) / (ior + 1.0f);
-    return glm::min(glm::vec3(r * r) * specular_color, glm::vec3(1.0f)) * specular;
+    return r * r;
+}
+
+glm::vec3 Material::dielectricF0(float specular_here, glm::vec3 specular_color_here) const {
+    // KHR_materials_specular: min(f0_ior · specularColor, 1) · specular.
+    return glm::min(glm::vec3(iorF0()) * specular_color_here, glm::vec3(1.0f)) * specular_here;
 }
 
 glm::mat3 TextureTransform::matrix() const {

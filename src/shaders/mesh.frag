@@ -56,7 +56,7 @@ uniform float u_dielectric_f90;  // Material::dielectricF90()
 // KHR_materials_specular's textures: 1 specularTexture (A scales u_specular), 2
 // specularColorTexture (RGB, sRGB-decoded, scales u_specular_color).
 uniform int u_specular_maps;
-uniform float u_ior_f0;  // ((ior − 1) / (ior + 1))²
+uniform float u_ior_f0;  // Material::iorF0(): ((ior − 1) / (ior + 1))²
 uniform float u_specular;
 uniform vec3 u_specular_color;
 layout(binding = 13) uniform sampler2D u_specular_texture;        // kSpecularUnit

@@ -313,8 +313,7 @@ private:
                                           textureUv(sp, material.specular_uv), scene_.sampler(material.specular_texture));
             if (material.specular_color_texture >= 0)
                 color *= texel(material.specular_color_texture, textureUv(sp, material.specular_color_uv), srgbDecodeTable());
-            const float r = (material.ior - 1.0f) / (material.ior + 1.0f);
-            dielectric_f0 = glm::min(glm::vec3(r * r) * color, glm::vec3(1.0f)) * specular;
+            dielectric_f0 = material.dielectricF0(specular, color);
             dielectric_f90 = specular;
         }
         const SurfaceTerms terms(n, v, base, metallic, roughness, dielectric_f0, dielectric_f90);
