@@ -73,7 +73,7 @@ void apply(const PipelineState& s) {
     const bool biased = s.depth_bias.factor != 0.0f || s.depth_bias.units != 0.0f;
     enable(GL_POLYGON_OFFSET_FILL, biased);
     glPolygonOffset(s.depth_bias.factor, s.depth_bias.units);
-    enable(GL_FRAMEBUFFER_SRGB, s.encode_srgb);
+    enable(GL_FRAMEBUFFER_SRGB, s.target.encode_srgb);
 }
 
 void clearDepth(TargetState target) {

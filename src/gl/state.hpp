@@ -64,6 +64,9 @@ struct ScissorState {
 struct TargetState {
     GLuint framebuffer = 0;
     int width = 0, height = 0;
+    // An sRGB attachment that encodes what is written (GL_FRAMEBUFFER_SRGB on while drawing
+    // into it): the display transform's transfer function, done where the colour is stored.
+    bool encode_srgb = false;
 };
 
 struct PipelineState {
@@ -77,9 +80,6 @@ struct PipelineState {
     BlendMode blend = BlendMode::Off;
     ScissorState scissor;
     DepthBias depth_bias;               // none unless set
-    // Written values sRGB-encoded by the target's sRGB attachment (GL_FRAMEBUFFER_SRGB): the
-    // display pass's transfer function, done where the colour is stored.
-    bool encode_srgb = false;
 };
 
 // The states the passes start from, each named for what it draws into `target`. (Built field by

@@ -10,11 +10,14 @@
 
 namespace speculum {
 
-// Narkowicz's ACES fit, then sRGB encoding.
-inline glm::vec3 toDisplay(glm::vec3 x) {
+// Narkowicz's ACES fit: the tone curve, radiance to linear display values.
+inline glm::vec3 acesFit(glm::vec3 x) {
     x = glm::max(x, glm::vec3(0.0f));
-    return srgbEncode(glm::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f));
+    return glm::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
 }
+
+// The tone curve, then sRGB encoding.
+inline glm::vec3 toDisplay(glm::vec3 x) { return srgbEncode(acesFit(x)); }
 
 // toDisplay as 8-bit values, rounded to nearest as GL stores a float in a normalised byte.
 inline glm::u8vec3 toDisplayBytes(glm::vec3 radiance) {

@@ -224,7 +224,9 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
     const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
     const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
     const EnvironmentSource& env = ctx_.environments.at(static_cast<std::size_t>(object_index));
-    const gl::Program& program = ctx_.programs.surface(kind_, surfaceFeatures(part.material, env));
+    unsigned features = surfaceFeatures(part.material, env);
+    if (ctx_.output == Output::DisplayedImage) features |= surface_feature::kDisplayOut;
+    const gl::Program& program = ctx_.programs.surface(kind_, features);
     if (&program != in_use_) {
         program.use();
         if (prepare_) prepare_(program);

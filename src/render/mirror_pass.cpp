@@ -93,7 +93,7 @@ void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& 
     ctx.uniforms.bindSlot(m.view_block);
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(m.mirror)).mirror;
     // The debug views show the texture or its radii in the image itself, not in probe faces.
-    const bool image = ctx.output == Output::Image;
+    const bool image = ctx.output != Output::ProbeFace;
     const int debug = !image                                               ? 0
                       : ctx.options.debug_view == DebugView::ReflectionTexture ? 1
                       : ctx.options.debug_view == DebugView::BlurRadius        ? 2

@@ -27,6 +27,7 @@ Recipe recipe(ProgramId id) {
         case ProgramId::DepthOnly: return Recipe{{mesh_vert, depth_frag}};
         case ProgramId::DepthFar: return Recipe{{mesh_vert, depth_frag}, {"FAR_DEPTH"}};
         case ProgramId::Skybox: return Recipe{{fullscreen, skybox_frag}};
+        case ProgramId::SkyboxDisplayed: return Recipe{{fullscreen, skybox_frag}, {"DISPLAY_OUT"}};
         case ProgramId::SkyboxLayered: return Recipe{{fullscreen, skybox_geom, skybox_frag}, {"LAYERED"}};
         case ProgramId::Display: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/display.frag"}}};
         case ProgramId::CubeConvert:
@@ -50,7 +51,7 @@ Recipe recipe(ProgramId id) {
 constexpr const char* kFeatureDefines[surface_feature::kCount] = {
     "BASE_COLOR_MAP", "METALLIC_ROUGHNESS_MAP", "NORMAL_MAP", "EMISSIVE_MAP", "OCCLUSION_MAP",
     "ALPHA_MASK",     "CLEARCOAT",              "UNLIT",      "ENVIRONMENT_CUBE", "BOX_PROJECTION",
-    "SPECULAR_MAPS"};
+    "SPECULAR_MAPS",  "DISPLAY_OUT"};
 
 }  // namespace
 
@@ -68,6 +69,7 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
     features &= (1u << f::kCount) - 1;
     if (kind == SurfaceKind::MirrorSurface || kind == SurfaceKind::MirrorTexture)
         features &= ~(f::kAlphaMask | f::kClearcoat);
+    if (kind != SurfaceKind::Plain) features &= ~f::kDisplayOut;  // only a lone camera view displays
     const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3);
     if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
     const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};

@@ -11,7 +11,12 @@ namespace speculum {
 
 // Where a pass draws. Every pass writes linear radiance (RGBA16F), blended and filtered
 // linearly; the image gets the display transform once, at the end (shaders/display.frag).
-enum class Output { Image, ProbeFace };
+// DisplayedImage: a frame whose camera view is all there is (one sample, no reflection drawn,
+// nothing blended, no SSR) writes the display transform's output straight into the displayed
+// image, as three.js does when nothing follows the scene: the same pixels, without a
+// full-screen radiance target to clear, store and read again (4.5 of an 18 ms frame at
+// 1280x720 on llvmpipe).
+enum class Output { Image, DisplayedImage, ProbeFace };
 
 // The programs built from mesh.frag, by the pass that draws with them.
 enum class SurfaceKind {
@@ -38,7 +43,8 @@ inline constexpr unsigned kUnlit = 1u << 7;                 // UNLIT: KHR_materi
 inline constexpr unsigned kEnvironmentCube = 1u << 8;       // ENVIRONMENT_CUBE: a cube, not a colour
 inline constexpr unsigned kBoxProjection = 1u << 9;         // BOX_PROJECTION: parallax-corrected probe
 inline constexpr unsigned kSpecularMaps = 1u << 10;         // SPECULAR_MAPS: KHR_materials_specular's textures
-inline constexpr int kCount = 11;
+inline constexpr unsigned kDisplayOut = 1u << 11;           // DISPLAY_OUT: tone mapped output (Output::DisplayedImage)
+inline constexpr int kCount = 12;
 }  // namespace surface_feature
 
 enum class ProgramId {
@@ -49,6 +55,7 @@ enum class ProgramId {
     DepthOnly,
     DepthFar,
     Skybox,
+    SkyboxDisplayed,       // Skybox with the display transform (Output::DisplayedImage)
     SkyboxLayered,
     Display,               // the resolved radiance through the display transform
     CubeConvert,           // environment images into a radiance cube map

@@ -97,6 +97,13 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
     displayed_ = gl::Framebuffer::create();
     displayed_.attach(GL_COLOR_ATTACHMENT0, displayed_color_);
     if (!displayed_.complete()) incomplete("display target");
+    displayed_direct_.reset();
+    if (samples == 1) {
+        displayed_direct_ = gl::Framebuffer::create();
+        displayed_direct_.attach(GL_COLOR_ATTACHMENT0, displayed_color_);
+        displayed_direct_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
+        if (!displayed_direct_.complete()) incomplete("display target with depth");
+    }
 }
 
 void RenderTarget::setSsrGbufferWrites(bool on) {
@@ -113,9 +120,7 @@ void RenderTarget::clearSsrGbuffer() {
 
 void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {
     if (samples_ > 1) framebuffer_.blitColorTo(resolved_.id(), width_, height_);
-    gl::PipelineState state = gl::presets::fullscreen({displayed_.id(), width_, height_});
-    state.encode_srgb = true;
-    gl::apply(state);
+    gl::apply(gl::presets::fullscreen({displayed_.id(), width_, height_, true}));
     display.use();
     resolved_radiance_.bind(gpu::kSourceUnit);
     gl::drawFullscreenTriangle(empty_vertex_array);

@@ -26,6 +26,11 @@ public:
     const gl::Framebuffer& framebuffer() const { return framebuffer_; }
     // The multisampled framebuffer as the passes' target.
     gl::TargetState drawTarget() const { return {framebuffer_.id(), width_, height_}; }
+    // With one sample: the displayed image itself with the depth-stencil buffer, for a frame
+    // whose camera view is its last pass and writes displayed colour (tone mapped, encoded by
+    // the sRGB store): the radiance attachment and the display pass are skipped. Empty with MSAA.
+    gl::TargetState displayedDrawTarget() const { return {displayed_direct_.id(), width_, height_, true}; }
+    bool canDrawDisplayed() const { return static_cast<bool>(displayed_direct_); }
     // Averages the samples' radiance, then applies the display transform (`display`: the
     // Display program) into the displayed image: light is averaged, then tone mapped.
     void resolve(const gl::Program& display, GLuint empty_vertex_array) const;
@@ -45,6 +50,7 @@ private:
     gl::Texture resolved_radiance_;
     gl::Framebuffer displayed_;       // the display transform applied: RGBA8
     gl::Renderbuffer displayed_color_;
+    gl::Framebuffer displayed_direct_;  // displayed_color_ with depth_stencil_ (one sample only)
 };
 
 }  // namespace speculum

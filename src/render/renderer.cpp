@@ -42,6 +42,7 @@ struct Renderer::Impl {
     SsrPass ssr;             // the camera's screen-space reflections (render.ssr)
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
+    bool frame_displayed = false;  // this frame drew the displayed image itself (Output::DisplayedImage)
 
     Impl() {
         gl::enableSeamlessCubeMaps();
@@ -102,7 +103,9 @@ struct Renderer::Impl {
         const FramePlan plan = planCamera(scene, width, height);
         const bool ssr = options.ssr && options.reflections;
         target.ensure(width, height, options.msaa, /*ssr_gbuffer=*/ssr);
-        ctx.target = target.drawTarget();
+        frame_displayed = target.canDrawDisplayed() && cameraViewIsTheWholeFrame(scene, plan, ssr);
+        ctx.output = frame_displayed ? Output::DisplayedImage : Output::Image;
+        ctx.target = frame_displayed ? target.displayedDrawTarget() : target.drawTarget();
         if (ssr) target.clearSsrGbuffer();
         execute(ctx, plan);
         const View& camera = plan.nodes.front().view;
@@ -127,8 +130,23 @@ struct Renderer::Impl {
         }
     }
 
-    // The samples averaged as radiance, then the display transform: the image's one tone map.
+    // Whether nothing but the camera's own view makes the image: no reflection drawn in it,
+    // nothing blended over its opaque surfaces (BLEND parts, debug overlays), no SSR reading
+    // its radiance afterwards. (The caller checks for one sample: MSAA averages radiance.)
+    static bool cameraViewIsTheWholeFrame(const Scene& scene, const FramePlan& plan, bool ssr) {
+        if (ssr || scene.render.debug_view != DebugView::None || plan.nodes.size() != 1) return false;
+        for (const Object& object : scene.objects) {
+            if (object.mirror) continue;  // a mirror's surface is opaque
+            for (const MeshPart& part : object.parts)
+                if (part.material.alpha_mode == AlphaMode::Blend) return false;
+        }
+        return true;
+    }
+
+    // The samples averaged as radiance, then the display transform: the image's one tone map
+    // (already applied where the frame drew the displayed image itself).
     void resolve() {
+        if (frame_displayed) return;
         ScopedPass pass(profiler, "resolve");
         target.resolve(programs.get(ProgramId::Display), cube_passes.emptyVertexArray());
     }
@@ -239,8 +257,9 @@ struct Renderer::Impl {
                             target = frame_ctx.target;
                         }
                         ScopedPass pass(profiler, "clear");
-                        // Radiance that displays as exactly the colour given.
-                        gl::clearAll(target, root_clear);
+                        // Radiance that displays as exactly the colour given (tone mapped
+                        // already where the passes write the displayed image).
+                        gl::clearAll(target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
                     }
                     break;
                 }

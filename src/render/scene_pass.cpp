@@ -71,7 +71,7 @@ void runSkyboxPass(const DrawContext& ctx, const ScenePassInput& in) {
     state.scissor = scissorFor(in.view, ctx.options);
     gl::apply(state);
     ctx.uniforms.bindSlot(in.view_block);
-    ctx.programs.get(ProgramId::Skybox).use();
+    ctx.programs.get(ctx.output == Output::DisplayedImage ? ProgramId::SkyboxDisplayed : ProgramId::Skybox).use();
     gl::bindTextureUnit(gpu::kEnvironmentUnit, ctx.sky_cube);
     gl::drawFullscreenTriangle(ctx.empty_vertex_array);
     ctx.stats.draw_calls += 1;

@@ -1,5 +1,6 @@
 // The environment as the background, seen along each pixel's view ray (through the mirrors of
 // the view: sky_from_clip carries R⁻¹).
+// Variants: | LAYERED | DISPLAY_OUT
 #ifdef LAYERED
 in vec3 g_direction;
 #else
@@ -16,4 +17,7 @@ void main() {
 #endif
     vec3 radiance = textureLod(u_environment, direction, 0.0).rgb;
     o_color = vec4(radiance, 1.0);
+#ifdef DISPLAY_OUT
+    o_color.rgb = acesFit(max(radiance, vec3(0.0)));  // as mesh.frag's DISPLAY_OUT
+#endif
 }

@@ -1,6 +1,8 @@
-// The renderer's contract with a caller: the one upload policy and probe images tied to the
-// scene they belong to.
+// The renderer's contract with a caller: the one upload policy, probe images tied to the scene
+// they belong to, and the displayed image the same whichever way the frame reaches it.
 #include <gtest/gtest.h>
+
+#include <algorithm>
 
 #include "render_fixture.hpp"
 #include "scene/shapes.hpp"
@@ -41,6 +43,65 @@ TEST(RendererApi, ProbeImagesAreNamedFromTheSceneGiven) {
     // A scene without that probe is not the one rendered.
     const Scene other = test::parse(R"({"objects": [{"name": "box", "shape": "box"}]})");
     EXPECT_THROW(r.probeImages(other), Error);
+}
+
+
+bool ranPass(const FrameStats& stats, const std::string& name) {
+    return std::any_of(stats.pass_times.begin(), stats.pass_times.end(), [&](const PassTime& p) { return p.name == name; });
+}
+
+TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) {
+    // One sample, no reflection in view, nothing blended: the camera's view writes the displayed
+    // image directly (tone mapped in its shaders, the clear colour too) with no resolve pass.
+    // The same scene with an invisible BLEND quad (alpha 0) goes through the radiance target and
+    // the display pass; both must show the same pixels, to the half-float store's one level.
+    const std::string scene = R"({"camera": {"position": [0, 1, 4], "target": [0, 0, 0]},
+      "environment": {"color": [0.2, 0.4, 0.8]},
+      "lights": [{"type": "directional", "direction": [-0.4, -1, -0.6], "intensity": 3}],
+      "objects": [{"name": "ball", "shape": "sphere", "material": {"color": [0.9, 0.3, 0.1], "roughness": 0.3}},
+                  {"name": "box", "shape": "box", "transform": {"translate": [1.4, 0, 0]},
+                   "material": {"color": [0.2, 0.8, 0.3], "metallic": 1, "roughness": 0.5}},
+                  {"name": "floor", "shape": "quad", "size": [6, 6], "material": {"unlit": true, "color": [0.6, 0.6, 0.6]},
+                   "transform": {"translate": [0, -1, 0], "rotate": [-90, 0, 0]}}
+                  VEIL],
+      "render": {"msaa": 1}})";
+    const auto with = [&](const std::string& veil) {
+        std::string s = scene;
+        s.replace(s.find("VEIL"), 4, veil);
+        return test::parse(s);
+    };
+    const Scene direct = with("");
+    const Scene through_radiance = with(R"(, {"name": "veil", "shape": "quad", "size": [1, 1],
+        "transform": {"translate": [0, 0, 2]}, "material": {"alpha_mode": "blend", "alpha": 0}})");
+    Renderer& r = test::sharedRenderer();
+    r.setTimer(TimerKind::Wall);
+    constexpr int kW = 96, kH = 64;
+    r.upload(direct);
+    const FrameStats direct_stats = r.render(direct, kW, kH);
+    const Image a = r.readImage();
+    r.upload(through_radiance);
+    const FrameStats radiance_stats = r.render(through_radiance, kW, kH);
+    const Image b = r.readImage();
+    r.setTimer(TimerKind::None);
+    EXPECT_FALSE(ranPass(direct_stats, "resolve"));
+    EXPECT_TRUE(ranPass(radiance_stats, "resolve"));
+
+    int differing = 0, worst = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const int d = test::maxChannelDifference(a.at(x, y), glm::u8vec3(b.at(x, y)));
+            worst = std::max(worst, d);
+            differing += d > 0;
+        }
+    EXPECT_LE(worst, 1);
+    EXPECT_LT(differing, kW * kH / 10) << "background " << int(a.at(2, 2).r) << " " << int(a.at(2, 2).g) << " " << int(a.at(2, 2).b)
+                                       << " against " << int(b.at(2, 2).r) << " " << int(b.at(2, 2).g) << " " << int(b.at(2, 2).b);
+    // The background is the environment's colour as given, and the unlit floor its colour.
+    EXPECT_EQ(test::maxChannelDifference(a.at(2, 2), glm::u8vec3(51, 102, 204)), 0);  // 0.2, 0.4, 0.8 × 255
+    EXPECT_LE(test::maxChannelDifference(a.at(kW / 2, kH - 2), glm::u8vec3(153, 153, 153)), 1);
+    // Different images to begin with: the lit objects are there.
+    EXPECT_GT(test::meanDifference(a, test::render(test::parse(R"({"environment": {"color": [0.2, 0.4, 0.8]},
+        "objects": [], "render": {"msaa": 1}})"), kW, kH)), 10.0);
 }
 
 }  // namespace
