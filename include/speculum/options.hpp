@@ -32,6 +32,9 @@ struct RenderOptions {
     bool reflect_lights = true;  // light the mirror world with mirrored lights
     ClipMode clip_mode = ClipMode::ClipDistance;
     int max_depth = 2;           // mirrors seen in mirrors, levels of reflection
+    // The share of each mesh's triangles that views seen only in reflection draw (mirror levels,
+    // probe faces): 1 draws them all; below, a simplified mesh (meshoptimizer).
+    float reflection_lod = 1.0f;
     int msaa = 4;                // samples per pixel; 1 is off
     bool cull = true;            // frustum-cull each reflection through its mirror's screen bounds
     bool scissor = true;         // scissor each reflection pass to its mirror's screen rectangle

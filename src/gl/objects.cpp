@@ -1,6 +1,8 @@
 // The typed GL objects' operations: one DSA call each (objects.hpp).
 #include "gl/objects.hpp"
 
+#include <cstdint>
+
 namespace speculum::gl {
 
 void Buffer::storage(std::size_t bytes, const void* data) {
@@ -184,9 +186,10 @@ void drawFullscreenTriangle(GLuint empty_vertex_array) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count) {
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index) {
     vertex_array.bind();
-    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT,
+                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_index) * sizeof(GLuint)));
 }
 
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count) {

@@ -208,7 +208,8 @@ public:
 
 // Draw calls: the bound program and vertex array.
 void drawFullscreenTriangle(GLuint empty_vertex_array);
-void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count);
+// `index_count` indices of the element buffer from `first_index` on.
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index = 0);
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);
 // Waits until the GL has finished all work submitted so far.
 void finish();

@@ -197,9 +197,13 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;
     gl::setFrontFaceClockwise(mirrored && ctx.options.flip_winding);
     const GpuMesh& mesh = ctx.gpu.mesh(part.mesh);
-    gl::drawIndexedTriangles(mesh.vertex_array, mesh.index_count);
+    // render.reflection_lod: views that only reflect (mirror levels, probe faces) draw the
+    // simplified mesh, except a mirror's own, whose outline is its stencil mark's.
+    const bool lod = mesh.lod_index_count > 0 && !object.mirror && (view.level > 0 || ctx.output == Output::ProbeFace);
+    const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;
+    gl::drawIndexedTriangles(mesh.vertex_array, count, lod ? mesh.index_count : 0);
     ctx.stats.draw_calls += 1;
-    ctx.stats.triangles += mesh.index_count / 3;
+    ctx.stats.triangles += count / 3;
 }
 
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index) {

@@ -18,9 +18,15 @@ namespace {
 // The vertex layout below, and the memory figure in docs/scene-format.md (limits).
 static_assert(sizeof(Vertex) == 60, "Vertex: position, normal, uv, tangent, uv1, 8-bit colour");
 
-GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index) {
-    const OrderedMesh mesh = orderForVertexCache(scene_mesh);
+GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_lod) {
+    OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
+    gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+    if (reflection_lod < 1.0f) {
+        const std::vector<std::uint32_t> lod = simplifyForReflections(mesh, reflection_lod);
+        gpu.lod_index_count = static_cast<GLsizei>(lod.size());
+        mesh.indices.insert(mesh.indices.end(), lod.begin(), lod.end());
+    }
     gpu.vertex_array = gl::VertexArray::create();
     gpu.vertices = gl::Buffer::create();
     gpu.indices = gl::Buffer::create();
@@ -36,7 +42,6 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index) {
     gpu.vertex_array.floatAttribute(3, 4, offsetof(Vertex, tangent));
     gpu.vertex_array.floatAttribute(4, 2, offsetof(Vertex, uv1));
     gpu.vertex_array.normalizedByteAttribute(5, 4, offsetof(Vertex, color));
-    gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     return gpu;
 }
 
@@ -85,7 +90,9 @@ int textureLevels(const TextureSampler& sampler, int width, int height) {
 void GpuScene::upload(const Scene& scene) {
     meshes_.clear();
     textures_.clear();
-    for (std::size_t i = 0; i < scene.meshes.size(); ++i) meshes_.push_back(uploadMesh(scene.meshes[i], i));
+    reflection_lod_ = scene.render.reflection_lod;
+    for (std::size_t i = 0; i < scene.meshes.size(); ++i)
+        meshes_.push_back(uploadMesh(scene.meshes[i], i, reflection_lod_));
     // A texture used as base colour or emission is sRGB-encoded, every other one
     // (metallic-roughness, normal and occlusion maps) linear (glTF 2.0, 3.9.2).
     std::vector<bool> srgb(scene.textures.size(), false);
@@ -95,6 +102,13 @@ void GpuScene::upload(const Scene& scene) {
                 if (t >= 0) srgb.at(std::size_t(t)) = true;
     for (std::size_t i = 0; i < scene.textures.size(); ++i)
         textures_.push_back(uploadTexture(scene.textures[i], scene.sampler(int(i)), srgb[i], i));
+}
+
+void GpuScene::ensureReflectionLod(const Scene& scene, float reflection_lod) {
+    if (reflection_lod == reflection_lod_) return;
+    reflection_lod_ = reflection_lod;
+    for (std::size_t i = 0; i < meshes_.size() && i < scene.meshes.size(); ++i)
+        meshes_[i] = uploadMesh(scene.meshes[i], i, reflection_lod_);
 }
 
 }  // namespace speculum

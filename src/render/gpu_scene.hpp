@@ -11,8 +11,9 @@ namespace speculum {
 struct GpuMesh {
     gl::VertexArray vertex_array;
     gl::Buffer vertices;
-    gl::Buffer indices;
+    gl::Buffer indices;  // the full mesh's, then its reflection LOD's (render.reflection_lod)
     GLsizei index_count = 0;
+    GLsizei lod_index_count = 0;  // after the full ones; 0: no LOD (reflection_lod 1)
 };
 
 // The mipmap levels a texture of width × height is stored with: the full chain where its
@@ -21,12 +22,16 @@ int textureLevels(const TextureSampler& sampler, int width, int height);
 
 class GpuScene {
 public:
+    // Meshes with their reflection LOD at scene.render.reflection_lod, and textures.
     void upload(const Scene& scene);
+    // Rebuilds the meshes where `reflection_lod` differs from the one they were uploaded with.
+    void ensureReflectionLod(const Scene& scene, float reflection_lod);
     const GpuMesh& mesh(int index) const { return meshes_.at(index); }
     GLuint texture(int index) const { return textures_.at(index).id(); }
 
 private:
     std::vector<GpuMesh> meshes_;
+    float reflection_lod_ = 1.0f;  // the meshes' LOD share
     std::vector<gl::Texture> textures_;
 };
 

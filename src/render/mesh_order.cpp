@@ -1,5 +1,7 @@
-// Vertex-cache and overdraw order through meshoptimizer.
+// Vertex-cache and overdraw order, and reflections' level of detail, through meshoptimizer.
 #include "render/mesh_order.hpp"
+
+#include <algorithm>
 
 #include <meshoptimizer.h>
 
@@ -31,6 +33,21 @@ OrderedMesh orderForVertexCache(const Mesh& mesh) {
                              vertex_count, sizeof(Vertex), 1.05f);
     meshopt_optimizeVertexFetch(out.vertices.data(), out.indices.data(), index_count, out.vertices.data(),
                                 vertex_count, sizeof(Vertex));
+    return out;
+}
+
+std::vector<std::uint32_t> simplifyForReflections(const OrderedMesh& mesh, float ratio) {
+    const std::size_t index_count = mesh.indices.size();
+    if (index_count == 0 || !(ratio < 1.0f)) return mesh.indices;
+    const std::size_t target = std::max<std::size_t>(3, static_cast<std::size_t>(double(index_count / 3) * ratio) * 3);
+    std::vector<std::uint32_t> out(index_count);
+    // Border vertices stay put: a seam whose two sides differ by a rounding (a UV sphere's
+    // φ = 0 and 2π columns) is two open borders to the simplifier, which would otherwise thin
+    // them differently and open cracks between them.
+    out.resize(meshopt_simplify(out.data(), mesh.indices.data(), index_count, &mesh.vertices[0].position.x,
+                                mesh.vertices.size(), sizeof(Vertex), target, kReflectionLodMaxError,
+                                meshopt_SimplifyLockBorder, nullptr));
+    meshopt_optimizeVertexCache(out.data(), out.data(), out.size(), mesh.vertices.size());
     return out;
 }
 

@@ -18,4 +18,13 @@ struct OrderedMesh {
 
 OrderedMesh orderForVertexCache(const Mesh& mesh);
 
+// The same surface with about `ratio` of its triangles, for views where the mesh is seen only
+// in a reflection (render.reflection_lod): meshoptimizer's edge-collapse simplifier (Garland and
+// Heckbert's quadric error metric) over the welded mesh, each collapse moving a vertex onto a
+// neighbour, so every remaining vertex is one of the mesh's own. Open borders and attribute seams
+// stay where they are (no cracks open along them); collapsing stops before the error would pass kReflectionLodMaxError of
+// the mesh's extent. The indices refer to `mesh.vertices`, in vertex-cache order.
+inline constexpr float kReflectionLodMaxError = 0.02f;
+std::vector<std::uint32_t> simplifyForReflections(const OrderedMesh& mesh, float ratio);
+
 }  // namespace speculum

@@ -82,6 +82,7 @@ struct Renderer::Impl {
         uniforms.beginFrame();
         const GLuint empty_vao = cube_passes.emptyVertexArray();
 
+        gpu.ensureReflectionLod(scene, options.reflection_lod);
         chooseEnvironments(scene);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         {

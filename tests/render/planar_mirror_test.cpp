@@ -55,6 +55,49 @@ TEST(PlanarMirror, StencilKeepsTheReflectionInsideTheMirror) {
     EXPECT_GT(inside_differences, 100) << "the mirror should show a reflection";
 }
 
+TEST(PlanarMirror, ReflectionLodSimplifiesOnlyWhatTheMirrorShows) {
+    // render.reflection_lod 0.25: the reflected view draws each sphere with at most a quarter of
+    // its triangles, the camera's own view all of them. Outside the mirror nothing changes; inside,
+    // the reflected balls' outlines move by a facet's sagitta at most.
+    const json s = stencilScene();
+    const Scene full = parse(s.dump(), {"render.msaa=1"});
+    const Scene lod = parse(s.dump(), {"render.msaa=1", "render.reflection_lod=0.25"});
+    Renderer& r = sharedRenderer();
+    r.upload(full);
+    const FrameStats full_stats = r.render(full, kW, kH);
+    const Image with_full = r.readImage();
+    r.upload(lod);
+    const FrameStats lod_stats = r.render(lod, kW, kH);
+    const Image with_lod = r.readImage();
+    const Scene camera_only = parse(s.dump(), {"render.msaa=1", "render.reflections=false"});
+    const long long camera_triangles = r.render(camera_only, kW, kH).triangles;
+    // What the reflected view drew (the frame's triangles less the camera view's): a quarter,
+    // but for the mirror's own quad in its stencil passes (never simplified: 2 triangles each).
+    const long long reflected_full = full_stats.triangles - camera_triangles;
+    const long long reflected_lod = lod_stats.triangles - camera_triangles;
+    ASSERT_GT(reflected_full, 1000) << "the test needs a ball in the mirror";
+    EXPECT_GT(reflected_lod, reflected_full / 10);
+    EXPECT_LE(reflected_lod, reflected_full / 4 + 8);
+    const std::vector<glm::vec2> outline = projectAll(full, mirrorGeometry(full, "mirror").corners);
+    int outside_differences = 0, inside = 0, inside_differences = 0;
+    std::vector<bool> inside_mask(std::size_t(kW * kH), false);
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const float d = insideDistance(outline, {x + 0.5f, y + 0.5f});
+            const bool differs = with_full.at(x, y) != with_lod.at(x, y);
+            if (d < -1.5f && differs) ++outside_differences;
+            if (d > 1.5f) {
+                ++inside;
+                inside_differences += differs;
+                inside_mask[std::size_t(y * kW + x)] = true;
+            }
+        }
+    EXPECT_EQ(outside_differences, 0);
+    EXPECT_GT(inside_differences, 0) << "the reflection drew the full meshes";
+    EXPECT_LT(inside_differences, inside / 20) << "more than the balls' outlines changed";
+    EXPECT_LT(meanDifference(with_full, with_lod, inside_mask), 1.0);
+}
+
 TEST(PlanarMirror, WithoutStencilTheReflectionSpillsOutOfTheMirror) {
     const json s = stencilScene();
     const Scene scene = parse(s.dump());

@@ -1,5 +1,6 @@
 // The GPU's vertex-cache order of a mesh draws the same triangles, facing the same way, with each
-// distinct vertex once.
+// distinct vertex once; its reflection LOD keeps the surface's shape, closed, with about the
+// share of triangles asked for.
 #include <algorithm>
 #include <array>
 #include <cstring>
@@ -8,7 +9,12 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
+#include <glm/glm.hpp>
+
 #include "render/mesh_order.hpp"
+#include "speculum/shapes.hpp"
 
 namespace speculum {
 namespace {
@@ -85,6 +91,70 @@ TEST(MeshOrder, KeepsAnEmptyMeshEmpty) {
     const OrderedMesh ordered = orderForVertexCache(Mesh{});
     EXPECT_TRUE(ordered.vertices.empty());
     EXPECT_TRUE(ordered.indices.empty());
+}
+
+
+// Each undirected edge between two positions, counted over the triangles with area (seams, where
+// the same position is two vertices of different UVs, count as one position).
+std::map<std::pair<Key, Key>, int> edgeUses(const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices) {
+    std::map<std::pair<Key, Key>, int> uses;
+    for (std::size_t t = 0; t + 2 < indices.size(); t += 3) {
+        // Positions to 1e-5: a UV sphere's seam repeats its first column at φ = 2π, where sin
+        // and cos round differently.
+        const auto at = [&](std::size_t i) {
+            const glm::vec3 p = glm::round(vertices.at(indices[i]).position * 1e5f);
+            return Key{p.x, p.y, p.z};
+        };
+        const Key k[3] = {at(t), at(t + 1), at(t + 2)};
+        if (k[0] == k[1] || k[1] == k[2] || k[2] == k[0]) continue;  // a UV sphere's pole: no area
+        for (int e = 0; e < 3; ++e) {
+            Key a = k[e], b = k[(e + 1) % 3];
+            if (b < a) std::swap(a, b);
+            ++uses[{a, b}];
+        }
+    }
+    return uses;
+}
+
+TEST(ReflectionLod, ASimplifiedSphereStaysClosedAndRoundWithAtMostTheShareOfTriangles) {
+    constexpr float kRadius = 1.0f;
+    const OrderedMesh sphere = orderForVertexCache(makeSphere(kRadius, 48, 24));
+    const std::size_t triangles_before = sphere.indices.size() / 3;
+    for (const float ratio : {0.5f, 0.25f}) {
+        const std::vector<std::uint32_t> lod = simplifyForReflections(sphere, ratio);
+        ASSERT_EQ(lod.size() % 3, 0u);
+        const std::size_t kept = lod.size() / 3;
+        EXPECT_LE(double(kept), ratio * double(triangles_before) + 1.0) << ratio;
+        EXPECT_GE(double(kept), 0.3 * ratio * double(triangles_before)) << ratio;  // not collapsed to nothing
+        for (std::uint32_t i : lod) ASSERT_LT(i, sphere.vertices.size());
+        // Closed: every edge between two positions borders exactly two triangles (no hole shows
+        // the mirror's background through a reflected object), as in the sphere itself.
+        for (const auto& [edge, uses] : edgeUses(sphere.vertices, sphere.indices)) ASSERT_EQ(uses, 2) << "the sphere itself";
+        for (const auto& [edge, uses] : edgeUses(sphere.vertices, lod)) EXPECT_EQ(uses, 2) << "ratio " << ratio;
+        // Round: each triangle's centre lies within the error bound of the sphere (a flat facet's
+        // centre is nearer the centre than its corners, which are the sphere's own vertices), and
+        // none faces inwards.
+        float worst = 0.0f;
+        for (std::size_t t = 0; t < lod.size(); t += 3) {
+            const glm::vec3 a = sphere.vertices[lod[t]].position, b = sphere.vertices[lod[t + 1]].position,
+                            c = sphere.vertices[lod[t + 2]].position;
+            const glm::vec3 centre = (a + b + c) / 3.0f;
+            worst = std::max(worst, kRadius - glm::length(centre));
+            const glm::vec3 n = glm::cross(b - a, c - a);
+            // Edge-on is allowed: a sliver between three consecutive vertices of the locked seam
+            // lies in the seam's meridian plane.
+            if (glm::length(n) > 1e-6f)
+                EXPECT_GT(glm::dot(glm::normalize(n), glm::normalize(centre)), -1e-3f) << "a triangle turned inwards";
+        }
+        // The bound is relative to the mesh's extent (its diameter, 2): sagitta of the facets.
+        EXPECT_LT(worst, 3.0f * kReflectionLodMaxError * 2.0f * kRadius) << ratio;
+    }
+}
+
+TEST(ReflectionLod, AShareOfOneKeepsEveryTriangle) {
+    const OrderedMesh sphere = orderForVertexCache(makeSphere(1.0f, 16, 8));
+    EXPECT_EQ(simplifyForReflections(sphere, 1.0f), sphere.indices);
+    EXPECT_TRUE(simplifyForReflections(OrderedMesh{}, 0.5f).empty());
 }
 
 }  // namespace

@@ -256,8 +256,8 @@ TEST(Settings, BadKeysAndValuesAreErrorsNamingTheKey) {
 TEST(Settings, EveryRenderOptionHasASetting) {
     RenderOptions options;
     const auto settings = renderSettings(options);
-    // RenderOptions has 22 fields (options.hpp); a new one needs a widget and a key here.
-    EXPECT_EQ(settings.size(), 22u);
+    // RenderOptions has 23 fields (options.hpp); a new one needs a widget and a key here.
+    EXPECT_EQ(settings.size(), 23u);
     for (const Setting& s : settings) EXPECT_TRUE(s.key.starts_with("render."));
 }
 
