@@ -76,6 +76,12 @@ void apply(const PipelineState& s) {
     enable(GL_FRAMEBUFFER_SRGB, s.target.encode_srgb);
 }
 
+void clearColor(TargetState target, glm::vec3 color) {
+    apply(presets::opaque(target));
+    glClearColor(color.r, color.g, color.b, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+}
+
 void clearDepth(TargetState target) {
     PipelineState open = presets::opaque(target);
     open.color_write = false;

@@ -141,6 +141,8 @@ void clearAll(TargetState target, glm::vec3 color);
 
 // Clears the depth of `target` to 1 (a depth-only target: shadow maps).
 void clearDepth(TargetState target);
+// The colour attachment alone, to `color` (depth and stencil untouched).
+void clearColor(TargetState target, glm::vec3 color);
 
 // Cube maps filtered across face edges (every cube map the renderer samples).
 void enableSeamlessCubeMaps();

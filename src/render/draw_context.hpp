@@ -65,6 +65,11 @@ struct DrawContext {
     GLuint sky_cube = 0;                                 // the environment's radiance cube; 0: a colour
     GLuint empty_vertex_array = 0;                       // for full-screen triangles
     gl::TargetState target{};                            // where this view's passes draw
+    // Output::DisplayedImage over reflections: the radiance the reflections were drawn in,
+    // which the camera's mirror surfaces read at their own pixel (0: none).
+    GLuint reflected_radiance = 0;
+    // Radiance where a view sees no surface (its clear colour; a sky cube draws over it).
+    glm::vec3 background{0.0f};
 };
 
 // Draws every part of an object with `program`, unshaded (depth and stencil passes: no material

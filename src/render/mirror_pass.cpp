@@ -46,13 +46,13 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     if (!ctx.options.stencil) return;
     gl::PipelineState s = baseState(ctx, in);
     s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
-    s.color_write = false;
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1, .write_mask = 0x00,
                  .on_pass = gl::StencilOp::Keep};
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
     program.use();
+    program.set("u_background", ctx.background);
     drawObject(ctx, program, in.view, in.mirror);
 }
 
@@ -60,6 +60,10 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     gl::PipelineState s = baseState(ctx, in);
     s.color_write = ctx.options.blend;  // without blending the mirror shows no surface of its own
     s.blend = gl::BlendMode::DualSourceOver;
+    // Into the displayed image, the same blend in the shader, reading the reflection's radiance
+    // at this pixel from the target it was drawn in.
+    const bool displayed = ctx.output == Output::DisplayedImage;
+    if (displayed) s.blend = gl::BlendMode::Off;
     if (ctx.options.stencil) {
         // Write the mirror's depth over the reflection's and return the stencil to level L.
         // The stencil levels debug view keeps L+1; deeper levels inside then stay too, so the
@@ -76,8 +80,10 @@ void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in) {
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
     const Mirror& mirror = *ctx.scene.objects.at(static_cast<std::size_t>(in.mirror)).mirror;
+    if (displayed) gl::bindTextureUnit(gpu::kReflectionUnit, ctx.reflected_radiance);
     SurfaceDrawer(ctx, SurfaceKind::MirrorSurface, [&](const gl::Program& program) { setBlend(program, mirror); })
         .drawObject(in.view, in.mirror);
+    if (displayed) gl::bindTextureUnit(gpu::kReflectionUnit, 0);
 }
 
 void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& in) {

@@ -69,7 +69,8 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
     features &= (1u << f::kCount) - 1;
     if (kind == SurfaceKind::MirrorSurface || kind == SurfaceKind::MirrorTexture)
         features &= ~(f::kAlphaMask | f::kClearcoat);
-    if (kind != SurfaceKind::Plain) features &= ~f::kDisplayOut;  // only a lone camera view displays
+    // Only the camera's view and its own mirrors' surfaces write the displayed image.
+    if (kind != SurfaceKind::Plain && kind != SurfaceKind::MirrorSurface) features &= ~f::kDisplayOut;
     const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3);
     if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
     const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};

@@ -31,6 +31,8 @@ public:
     // the sRGB store): the radiance attachment and the display pass are skipped. Empty with MSAA.
     gl::TargetState displayedDrawTarget() const { return {displayed_direct_.id(), width_, height_, true}; }
     bool canDrawDisplayed() const { return static_cast<bool>(displayed_direct_); }
+    // With one sample: drawTarget()'s radiance, as a texture (its colour attachment).
+    GLuint radianceTexture() const { return resolved_radiance_.id(); }
     // Averages the samples' radiance, then applies the display transform (`display`: the
     // Display program) into the displayed image: light is averaged, then tone mapped.
     void resolve(const gl::Program& display, GLuint empty_vertex_array) const;

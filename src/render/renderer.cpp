@@ -42,7 +42,13 @@ struct Renderer::Impl {
     SsrPass ssr;             // the camera's screen-space reflections (render.ssr)
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;
-    bool frame_displayed = false;  // this frame drew the displayed image itself (Output::DisplayedImage)
+    // How this frame's image reaches the display (see displayPath).
+    enum class DisplayPath {
+        Resolve,                 // every pass in radiance, then the display pass
+        Direct,                  // every pass writes the displayed image
+        DirectOverReflections,   // reflections in radiance; the camera's view and its mirrors' surfaces displayed
+    };
+    DisplayPath display_path = DisplayPath::Resolve;
 
     Impl() {
         gl::enableSeamlessCubeMaps();
@@ -104,9 +110,9 @@ struct Renderer::Impl {
         const FramePlan plan = planCamera(scene, width, height);
         const bool ssr = options.ssr && options.reflections;
         target.ensure(width, height, options.msaa, /*ssr_gbuffer=*/ssr);
-        frame_displayed = target.canDrawDisplayed() && cameraViewIsTheWholeFrame(scene, plan, ssr);
-        ctx.output = frame_displayed ? Output::DisplayedImage : Output::Image;
-        ctx.target = frame_displayed ? target.displayedDrawTarget() : target.drawTarget();
+        display_path = target.canDrawDisplayed() ? displayPath(scene, plan, ssr) : DisplayPath::Resolve;
+        ctx.output = display_path == DisplayPath::Direct ? Output::DisplayedImage : Output::Image;
+        ctx.target = display_path == DisplayPath::Direct ? target.displayedDrawTarget() : target.drawTarget();
         if (ssr) target.clearSsrGbuffer();
         execute(ctx, plan);
         const View& camera = plan.nodes.front().view;
@@ -131,23 +137,31 @@ struct Renderer::Impl {
         }
     }
 
-    // Whether nothing but the camera's own view makes the image: no reflection drawn in it,
-    // nothing blended over its opaque surfaces (BLEND parts, debug overlays), no SSR reading
-    // its radiance afterwards. (The caller checks for one sample: MSAA averages radiance.)
-    static bool cameraViewIsTheWholeFrame(const Scene& scene, const FramePlan& plan, bool ssr) {
-        if (ssr || scene.render.debug_view != DebugView::None || plan.nodes.size() != 1) return false;
+    // Where the camera's passes can write the displayed image itself (the caller checks for one
+    // sample: MSAA averages radiance): nothing blended over its opaque surfaces (BLEND parts,
+    // debug overlays) and no SSR reading its radiance afterwards. With no reflection in view,
+    // every pass does (Direct). With stencil mirrors only, drawn inside their stencil marks and
+    // blended with their surfaces, the reflections are drawn in radiance and the camera's mirror
+    // surfaces blend over them in their shader (DirectOverReflections). Texture mirrors, or
+    // mirrors without stencil or blending, resolve as usual.
+    static DisplayPath displayPath(const Scene& scene, const FramePlan& plan, bool ssr) {
+        if (ssr || scene.render.debug_view != DebugView::None) return DisplayPath::Resolve;
         for (const Object& object : scene.objects) {
             if (object.mirror) continue;  // a mirror's surface is opaque
             for (const MeshPart& part : object.parts)
-                if (part.material.alpha_mode == AlphaMode::Blend) return false;
+                if (part.material.alpha_mode == AlphaMode::Blend) return DisplayPath::Resolve;
         }
-        return true;
+        if (plan.nodes.size() == 1) return DisplayPath::Direct;
+        if (!scene.render.stencil || !scene.render.blend) return DisplayPath::Resolve;
+        for (const PlanNode& node : plan.nodes)
+            if (node.kind != NodeKind::Camera && node.kind != NodeKind::StencilMirror) return DisplayPath::Resolve;
+        return DisplayPath::DirectOverReflections;
     }
 
     // The samples averaged as radiance, then the display transform: the image's one tone map
     // (already applied where the frame drew the displayed image itself).
     void resolve() {
-        if (frame_displayed) return;
+        if (display_path != DisplayPath::Resolve) return;
         ScopedPass pass(profiler, "resolve");
         target.resolve(programs.get(ProgramId::Display), cube_passes.emptyVertexArray());
     }
@@ -230,6 +244,7 @@ struct Renderer::Impl {
         DrawContext ctx = frame_ctx;  // its target follows the node being drawn
         const int first_block = uniforms.writePlan(plan, scene, ctx.options);
         const glm::vec3 root_clear = probe ? clear : fromDisplay(scene.environment.color);
+        ctx.background = root_clear;
         ReflectionTexturePool& pool = probe ? probe_reflections : camera_reflections;
         const int samples = probe ? 1 : ctx.options.msaa;
         std::vector<gl::TargetState> targets(plan.nodes.size());      // by node, for those that own one
@@ -239,9 +254,19 @@ struct Renderer::Impl {
             const PlanNode& parent = node_at(node.parent);
             return MirrorPassInput{parent.view, node.mirror, parent.stencil_level, node.rect, first_block + node.parent};
         };
+        // DirectOverReflections: the camera's own view and the surfaces of the mirrors it sees
+        // write the displayed image (sharing the depth-stencil buffer); all else radiance.
+        const bool over_reflections = !probe && display_path == DisplayPath::DirectOverReflections;
         for (const PlanStep& step : plan.steps) {
             const PlanNode& node = node_at(step.node);
             ctx.target = targets[static_cast<std::size_t>(node.target_node)];
+            ctx.output = frame_ctx.output;
+            if (over_reflections && ((step.op == PlanStep::Op::DrawView && node.view.level == 0) ||
+                                     (step.op == PlanStep::Op::MirrorSurface && node.view.level == 1))) {
+                ctx.output = Output::DisplayedImage;
+                ctx.target = target.displayedDrawTarget();
+                ctx.reflected_radiance = target.radianceTexture();
+            }
             switch (step.op) {
                 case PlanStep::Op::BeginTarget: {
                     gl::TargetState& target = targets[static_cast<std::size_t>(step.node)];
@@ -261,6 +286,8 @@ struct Renderer::Impl {
                         // Radiance that displays as exactly the colour given (tone mapped
                         // already where the passes write the displayed image).
                         gl::clearAll(target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
+                        if (over_reflections && node.kind == NodeKind::Camera)
+                            gl::clearColor(this->target.displayedDrawTarget(), acesFit(root_clear));
                     }
                     break;
                 }

@@ -15,11 +15,12 @@
 // METALLIC_ROUGHNESS_MAP, NORMAL_MAP, EMISSIVE_MAP, OCCLUSION_MAP, ALPHA_MASK, UNLIT,
 // ENVIRONMENT_CUBE, BOX_PROJECTION.
 // With DISPLAY_OUT, the display transform's tone curve applied here (Output::DisplayedImage,
-// render/programs.hpp): a lone camera view writes the displayed image itself.
+// render/programs.hpp): the camera's view writes the displayed image itself, and with
+// MIRROR_SURFACE its mirrors' surfaces too, blending over the reflection read from its target.
 // With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
 // the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
 // environment reflection's weight F_env with the source that answered, and that reflection.
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP | SPECULAR_MAPS | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE | DISPLAY_OUT | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT | DISPLAY_OUT UNLIT ALPHA_MASK
+// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP | SPECULAR_MAPS | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE | DISPLAY_OUT | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT | DISPLAY_OUT UNLIT ALPHA_MASK
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -176,7 +177,12 @@ uniform float u_reflectivity;
 uniform vec3 u_tint;
 uniform int u_fresnel;
 #endif
-#ifdef MIRROR_SURFACE
+#if defined(MIRROR_SURFACE) && defined(DISPLAY_OUT)
+// The camera's mirror surfaces into the displayed image (Output::DisplayedImage): the blend is
+// done here, over the reflection's radiance at this pixel.
+layout(binding = 5) uniform sampler2D u_reflected_radiance;  // kReflectionUnit
+layout(location = 0) out vec4 o_color;
+#elif defined(MIRROR_SURFACE)
 layout(location = 0, index = 0) out vec4 o_color;
 layout(location = 0, index = 1) out vec4 o_reflection_weight;
 #else
@@ -502,8 +508,13 @@ void main() {
 #ifdef MIRROR_SURFACE
     float weight = u_reflectivity;
     if (u_fresnel != 0) weight = fresnelSchlick(vec3(u_reflectivity), dot(n, v)).r;
+#ifdef DISPLAY_OUT
+    vec3 reflection = texelFetch(u_reflected_radiance, ivec2(gl_FragCoord.xy), 0).rgb;
+    o_color = vec4(surface * (1.0 - weight) + reflection * u_tint * weight, 1.0);
+#else
     o_color = vec4(surface * (1.0 - weight), 1.0);
     o_reflection_weight = vec4(u_tint * weight, 0.0);
+#endif
 #elif defined(MIRROR_TEXTURE)
     // The same blend as the stencil mirror's, in radiance: surface · (1 − F) + reflection · F · tint.
     float weight = u_reflectivity;

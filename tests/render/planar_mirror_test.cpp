@@ -55,6 +55,35 @@ TEST(PlanarMirror, StencilKeepsTheReflectionInsideTheMirror) {
     EXPECT_GT(inside_differences, 100) << "the mirror should show a reflection";
 }
 
+TEST(PlanarMirror, AReflectionThatSeesNothingShowsTheBackgroundOverAnEarlierMirror) {
+    // A floor mirror wholly behind a wall mirror, marked and drawn first (the wall has written no
+    // depth yet), then covered by the wall. The wall (black, reflectivity 1) sees only the sky of a
+    // colour environment: every pixel of it must be that colour, not the floor's surface that was
+    // drawn there before (the depth reset starts each reflection from the background).
+    json s = baseScene({0, 0.3f, 3}, {0, 0, -2});
+    s["environment"]["color"] = {0.2, 0.4, 0.8};
+    json floor = mirrorQuad("floor", {0, -1, -3.5f}, {-90, 0, 0}, {4, 3}, 0.5f);
+    floor["material"] = unlit({1, 0, 0});
+    json wall = mirrorQuad("wall", {0, 0, -2}, {0, 0, 0}, {3, 2}, 1.0f);
+    wall["material"] = unlit({0, 0, 0});
+    s["objects"].push_back(floor);
+    s["objects"].push_back(wall);
+    for (const char* msaa : {"render.msaa=1", "render.msaa=4"}) {
+        const Scene scene = parse(s.dump(), {msaa});
+        const Image image = render(scene, kW, kH);
+        const std::vector<glm::vec2> outline = projectAll(scene, mirrorGeometry(scene, "wall").corners);
+        int inside = 0, wrong = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) {
+                if (insideDistance(outline, {x + 0.5f, y + 0.5f}) < 2.0f) continue;
+                ++inside;
+                if (maxChannelDifference(image.at(x, y), {51, 102, 204}) > 1) ++wrong;  // 0.2, 0.4, 0.8 × 255
+            }
+        EXPECT_GT(inside, 1000) << msaa;
+        EXPECT_EQ(wrong, 0) << msaa << ": of " << inside << " pixels inside the wall";
+    }
+}
+
 TEST(PlanarMirror, ReflectionLodSimplifiesOnlyWhatTheMirrorShows) {
     // render.reflection_lod 0.25: the reflected view draws each sphere with at most a quarter of
     // its triangles, the camera's own view all of them. Outside the mirror nothing changes; inside,

@@ -46,25 +46,17 @@ TEST(RendererApi, ProbeImagesAreNamedFromTheSceneGiven) {
 }
 
 
+constexpr int kW = 96, kH = 64;
+
 bool ranPass(const FrameStats& stats, const std::string& name) {
     return std::any_of(stats.pass_times.begin(), stats.pass_times.end(), [&](const PassTime& p) { return p.name == name; });
 }
 
-TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) {
-    // One sample, no reflection in view, nothing blended: the camera's view writes the displayed
-    // image directly (tone mapped in its shaders, the clear colour too) with no resolve pass.
-    // The same scene with an invisible BLEND quad (alpha 0) goes through the radiance target and
-    // the display pass; both must show the same pixels, to the half-float store's one level.
-    const std::string scene = R"({"camera": {"position": [0, 1, 4], "target": [0, 0, 0]},
-      "environment": {"color": [0.2, 0.4, 0.8]},
-      "lights": [{"type": "directional", "direction": [-0.4, -1, -0.6], "intensity": 3}],
-      "objects": [{"name": "ball", "shape": "sphere", "material": {"color": [0.9, 0.3, 0.1], "roughness": 0.3}},
-                  {"name": "box", "shape": "box", "transform": {"translate": [1.4, 0, 0]},
-                   "material": {"color": [0.2, 0.8, 0.3], "metallic": 1, "roughness": 0.5}},
-                  {"name": "floor", "shape": "quad", "size": [6, 6], "material": {"unlit": true, "color": [0.6, 0.6, 0.6]},
-                   "transform": {"translate": [0, -1, 0], "rotate": [-90, 0, 0]}}
-                  VEIL],
-      "render": {"msaa": 1}})";
+// Renders `scene` (JSON with VEIL where one more object may go) as it is, and with an invisible
+// BLEND quad (alpha 0) in view, which sends the frame through the radiance target and the display
+// pass. The first must run no resolve pass, the second one; both must show the same pixels, to
+// the half-float store's one level. Returns the first image.
+Image expectTheSamePixelsWithoutTheDisplayPass(const std::string& scene) {
     const auto with = [&](const std::string& veil) {
         std::string s = scene;
         s.replace(s.find("VEIL"), 4, veil);
@@ -75,7 +67,6 @@ TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) 
         "transform": {"translate": [0, 0, 2]}, "material": {"alpha_mode": "blend", "alpha": 0}})");
     Renderer& r = test::sharedRenderer();
     r.setTimer(TimerKind::Wall);
-    constexpr int kW = 96, kH = 64;
     r.upload(direct);
     const FrameStats direct_stats = r.render(direct, kW, kH);
     const Image a = r.readImage();
@@ -85,7 +76,6 @@ TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) 
     r.setTimer(TimerKind::None);
     EXPECT_FALSE(ranPass(direct_stats, "resolve"));
     EXPECT_TRUE(ranPass(radiance_stats, "resolve"));
-
     int differing = 0, worst = 0;
     for (int y = 0; y < kH; ++y)
         for (int x = 0; x < kW; ++x) {
@@ -94,14 +84,52 @@ TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) 
             differing += d > 0;
         }
     EXPECT_LE(worst, 1);
-    EXPECT_LT(differing, kW * kH / 10) << "background " << int(a.at(2, 2).r) << " " << int(a.at(2, 2).g) << " " << int(a.at(2, 2).b)
-                                       << " against " << int(b.at(2, 2).r) << " " << int(b.at(2, 2).g) << " " << int(b.at(2, 2).b);
+    EXPECT_LT(differing, kW * kH / 10);
+    return a;
+}
+
+const char* kLitObjects = R"({"name": "ball", "shape": "sphere", "material": {"color": [0.9, 0.3, 0.1], "roughness": 0.3}},
+    {"name": "box", "shape": "box", "transform": {"translate": [1.4, 0, 0]},
+     "material": {"color": [0.2, 0.8, 0.3], "metallic": 1, "roughness": 0.5}})";
+
+TEST(RendererApi, ALoneCameraViewDrawsTheDisplayedImageItselfWithTheSamePixels) {
+    // One sample, no reflection in view, nothing blended: the camera's view writes the displayed
+    // image directly (tone mapped in its shaders, the clear colour too).
+    const Image a = expectTheSamePixelsWithoutTheDisplayPass(std::string(R"({"camera": {"position": [0, 1, 4], "target": [0, 0, 0]},
+      "environment": {"color": [0.2, 0.4, 0.8]},
+      "lights": [{"type": "directional", "direction": [-0.4, -1, -0.6], "intensity": 3}],
+      "objects": [)") + kLitObjects + R"(,
+                  {"name": "floor", "shape": "quad", "size": [6, 6], "material": {"unlit": true, "color": [0.6, 0.6, 0.6]},
+                   "transform": {"translate": [0, -1, 0], "rotate": [-90, 0, 0]}}
+                  VEIL],
+      "render": {"msaa": 1}})");
     // The background is the environment's colour as given, and the unlit floor its colour.
     EXPECT_EQ(test::maxChannelDifference(a.at(2, 2), glm::u8vec3(51, 102, 204)), 0);  // 0.2, 0.4, 0.8 × 255
     EXPECT_LE(test::maxChannelDifference(a.at(kW / 2, kH - 2), glm::u8vec3(153, 153, 153)), 1);
     // Different images to begin with: the lit objects are there.
     EXPECT_GT(test::meanDifference(a, test::render(test::parse(R"({"environment": {"color": [0.2, 0.4, 0.8]},
         "objects": [], "render": {"msaa": 1}})"), kW, kH)), 10.0);
+}
+
+TEST(RendererApi, TheCameraViewOverStencilMirrorsDrawsTheDisplayedImageWithTheSamePixels) {
+    // A floor mirror and a wall mirror that see each other (two levels): the reflections are
+    // drawn in radiance, and the camera's view and its mirrors' surfaces (blending over them in
+    // the shader) write the displayed image.
+    const std::string scene = std::string(R"({"camera": {"position": [0, 1, 4], "target": [0, 0, 0]},
+      "environment": {"color": [0.2, 0.4, 0.8]},
+      "lights": [{"type": "directional", "direction": [-0.4, -1, -0.6], "intensity": 3}],
+      "objects": [)") + kLitObjects + R"(,
+                  {"name": "floor", "shape": "quad", "size": [6, 6], "transform": {"translate": [0, -1, 0], "rotate": [-90, 0, 0]},
+                   "material": {"color": [0.1, 0.1, 0.1], "roughness": 0.2}, "mirror": {"reflectivity": 0.7}},
+                  {"name": "wall", "shape": "quad", "size": [6, 3], "transform": {"translate": [0, 0.5, -2]},
+                   "material": {"color": [0.1, 0.1, 0.1], "roughness": 0.2}, "mirror": {"reflectivity": 0.7, "tint": [1, 0.8, 0.8]}}
+                  VEIL],
+      "render": {"msaa": 1, "max_depth": 2}})";
+    const Image a = expectTheSamePixelsWithoutTheDisplayPass(scene);
+    // The mirrors show something: without reflections the image differs.
+    std::string flat = scene;
+    flat.replace(flat.find("VEIL"), 4, "");
+    EXPECT_GT(test::meanDifference(a, test::render(test::parse(flat, {"render.reflections=false"}), kW, kH)), 3.0);
 }
 
 }  // namespace
