@@ -91,15 +91,10 @@ TEST(PlanarMirror, ReflectionLodSimplifiesOnlyWhatTheMirrorShows) {
     const json s = stencilScene();
     const Scene full = parse(s.dump(), {"render.msaa=1"});
     const Scene lod = parse(s.dump(), {"render.msaa=1", "render.reflection_lod=0.25"});
-    Renderer& r = sharedRenderer();
-    r.upload(full);
-    const FrameStats full_stats = r.render(full, kW, kH);
-    const Image with_full = r.readImage();
-    r.upload(lod);
-    const FrameStats lod_stats = r.render(lod, kW, kH);
-    const Image with_lod = r.readImage();
+    const auto [full_stats, with_full] = renderFrame(full, kW, kH);
+    const auto [lod_stats, with_lod] = renderFrame(lod, kW, kH);
     const Scene camera_only = parse(s.dump(), {"render.msaa=1", "render.reflections=false"});
-    const long long camera_triangles = r.render(camera_only, kW, kH).triangles;
+    const long long camera_triangles = renderFrame(camera_only, kW, kH).stats.triangles;
     // What the reflected view drew (the frame's triangles less the camera view's): a quarter,
     // but for the mirror's own quad in its stencil passes (never simplified: 2 triangles each).
     const long long reflected_full = full_stats.triangles - camera_triangles;

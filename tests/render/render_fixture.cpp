@@ -38,10 +38,13 @@ Scene parse(const std::string& scene_json, const std::vector<std::string>& overr
     return parseScene(scene_json, "test-scene", SPECULUM_ASSET_DIR, overrides);
 }
 
-Image render(const Scene& scene, int width, int height) {
+Image render(const Scene& scene, int width, int height) { return renderFrame(scene, width, height).image; }
+
+RenderedFrame renderFrame(const Scene& scene, int width, int height) {
     Renderer& r = *environment->renderer;
     r.upload(scene);
-    Image image = r.renderImage(scene, width, height);
+    const FrameStats stats = r.render(scene, width, height);
+    Image image = r.readImage();
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
     // SPECULUM_TEST_IMAGES=DIR keeps every render for a look: DIR/<test>-<n>.png.
     if (const char* dir = std::getenv("SPECULUM_TEST_IMAGES")) {
@@ -52,7 +55,7 @@ Image render(const Scene& scene, int width, int height) {
         std::replace(name.begin(), name.end(), '/', '_');
         writePng(image, std::string(dir) + "/" + name + "-" + std::to_string(counter++) + ".png");
     }
-    return image;
+    return {stats, std::move(image)};
 }
 
 Image render(const std::string& scene_json, int width, int height, const std::vector<std::string>& overrides) {

@@ -16,6 +16,12 @@ namespace speculum::test {
 Image render(const std::string& scene_json, int width, int height, const std::vector<std::string>& overrides = {});
 Scene parse(const std::string& scene_json, const std::vector<std::string>& overrides = {});
 Image render(const Scene& scene, int width, int height);
+// The same with the frame's counters (and pass times, where the shared renderer times them).
+struct RenderedFrame {
+    FrameStats stats;
+    Image image;
+};
+RenderedFrame renderFrame(const Scene& scene, int width, int height);
 
 // Pixel position (x right, y down, pixel centres at .5) of a world point seen by the camera.
 glm::vec2 project(const Camera& camera, int width, int height, glm::vec3 world);

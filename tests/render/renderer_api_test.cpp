@@ -67,12 +67,8 @@ Image expectTheSamePixelsWithoutTheDisplayPass(const std::string& scene) {
         "transform": {"translate": [0, 0, 2]}, "material": {"alpha_mode": "blend", "alpha": 0}})");
     Renderer& r = test::sharedRenderer();
     r.setTimer(TimerKind::Wall);
-    r.upload(direct);
-    const FrameStats direct_stats = r.render(direct, kW, kH);
-    const Image a = r.readImage();
-    r.upload(through_radiance);
-    const FrameStats radiance_stats = r.render(through_radiance, kW, kH);
-    const Image b = r.readImage();
+    const auto [direct_stats, a] = test::renderFrame(direct, kW, kH);
+    const auto [radiance_stats, b] = test::renderFrame(through_radiance, kW, kH);
     r.setTimer(TimerKind::None);
     EXPECT_FALSE(ranPass(direct_stats, "resolve"));
     EXPECT_TRUE(ranPass(radiance_stats, "resolve"));
