@@ -18,14 +18,20 @@ namespace {
 // The vertex layout below, and the memory figure in docs/scene-format.md (limits).
 static_assert(sizeof(Vertex) == 60, "Vertex: position, normal, uv, tangent, uv1, 8-bit colour");
 
+// RenderOptions::reflection_lod as used: a share in (0, 1), else 1 (the scene loader refuses
+// others; the C++ API does not).
+float lodShare(float share) { return share > 0.0f && share < 1.0f ? share : 1.0f; }
+
 GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_lod) {
     OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
     if (reflection_lod < 1.0f) {
         const std::vector<std::uint32_t> lod = simplifyForReflections(mesh, reflection_lod);
-        gpu.lod_index_count = static_cast<GLsizei>(lod.size());
-        mesh.indices.insert(mesh.indices.end(), lod.begin(), lod.end());
+        if (lod.size() < mesh.indices.size()) {  // else the full mesh serves (too coarse to simplify)
+            gpu.lod_index_count = static_cast<GLsizei>(lod.size());
+            mesh.indices.insert(mesh.indices.end(), lod.begin(), lod.end());
+        }
     }
     gpu.vertex_array = gl::VertexArray::create();
     gpu.vertices = gl::Buffer::create();
@@ -90,7 +96,7 @@ int textureLevels(const TextureSampler& sampler, int width, int height) {
 void GpuScene::upload(const Scene& scene) {
     meshes_.clear();
     textures_.clear();
-    reflection_lod_ = scene.render.reflection_lod;
+    reflection_lod_ = lodShare(scene.render.reflection_lod);
     for (std::size_t i = 0; i < scene.meshes.size(); ++i)
         meshes_.push_back(uploadMesh(scene.meshes[i], i, reflection_lod_));
     // A texture used as base colour or emission is sRGB-encoded, every other one
@@ -104,11 +110,13 @@ void GpuScene::upload(const Scene& scene) {
         textures_.push_back(uploadTexture(scene.textures[i], scene.sampler(int(i)), srgb[i], i));
 }
 
-void GpuScene::ensureReflectionLod(const Scene& scene, float reflection_lod) {
-    if (reflection_lod == reflection_lod_) return;
+bool GpuScene::ensureReflectionLod(const Scene& scene, float reflection_lod) {
+    reflection_lod = lodShare(reflection_lod);
+    if (reflection_lod == reflection_lod_) return false;
     reflection_lod_ = reflection_lod;
     for (std::size_t i = 0; i < meshes_.size() && i < scene.meshes.size(); ++i)
         meshes_[i] = uploadMesh(scene.meshes[i], i, reflection_lod_);
+    return true;
 }
 
 }  // namespace speculum

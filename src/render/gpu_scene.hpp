@@ -24,8 +24,9 @@ class GpuScene {
 public:
     // Meshes with their reflection LOD at scene.render.reflection_lod, and textures.
     void upload(const Scene& scene);
-    // Rebuilds the meshes where `reflection_lod` differs from the one they were uploaded with.
-    void ensureReflectionLod(const Scene& scene, float reflection_lod);
+    // Rebuilds the meshes where `reflection_lod` differs from the one they were uploaded with;
+    // whether it did. A share outside (0, 1), or NaN, is 1: no LOD.
+    bool ensureReflectionLod(const Scene& scene, float reflection_lod);
     const GpuMesh& mesh(int index) const { return meshes_.at(index); }
     GLuint texture(int index) const { return textures_.at(index).id(); }
 

@@ -38,7 +38,7 @@ OrderedMesh orderForVertexCache(const Mesh& mesh) {
 
 std::vector<std::uint32_t> simplifyForReflections(const OrderedMesh& mesh, float ratio) {
     const std::size_t index_count = mesh.indices.size();
-    if (index_count == 0 || !(ratio < 1.0f)) return mesh.indices;
+    if (index_count == 0 || !(ratio > 0.0f && ratio < 1.0f)) return mesh.indices;
     const std::size_t target = std::max<std::size_t>(3, static_cast<std::size_t>(double(index_count / 3) * ratio) * 3);
     std::vector<std::uint32_t> out(index_count);
     // Border vertices stay put: a seam whose two sides differ by a rounding (a UV sphere's

@@ -23,7 +23,8 @@ OrderedMesh orderForVertexCache(const Mesh& mesh);
 // Heckbert's quadric error metric) over the welded mesh, each collapse moving a vertex onto a
 // neighbour, so every remaining vertex is one of the mesh's own. Open borders and attribute seams
 // stay where they are (no cracks open along them); collapsing stops before the error would pass kReflectionLodMaxError of
-// the mesh's extent. The indices refer to `mesh.vertices`, in vertex-cache order.
+// the mesh's extent. The indices refer to `mesh.vertices`, in vertex-cache order; a ratio outside
+// (0, 1), or NaN, keeps them all.
 inline constexpr float kReflectionLodMaxError = 0.02f;
 std::vector<std::uint32_t> simplifyForReflections(const OrderedMesh& mesh, float ratio);
 

@@ -88,7 +88,9 @@ struct Renderer::Impl {
         uniforms.beginFrame();
         const GLuint empty_vao = cube_passes.emptyVertexArray();
 
-        gpu.ensureReflectionLod(scene, options.reflection_lod);
+        // Probes captured once saw the old meshes: they capture again.
+        if (gpu.ensureReflectionLod(scene, options.reflection_lod))
+            for (ProbeState& p : probes) p.valid = false;
         chooseEnvironments(scene);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         {

@@ -46,6 +46,7 @@ in vec4 v_color;
 // Each texture's coordinate set (0: v_uv, 1: v_uv1) and KHR_texture_transform, by slot
 // (kBaseColorSlot ...).
 uniform mat3 u_uv_transform[kTextureSlots];
+uniform vec2 u_uv_scale;  // material.uv_scale, applied in mesh.vert before the transforms
 uniform int u_uv_set[kTextureSlots];
 vec2 textureUv(int slot) {
     vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv;
@@ -111,11 +112,12 @@ vec3 tangentFrameNormal(vec3 n, vec3 texel, float scale, int slot) {
     t = normalize(t);
     float w = v_tangent.w < 0.0 ? -1.0 : 1.0;
     vec3 b = cross(n, t) * w;
-    // The transformed u' = L·(u, v) + offset runs along ∂P/∂u' = ∂P/∂u·∂u/∂u' + ∂P/∂v·∂v/∂u',
-    // L⁻¹'s first column; ∂P/∂u is along t and ∂P/∂v along −b (glTF's green points to −v).
-    // The bitangent follows MikkTSpace's rule, b' = cross(n, t')·w, its sign flipped where L
-    // mirrors. Exact where the mesh's own mapping is conformal (MikkTSpace keeps unit frames).
-    mat2 uv_linear = mat2(u_uv_transform[slot]);
+    // The transformed u' = L·(u, v) + offset (L: the transform after uv_scale) runs along
+    // ∂P/∂u' = ∂P/∂u·∂u/∂u' + ∂P/∂v·∂v/∂u', L⁻¹'s first column; ∂P/∂u is along t and ∂P/∂v
+    // along −b (glTF's green points to −v). The bitangent follows MikkTSpace's rule,
+    // b' = cross(n, t')·w, its sign flipped where L mirrors. Exact for turns and uniform or
+    // mirroring scales; under a non-uniform one the frame stays orthonormal, as MikkTSpace's does.
+    mat2 uv_linear = mat2(u_uv_transform[slot]) * mat2(u_uv_scale.x, 0.0, 0.0, u_uv_scale.y);
     float det = determinant(uv_linear);
     if (abs(det) > 1e-12) {
         vec2 du = vec2(uv_linear[1][1], -uv_linear[0][1]) / det;  // L⁻¹'s first column: adj(L)/det

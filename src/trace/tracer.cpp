@@ -202,12 +202,12 @@ private:
         glm::vec3 coat = n;
         if (material.clearcoat_normal_texture >= 0)
             coat = tangentFrameNormal(n, tangent(), texel(material.clearcoat_normal_texture, textureUv(sp, material.clearcoat_normal_uv)),
-                                      material.clearcoat_normal_scale, material.clearcoat_normal_uv);
+                                      material.clearcoat_normal_scale, material.clearcoat_normal_uv, material.uv_scale);
         sp.coat_normal = front ? coat : -coat;
         if (material.normal_texture >= 0)
             n = tangentFrameNormal(n, tangent(),
                                    texel(material.normal_texture, textureUv(sp, material.normal_uv) + sp.object->normal_offset),
-                                   material.normal_scale, material.normal_uv);
+                                   material.normal_scale, material.normal_uv, material.uv_scale);
         sp.normal = front ? n : -n;  // mesh.frag: if (!gl_FrontFacing) n = -n
         return sp;
     }
@@ -223,14 +223,16 @@ private:
     // mesh.frag tangentFrameNormal(): a tangent-space normal map's texel (glTF 2.0 §3.9.3), its
     // (2c − 1) with X and Y scaled, in the frame (t, b, n), b = cross(n, t) · w, turned to where
     // the map's KHR_texture_transform `uv` draws it: t' along ∂P/∂u' (L⁻¹'s first column, with
-    // ∂P/∂u along t and ∂P/∂v along −b), b' = cross(n, t') · w · sign(det L).
-    static glm::vec3 tangentFrameNormal(glm::vec3 n, glm::vec4 tangent, glm::vec3 texel, float scale, const TextureTransform& uv) {
+    // ∂P/∂u along t and ∂P/∂v along −b), b' = cross(n, t') · w · sign(det L), L the transform
+    // after `uv_scale`.
+    static glm::vec3 tangentFrameNormal(glm::vec3 n, glm::vec4 tangent, glm::vec3 texel, float scale, const TextureTransform& uv,
+                                        glm::vec2 uv_scale) {
         glm::vec3 t = glm::vec3(tangent) - n * glm::dot(n, glm::vec3(tangent));
         if (glm::dot(t, t) < 1e-12f) return n;
         t = glm::normalize(t);
         const float w = tangent.w < 0.0f ? -1.0f : 1.0f;
         glm::vec3 b = glm::cross(n, t) * w;
-        const glm::mat2 uv_linear(uv.matrix());
+        const glm::mat2 uv_linear = glm::mat2(uv.matrix()) * glm::mat2(uv_scale.x, 0.0f, 0.0f, uv_scale.y);
         if (const float det = glm::determinant(uv_linear); std::abs(det) > 1e-12f) {
             const glm::vec2 du = glm::inverse(uv_linear)[0];
             t = glm::normalize(du.x * t - du.y * b);
