@@ -3,6 +3,7 @@
 #include "scene/model_import.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -923,7 +924,13 @@ void prescanObj(const std::string& text, const std::string& path) {
                 corner = slash == std::string_view::npos ? std::string_view() : corner.substr(slash + 1);
                 if (field.empty()) continue;
                 char* parsed_end = nullptr;
+                errno = 0;
                 const long ref = std::strtol(field.c_str(), &parsed_end, 10);
+                // Past long's range strtol saturates (and −LONG_MIN does not exist): no file has
+                // that many lines, so the reference is refused as nothing it could name.
+                if (errno == ERANGE)
+                    throw Error(path, key, "f: " + std::string(names[k]) + " " + field + " does not exist (" +
+                                               std::to_string(counts[k]) + " " + kinds[k] + " lines above)");
                 if (*parsed_end != '\0' || ref == 0)
                     throw Error(path, key, "f: '" + std::string(tokens[t]) + "' is not a valid reference (" +
                                                names[k] + " numbers start at 1)");

@@ -716,6 +716,9 @@ TEST_F(ModelImportHardening, ObjReferencesMustExist) {
     EXPECT_TRUE(failsWith(write("v.obj", v + "f 1 2 4\n"), "line 4", {"vertex 4", "does not exist"}));
     EXPECT_TRUE(failsWith(write("rel.obj", v + "f -1 -2 -4\n"), "line 4", {"vertex -4", "does not exist"}));
     EXPECT_TRUE(failsWith(write("zero.obj", v + "f 0 1 2\n"), "line 4", {"start at 1"}));
+    // Past long's range either way (the fuzzer's find: −LONG_MIN overflowed).
+    EXPECT_TRUE(failsWith(write("long.obj", v + "f -1 -2 -" + std::string(60, '6') + "\n"), "line 4", {"does not exist"}));
+    EXPECT_TRUE(failsWith(write("longer.obj", v + "f 1 2 " + std::string(60, '6') + "\n"), "line 4", {"does not exist"}));
 }
 
 // Each mtllib line read and appended its library again: 100,000 lines naming one 1 MiB file
