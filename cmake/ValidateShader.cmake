@@ -10,7 +10,8 @@ get_filename_component(name "${SHADER}" NAME)
 set(tmp "${STAMP}.${stage}")
 # By default once plain, once with every variant define (MIRROR_SURFACE, FAR_DEPTH, LAYERED,
 # LINEAR_OUTPUT). A shader whose variants exclude each other lists them in a line
-# "// Variants: A B | C | D" instead: each group between bars is one run.
+# "// Variants: A B | C | D" instead: each group between bars is one run; NAME=VALUE gives a define
+# its value.
 set(runs "" "MIRROR_SURFACE,FAR_DEPTH,LAYERED,LINEAR_OUTPUT")
 if(body MATCHES "// Variants: ([^\n]*)")
     string(REPLACE "|" ";" groups "${CMAKE_MATCH_1}")
@@ -25,6 +26,7 @@ foreach(run IN LISTS runs)
     string(REPLACE "," ";" names "${run}")
     set(defines "")
     foreach(define IN LISTS names)
+        string(REPLACE "=" " " define "${define}")  # NAME=VALUE: a define with a value
         string(APPEND defines "#define ${define}\n")
     endforeach()
     file(WRITE "${tmp}" "#version 450 core\n${defines}${common}\n#line 1\n${body}")

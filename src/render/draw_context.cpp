@@ -28,7 +28,7 @@ gpu::ViewBlock viewBlock(const View& view, const Scene& scene, const RenderOptio
     block.eye_position = glm::vec4(view.eye, 1.0f);
     block.ambient = glm::vec4(scene.environment.color, 0.0f);
     const std::vector<glm::vec4> planes = view.clipDistancePlanes();
-    const int plane_count = std::min<int>(static_cast<int>(planes.size()), gpu::kMaxClipPlanes);
+    const int plane_count = view.clipPlaneCount();
     for (int i = 0; i < plane_count; ++i) block.clip_planes[i] = planes[i];
     // The mirror world is lit by the mirrored lights (R·L); without them it is lit from the
     // wrong side, the textbook's mistake.
@@ -230,7 +230,7 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
     const EnvironmentSource& env = ctx_.environments.at(static_cast<std::size_t>(object_index));
     unsigned features = surfaceFeatures(part.material, env);
     if (ctx_.output == Output::DisplayedImage) features |= surface_feature::kDisplayOut;
-    const gl::Program& program = ctx_.programs.surface(kind_, features);
+    const gl::Program& program = ctx_.programs.surface(kind_, features, view.clipPlaneCount());
     if (&program != in_use_) {
         program.use();
         if (prepare_) prepare_(program);

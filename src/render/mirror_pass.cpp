@@ -11,7 +11,7 @@ namespace {
 gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
     gl::PipelineState s = gl::presets::opaque(ctx.target);
     s.cull_back_faces = false;  // the mirror's front is decided by the eye's side, not the winding
-    s.clip_distances = static_cast<int>(in.view.clipDistancePlanes().size());
+    s.clip_distances = in.view.clipPlaneCount();
     if (ctx.options.scissor && ctx.options.stencil)
         s.scissor = {true, in.rect.x0, in.rect.y0, in.rect.width(), in.rect.height()};
     return s;
@@ -35,7 +35,7 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
                  .on_pass = gl::StencilOp::Increment};
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly);
+    const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly, in.view.clipPlaneCount());
     program.use();
     drawObject(ctx, program, in.view, in.mirror);
 }
@@ -50,7 +50,7 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
                  .on_pass = gl::StencilOp::Keep};
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::DepthFar);
+    const gl::Program& program = ctx.programs.get(ProgramId::DepthFar, in.view.clipPlaneCount());
     program.use();
     program.set("u_background", ctx.background);
     drawObject(ctx, program, in.view, in.mirror);
@@ -90,7 +90,7 @@ void runTextureMirrorSurface(const DrawContext& ctx, const TextureSurfaceInput& 
     const MirrorPassInput& m = in.mirror;
     gl::PipelineState s = gl::presets::opaque(ctx.target);
     s.cull_back_faces = false;  // as the stencil mirror's: the eye's side decides
-    s.clip_distances = static_cast<int>(m.view.clipDistancePlanes().size());
+    s.clip_distances = m.view.clipPlaneCount();
     if (ctx.options.stencil)
         s.stencil = {.test = true, .compare = keepsStencilLevels(ctx) ? gl::Compare::LessEqual : gl::Compare::Equal,
                      .ref = m.stencil_level, .write_mask = 0x00, .on_pass = gl::StencilOp::Keep};

@@ -1,6 +1,10 @@
 // Program variants: the same files with different #defines.
 #include "render/programs.hpp"
 
+#include <algorithm>
+#include <cassert>
+#include <string>
+
 namespace speculum {
 
 namespace {
@@ -10,6 +14,14 @@ struct Recipe {
     std::vector<gl::ShaderSource> sources;
     std::vector<std::string> defines;
 };
+
+// The programs whose vertex stage is mesh.vert, which needs CLIP_PLANES (it stops at #error
+// without).
+bool drawsMeshes(ProgramId id) {
+    return id == ProgramId::DepthOnly || id == ProgramId::DepthFar || id == ProgramId::DepthAlphaTest;
+}
+
+std::string clipPlanesDefine(int clip_planes) { return "CLIP_PLANES " + std::to_string(clip_planes); }
 
 Recipe recipe(ProgramId id) {
     using gl::ShaderSource;
@@ -55,23 +67,31 @@ constexpr const char* kFeatureDefines[surface_feature::kCount] = {
 
 }  // namespace
 
-const gl::Program& Programs::get(ProgramId id) {
-    auto& slot = programs_.at(static_cast<std::size_t>(id));
+const gl::Program& Programs::get(ProgramId id, int clip_planes) {
+    if (!drawsMeshes(id)) clip_planes = 0;
+    auto& slot = programs_.at(static_cast<std::size_t>(id)).at(static_cast<std::size_t>(clip_planes));
     if (!slot) {
         Recipe r = recipe(id);
+        if (drawsMeshes(id)) r.defines.push_back(clipPlanesDefine(clip_planes));
         slot.emplace(r.sources, r.defines);
     }
     return *slot;
 }
 
-const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
+void Programs::setLightCount(int count) { light_count_ = std::clamp(count, 0, gpu::kMaxLights); }
+
+const gl::Program& Programs::surface(SurfaceKind kind, unsigned features, int clip_planes) {
     namespace f = surface_feature;
     features &= (1u << f::kCount) - 1;
+    if (kind == SurfaceKind::Layered) clip_planes = 0;  // probe faces: no mirror planes
+    assert(clip_planes >= 0 && clip_planes < static_cast<int>(kClipCounts));
     if (kind == SurfaceKind::MirrorSurface || kind == SurfaceKind::MirrorTexture)
         features &= ~(f::kAlphaMask | f::kClearcoat);
     // Only the camera's view and its own mirrors' surfaces write the displayed image.
     if (kind != SurfaceKind::Plain && kind != SurfaceKind::MirrorSurface) features &= ~f::kDisplayOut;
-    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3);
+    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3) |
+                         static_cast<unsigned>(light_count_) << (f::kCount + 4) |
+                         static_cast<unsigned>(clip_planes) << (f::kCount + 8);
     if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
     const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
     const gl::ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
@@ -90,6 +110,8 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features) {
     for (int b = 0; b < f::kCount; ++b)
         if (features & (1u << b)) defines.push_back(kFeatureDefines[b]);
     if (shadows_) defines.push_back("SHADOWS");
+    defines.push_back("LIGHT_COUNT " + std::to_string(light_count_));
+    defines.push_back(clipPlanesDefine(clip_planes));
     return surfaces_.emplace(key, gl::Program(sources, defines)).first->second;
 }
 

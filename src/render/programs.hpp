@@ -6,6 +6,7 @@
 #include <unordered_map>
 
 #include "gl/program.hpp"
+#include "shaders/common.glsl"
 
 namespace speculum {
 
@@ -69,20 +70,32 @@ enum class ProgramId {
     Count,
 };
 
+// Programs that draw meshes are built for a number of clip planes, the view's
+// (View::clipPlaneCount, mesh.vert's CLIP_PLANES), and surfaces for the scene's light count
+// (mesh.frag's LIGHT_COUNT): both compiled in, since llvmpipe cannot unroll a loop to a uniform.
 class Programs {
 public:
-    const gl::Program& get(ProgramId id);
+    // `clip_planes` counts for the programs that draw meshes (DepthOnly, DepthFar,
+    // DepthAlphaTest) and is ignored by the others.
+    const gl::Program& get(ProgramId id, int clip_planes = 0);
     // mesh.frag for `kind` with `features` (surface_feature bits), in its SHADOWS variant while
     // shadows are on. Features a kind does not use are ignored (a mirror's surface is opaque
-    // and uncoated).
-    const gl::Program& surface(SurfaceKind kind, unsigned features);
+    // and uncoated), and so are clip planes in a layered (probe) draw.
+    const gl::Program& surface(SurfaceKind kind, unsigned features, int clip_planes);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
+    // The scene's lights this frame (at most gpu::kMaxLights, as the view block holds), set
+    // before any pass.
+    void setLightCount(int count);
 
 private:
-    std::array<std::optional<gl::Program>, static_cast<std::size_t>(ProgramId::Count)> programs_;
-    std::unordered_map<unsigned, gl::Program> surfaces_;  // by kind, features and shadows (node-stable)
+    static constexpr std::size_t kClipCounts = gpu::kMaxClipPlanes + 1;  // 0 ... kMaxClipPlanes
+    std::array<std::array<std::optional<gl::Program>, kClipCounts>, static_cast<std::size_t>(ProgramId::Count)>
+        programs_;
+    // By kind, features, shadows, light count and clip planes (node-stable).
+    std::unordered_map<unsigned, gl::Program> surfaces_;
     bool shadows_ = false;
+    int light_count_ = 0;
 };
 
 }  // namespace speculum

@@ -92,6 +92,7 @@ struct Renderer::Impl {
         if (gpu.ensureReflectionLod(scene, options.reflection_lod))
             for (ProbeState& p : probes) p.valid = false;
         chooseEnvironments(scene);
+        programs.setLightCount(static_cast<int>(scene.lights.size()));
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         {
             DrawContext shadow_ctx{scene, gpu, options, programs, uniforms, profiler, stats,

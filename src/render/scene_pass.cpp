@@ -17,7 +17,7 @@ gl::Compare levelTest(const DrawContext& ctx) {
 
 // `state` confined to the view's pixels: its clip planes, its stencil level, its scissor.
 gl::PipelineState inView(const DrawContext& ctx, const ScenePassInput& in, gl::PipelineState state) {
-    state.clip_distances = static_cast<int>(in.view.clipDistancePlanes().size());
+    state.clip_distances = in.view.clipPlaneCount();
     if (ctx.options.stencil)
         state.stencil = {.test = true, .compare = levelTest(ctx), .ref = in.stencil_level, .write_mask = 0x00,
                          .on_pass = gl::StencilOp::Keep};

@@ -9,6 +9,7 @@
 
 #include "math/plane.hpp"
 #include "math/reflection.hpp"
+#include "shaders/common.glsl"
 
 namespace speculum {
 
@@ -16,6 +17,11 @@ std::vector<glm::vec4> View::clipDistancePlanes() const {
     std::vector<glm::vec4> planes = mirror_planes;
     if (oblique && !planes.empty()) planes.pop_back();  // the projection clips the innermost one
     return planes;
+}
+
+int View::clipPlaneCount() const {
+    const int count = static_cast<int>(mirror_planes.size()) - (oblique && !mirror_planes.empty() ? 1 : 0);
+    return std::min(count, gpu::kMaxClipPlanes);  // the view block's room (draw_context.cpp)
 }
 
 View cameraView(const Camera& camera, int width, int height) {

@@ -39,8 +39,9 @@ struct View {
         return glm::mat4(glm::transpose(glm::mat3(reflection))) *
                glm::inverse(camera_projection * glm::mat4(glm::mat3(view)));
     }
-    // The planes that the vertex shader clips against.
+    // The planes that the vertex shader clips against, and how many (mesh.vert's CLIP_PLANES).
     std::vector<glm::vec4> clipDistancePlanes() const;
+    int clipPlaneCount() const;
 };
 
 View cameraView(const Camera& camera, int width, int height);

@@ -14,13 +14,19 @@
 // (render/programs.hpp surface_feature), for the same reason: BASE_COLOR_MAP,
 // METALLIC_ROUGHNESS_MAP, NORMAL_MAP, EMISSIVE_MAP, OCCLUSION_MAP, ALPHA_MASK, UNLIT,
 // ENVIRONMENT_CUBE, BOX_PROJECTION.
+// LIGHT_COUNT: the scene's lights (at most kMaxLights), compiled in so that the light loop unrolls:
+// a loop to a uniform count costs llvmpipe a third of the knot's frame (164 M instructions
+// against 112 M at 1280x720), as three.js compiles its light counts into its programs.
 // With DISPLAY_OUT, the display transform's tone curve applied here (Output::DisplayedImage,
 // render/programs.hpp): the camera's view writes the displayed image itself, and with
 // MIRROR_SURFACE its mirrors' surfaces too, blending over the reflection read from its target.
 // With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
 // the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
 // environment reflection's weight F_env with the source that answered, and that reflection.
-// Variants: | MIRROR_SURFACE FAR_DEPTH LAYERED | MIRROR_TEXTURE | CLEARCOAT | CLEARCOAT LAYERED | SHADOWS | SHADOWS MIRROR_SURFACE LAYERED | SHADOWS MIRROR_TEXTURE | SHADOWS CLEARCOAT | SHADOWS CLEARCOAT LAYERED | UNLIT | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE | BASE_COLOR_MAP UNLIT ALPHA_MASK | SSR_GBUFFER | SSR_GBUFFER CLEARCOAT SHADOWS | SSR_GBUFFER UNLIT | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP | SPECULAR_MAPS | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE | DISPLAY_OUT | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT | DISPLAY_OUT UNLIT ALPHA_MASK
+// Variants: LIGHT_COUNT=1 | MIRROR_SURFACE FAR_DEPTH LAYERED LIGHT_COUNT=0 | MIRROR_TEXTURE LIGHT_COUNT=2 | CLEARCOAT LIGHT_COUNT=8 | CLEARCOAT LAYERED LIGHT_COUNT=3 | SHADOWS LIGHT_COUNT=1 | SHADOWS MIRROR_SURFACE LAYERED LIGHT_COUNT=0 | SHADOWS MIRROR_TEXTURE LIGHT_COUNT=2 | SHADOWS CLEARCOAT LIGHT_COUNT=8 | SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=3 | UNLIT LIGHT_COUNT=1 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION LIGHT_COUNT=0 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=2 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE LIGHT_COUNT=8 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE LIGHT_COUNT=3 | BASE_COLOR_MAP UNLIT ALPHA_MASK LIGHT_COUNT=1 | SSR_GBUFFER LIGHT_COUNT=0 | SSR_GBUFFER CLEARCOAT SHADOWS LIGHT_COUNT=2 | SSR_GBUFFER UNLIT LIGHT_COUNT=8 | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP LIGHT_COUNT=3 | SPECULAR_MAPS LIGHT_COUNT=1 | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE LIGHT_COUNT=0 | DISPLAY_OUT LIGHT_COUNT=2 | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP LIGHT_COUNT=8 | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT LIGHT_COUNT=3 | DISPLAY_OUT UNLIT ALPHA_MASK LIGHT_COUNT=1
+#ifndef LIGHT_COUNT
+#error "LIGHT_COUNT: the scene's light count, defined by render/programs.cpp"
+#endif
 #ifdef LAYERED
 in vec3 g_position;
 in vec3 g_normal;
@@ -256,13 +262,19 @@ float geometrySmith(float n_dot_v, float n_dot_l, float roughness) {
     return (n_dot_v / (n_dot_v * (1.0 - k) + k)) * (n_dot_l / (n_dot_l * (1.0 - k) + k));
 }
 
+// x⁵ by multiplication: pow() is exp2(5·log2 x), two polynomial approximations on llvmpipe.
+float pow5(float x) {
+    float x2 = x * x;
+    return x2 * x2 * x;
+}
+
 vec3 fresnelSchlick(vec3 f0, float cos_theta) {
-    return f0 + (1.0 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
+    return f0 + (1.0 - f0) * pow5(1.0 - clamp(cos_theta, 0.0, 1.0));
 }
 
 // Schlick with a reflectance F90 at grazing angles (KHR_materials_specular).
 vec3 fresnelSchlick(vec3 f0, vec3 f90, float cos_theta) {
-    return f0 + (f90 - f0) * pow(1.0 - clamp(cos_theta, 0.0, 1.0), 5.0);
+    return f0 + (f90 - f0) * pow5(1.0 - clamp(cos_theta, 0.0, 1.0));
 }
 
 // Lagarde and Zanuttini 2012: intersect the ray from the shaded point with the proxy box (from
@@ -372,7 +384,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     vec3 n_world = to_world * n;
     vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
     vec3 radiance_out = vec3(0.0);
-    for (int i = 0; i < view_block.counts.x; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 l;
         float falloff = lightArriving(i, l);
         float n_dot_l = dot(n, l);
@@ -396,7 +408,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
     vec3 f_env = u_env_fresnel != 0
-                     ? f0 + (max(f90 * (1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0)
+                     ? f0 + (max(f90 * (1.0 - roughness), f0) - f0) * pow5(1.0 - n_dot_v)
                      : f0;
     vec3 irradiance = environment(n_world, u_env_max_lod);
     vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
@@ -421,7 +433,7 @@ vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
     vec3 radiance_out = vec3(0.0);
     mat3 to_world = transpose(mat3(view_block.reflection));
     vec3 position_world = (view_block.inverse_reflection * vec4(v_position, 1.0)).xyz;
-    for (int i = 0; i < view_block.counts.x; ++i) {
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
         vec3 l;
         float falloff = lightArriving(i, l);
         float n_dot_l = dot(n_coat, l);
@@ -441,7 +453,7 @@ vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
     r_world = boxProjected(position_world, r_world);
 #endif
     vec3 f0 = vec3(0.04);
-    vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow(1.0 - n_dot_v, 5.0) : f0;
+    vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow5(1.0 - n_dot_v) : f0;
     return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
 }
 #endif

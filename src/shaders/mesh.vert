@@ -1,5 +1,12 @@
 // Every mesh draw: world position through the model matrix, clip distances against the mirror
 // planes of this view, then into the mirror world (R) and the camera (P · V).
+// CLIP_PLANES: how many of the view's planes clip (View::clipPlaneCount), compiled in: llvmpipe's
+// vertex path carries and clips every distance written, and a loop to a uniform count cannot be
+// unrolled (the knot's camera view: 20 M of 164 M instructions a frame for eight distances of 1).
+// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0
+#ifndef CLIP_PLANES
+#error "CLIP_PLANES: the view's clip plane count, defined by render/programs.cpp"
+#endif
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
@@ -21,15 +28,14 @@ out vec2 v_uv;
 out vec4 v_tangent;   // mirror-world space, w: the bitangent's sign
 out vec2 v_uv1;
 out vec4 v_color;
-#ifndef LAYERED
-out float gl_ClipDistance[kMaxClipPlanes];
+#if CLIP_PLANES > 0 && !defined(LAYERED)
+out float gl_ClipDistance[CLIP_PLANES];
 #endif
 
 void main() {
     vec4 world = u_model * vec4(a_position, 1.0);
-#ifndef LAYERED
-    for (int i = 0; i < kMaxClipPlanes; ++i)
-        gl_ClipDistance[i] = i < view_block.counts.y ? dot(view_block.clip_planes[i], world) : 1.0;
+#if CLIP_PLANES > 0 && !defined(LAYERED)
+    for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = dot(view_block.clip_planes[i], world);
 #endif
     vec4 mirrored = view_block.reflection * world;
     v_position = mirrored.xyz;

@@ -154,6 +154,38 @@ void expectBehindMirrorClipped(const std::string& clip_mode) {
 TEST(PlanarMirror, ClipPlaneRemovesWhatIsBehindTheMirror) { expectBehindMirrorClipped("clip_distance"); }
 TEST(PlanarMirror, ObliqueNearPlaneRemovesWhatIsBehindTheMirror) { expectBehindMirrorClipped("oblique"); }
 
+// A box through the mirror, most of it behind: the reflected view must cut it at the plane, by
+// gl_ClipDistance (compiled for the view's plane count) or by the oblique near plane, two
+// independent mechanisms that must agree; without the clip plane its hidden part shows.
+TEST(PlanarMirror, BothClipModesCutAnObjectThroughTheMirrorAtItsPlane) {
+    json s = behindMirrorScene();
+    s["objects"][1]["transform"]["translate"] = {0.3, 0.2, -0.2};  // z from −0.5 to 0.1
+    s["camera"]["position"] = {-1.5, 1.0, 3.5};  // from aside: the cut box and its image apart
+    const auto differing = [](const Image& a, const Image& b) {
+        int n = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) n += maxChannelDifference(a.at(x, y), glm::u8vec3(b.at(x, y))) > 3;
+        return n;
+    };
+    // A renderer of its own, whose first frame has no reflection: the box's program is first built
+    // for a view without clip planes, and the reflected view must not reuse it. With MSAA every
+    // view draws radiance (one program for both, but for the planes).
+    Renderer renderer;
+    const auto frame = [&](const std::string& setting) {
+        const Scene scene = parse(s.dump(), {setting, "render.msaa=4"});
+        renderer.upload(scene);
+        renderer.render(scene, kW, kH);
+        return renderer.readImage();
+    };
+    frame("render.reflections=false");
+    const Image by_distance = frame("render.clip_mode=\"clip_distance\"");
+    const Image by_projection = frame("render.clip_mode=\"oblique\"");
+    const Image unclipped = frame("render.clip_plane=false");
+    // The two may differ along the cut's edge only.
+    EXPECT_LE(differing(by_distance, by_projection), kW * kH / 200);
+    EXPECT_GT(differing(by_distance, unclipped), 300);
+}
+
 TEST(PlanarMirror, PartlyOccludedMirrorShowsItsReflectionOnlyWhereItIsVisible) {
     json s = tiltedMirrorScene();
     const Scene plain = parse(s.dump());

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include "render_fixture.hpp"
 #include "scene/shapes.hpp"
@@ -47,6 +48,39 @@ TEST(RendererApi, ProbeImagesAreNamedFromTheSceneGiven) {
 
 
 constexpr int kW = 96, kH = 64;
+
+// Surfaces are compiled for the scene's light count (mesh.frag's LIGHT_COUNT): a light added
+// between frames must light the next one. Light A shines from the left, B from the right; where
+// the sphere faces away from one of them that light adds nothing (n·l ≤ 0), so each side of the
+// sphere lit by both must match the scene lit by the one light that reaches it.
+TEST(RendererApi, ALightAddedBetweenFramesLightsTheNextFrame) {
+    const auto scene = [](const std::string& lights) {
+        return test::parse(R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0]},
+          "environment": {"color": [0, 0, 0]}, "lights": [)" + lights + R"(],
+          "objects": [{"name": "ball", "shape": "sphere", "material": {"color": [0.8, 0.8, 0.8], "roughness": 0.6}}],
+          "render": {"msaa": 1}})");
+    };
+    const std::string a = R"({"type": "directional", "direction": [1, 0, 0], "intensity": 2, "color": [1, 0.5, 0.2]})";
+    const std::string b = R"({"type": "directional", "direction": [-1, 0, 0], "intensity": 2, "color": [0.2, 0.5, 1]})";
+    const Camera camera = scene(a).camera;
+    // Points of the ball's equator 60° round from the view axis on either side, its radius read
+    // from its bounds.
+    const Scene one = scene(a);
+    const Aabb bounds = one.objectBounds(one.objects[0]);
+    const float radius = 0.5f * (bounds.max.x - bounds.min.x);
+    const glm::vec2 left = test::project(camera, kW, kH, radius * glm::vec3(-std::sin(1.05f), 0, std::cos(1.05f)));
+    const glm::vec2 right = test::project(camera, kW, kH, radius * glm::vec3(std::sin(1.05f), 0, std::cos(1.05f)));
+
+    const Image lit_a = test::render(scene(a), kW, kH);
+    const Image lit_both = test::render(scene(a + ", " + b), kW, kH);  // one more light, same renderer
+    const Image lit_b = test::render(scene(b), kW, kH);
+    // Both sides lit: the left by A alone, the right by B alone.
+    EXPECT_GT(test::pixelAt(lit_a, left).r, 60);
+    EXPECT_LT(test::pixelAt(lit_a, right).r, 10);
+    EXPECT_GT(test::pixelAt(lit_b, right).b, 60);
+    EXPECT_LE(test::maxChannelDifference(test::pixelAt(lit_both, left), glm::u8vec3(test::pixelAt(lit_a, left))), 1);
+    EXPECT_LE(test::maxChannelDifference(test::pixelAt(lit_both, right), glm::u8vec3(test::pixelAt(lit_b, right))), 1);
+}
 
 bool ranPass(const FrameStats& stats, const std::string& name) {
     return std::any_of(stats.pass_times.begin(), stats.pass_times.end(), [&](const PassTime& p) { return p.name == name; });
