@@ -168,9 +168,9 @@ void setMaterial(const DrawContext& ctx, const gl::Program& program, const Objec
 
 }  // namespace
 
-unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment) {
+unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment, bool vertex_colors) {
     namespace f = surface_feature;
-    unsigned bits = 0;
+    unsigned bits = vertex_colors ? f::kVertexColor : 0u;
     if (material.base_color_texture >= 0) bits |= f::kBaseColorMap;
     if (material.metallic_roughness_texture >= 0) bits |= f::kMetallicRoughnessMap;
     if (material.normal_texture >= 0) bits |= f::kNormalMap;
@@ -188,9 +188,13 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
 // The model matrices and the winding of one part, then its draw.
 void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
               const MeshPart& part) {
+    // mesh.vert's matrices, multiplied once per draw rather than once per vertex.
     const glm::mat4 m = object.modelMatrix() * part.local;
+    const glm::mat4 mirror_from_model = view.reflection * m;
     program.set("u_model", m);
-    program.set("u_normal_matrix", glm::transpose(glm::inverse(glm::mat3(m))));
+    program.set("u_mirror_from_model", mirror_from_model);
+    program.set("u_clip_from_model", view.projection * view.view * mirror_from_model);
+    program.set("u_normal_matrix", glm::mat3(view.reflection) * glm::transpose(glm::inverse(glm::mat3(m))));
     program.set("u_uv_scale", part.material.uv_scale);
     // Winding follows the sign of the whole transform's determinant, so a negative scale
     // inside a reflection comes out right too.
@@ -228,7 +232,7 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
     const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
     const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
     const EnvironmentSource& env = ctx_.environments.at(static_cast<std::size_t>(object_index));
-    unsigned features = surfaceFeatures(part.material, env);
+    unsigned features = surfaceFeatures(part.material, env, ctx_.gpu.mesh(part.mesh).vertex_colors);
     if (ctx_.output == Output::DisplayedImage) features |= surface_feature::kDisplayOut;
     const gl::Program& program = ctx_.programs.surface(kind_, features, view.clipPlaneCount());
     if (&program != in_use_) {

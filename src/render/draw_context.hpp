@@ -81,8 +81,9 @@ void drawObject(const DrawContext& ctx, const gl::Program& program, const View& 
 void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
               const MeshPart& part);
 
-// The surface_feature bits (render/programs.hpp) a material needs under an environment.
-unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment);
+// The surface_feature bits (render/programs.hpp) a material needs under an environment, on a
+// mesh with or without vertex colours.
+unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment, bool vertex_colors);
 
 // Which of an object's parts a pass draws: a blended one (glTF BLEND) waits for the blend pass.
 enum class PartFilter { All, Opaque, Blended };

@@ -26,6 +26,8 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_l
     OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+    gpu.vertex_colors = std::any_of(mesh.vertices.begin(), mesh.vertices.end(),
+                                    [](const Vertex& v) { return v.color != glm::u8vec4(255); });
     if (reflection_lod < 1.0f) {
         const std::vector<std::uint32_t> lod = simplifyForReflections(mesh, reflection_lod);
         if (lod.size() < mesh.indices.size()) {  // else the full mesh serves (too coarse to simplify)

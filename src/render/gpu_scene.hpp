@@ -14,6 +14,7 @@ struct GpuMesh {
     gl::Buffer indices;  // the full mesh's, then its reflection LOD's (render.reflection_lod)
     GLsizei index_count = 0;
     GLsizei lod_index_count = 0;  // after the full ones; 0: no LOD (reflection_lod 1)
+    bool vertex_colors = false;   // some vertex's colour is not white (surface_feature::kVertexColor)
 };
 
 // The mipmap levels a texture of width × height is stored with: the full chain where its

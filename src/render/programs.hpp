@@ -45,7 +45,8 @@ inline constexpr unsigned kEnvironmentCube = 1u << 8;       // ENVIRONMENT_CUBE:
 inline constexpr unsigned kBoxProjection = 1u << 9;         // BOX_PROJECTION: parallax-corrected probe
 inline constexpr unsigned kSpecularMaps = 1u << 10;         // SPECULAR_MAPS: KHR_materials_specular's textures
 inline constexpr unsigned kDisplayOut = 1u << 11;           // DISPLAY_OUT: tone mapped output (Output::DisplayedImage)
-inline constexpr int kCount = 12;
+inline constexpr unsigned kVertexColor = 1u << 12;          // VERTEX_COLOR: COLOR_0 not all white
+inline constexpr int kCount = 13;
 }  // namespace surface_feature
 
 enum class ProgramId {

@@ -14,8 +14,13 @@ layout(location = 3) in vec4 a_tangent;  // xyz: ∂p/∂u; w: bitangent sign (g
 layout(location = 4) in vec2 a_uv1;      // glTF TEXCOORD_1
 layout(location = 5) in vec4 a_color;    // glTF COLOR_0 (white without one)
 
-uniform mat4 u_model;
-uniform mat3 u_normal_matrix;
+// This draw's matrices, multiplied on the CPU once (render/draw_context.cpp drawMesh) rather than
+// per vertex: the knot's plain frame at 640x360 took 61 M instructions with R applied here, 45 M
+// without (callgrind).
+uniform mat4 u_model;              // M: world space, where the clip planes are
+uniform mat4 u_mirror_from_model;  // R · M: into the mirror world, where shading happens
+uniform mat4 u_clip_from_model;    // P · V · R · M
+uniform mat3 u_normal_matrix;      // mat3(R) · (M⁻¹)ᵀ (R orthogonal, so it carries normals too)
 uniform vec2 u_uv_scale;  // material.uv_scale: textures repeat
 
 // The mark, depth-reset, surface and scene passes are separate programs drawing the same
@@ -33,27 +38,27 @@ out float gl_ClipDistance[CLIP_PLANES];
 #endif
 
 void main() {
-    vec4 world = u_model * vec4(a_position, 1.0);
+    vec4 position = vec4(a_position, 1.0);
 #if CLIP_PLANES > 0 && !defined(LAYERED)
+    vec4 world = u_model * position;
     for (int i = 0; i < CLIP_PLANES; ++i) gl_ClipDistance[i] = dot(view_block.clip_planes[i], world);
 #endif
-    vec4 mirrored = view_block.reflection * world;
+    vec4 mirrored = u_mirror_from_model * position;
     v_position = mirrored.xyz;
-    // R is orthogonal in its 3x3 part, so it also carries normals.
-    v_normal = mat3(view_block.reflection) * (u_normal_matrix * a_normal);
+    v_normal = u_normal_matrix * a_normal;
     v_uv = a_uv * u_uv_scale;
     v_uv1 = a_uv1 * u_uv_scale;
     v_color = a_color;
     // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
     // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's
     // handedness: cross(Mn, Mt) = −M(n × t) for orthogonal M, so w flips to keep b = M b.
-    mat3 to_mirror_world = mat3(view_block.reflection) * mat3(u_model);
+    mat3 to_mirror_world = mat3(u_mirror_from_model);
     v_tangent = vec4(to_mirror_world * a_tangent.xyz,
                      determinant(to_mirror_world) < 0.0 ? -a_tangent.w : a_tangent.w);
 #ifdef LAYERED
     gl_Position = mirrored;  // the geometry shader projects it onto each cube face
 #else
-    gl_Position = view_block.view_projection * mirrored;
+    gl_Position = u_clip_from_model * position;
 #endif
 #ifdef FAR_DEPTH
     // On the far plane (z = w): resets depth inside a mirror before its reflection is drawn.
