@@ -90,6 +90,16 @@ void clearDepth(TargetState target) {
     glClear(GL_DEPTH_BUFFER_BIT);
 }
 
+void clearDepthStencil(TargetState target) {
+    PipelineState open = presets::opaque(target);
+    open.color_write = false;
+    open.stencil.write_mask = 0xFF;
+    apply(open);
+    glClearDepth(1.0);
+    glClearStencil(0);
+    glClear(GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+}
+
 void enableSeamlessCubeMaps() { glEnable(GL_TEXTURE_CUBE_MAP_SEAMLESS); }
 
 bool hasCurrentContext() { return glGetString(GL_VERSION) != nullptr; }

@@ -143,6 +143,8 @@ void clearAll(TargetState target, glm::vec3 color);
 void clearDepth(TargetState target);
 // The colour attachment alone, to `color` (depth and stencil untouched).
 void clearColor(TargetState target, glm::vec3 color);
+// Depth to 1 and stencil to 0, the colour untouched.
+void clearDepthStencil(TargetState target);
 
 // Cube maps filtered across face edges (every cube map the renderer samples).
 void enableSeamlessCubeMaps();

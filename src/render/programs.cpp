@@ -78,7 +78,12 @@ const gl::Program& Programs::get(ProgramId id, int clip_planes) {
     return *slot;
 }
 
-void Programs::setLightCount(int count) { light_count_ = std::clamp(count, 0, gpu::kMaxLights); }
+void Programs::setLights(const std::vector<Light>& lights) {
+    light_count_ = std::min(static_cast<int>(lights.size()), gpu::kMaxLights);
+    positional_lights_ = 0;
+    for (int i = 0; i < light_count_; ++i)
+        if (lights[static_cast<std::size_t>(i)].positional()) positional_lights_ |= 1u << i;
+}
 
 const gl::Program& Programs::surface(SurfaceKind kind, unsigned features, int clip_planes) {
     namespace f = surface_feature;
@@ -89,9 +94,11 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features, int cl
         features &= ~(f::kAlphaMask | f::kClearcoat);
     // Only the camera's view and its own mirrors' surfaces write the displayed image.
     if (kind != SurfaceKind::Plain && kind != SurfaceKind::MirrorSurface) features &= ~f::kDisplayOut;
-    const unsigned key = features | static_cast<unsigned>(kind) << f::kCount | (shadows_ ? 1u : 0u) << (f::kCount + 3) |
-                         static_cast<unsigned>(light_count_) << (f::kCount + 4) |
-                         static_cast<unsigned>(clip_planes) << (f::kCount + 8);
+    const std::uint64_t key = features | static_cast<std::uint64_t>(kind) << f::kCount |
+                              std::uint64_t{shadows_} << (f::kCount + 3) |
+                              static_cast<std::uint64_t>(light_count_) << (f::kCount + 4) |
+                              static_cast<std::uint64_t>(clip_planes) << (f::kCount + 8) |
+                              static_cast<std::uint64_t>(positional_lights_) << (f::kCount + 12);
     if (auto it = surfaces_.find(key); it != surfaces_.end()) return it->second;
     const gl::ShaderSource mesh_vert{GL_VERTEX_SHADER, "shaders/mesh.vert"};
     const gl::ShaderSource mesh_frag{GL_FRAGMENT_SHADER, "shaders/mesh.frag"};
@@ -111,6 +118,7 @@ const gl::Program& Programs::surface(SurfaceKind kind, unsigned features, int cl
         if (features & (1u << b)) defines.push_back(kFeatureDefines[b]);
     if (shadows_) defines.push_back("SHADOWS");
     defines.push_back("LIGHT_COUNT " + std::to_string(light_count_));
+    defines.push_back("LIGHT_POSITIONAL " + std::to_string(positional_lights_));
     defines.push_back(clipPlanesDefine(clip_planes));
     return surfaces_.emplace(key, gl::Program(sources, defines)).first->second;
 }

@@ -2,10 +2,12 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <unordered_map>
 
 #include "gl/program.hpp"
+#include "speculum/scene.hpp"
 #include "shaders/common.glsl"
 
 namespace speculum {
@@ -72,8 +74,9 @@ enum class ProgramId {
 };
 
 // Programs that draw meshes are built for a number of clip planes, the view's
-// (View::clipPlaneCount, mesh.vert's CLIP_PLANES), and surfaces for the scene's light count
-// (mesh.frag's LIGHT_COUNT): both compiled in, since llvmpipe cannot unroll a loop to a uniform.
+// (View::clipPlaneCount, mesh.vert's CLIP_PLANES), and surfaces for the scene's lights (mesh.frag's
+// LIGHT_COUNT and LIGHT_POSITIONAL): compiled in, since llvmpipe cannot unroll a loop to a
+// uniform count and runs both sides of a branch on a uniform light kind.
 class Programs {
 public:
     // `clip_planes` counts for the programs that draw meshes (DepthOnly, DepthFar,
@@ -85,18 +88,20 @@ public:
     const gl::Program& surface(SurfaceKind kind, unsigned features, int clip_planes);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
-    // The scene's lights this frame (at most gpu::kMaxLights, as the view block holds), set
-    // before any pass.
-    void setLightCount(int count);
+    // The scene's lights this frame (the first gpu::kMaxLights, as the view block holds them):
+    // how many, and which are positional (point and spot) rather than directional. Set before
+    // any pass.
+    void setLights(const std::vector<Light>& lights);
 
 private:
     static constexpr std::size_t kClipCounts = gpu::kMaxClipPlanes + 1;  // 0 ... kMaxClipPlanes
     std::array<std::array<std::optional<gl::Program>, kClipCounts>, static_cast<std::size_t>(ProgramId::Count)>
         programs_;
-    // By kind, features, shadows, light count and clip planes (node-stable).
-    std::unordered_map<unsigned, gl::Program> surfaces_;
+    // By kind, features, shadows, lights and clip planes (node-stable).
+    std::unordered_map<std::uint64_t, gl::Program> surfaces_;
     bool shadows_ = false;
     int light_count_ = 0;
+    unsigned positional_lights_ = 0;  // bit i: light i is a point or spot light
 };
 
 }  // namespace speculum

@@ -92,7 +92,7 @@ struct Renderer::Impl {
         if (gpu.ensureReflectionLod(scene, options.reflection_lod))
             for (ProbeState& p : probes) p.valid = false;
         chooseEnvironments(scene);
-        programs.setLightCount(static_cast<int>(scene.lights.size()));
+        programs.setLights(scene.lights);
         const GLuint sky = environment_cube ? environment_cube->radiance.id() : 0;
         {
             DrawContext shadow_ctx{scene, gpu, options, programs, uniforms, profiler, stats,
@@ -288,9 +288,14 @@ struct Renderer::Impl {
                         ScopedPass pass(profiler, "clear");
                         // Radiance that displays as exactly the colour given (tone mapped
                         // already where the passes write the displayed image).
-                        gl::clearAll(target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
-                        if (over_reflections && node.kind == NodeKind::Camera)
+                        if (over_reflections && node.kind == NodeKind::Camera) {
+                            // The radiance is read only inside mirrors, whose depth reset writes
+                            // the background there first: its colour needs no clear.
+                            gl::clearDepthStencil(target);
                             gl::clearColor(this->target.displayedDrawTarget(), acesFit(root_clear));
+                        } else {
+                            gl::clearAll(target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
+                        }
                     }
                     break;
                 }

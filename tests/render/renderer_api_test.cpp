@@ -49,11 +49,12 @@ TEST(RendererApi, ProbeImagesAreNamedFromTheSceneGiven) {
 
 constexpr int kW = 96, kH = 64;
 
-// Surfaces are compiled for the scene's light count (mesh.frag's LIGHT_COUNT): a light added
-// between frames must light the next one. Light A shines from the left, B from the right; where
-// the sphere faces away from one of them that light adds nothing (n·l ≤ 0), so each side of the
-// sphere lit by both must match the scene lit by the one light that reaches it.
-TEST(RendererApi, ALightAddedBetweenFramesLightsTheNextFrame) {
+// Surfaces are compiled for the scene's lights (mesh.frag's LIGHT_COUNT and LIGHT_POSITIONAL): a
+// light added or changed between frames must light the next one as it is. Light A shines from the
+// left, B from the right; where the sphere faces away from one of them that light adds nothing
+// (n·l ≤ 0), so each side of the sphere lit by both must match the scene lit by the one light
+// that reaches it.
+TEST(RendererApi, ALightAddedOrChangedBetweenFramesLightsTheNextFrameAsItIs) {
     const auto scene = [](const std::string& lights) {
         return test::parse(R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0]},
           "environment": {"color": [0, 0, 0]}, "lights": [)" + lights + R"(],
@@ -80,6 +81,13 @@ TEST(RendererApi, ALightAddedBetweenFramesLightsTheNextFrame) {
     EXPECT_GT(test::pixelAt(lit_b, right).b, 60);
     EXPECT_LE(test::maxChannelDifference(test::pixelAt(lit_both, left), glm::u8vec3(test::pixelAt(lit_a, left))), 1);
     EXPECT_LE(test::maxChannelDifference(test::pixelAt(lit_both, right), glm::u8vec3(test::pixelAt(lit_b, right))), 1);
+    // B as a point light of the same colour, far off along its direction and brighter by the
+    // distance squared (LIGHT_POSITIONAL changes, the count stays): across the unit ball its
+    // irradiance varies by 1 % at most, so the ball looks as it does under B.
+    const Image lit_point = test::render(
+        scene(R"({"type": "point", "position": [100, 0, 0], "intensity": 20000, "color": [0.2, 0.5, 1]})"), kW, kH);
+    EXPECT_LE(test::maxChannelDifference(test::pixelAt(lit_point, right), glm::u8vec3(test::pixelAt(lit_b, right))), 2);
+    EXPECT_LT(test::pixelAt(lit_point, left).b, 10);
 }
 
 bool ranPass(const FrameStats& stats, const std::string& name) {
