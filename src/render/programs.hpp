@@ -76,7 +76,11 @@ enum class ProgramId {
 // Programs that draw meshes are built for a number of clip planes, the view's
 // (View::clipPlaneCount, mesh.vert's CLIP_PLANES), and surfaces for the scene's lights (mesh.frag's
 // LIGHT_COUNT and LIGHT_POSITIONAL): compiled in, since llvmpipe cannot unroll a loop to a
-// uniform count and runs both sides of a branch on a uniform light kind.
+// uniform count and runs both sides of a branch on a uniform light kind. The knot's plain frame
+// at 1280x720 (llvmpipe on one thread, LP_NUM_THREADS=0, under callgrind, no shader cache): 164 M
+// instructions with a loop to the view block's counts, 124 M with both counts compiled in
+// (Schlick's power by multiplication too), 120 M with the per-draw matrices and the vertex colour
+// variant (mesh.vert, mesh.frag), 111 M with the light kinds.
 class Programs {
 public:
     // `clip_planes` counts for the programs that draw meshes (DepthOnly, DepthFar,

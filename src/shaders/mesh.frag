@@ -461,8 +461,7 @@ vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
 
 void main() {
     // glTF 2.0 §3.7.2.1: COLOR_0 multiplies the base colour. A variant: where a mesh has none,
-    // its four interpolants and their fetch go (the knot's plain frame at 640x360: 61 M
-    // instructions to 26 M, callgrind).
+    // its four interpolants and their fetch go.
 #ifdef VERTEX_COLOR
     vec3 linear_factors = v_color.rgb;
     float alpha = u_alpha * v_color.a;

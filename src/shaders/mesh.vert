@@ -1,8 +1,8 @@
 // Every mesh draw: world position through the model matrix, clip distances against the mirror
 // planes of this view, then into the mirror world (R) and the camera (P · V).
 // CLIP_PLANES: how many of the view's planes clip (View::clipPlaneCount), compiled in: llvmpipe's
-// vertex path carries and clips every distance written, and a loop to a uniform count cannot be
-// unrolled (the knot's camera view: 20 M of 164 M instructions a frame for eight distances of 1).
+// vertex path carries and clips every distance written, and the camera's view has none
+// (render/programs.hpp has the measurements).
 // Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0
 #ifndef CLIP_PLANES
 #error "CLIP_PLANES: the view's clip plane count, defined by render/programs.cpp"
@@ -15,8 +15,7 @@ layout(location = 4) in vec2 a_uv1;      // glTF TEXCOORD_1
 layout(location = 5) in vec4 a_color;    // glTF COLOR_0 (white without one)
 
 // This draw's matrices, multiplied on the CPU once (render/draw_context.cpp drawMesh) rather than
-// per vertex: the knot's plain frame at 640x360 took 61 M instructions with R applied here, 45 M
-// without (callgrind).
+// per vertex.
 uniform mat4 u_model;              // M: world space, where the clip planes are
 uniform mat4 u_mirror_from_model;  // R · M: into the mirror world, where shading happens
 uniform mat4 u_clip_from_model;    // P · V · R · M
