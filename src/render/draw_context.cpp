@@ -42,7 +42,6 @@ gpu::ViewBlock viewBlock(const View& view, const Scene& scene, const RenderOptio
         block.light_spot[i] = glm::vec4(glm::mat3(light_transform) * l.direction, l.range);
         block.light_cone[i] = glm::vec4(l.coneScaleOffset(), 0.0f, 0.0f);
     }
-    block.counts = {light_count, plane_count, 0, 0};
     return block;
 }
 

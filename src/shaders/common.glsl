@@ -55,7 +55,7 @@ struct ViewBlock {
 #else
 layout(std140, binding = 0) uniform ViewBlock {
 #endif
-    mat4 view_projection;              // P · V
+    mat4 view_projection;              // P · V (debug lines; meshes take P · V · R · M per draw)
     mat4 reflection;                   // R = R1 · R2 ··· Rk (identity for the camera's view)
     mat4 inverse_reflection;           // R⁻¹: mirror world back to world (environment lookups)
     mat4 sky_from_clip;                // clip-space (x, y, 1, 1) to a world-space view direction
@@ -66,7 +66,8 @@ layout(std140, binding = 0) uniform ViewBlock {
     vec4 light_color[kMaxLights];      // rgb: colour × intensity
     vec4 light_spot[kMaxLights];       // xyz: where a spot light shines (unit); w: range (0: none)
     vec4 light_cone[kMaxLights];       // x, y: spot cone scale and offset (lightAttenuation)
-    ivec4 counts;                      // x: lights, y: clip planes
+    // How many lights and clip planes are in use is compiled into the programs (LIGHT_COUNT,
+    // CLIP_PLANES; render/programs.hpp).
 #ifdef __cplusplus
 };
 #else
@@ -89,7 +90,7 @@ layout(std140, binding = 1) uniform ShadowBlock {
 #ifdef __cplusplus
 };
 static_assert(sizeof(ShadowBlock) == kMaxLights * (64 + 3 * 16), "ShadowBlock must match std140");
-static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxLights) * 16 + 16,
+static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxLights) * 16,
               "ViewBlock must match the std140 layout of the GLSL block");
 }  // namespace speculum::gpu
 #else
