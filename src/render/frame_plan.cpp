@@ -23,11 +23,14 @@ int textureNodes(const FramePlan& plan) {
 
 // Adds the reflections `node` shows, each followed by its own, and the steps that draw them
 // around the node's own view: for each stencil mirror, mark, its subtree, surface; for each
-// texture mirror, its target, its subtree, its resolve, its surface; then the view.
+// texture mirror, its target, its subtree, its resolve, its surface. The view's objects come
+// before or after them (viewOrder), its sky and blended parts last.
 void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& options, int node) {
     // A copy: plan.nodes grows below, which would move the parent's view away.
     const View view = plan.nodes[static_cast<std::size_t>(node)].view;
     const PlanNode parent_node = plan.nodes[static_cast<std::size_t>(node)];
+    const bool objects_first = viewOrder(options) == ViewOrder::ObjectsBeforeMirrors;
+    if (objects_first) plan.steps.push_back({PlanStep::Op::DrawView, node});
     // The stencil counts levels in 8 bits; the scene loader caps max_depth well below that.
     if (options.reflections && view.level < options.max_depth) {
         for (std::size_t i = 0; i < scene.objects.size(); ++i) {
@@ -80,10 +83,16 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
             }
         }
     }
-    plan.steps.push_back({PlanStep::Op::DrawView, node});
+    if (!objects_first) plan.steps.push_back({PlanStep::Op::DrawView, node});
+    plan.steps.push_back({PlanStep::Op::FinishView, node});
 }
 
 }  // namespace
+
+ViewOrder viewOrder(const RenderOptions& options) {
+    return options.stencil && !(options.ssr && options.reflections) ? ViewOrder::ObjectsBeforeMirrors
+                                                                     : ViewOrder::MirrorsBeforeObjects;
+}
 
 int FramePlan::reflectionCount() const {
     return static_cast<int>(std::count_if(nodes.begin(), nodes.end(), [](const PlanNode& n) {
@@ -107,7 +116,8 @@ int FramePlan::passCount(const Scene& scene) const {
                 break;
             }
             case PlanStep::Op::BeginTarget:
-            case PlanStep::Op::MarkMirror: break;
+            case PlanStep::Op::MarkMirror:
+            case PlanStep::Op::FinishView: break;  // the sky and blended parts count with the view
         }
     }
     return passes;

@@ -47,7 +47,8 @@ struct PlanStep {
     enum class Op {
         BeginTarget,    // node: a root or a texture mirror; bind its target and clear it
         MarkMirror,     // node: a reflection; stencil mark and depth reset of its mirror, in the parent's view
-        DrawView,       // node: its scene pass, then its sky
+        DrawView,       // node: its scene pass (opaque and alpha-tested parts)
+        FinishView,     // node: its sky, then its blended parts, over its view and its mirrors
         MirrorSurface,  // node: a reflection; its mirror's surface over it, in the parent's view
         ResolveReflection,  // node: a texture mirror; its samples averaged, blurred by its roughness
         TextureSurface,     // node: a texture mirror; its mirror's surface sampling it, in the parent's view
@@ -57,7 +58,7 @@ struct PlanStep {
 
 struct FramePlan {
     std::vector<PlanNode> nodes;  // roots and their reflections, depth first (a node before its children)
-    std::vector<PlanStep> steps;  // draw order: deepest reflection first, each view after its mirrors
+    std::vector<PlanStep> steps;  // draw order: each view's objects, its mirrors (recursively), its sky (ViewOrder)
 
     // The reflections of the plan (stencil and texture mirror nodes): FrameStats::mirrors_drawn.
     int reflectionCount() const;
@@ -70,6 +71,22 @@ struct FramePlan {
     // skips them), indexed by object.
     std::vector<bool> mirrorsDrawnBy(int node, std::size_t object_count) const;
 };
+
+// Where a view's objects come among its mirrors' steps.
+enum class ViewOrder {
+    // The view's objects first: a mirror is then marked only where it is visible, and neither
+    // its reflection nor its surface is shaded under what stands in front of it (the stencil
+    // and depth tests reject those fragments before shading). OpenSceneGraph's osgreflect order.
+    ObjectsBeforeMirrors,
+    // The textbook's order, each view after its mirrors (deepest reflection first). Kept without
+    // the stencil, whose artifact is the reflection over the whole view under the scene, and with
+    // SSR, whose inputs the camera's scene pass writes: a mirror drawn later over an object would
+    // leave that object's inputs under the mirror.
+    MirrorsBeforeObjects,
+};
+
+// The order the renderer draws `options` with (see ViewOrder).
+ViewOrder viewOrder(const RenderOptions& options);
 
 // Adds `root` (a Camera or ProbeFace view into `target`) and every reflection it shows: each
 // mirror not culled, on screen inside the parent's scissor and facing the eye, recursively to

@@ -1,5 +1,5 @@
 // The renderer: each frame planned (render/frame_plan.hpp), then executed as a flat script of
-// passes: probes first, then the camera, mirrors deepest level first.
+// passes: probes first, then the camera, each view's objects before its mirrors (ViewOrder).
 #include "speculum/renderer.hpp"
 
 #include "render/cube_maps.hpp"
@@ -264,7 +264,8 @@ struct Renderer::Impl {
             const PlanNode& node = node_at(step.node);
             ctx.target = targets[static_cast<std::size_t>(node.target_node)];
             ctx.output = frame_ctx.output;
-            if (over_reflections && ((step.op == PlanStep::Op::DrawView && node.view.level == 0) ||
+            const bool view_step = step.op == PlanStep::Op::DrawView || step.op == PlanStep::Op::FinishView;
+            if (over_reflections && ((view_step && node.view.level == 0) ||
                                      (step.op == PlanStep::Op::MirrorSurface && node.view.level == 1))) {
                 ctx.output = Output::DisplayedImage;
                 ctx.target = target.displayedDrawTarget();
@@ -316,6 +317,15 @@ struct Renderer::Impl {
                     if (ssr_gbuffer) target.setSsrGbufferWrites(true);
                     runScenePass(ctx, in);
                     if (ssr_gbuffer) target.setSsrGbufferWrites(false);
+                    break;
+                }
+                case PlanStep::Op::FinishView: {
+                    // After the view's mirrors: the sky only where nothing was drawn, the blended
+                    // parts over the mirrors too.
+                    ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
+                    const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
+                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node,
+                                            false};
                     runSkyboxPass(ctx, in);
                     runBlendPass(ctx, in);
                     break;

@@ -75,6 +75,31 @@ TEST(DebugView, StencilLevelsColourEachImageOfTheNestAtItsLevel) {
     }
 }
 
+TEST(DebugView, StencilLevelsLeaveAnObjectInFrontOfAMirrorAtLevelZero) {
+    // A green ball between the camera and the left mirror's centre covers part of the mirror: it
+    // shows no reflection there, so the overlay must leave it as it is, while the mirror around
+    // it shows level 1. Marking the mirror before the ball was drawn coloured the ball too.
+    json s = facingMirrors();
+    const glm::vec3 eye{1.8f, 0.3f, 2.5f}, mirror_centre{-2.0f, 0.0f, 0.0f};
+    const glm::vec3 blocker = eye + 0.3f * (mirror_centre - eye);
+    s["objects"].push_back({{"name", "blocker"}, {"shape", "sphere"}, {"radius", 0.2},
+                            {"transform", {{"translate", vec(blocker)}}}, {"material", unlit({0, 0.5f, 0})}});
+    const std::string text = s.dump();
+    const Scene plain_scene = parse(text, {"render.max_depth=1"});
+    const Image plain = render(plain_scene, kW, kH);
+    const Image debug = render(text, kW, kH, {"render.max_depth=1", "render.debug_view=\"stencil_levels\""});
+    const glm::vec2 at = project(plain_scene.camera, kW, kH, blocker);
+    const glm::u8vec4 ball = pixelAt(plain, at);
+    ASSERT_GT(int(ball.g), 100) << "the ball must be seen there";
+    ASSERT_LT(int(ball.r), 20);
+    EXPECT_EQ(pixelAt(debug, at), ball);
+    // Beside it on the mirror, 12° off the ball's centre as the eye sees it (the ball spans 8.4°).
+    const glm::vec2 beside = project(plain_scene.camera, kW, kH, mirror_centre + glm::vec3(0, 0, 1));
+    const glm::vec3 expected = blended(stencilLevelColor(1), pixelAt(plain, beside));
+    const glm::u8vec4 got = pixelAt(debug, beside);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(float(got[c]), expected[c], 3.0f) << "channel " << c;
+}
+
 TEST(DebugView, StencilLevelsLeaveNothingForLaterFrames) {
     // The debug view leaves each mirror's level in the stencil at the end of its frame; the next
     // frame must start from a cleared stencil. Seen from elsewhere, leftover levels would hide

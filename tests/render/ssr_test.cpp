@@ -228,6 +228,44 @@ TEST(Ssr, AStencilMirrorKeepsItsOwnReflectionInAnSsrFrame) {
     EXPECT_GT(metal_changed, 0.05 * metal) << "SSR must still answer on the ball: the board's green";
 }
 
+TEST(Ssr, AMirrorInFrontOfAGlossySurfaceGetsNoScreenSpaceReflection) {
+    // A black wall mirror standing on the glossy floor hides the floor behind it; a green board
+    // stands further back, where the floor's reflected rays would find it. SSR reads the camera's
+    // scene-pass outputs, which must hold the mirror there (nothing to trace), not the floor the
+    // mirror covers: the mirror's pixels are the same with SSR on and off.
+    const glm::vec3 eye{0.0f, 1.2f, 4.0f};
+    json scene = floorScene(eye, {0.0f, 0.3f, 0.0f});
+    scene["objects"].push_back({{"name", "wall mirror"}, {"shape", "quad"}, {"size", {1.6, 0.8}},
+                                {"transform", {{"translate", {0.0, 0.45, 0.0}}}},
+                                {"material", {{"color", {0, 0, 0}}, {"unlit", true}}},
+                                {"mirror", {{"reflectivity", 0.5}}}});
+    scene["objects"].push_back({{"name", "board"}, {"shape", "box"}, {"size", {3.0, 2.0, 0.05}},
+                                {"transform", {{"translate", {0.0, 1.0, -1.5}}}},
+                                {"material", {{"color", {0, 1, 0}}, {"unlit", true}}}});
+    const Scene parsed = parse(scene.dump());
+    const Image off = renderSsr(scene, false);
+    const Image on = renderSsr(scene, true);
+    // The mirror's pixels: those whose camera ray meets its plane (z = 0) inside it, shrunk by
+    // 0.05 so that edge pixels are left out.
+    int mirror = 0, worst = 0, floor_changed = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            const Ray ray = pixelRay(parsed.camera, kW, kH, x, y);
+            const glm::vec3 p = ray.origin + (-ray.origin.z / ray.direction.z) * ray.direction;
+            if (std::abs(p.x) < 0.75f && std::abs(p.y - 0.45f) < 0.35f) {
+                ++mirror;
+                worst = std::max(worst, maxDifference(on.at(x, y), off.at(x, y)));
+            } else if (ray.direction.y < 0.0f && p.y < 0.0f) {
+                floor_changed += on.at(x, y).g > off.at(x, y).g + 8;  // the floor in front shows the board
+            }
+        }
+    std::printf("  wall mirror: %d px, largest difference SSR on/off %d levels; floor: %d px show the board\n",
+                mirror, worst, floor_changed);
+    ASSERT_GT(mirror, 3000);
+    EXPECT_LE(worst, 2);
+    EXPECT_GT(floor_changed, 100) << "SSR must be working in this frame";
+}
+
 // The pyramid built from a known depth image of odd size: level 0 is the image, and each texel
 // above is the minimum of the 2 × 2 below it, with the extra row and column where the level
 // below is odd.

@@ -59,29 +59,65 @@ TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
     }
 }
 
-TEST(FramePlan, StepsDrawTheDeepestReflectionFirstAndEachViewAfterItsMirrors) {
+TEST(FramePlan, StepsDrawEachViewsObjectsThenItsMirrorsThenItsSky) {
     const FramePlan plan = planCamera(facingMirrors(3), 320, 180);
+    ASSERT_EQ(viewOrder(facingMirrors(3).render), ViewOrder::ObjectsBeforeMirrors);
     ASSERT_EQ(plan.nodes.size(), 4u);
     EXPECT_EQ(plan.steps.front().op, PlanStep::Op::BeginTarget);
     EXPECT_EQ(plan.steps.front().node, 0);
-    // Mark 1, mark 2, mark 3, view 3, surface 3, view 2, surface 2, view 1, surface 1, view 0.
+    // View 0, mark 1, view 1, mark 2, view 2, mark 3, view 3, finish 3, surface 3, finish 2,
+    // surface 2, finish 1, surface 1, finish 0.
     for (int node = 1; node <= 3; ++node) {
+        const int parent_view = stepOf(plan, PlanStep::Op::DrawView, node - 1);
         const int mark = stepOf(plan, PlanStep::Op::MarkMirror, node);
         const int view = stepOf(plan, PlanStep::Op::DrawView, node);
+        const int finish = stepOf(plan, PlanStep::Op::FinishView, node);
         const int surface = stepOf(plan, PlanStep::Op::MirrorSurface, node);
-        const int parent_view = stepOf(plan, PlanStep::Op::DrawView, node - 1);
+        const int parent_finish = stepOf(plan, PlanStep::Op::FinishView, node - 1);
         ASSERT_GE(mark, 0);
+        EXPECT_LT(parent_view, mark);  // the mirror is marked only where the parent's objects leave it visible
         EXPECT_LT(mark, view);
-        EXPECT_LT(view, surface);
-        EXPECT_LT(surface, parent_view);  // the parent's objects cover its mirror where in front
-        if (node < 3) EXPECT_LT(mark, stepOf(plan, PlanStep::Op::MarkMirror, node + 1));
+        EXPECT_LT(view, finish);
+        EXPECT_LT(finish, surface);
+        EXPECT_LT(surface, parent_finish);  // the parent's sky only where its mirrors left the far plane
     }
-    EXPECT_EQ(plan.steps.back().op, PlanStep::Op::DrawView);
+    EXPECT_EQ(plan.steps.back().op, PlanStep::Op::FinishView);
     EXPECT_EQ(plan.steps.back().node, 0);
     // The camera's scene pass skips the left mirror (its surface pass drew it), not the right.
     const std::vector<bool> drawn = plan.mirrorsDrawnBy(0, 2);
     EXPECT_TRUE(drawn[0]);
     EXPECT_FALSE(drawn[1]);
+}
+
+TEST(FramePlan, WithoutTheStencilOrWithSsrEachViewIsDrawnAfterItsMirrors) {
+    Scene no_stencil = facingMirrors(3);
+    no_stencil.render.stencil = false;
+    Scene ssr = facingMirrors(3);
+    ssr.render.ssr = true;
+    for (const Scene* scene : {&no_stencil, &ssr}) {
+        EXPECT_EQ(viewOrder(scene->render), ViewOrder::MirrorsBeforeObjects);
+        const FramePlan plan = planCamera(*scene, 320, 180);
+        ASSERT_EQ(plan.nodes.size(), 4u);
+        // Mark 1, mark 2, mark 3, view 3, surface 3, view 2, surface 2, view 1, surface 1, view 0.
+        for (int node = 1; node <= 3; ++node) {
+            const int mark = stepOf(plan, PlanStep::Op::MarkMirror, node);
+            const int view = stepOf(plan, PlanStep::Op::DrawView, node);
+            const int finish = stepOf(plan, PlanStep::Op::FinishView, node);
+            const int surface = stepOf(plan, PlanStep::Op::MirrorSurface, node);
+            const int parent_view = stepOf(plan, PlanStep::Op::DrawView, node - 1);
+            ASSERT_GE(mark, 0);
+            EXPECT_LT(mark, view);
+            EXPECT_EQ(finish, view + 1);
+            EXPECT_LT(finish, surface);
+            EXPECT_LT(surface, parent_view);  // the parent's objects cover its mirror where in front
+            if (node < 3) EXPECT_LT(mark, stepOf(plan, PlanStep::Op::MarkMirror, node + 1));
+        }
+        EXPECT_EQ(plan.steps.back().op, PlanStep::Op::FinishView);
+        EXPECT_EQ(plan.steps[plan.steps.size() - 2].op, PlanStep::Op::DrawView);
+    }
+    // SSR needs reflections to trace: without them the order is the usual one.
+    ssr.render.reflections = false;
+    EXPECT_EQ(viewOrder(ssr.render), ViewOrder::ObjectsBeforeMirrors);
 }
 
 TEST(FramePlan, MirrorsOutOfViewOrSeenFromBehindGiveNoNode) {
@@ -181,16 +217,20 @@ TEST(FramePlan, ATextureMirrorDrawsItsReflectionIntoItsOwnTargetBeforeItsSurface
     EXPECT_EQ(plan.nodes[3].target.texture, 1);
     EXPECT_EQ(plan.textureCount(), 2);
     EXPECT_EQ(plan.reflectionCount(), 3);
-    // Order: its target, everything inside it, its own view, the resolve, then its surface in
-    // the camera's target, and the camera's view last.
+    // Order: the camera's objects, the texture's target, its own view, everything inside it,
+    // its sky, the resolve, then its surface in the camera's target, and the camera's sky last.
+    const int camera = stepOf(plan, PlanStep::Op::DrawView, 0);
     const int begin = stepOf(plan, PlanStep::Op::BeginTarget, 1);
-    const int inner = stepOf(plan, PlanStep::Op::MarkMirror, 2);
     const int view = stepOf(plan, PlanStep::Op::DrawView, 1);
+    const int inner = stepOf(plan, PlanStep::Op::MarkMirror, 2);
+    const int finish = stepOf(plan, PlanStep::Op::FinishView, 1);
     const int resolve = stepOf(plan, PlanStep::Op::ResolveReflection, 1);
     const int surface = stepOf(plan, PlanStep::Op::TextureSurface, 1);
-    const int camera = stepOf(plan, PlanStep::Op::DrawView, 0);
-    EXPECT_TRUE(begin < inner && inner < view && view < resolve && resolve < surface && surface < camera)
-        << begin << " " << inner << " " << view << " " << resolve << " " << surface << " " << camera;
+    const int camera_finish = stepOf(plan, PlanStep::Op::FinishView, 0);
+    EXPECT_TRUE(camera < begin && begin < view && view < inner && inner < finish && finish < resolve &&
+                resolve < surface && surface < camera_finish)
+        << camera << " " << begin << " " << view << " " << inner << " " << finish << " " << resolve << " "
+        << surface << " " << camera_finish;
     EXPECT_EQ(stepOf(plan, PlanStep::Op::MarkMirror, 1), -1) << "no stencil mark for a texture mirror";
     // The camera's scene pass leaves the mirror to its surface pass.
     EXPECT_TRUE(plan.mirrorsDrawnBy(0, scene.objects.size())[0]);
