@@ -6,7 +6,6 @@
 namespace speculum::gpu {
 using vec4 = glm::vec4;
 using mat4 = glm::mat4;
-using ivec4 = glm::ivec4;
 #define SPECULUM_CONST inline constexpr int
 #else
 #define SPECULUM_CONST const int
