@@ -42,8 +42,9 @@ void main() {
         float sin_theta = sqrt(1.0 - cos_theta * cos_theta);
         vec3 h = tangent * (cos(phi) * sin_theta) + bitangent * (sin(phi) * sin_theta) + n * cos_theta;
         // With v = n and the frame orthonormal, n·h = v·h = cos θ and n·l = 2 cos²θ − 1: the same
-        // for every texel, so the branch, the weight and the level below are uniform across
-        // texels (scenes/probe_bench.json's 256² probe: prefilter 13.9 → 12.6 ms on llvmpipe).
+        // for every texel, so the branch, the weight and the level below are visibly uniform
+        // (llvmpipe's instruction count is the same either way: 1069.6 M against 1070.5 M a
+        // frame for scenes/probe_bench.json's 256² probe).
         float n_dot_h = cos_theta;
         float n_dot_l = 2.0 * cos_theta * cos_theta - 1.0;
         if (n_dot_l <= 0.0) continue;
