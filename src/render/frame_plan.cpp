@@ -29,7 +29,7 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
     // A copy: plan.nodes grows below, which would move the parent's view away.
     const View view = plan.nodes[static_cast<std::size_t>(node)].view;
     const PlanNode parent_node = plan.nodes[static_cast<std::size_t>(node)];
-    const bool objects_first = viewOrder(options) == ViewOrder::ObjectsBeforeMirrors;
+    const bool objects_first = viewOrder(options, plan.nodes.front().kind) == ViewOrder::ObjectsBeforeMirrors;
     if (objects_first) plan.steps.push_back({PlanStep::Op::DrawView, node});
     // The stencil counts levels in 8 bits; the scene loader caps max_depth well below that.
     if (options.reflections && view.level < options.max_depth) {
@@ -89,9 +89,12 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
 
 }  // namespace
 
-ViewOrder viewOrder(const RenderOptions& options) {
-    return options.stencil && !(options.ssr && options.reflections) ? ViewOrder::ObjectsBeforeMirrors
-                                                                     : ViewOrder::MirrorsBeforeObjects;
+bool screenSpaceReflectionsOn(const RenderOptions& options) { return options.ssr && options.reflections; }
+
+ViewOrder viewOrder(const RenderOptions& options, NodeKind root) {
+    // Probe faces write no SSR inputs.
+    const bool ssr_inputs = root == NodeKind::Camera && screenSpaceReflectionsOn(options);
+    return options.stencil && !ssr_inputs ? ViewOrder::ObjectsBeforeMirrors : ViewOrder::MirrorsBeforeObjects;
 }
 
 int FramePlan::reflectionCount() const {

@@ -80,13 +80,16 @@ enum class ViewOrder {
     ObjectsBeforeMirrors,
     // The textbook's order, each view after its mirrors (deepest reflection first). Kept without
     // the stencil, whose artifact is the reflection over the whole view under the scene, and with
-    // SSR, whose inputs the camera's scene pass writes: a mirror drawn later over an object would
-    // leave that object's inputs under the mirror.
+    // SSR in the camera's plan, whose inputs the camera's scene pass writes: a mirror drawn later
+    // over an object would leave that object's inputs under the mirror.
     MirrorsBeforeObjects,
 };
 
-// The order the renderer draws `options` with (see ViewOrder).
-ViewOrder viewOrder(const RenderOptions& options);
+// Whether SSR runs over the camera's image: it traces reflections, so both switches count.
+bool screenSpaceReflectionsOn(const RenderOptions& options);
+
+// The order the renderer draws a plan rooted at a `root` view with `options` (see ViewOrder).
+ViewOrder viewOrder(const RenderOptions& options, NodeKind root);
 
 // Adds `root` (a Camera or ProbeFace view into `target`) and every reflection it shows: each
 // mirror not culled, on screen inside the parent's scissor and facing the eye, recursively to

@@ -18,7 +18,9 @@
 #include "speculum/error.hpp"
 
 #include <cstdlib>
+#include <optional>
 #include <string>
+#include <vector>
 
 namespace speculum {
 
@@ -111,20 +113,20 @@ struct Renderer::Impl {
         DrawContext ctx{scene, gpu, options, programs, uniforms, profiler, stats,
                         Output::Image, environments, sky, empty_vao};
         const FramePlan plan = planCamera(scene, width, height);
-        const bool ssr = options.ssr && options.reflections;
-        target.ensure(width, height, options.msaa, /*ssr_gbuffer=*/ssr);
-        display_path = target.canDrawDisplayed() ? displayPath(scene, plan, ssr) : DisplayPath::Resolve;
+        const bool ssr_on = screenSpaceReflectionsOn(options);
+        target.ensure(width, height, options.msaa, /*ssr_gbuffer=*/ssr_on);
+        display_path = target.canDrawDisplayed() ? displayPath(scene, plan, ssr_on) : DisplayPath::Resolve;
         ctx.output = display_path == DisplayPath::Direct ? Output::DisplayedImage : Output::Image;
         ctx.target = display_path == DisplayPath::Direct ? target.displayedDrawTarget() : target.drawTarget();
-        if (ssr) target.clearSsrGbuffer();
+        if (ssr_on) target.clearSsrGbuffer();
         execute(ctx, plan);
         const View& camera = plan.nodes.front().view;
         // Over the camera's finished opaque image and its mirrors: the traced reflections replace
         // the probe's or environment's where they are confident (before any debug overlay).
-        if (ssr)
-            this->ssr.run(ctx, {target.framebuffer(), camera});
+        if (ssr_on)
+            ssr.run(ctx, {target.framebuffer(), camera});
         else
-            this->ssr.skip();
+            ssr.skip();
         if (options.debug_view == DebugView::ReflectedFrusta) {
             ScopedPass pass(profiler, "debug_reflected_frusta");
             std::vector<View> reflected_views;
@@ -257,6 +259,15 @@ struct Renderer::Impl {
             const PlanNode& parent = node_at(node.parent);
             return MirrorPassInput{parent.view, node.mirror, parent.stencil_level, node.rect, first_block + node.parent};
         };
+        // A view's scene, sky and blend passes skip the same mirrors: found once per view, and
+        // kept here for the whole plan since ScenePassInput refers to them.
+        std::vector<std::optional<std::vector<bool>>> drawn_elsewhere(plan.nodes.size());
+        const auto scene_input = [&](int index, bool ssr_gbuffer) {
+            std::optional<std::vector<bool>>& drawn = drawn_elsewhere[static_cast<std::size_t>(index)];
+            if (!drawn) drawn = plan.mirrorsDrawnBy(index, scene.objects.size());
+            const PlanNode& view_node = node_at(index);
+            return ScenePassInput{view_node.view, view_node.stencil_level, *drawn, first_block + index, ssr_gbuffer};
+        };
         // DirectOverReflections: the camera's own view and the surfaces of the mirrors it sees
         // write the displayed image (sharing the depth-stencil buffer); all else radiance.
         const bool over_reflections = !probe && display_path == DisplayPath::DirectOverReflections;
@@ -309,11 +320,9 @@ struct Renderer::Impl {
                 }
                 case PlanStep::Op::DrawView: {
                     ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
-                    const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
                     // Only the camera's own view writes SSR's inputs (its attachments 1 to 3).
                     const bool ssr_gbuffer = !probe && node.kind == NodeKind::Camera && target.hasSsrGbuffer();
-                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node,
-                                            ssr_gbuffer};
+                    const ScenePassInput in = scene_input(step.node, ssr_gbuffer);
                     if (ssr_gbuffer) target.setSsrGbufferWrites(true);
                     runScenePass(ctx, in);
                     if (ssr_gbuffer) target.setSsrGbufferWrites(false);
@@ -323,9 +332,7 @@ struct Renderer::Impl {
                     // After the view's mirrors: the sky only where nothing was drawn, the blended
                     // parts over the mirrors too.
                     ScopedPass pass(profiler, node.view.level == 0 ? "scene" : "reflected_scene");
-                    const std::vector<bool> drawn_elsewhere = plan.mirrorsDrawnBy(step.node, scene.objects.size());
-                    const ScenePassInput in{node.view, node.stencil_level, drawn_elsewhere, first_block + step.node,
-                                            false};
+                    const ScenePassInput in = scene_input(step.node, /*ssr_gbuffer=*/false);
                     runSkyboxPass(ctx, in);
                     runBlendPass(ctx, in);
                     break;

@@ -61,7 +61,7 @@ TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
 
 TEST(FramePlan, StepsDrawEachViewsObjectsThenItsMirrorsThenItsSky) {
     const FramePlan plan = planCamera(facingMirrors(3), 320, 180);
-    ASSERT_EQ(viewOrder(facingMirrors(3).render), ViewOrder::ObjectsBeforeMirrors);
+    ASSERT_EQ(viewOrder(facingMirrors(3).render, NodeKind::Camera), ViewOrder::ObjectsBeforeMirrors);
     ASSERT_EQ(plan.nodes.size(), 4u);
     EXPECT_EQ(plan.steps.front().op, PlanStep::Op::BeginTarget);
     EXPECT_EQ(plan.steps.front().node, 0);
@@ -95,7 +95,7 @@ TEST(FramePlan, WithoutTheStencilOrWithSsrEachViewIsDrawnAfterItsMirrors) {
     Scene ssr = facingMirrors(3);
     ssr.render.ssr = true;
     for (const Scene* scene : {&no_stencil, &ssr}) {
-        EXPECT_EQ(viewOrder(scene->render), ViewOrder::MirrorsBeforeObjects);
+        EXPECT_EQ(viewOrder(scene->render, NodeKind::Camera), ViewOrder::MirrorsBeforeObjects);
         const FramePlan plan = planCamera(*scene, 320, 180);
         ASSERT_EQ(plan.nodes.size(), 4u);
         // Mark 1, mark 2, mark 3, view 3, surface 3, view 2, surface 2, view 1, surface 1, view 0.
@@ -115,9 +115,12 @@ TEST(FramePlan, WithoutTheStencilOrWithSsrEachViewIsDrawnAfterItsMirrors) {
         EXPECT_EQ(plan.steps.back().op, PlanStep::Op::FinishView);
         EXPECT_EQ(plan.steps[plan.steps.size() - 2].op, PlanStep::Op::DrawView);
     }
+    // Probe faces write no SSR inputs: their objects come first.
+    EXPECT_EQ(viewOrder(no_stencil.render, NodeKind::ProbeFace), ViewOrder::MirrorsBeforeObjects);
+    EXPECT_EQ(viewOrder(ssr.render, NodeKind::ProbeFace), ViewOrder::ObjectsBeforeMirrors);
     // SSR needs reflections to trace: without them the order is the usual one.
     ssr.render.reflections = false;
-    EXPECT_EQ(viewOrder(ssr.render), ViewOrder::ObjectsBeforeMirrors);
+    EXPECT_EQ(viewOrder(ssr.render, NodeKind::Camera), ViewOrder::ObjectsBeforeMirrors);
 }
 
 TEST(FramePlan, MirrorsOutOfViewOrSeenFromBehindGiveNoNode) {
