@@ -11,6 +11,7 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox_layered.geom
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_convert.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_downsample.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_lines.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/debug_color.frag

@@ -14,6 +14,7 @@ add_executable(speculum_unit_tests
     unit/schema_test.cpp
     unit/environment_loader_test.cpp
     unit/probe_levels_test.cpp
+    unit/prefilter_samples_test.cpp
     unit/debug_view_test.cpp
     unit/model_import_hardening_test.cpp
     unit/strict_json_test.cpp
@@ -38,6 +39,7 @@ add_executable(speculum_render_tests
     render/planar_mirror_test.cpp
     render/model_test.cpp
     render/environment_test.cpp
+    render/cube_maps_test.cpp
     render/debug_view_test.cpp
     render/gl_debug_test.cpp
     render/renderer_api_test.cpp

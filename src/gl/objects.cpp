@@ -88,8 +88,8 @@ void Texture::clearLevel(int level) {
     glClearTexImage(id(), level, GL_RGBA, GL_FLOAT, zero);
 }
 
-void Texture::readFace(int face, int size, float* out, std::size_t bytes) const {
-    glGetTextureSubImage(id(), 0, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), out);
+void Texture::readFace(int face, int size, float* out, std::size_t bytes, int level) const {
+    glGetTextureSubImage(id(), level, 0, 0, face, size, size, 1, GL_RGBA, GL_FLOAT, static_cast<GLsizei>(bytes), out);
 }
 
 void Texture::bind(GLuint unit) const { glBindTextureUnit(unit, id()); }

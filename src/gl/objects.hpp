@@ -145,8 +145,8 @@ public:
     void clearLevel(int level);  // to zero (RGBA floats)
     // Texels of `level` in `format`/`type` (GL_RED, GL_FLOAT), bottom row first, tightly packed.
     void readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const;
-    // Level 0 of cube face `face` as RGBA floats.
-    void readFace(int face, int size, float* out, std::size_t bytes) const;
+    // RGBA floats of one face of a cube map's `level`, `size` texels a side.
+    void readFace(int face, int size, float* out, std::size_t bytes, int level = 0) const;
     void bind(GLuint unit) const;
     // Copies cube face `face` of level 0 into level 0 of `to` (same size and format).
     void copyFaceTo(const Texture& to, int face, int size) const;

@@ -85,6 +85,10 @@ void Program::set(const char* name, std::span<const int> v) const {
     glProgramUniform1iv(id(), location(name), static_cast<GLsizei>(v.size()), v.data());
 }
 
+void Program::set(const char* name, std::span<const glm::vec4> v) const {
+    glProgramUniform4fv(id(), location(name), static_cast<GLsizei>(v.size()), glm::value_ptr(v.front()));
+}
+
 void Program::set(const char* name, std::span<const glm::mat4> v) const {
     glProgramUniformMatrix4fv(id(), location(name), static_cast<GLsizei>(v.size()), GL_FALSE, glm::value_ptr(v[0]));
 }

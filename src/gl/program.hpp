@@ -40,6 +40,7 @@ public:
     void set(const char* name, std::span<const glm::mat4> v) const;
     void set(const char* name, std::span<const glm::mat3> v) const;
     void set(const char* name, std::span<const int> v) const;
+    void set(const char* name, std::span<const glm::vec4> v) const;
 
 private:
     ProgramHandle handle_;

@@ -3,6 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
 
 #include "gl/debug.hpp"
 #include "gl/framebuffer.hpp"
@@ -12,6 +16,13 @@
 #include "speculum/error.hpp"
 
 namespace speculum {
+
+namespace {
+
+// Levels down to 1×1.
+int fullChainLevels(int size) { return 1 + static_cast<int>(std::floor(std::log2(size))); }
+
+}  // namespace
 
 gl::Texture makeCubeTexture(int size, int levels, GLenum internal_format) {
     gl::Texture tex(GL_TEXTURE_CUBE_MAP);
@@ -32,7 +43,7 @@ RadianceCube makeRadianceCube(int size) {
     RadianceCube cube;
     cube.size = size;
     cube.levels = prefilteredLevels(size);
-    const int full_chain = 1 + static_cast<int>(std::floor(std::log2(size)));
+    const int full_chain = fullChainLevels(size);
     cube.radiance = makeCubeTexture(size, full_chain, GL_RGBA16F);
     cube.prefiltered = makeCubeTexture(size, cube.levels, GL_RGBA16F);
     // Levels a material never samples are not prefiltered; they still must not hold NaNs, which
@@ -58,9 +69,55 @@ GLuint CubePasses::emptyVertexArray() {
 
 namespace {
 
+// The radical inverse of i in base 2 (van der Corput), the second coordinate of Hammersley's
+// point i of n: (i / n, radicalInverse(i)).
+float radicalInverse(std::uint32_t bits) {
+    bits = (bits << 16u) | (bits >> 16u);
+    bits = ((bits & 0x55555555u) << 1u) | ((bits & 0xAAAAAAAAu) >> 1u);
+    bits = ((bits & 0x33333333u) << 2u) | ((bits & 0xCCCCCCCCu) >> 2u);
+    bits = ((bits & 0x0F0F0F0Fu) << 4u) | ((bits & 0xF0F0F0F0u) >> 4u);
+    bits = ((bits & 0x00FF00FFu) << 8u) | ((bits & 0xFF00FF00u) >> 8u);
+    return static_cast<float>(static_cast<double>(bits) * 2.3283064365386963e-10);
+}
 
+// The lowest level trilinear sampling at `lod` reads, with a margin for the sampler's rounding
+// of the level's fraction.
+int lowestLevelRead(float lod) { return std::max(0, static_cast<int>(std::floor(lod - 1.0f / 256.0f))); }
 
 }  // namespace
+
+PrefilterSamples prefilterSamples(float roughness, int count, int source_size) {
+    if (count < 1 || count > gpu::kMaxPrefilterSamples)
+        throw Error("", "", "prefilter sample count " + std::to_string(count) + " is outside 1.." +
+                                std::to_string(gpu::kMaxPrefilterSamples));
+    constexpr float kPi = 3.14159265358979f;
+    const float alpha = roughness * roughness;
+    const float a2 = alpha * alpha;
+    const float texel_solid_angle = 4.0f * kPi / (6.0f * static_cast<float>(source_size) * static_cast<float>(source_size));
+    PrefilterSamples result;
+    result.lowest_lod = std::log2(static_cast<float>(source_size));
+    for (int i = 0; i < count; ++i) {
+        // GGX half-vector sample around n (Karis 2013): φ = 2π ξ₁, cos θ = √((1 − ξ₂) / (1 + (α² − 1) ξ₂)).
+        const float phi = 2.0f * kPi * static_cast<float>(i) / static_cast<float>(count);
+        const float xi = radicalInverse(static_cast<std::uint32_t>(i));
+        const float cos_theta = std::sqrt((1.0f - xi) / (1.0f + (a2 - 1.0f) * xi));
+        const float sin_theta = std::sqrt(std::max(0.0f, 1.0f - cos_theta * cos_theta));
+        // l = 2 (v·h) h − v with v = n = z: n·h = v·h = cos θ and n·l = 2 cos²θ − 1.
+        const float n_dot_l = 2.0f * cos_theta * cos_theta - 1.0f;
+        if (n_dot_l <= 0.0f) continue;
+        // The level whose texels cover the sample's solid angle 1 / (N · pdf), pdf = D (n·h) / (4 v·h) = D / 4
+        // (Colbert and Křivánek's Ωs / Ωp, one level up for the filter's footprint).
+        const float d = cos_theta * cos_theta * (a2 - 1.0f) + 1.0f;
+        const float pdf = a2 / (kPi * d * d) / 4.0f + 1e-6f;
+        const float sample_solid_angle = 1.0f / (static_cast<float>(count) * pdf);
+        const float lod = alpha == 0.0f ? 0.0f : std::max(0.0f, 0.5f * std::log2(sample_solid_angle / texel_solid_angle) + 1.0f);
+        const float s = 2.0f * cos_theta * sin_theta;
+        result.samples.emplace_back(s * std::cos(phi), s * std::sin(phi), n_dot_l, lod);
+        result.weight_sum += n_dot_l;
+        result.lowest_lod = std::min(result.lowest_lod, lod);
+    }
+    return result;
+}
 
 void CubePasses::convert(const Environment& environment, RadianceCube& cube, Programs& programs) {
     gl::Texture source_cube, source_equirect;
@@ -98,25 +155,37 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
 }
 
 void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels) {
-    cube.radiance.generateMipmaps();
+    // The samples of each level to prefilter, and the lowest source level any of them reads.
+    std::vector<PrefilterSamples> level_samples(static_cast<std::size_t>(std::max(cube.levels, 1)));
+    float lowest_lod = std::log2(static_cast<float>(cube.size));
+    for (int level = 1; level < cube.levels; ++level) {
+        if (!(levels & (1u << level))) continue;
+        const float roughness = static_cast<float>(level) / static_cast<float>(cube.levels - 1);
+        // The first level is the largest and its lobe the narrowest: filtered importance
+        // sampling needs fewer samples there.
+        const int count = level == 1 ? std::max(samples / 2, 4) : samples;
+        level_samples[static_cast<std::size_t>(level)] = prefilterSamples(roughness, count, cube.size);
+        lowest_lod = std::min(lowest_lod, level_samples[static_cast<std::size_t>(level)].lowest_lod);
+    }
     // Level 0 is the mirror-sharp one: a copy.
     for (int face = 0; face < 6; ++face)
         if (faces & (1u << face) && levels & 1u)
             cube.radiance.copyFaceTo(cube.prefiltered, face, cube.size);
-    if (cube.levels < 2) return;
-    if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
+    // A mirror's probe needs level 0 alone, and no chain.
+    const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
+    if (filtered == 0) return;
+    rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
     const gl::Program& program = programs.get(ProgramId::Prefilter);
     program.use();
-    program.set("u_source_size", static_cast<float>(cube.size));
     cube.radiance.bind(gpu::kSourceUnit);
     for (int level = 1; level < cube.levels; ++level) {
         if (!(levels & (1u << level))) continue;
+        const PrefilterSamples& s = level_samples[static_cast<std::size_t>(level)];
         const int size = std::max(1, cube.size >> level);
         gl::apply(gl::presets::fullscreen({framebuffer_.id(), size, size}));
-        program.set("u_roughness", static_cast<float>(level) / static_cast<float>(cube.levels - 1));
-        // The first level is the largest and its lobe the narrowest: filtered importance
-        // sampling needs fewer samples there.
-        program.set("u_sample_count", level == 1 ? std::max(samples / 2, 4) : samples);
+        program.set("u_sample_count", static_cast<int>(s.samples.size()));
+        program.set("u_samples", std::span<const glm::vec4>(s.samples));
+        program.set("u_weight_sum", s.weight_sum);
         for (int face = 0; face < 6; ++face) {
             if (!(faces & (1u << face))) continue;
             framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level, face);
@@ -125,6 +194,34 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
             gl::drawFullscreenTriangle(emptyVertexArray());
         }
     }
+}
+
+void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level) {
+    if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
+    const int last = fullChainLevels(cube.size) - 1;
+    // Below level 2 the direct mean saves nothing over the 2×2 chain.
+    if (lowest_level < 2) {
+        cube.radiance.generateMipmaps();
+        return;
+    }
+    const gl::Program& program = programs.get(ProgramId::CubeDownsample);
+    program.use();
+    program.set("u_factor", 1 << lowest_level);
+    program.set("u_source_size", static_cast<float>(cube.size));
+    // Sampling reads level 0 only while level `lowest_level` is drawn.
+    cube.radiance.setLevelRange(0, 0);
+    cube.radiance.bind(gpu::kSourceUnit);
+    gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> lowest_level, cube.size >> lowest_level}));
+    for (int face = 0; face < 6; ++face) {
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, lowest_level, face);
+        gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
+        program.set("u_face", face);
+        gl::drawFullscreenTriangle(emptyVertexArray());
+    }
+    // glGenerateMipmap fills the levels above the base level from it.
+    cube.radiance.setLevelRange(lowest_level, last);
+    cube.radiance.generateMipmaps();
+    cube.radiance.setLevelRange(0, last);
 }
 
 std::array<Image, 6> CubePasses::readFaces(const gl::Texture& cube, int size) const {

@@ -3,6 +3,9 @@
 #pragma once
 
 #include <array>
+#include <vector>
+
+#include <glm/glm.hpp>
 
 #include "gl/objects.hpp"
 #include "render/programs.hpp"
@@ -21,12 +24,23 @@ int prefilteredLevels(int size);
 struct RadianceCube {
     int size = 0;
     int levels = 0;
-    gl::Texture radiance;     // RGBA16F, full mip chain (the prefilter samples it)
+    gl::Texture radiance;     // RGBA16F, full mip chain (the prefilter samples it from its lowest level up)
     gl::Texture prefiltered;  // RGBA16F, `levels` levels
     float maxLod() const { return static_cast<float>(levels - 1); }
 };
 
 RadianceCube makeRadianceCube(int size);
+
+// One prefiltered level's GGX samples around the normal (prefilter.frag): with the split sum's
+// v = n they are the same for every texel. `samples` holds, for those with n·l > 0, the light
+// direction in the normal's frame (x along the tangent, z along n, so z = n·l, the weight) and
+// in w the source level it reads; `lowest_lod` is the smallest of those levels.
+struct PrefilterSamples {
+    std::vector<glm::vec4> samples;
+    float weight_sum = 0.0f;
+    float lowest_lod = 0.0f;
+};
+PrefilterSamples prefilterSamples(float roughness, int count, int source_size);
 
 // Draws into cube faces with a full-screen triangle; owns the framebuffer and the empty vertex
 // array such draws need.
@@ -34,9 +48,10 @@ class CubePasses {
 public:
     // The environment's images into `cube.radiance` (level 0); then prefilter().
     void convert(const Environment& environment, RadianceCube& cube, Programs& programs);
-    // Rebuilds the radiance mip chain and, for the faces in `faces` (bit i: face i), the
-    // prefiltered levels in `levels` (bit i: level i; level 0 is a copy) from radiance level 0.
-    // A face's prefiltered texels gather light from its neighbours too, through the mip chain.
+    // For the faces in `faces` (bit i: face i), the prefiltered levels in `levels` (bit i:
+    // level i; level 0 is a copy) from radiance level 0, after rebuilding the radiance mip chain
+    // from the lowest level their samples read (no chain where only level 0 is asked for). A
+    // face's prefiltered texels gather light from its neighbours too, through the mip chain.
     void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces = 0x3F,
                    unsigned levels = ~0u);
     // Level 0 of a cube's six faces as display images (row 0 is texel row t = 0).
@@ -45,6 +60,10 @@ public:
     GLuint emptyVertexArray();
 
 private:
+    // The radiance mip chain from `lowest_level` up; the levels between 0 and it are left as
+    // they were (nothing reads them).
+    void rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level);
+
     gl::Framebuffer framebuffer_;
     gl::VertexArray empty_;
 };

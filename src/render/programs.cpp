@@ -46,6 +46,8 @@ Recipe recipe(ProgramId id) {
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}}};
         case ProgramId::Prefilter:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}};
+        case ProgramId::CubeDownsample:
+            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}};
         case ProgramId::DebugLines:
             return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}};
         case ProgramId::DebugColor:

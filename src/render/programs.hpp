@@ -64,6 +64,7 @@ enum class ProgramId {
     Display,               // the resolved radiance through the display transform
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
+    CubeDownsample,        // one level of a radiance cube map's mip chain straight from level 0
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
     DepthAlphaTest,        // shadow casters of MASK and BLEND parts: cut by their alpha
