@@ -50,7 +50,8 @@ add_executable(speculum_render_tests
     render/spot_light_test.cpp
     render/model_scene_test.cpp
     render/material_test.cpp
-    render/ssr_test.cpp)
+    render/ssr_test.cpp
+    render/cluster_culling_test.cpp)
 target_link_libraries(speculum_render_tests PRIVATE speculum::speculum GTest::gtest PkgConfig::EPOXY nlohmann_json::nlohmann_json)
 target_include_directories(speculum_render_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(speculum_render_tests PRIVATE SPECULUM_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -217,6 +217,7 @@ int runBench(const BenchArgs& args) {
                      {"draw_calls", stats.draw_calls},
                      {"triangles", stats.triangles},
                      {"culled_objects", stats.culled_objects},
+                     {"culled_triangles", stats.culled_triangles},
                      {"mirrors_drawn", stats.mirrors_drawn}};
     // Depth lookups per screen-space reflection ray in the last frame (a read-back after timing).
     if (scene.render.ssr && scene.render.reflections) {

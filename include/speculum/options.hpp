@@ -36,7 +36,9 @@ struct RenderOptions {
     // probe faces): 1 draws them all; below, a simplified mesh (meshoptimizer).
     float reflection_lod = 1.0f;
     int msaa = 4;                // samples per pixel; 1 is off
-    bool cull = true;            // frustum-cull each reflection through its mirror's screen bounds
+    // Skip what a view cannot see before drawing it: objects and mesh clusters outside its
+    // frustum (a reflection's through its mirror's screen bounds), and clusters facing away.
+    bool cull = true;
     bool scissor = true;         // scissor each reflection pass to its mirror's screen rectangle
     bool probes = true;          // render dynamic probes (off: objects reflect the environment)
     ProbeMode probe_mode = ProbeMode::SixPass;

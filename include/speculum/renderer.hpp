@@ -28,6 +28,7 @@ struct FrameStats {
     int draw_calls = 0;
     long long triangles = 0;
     int culled_objects = 0;  // objects skipped by frustum culling, all views together
+    long long culled_triangles = 0;  // triangles of drawn objects' clusters skipped (render.cull)
     int mirrors_drawn = 0;   // reflections rendered, all levels together
     std::vector<PassTime> pass_times;  // summed by name, in first-use order; empty for None
 };

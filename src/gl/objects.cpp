@@ -2,6 +2,7 @@
 #include "gl/objects.hpp"
 
 #include <cstdint>
+#include <vector>
 
 namespace speculum::gl {
 
@@ -190,6 +191,19 @@ void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, 
     vertex_array.bind();
     glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT,
                    reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_index) * sizeof(GLuint)));
+}
+
+void drawIndexedTriangleRuns(const VertexArray& vertex_array, std::span<const GLsizei> index_counts,
+                             std::span<const GLsizei> first_indices) {
+    if (index_counts.empty()) return;
+    vertex_array.bind();
+    // glMultiDrawElements takes byte offsets into the element buffer, as pointers.
+    thread_local std::vector<const void*> offsets;
+    offsets.resize(first_indices.size());
+    for (std::size_t i = 0; i < first_indices.size(); ++i)
+        offsets[i] = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_indices[i]) * sizeof(GLuint));
+    glMultiDrawElements(GL_TRIANGLES, index_counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                        static_cast<GLsizei>(index_counts.size()));
 }
 
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count) {

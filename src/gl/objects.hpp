@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <utility>
 
 namespace speculum::gl {
@@ -210,6 +211,10 @@ public:
 void drawFullscreenTriangle(GLuint empty_vertex_array);
 // `index_count` indices of the element buffer from `first_index` on.
 void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index = 0);
+// Several runs of the element buffer in one call: run i is index_counts[i] indices from
+// first_indices[i] on.
+void drawIndexedTriangleRuns(const VertexArray& vertex_array, std::span<const GLsizei> index_counts,
+                             std::span<const GLsizei> first_indices);
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);
 // Waits until the GL has finished all work submitted so far.
 void finish();

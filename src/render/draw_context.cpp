@@ -184,9 +184,48 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
     return bits;
 }
 
+namespace {
+
+// Whether a cluster of a part drawn through `model` (object to world, no reflection) may be
+// seen inside `planes` (world space, inside where n·p + d ≥ 0): its sphere, scaled by the
+// longest axis of the model matrix, is not wholly behind any of them.
+bool sphereMayBeVisible(const MeshCluster& c, const glm::mat4& model, float scale, std::span<const glm::vec4> planes) {
+    const glm::vec3 centre = glm::vec3(model * glm::vec4(c.centre, 1.0f));
+    for (const glm::vec4& p : planes)
+        if (glm::dot(glm::vec3(p), centre) + p.w < -c.radius * scale * glm::length(glm::vec3(p))) return false;
+    return true;
+}
+
+// The runs of `mesh`'s indices whose clusters `culling` keeps, adjacent clusters merged; the
+// number of indices kept.
+GLsizei visibleRuns(const GpuMesh& mesh, const View& view, const glm::mat4& model, const glm::mat4& mirror_from_model,
+                    bool test_facing, bool test_frustum, std::vector<GLsizei>& counts, std::vector<GLsizei>& firsts) {
+    counts.clear();
+    firsts.clear();
+    const glm::mat3 m3(model);
+    const float scale = std::max({glm::length(m3[0]), glm::length(m3[1]), glm::length(m3[2])});
+    // The eye, the view's centre of projection (an oblique projection keeps it), in the
+    // part's own space: back through the view, the mirror world, the model.
+    const glm::vec3 eye = glm::vec3(glm::inverse(view.view * mirror_from_model) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    GLsizei kept = 0;
+    for (const MeshCluster& c : mesh.clusters) {
+        if (test_facing && facesAwayFrom(c, eye)) continue;
+        if (test_frustum && !sphereMayBeVisible(c, model, scale, view.cull_planes)) continue;
+        const auto first = static_cast<GLsizei>(c.first_index), count = static_cast<GLsizei>(c.index_count);
+        if (!counts.empty() && firsts.back() + counts.back() == first)
+            counts.back() += count;
+        else
+            counts.push_back(count), firsts.push_back(first);
+        kept += count;
+    }
+    return kept;
+}
+
+}  // namespace
+
 // The model matrices and the winding of one part, then its draw.
 void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
-              const MeshPart& part) {
+              const MeshPart& part, ClusterCulling culling) {
     // mesh.vert's matrices, multiplied once per draw rather than once per vertex.
     const glm::mat4 m = object.modelMatrix() * part.local;
     const glm::mat4 mirror_from_model = view.reflection * m;
@@ -203,6 +242,18 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     // render.reflection_lod: views that only reflect (mirror levels, probe faces) draw the
     // simplified mesh, except a mirror's own, whose outline is its stencil mark's.
     const bool lod = mesh.lod_index_count > 0 && !object.mirror && (view.level > 0 || ctx.output == Output::ProbeFace);
+    // The GL culls what faces away from a perspective eye only with the winding right.
+    const bool test_facing = culling.back_faces && (!mirrored || ctx.options.flip_winding) &&
+                             view.projection[3][3] == 0.0f;
+    if (!lod && (test_facing || culling.frustum) && !mesh.clusters.empty()) {
+        thread_local std::vector<GLsizei> counts, firsts;
+        const GLsizei kept = visibleRuns(mesh, view, m, mirror_from_model, test_facing, culling.frustum, counts, firsts);
+        gl::drawIndexedTriangleRuns(mesh.vertex_array, counts, firsts);
+        ctx.stats.draw_calls += counts.empty() ? 0 : 1;
+        ctx.stats.triangles += kept / 3;
+        ctx.stats.culled_triangles += (mesh.index_count - kept) / 3;
+        return;
+    }
     const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;
     gl::drawIndexedTriangles(mesh.vertex_array, count, lod ? mesh.index_count : 0);
     ctx.stats.draw_calls += 1;
@@ -240,9 +291,13 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
         bindEnvironment(ctx_, program, env);
         in_use_ = &program;
     }
-    if (per_part_culling) gl::setBackFaceCulling(!drawsBackFaces(object, part));
+    const bool back_faces_culled = per_part_culling && !drawsBackFaces(object, part);
+    if (per_part_culling) gl::setBackFaceCulling(back_faces_culled);
     setMaterial(ctx_, program, object, part.material);
-    drawMesh(ctx_, program, view, object, part);
+    // A layered draw reaches six faces through `view`'s eye: their frusta differ, the eye not.
+    const ClusterCulling culling{.frustum = ctx_.options.cull && kind_ != SurfaceKind::Layered,
+                                 .back_faces = ctx_.options.cull && back_faces_culled};
+    drawMesh(ctx_, program, view, object, part, culling);
 }
 
 std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& view, const std::vector<bool>& skip) {

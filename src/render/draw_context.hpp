@@ -76,10 +76,17 @@ struct DrawContext {
 // uniforms), with the winding flipped where the transform mirrors. Back faces are culled as the
 // pass's state says.
 void drawObject(const DrawContext& ctx, const gl::Program& program, const View& view, int object_index);
+// Which of a mesh's clusters a draw leaves out before the GL sees them (render.cull). Either
+// test only drops clusters whose triangles the GL would not draw anyway, so the image stays.
+struct ClusterCulling {
+    bool frustum = false;     // outside the view's cull planes (not for draws that reach other views)
+    bool back_faces = false;  // facing away from the eye: only where the draw culls back faces
+};
+
 // One part with `program` in use: its model and normal matrices, uv scale and winding, the draw
-// and its count in ctx.stats.
+// of its clusters that `culling` keeps, and its count in ctx.stats.
 void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& view, const Object& object,
-              const MeshPart& part);
+              const MeshPart& part, ClusterCulling culling = {});
 
 // The surface_feature bits (render/programs.hpp) a material needs under an environment, on a
 // mesh with or without vertex colours.

@@ -26,6 +26,7 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_l
     OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
+    gpu.clusters = mesh.clusters;
     gpu.vertex_colors = std::any_of(mesh.vertices.begin(), mesh.vertices.end(),
                                     [](const Vertex& v) { return v.color != glm::u8vec4(255); });
     if (reflection_lod < 1.0f) {

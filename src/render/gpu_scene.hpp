@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "gl/objects.hpp"
+#include "render/mesh_order.hpp"
 #include "speculum/scene.hpp"
 
 namespace speculum {
@@ -15,6 +16,7 @@ struct GpuMesh {
     GLsizei index_count = 0;
     GLsizei lod_index_count = 0;  // after the full ones; 0: no LOD (reflection_lod 1)
     bool vertex_colors = false;   // some vertex's colour is not white (surface_feature::kVertexColor)
+    std::vector<MeshCluster> clusters;  // the full mesh's indices in runs a view may skip
 };
 
 // The mipmap levels a texture of width × height is stored with: the full chain where its

@@ -7,6 +7,70 @@
 
 namespace speculum {
 
+namespace {
+
+glm::vec3 vec3Of(const float v[3]) { return {v[0], v[1], v[2]}; }
+
+// `indices` regrouped into clusters of at most kClusterVertices vertices and kClusterTriangles
+// triangles, with their bounds. meshoptimizer's greedy builder grows each cluster from its
+// neighbours, weighing closeness against the spread of normals (which a cluster's cone must
+// hold, so the narrower the more often it faces away). The clusters are then sorted outside in,
+// as meshopt_optimizeOverdraw sorts its own (Sander, Nehab and Barczak, "Fast Triangle
+// Reordering for Vertex Locality and Reduced Overdraw", SIGGRAPH 2007): by how far each lies
+// out along its own normal from the mesh's centre, so that a closed mesh's outer surfaces tend
+// to be drawn first and hide what lies behind them; and each cluster's triangles are put in
+// vertex-cache order.
+std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, const float* positions,
+                                           std::size_t vertex_count) {
+    const std::size_t bound = meshopt_buildMeshletsBound(indices.size(), kClusterVertices, kClusterTriangles);
+    std::vector<meshopt_Meshlet> meshlets(bound);
+    std::vector<unsigned int> meshlet_vertices(bound * kClusterVertices);
+    std::vector<unsigned char> meshlet_triangles(bound * kClusterTriangles * 3);
+    // Cone weight 0.5: between the tightest clusters (0) and the narrowest cones (1).
+    meshlets.resize(meshopt_buildMeshlets(meshlets.data(), meshlet_vertices.data(), meshlet_triangles.data(),
+                                          indices.data(), indices.size(), positions, vertex_count, sizeof(Vertex),
+                                          kClusterVertices, kClusterTriangles, 0.5f));
+    std::vector<MeshCluster> clusters(meshlets.size());
+    glm::vec3 mesh_centre{0.0f};
+    for (std::size_t i = 0; i < meshlets.size(); ++i) {
+        const meshopt_Meshlet& m = meshlets[i];
+        const meshopt_Bounds b =
+            meshopt_computeMeshletBounds(&meshlet_vertices[m.vertex_offset], &meshlet_triangles[m.triangle_offset],
+                                         m.triangle_count, positions, vertex_count, sizeof(Vertex));
+        MeshCluster& c = clusters[i];
+        c.centre = vec3Of(b.center);
+        c.radius = b.radius;
+        c.cone_apex = vec3Of(b.cone_apex);
+        c.cone_axis = vec3Of(b.cone_axis);
+        c.cone_cutoff = b.cone_cutoff;
+        c.index_count = m.triangle_count * 3;
+        mesh_centre += c.centre * float(m.triangle_count);
+    }
+    mesh_centre /= float(indices.size() / 3);
+    std::vector<std::size_t> order(meshlets.size());
+    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+    const auto outward = [&](std::size_t i) { return glm::dot(clusters[i].centre - mesh_centre, clusters[i].cone_axis); };
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outward(a) > outward(b); });
+
+    std::vector<MeshCluster> sorted;
+    sorted.reserve(clusters.size());
+    std::vector<std::uint32_t> grouped;
+    grouped.reserve(indices.size());
+    for (std::size_t i : order) {
+        const meshopt_Meshlet& m = meshlets[i];
+        MeshCluster c = clusters[i];
+        c.first_index = static_cast<std::uint32_t>(grouped.size());
+        for (std::size_t k = 0; k < c.index_count; ++k)
+            grouped.push_back(meshlet_vertices[m.vertex_offset + meshlet_triangles[m.triangle_offset + k]]);
+        meshopt_optimizeVertexCache(&grouped[c.first_index], &grouped[c.first_index], c.index_count, vertex_count);
+        sorted.push_back(c);
+    }
+    indices = std::move(grouped);
+    return sorted;
+}
+
+}  // namespace
+
 OrderedMesh orderForVertexCache(const Mesh& mesh) {
     OrderedMesh out;
     const std::size_t index_count = mesh.indices.size();
@@ -27,11 +91,12 @@ OrderedMesh orderForVertexCache(const Mesh& mesh) {
     meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex),
                               remap.data());
 
-    meshopt_optimizeVertexCache(out.indices.data(), out.indices.data(), index_count, vertex_count);
-    // Clusters of that order sorted outside in (threshold 1.05: at most 5 % more cache misses).
-    meshopt_optimizeOverdraw(out.indices.data(), out.indices.data(), index_count, &out.vertices[0].position.x,
-                             vertex_count, sizeof(Vertex), 1.05f);
-    meshopt_optimizeVertexFetch(out.vertices.data(), out.indices.data(), index_count, out.vertices.data(),
+    const float* positions = &out.vertices[0].position.x;
+    // Triangles grouped into clusters that views can skip, the clusters ordered against
+    // overdraw, each cluster's triangles in vertex-cache order; then the vertices in first-use
+    // order (the clusters' bounds are positions, which that keeps).
+    out.clusters = groupIntoClusters(out.indices, positions, vertex_count);
+    meshopt_optimizeVertexFetch(out.vertices.data(), out.indices.data(), out.indices.size(), out.vertices.data(),
                                 vertex_count, sizeof(Vertex));
     return out;
 }

@@ -7,15 +7,42 @@
 #include <cstdint>
 #include <vector>
 
+#include <glm/glm.hpp>
+
 #include "speculum/scene.hpp"
 
 namespace speculum {
 
+// A run of a mesh's triangles that a view may skip as a whole (Wihlidal, "Optimizing the
+// Graphics Pipeline with Compute", GDC 2016; meshoptimizer's cluster bounds): a sphere around
+// them, and a cone holding every triangle's normal. An eye for which
+// dot(normalize(cone_apex − eye), cone_axis) ≥ cone_cutoff sees the back of every one of them.
+struct MeshCluster {
+    glm::vec3 centre{0.0f};
+    float radius = 0.0f;
+    glm::vec3 cone_apex{0.0f};
+    glm::vec3 cone_axis{0.0f, 0.0f, 1.0f};
+    float cone_cutoff = 1.0f;  // 1: no eye sees only back faces (the normals spread too far)
+    std::uint32_t first_index = 0, index_count = 0;
+};
+
 struct OrderedMesh {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // the same triangles, each with its corners in order
+    std::vector<MeshCluster> clusters;   // consecutive runs of `indices`, covering them all
 };
 
+// Whether an eye at `eye` (the cluster's own space) sees only the back of every triangle of
+// `cluster`: meshoptimizer's cone test. It holds in any affine image of that space too, since a
+// triangle's facing relative to a point is the sign of a determinant that an affine map only
+// scales (and a negative determinant flips the winding with it).
+inline bool facesAwayFrom(const MeshCluster& cluster, glm::vec3 eye) {
+    const glm::vec3 to_apex = cluster.cone_apex - eye;
+    return glm::dot(to_apex, cluster.cone_axis) >= cluster.cone_cutoff * glm::length(to_apex);
+}
+
+// Meshes of up to kClusterTriangles triangles are one cluster: a view tests it as a whole.
+inline constexpr std::size_t kClusterVertices = 64, kClusterTriangles = 124;
 OrderedMesh orderForVertexCache(const Mesh& mesh);
 
 // The same surface with about `ratio` of its triangles, for views where the mesh is seen only

@@ -68,7 +68,7 @@ const RenderSwitch kRenderSwitches[] = {
      .description = "light the mirror world with mirrored lights",
      .kind = K::Bool, .field = &R::reflect_lights},
     {.key = "cull", .label = "cull",
-     .description = "frustum-cull each reflection through its mirror's screen bounds",
+     .description = "skip what a view cannot see: objects and mesh clusters outside its frustum (a reflection's through its mirror's screen bounds), clusters facing away",
      .kind = K::Bool, .field = &R::cull},
     {.key = "scissor", .label = "scissor",
      .description = "scissor each reflection pass to its mirror's screen rectangle",

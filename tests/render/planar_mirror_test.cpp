@@ -88,12 +88,14 @@ TEST(PlanarMirror, ReflectionLodSimplifiesOnlyWhatTheMirrorShows) {
     // render.reflection_lod 0.25: the reflected view draws each sphere with at most a quarter of
     // its triangles, the camera's own view all of them. Outside the mirror nothing changes; inside,
     // the reflected balls' outlines move by a facet's sagitta at most.
+    // Culling off: it skips the clusters of a mesh that face away, and so would count fewer
+    // triangles than each mesh has.
     const json s = stencilScene();
-    const Scene full = parse(s.dump(), {"render.msaa=1"});
-    const Scene lod = parse(s.dump(), {"render.msaa=1", "render.reflection_lod=0.25"});
+    const Scene full = parse(s.dump(), {"render.msaa=1", "render.cull=false"});
+    const Scene lod = parse(s.dump(), {"render.msaa=1", "render.cull=false", "render.reflection_lod=0.25"});
     const auto [full_stats, with_full] = renderFrame(full, kW, kH);
     const auto [lod_stats, with_lod] = renderFrame(lod, kW, kH);
-    const Scene camera_only = parse(s.dump(), {"render.msaa=1", "render.reflections=false"});
+    const Scene camera_only = parse(s.dump(), {"render.msaa=1", "render.cull=false", "render.reflections=false"});
     const long long camera_triangles = renderFrame(camera_only, kW, kH).stats.triangles;
     // What the reflected view drew (the frame's triangles less the camera view's): a quarter,
     // but for the mirror's own quad in its stencil passes (never simplified: 2 triangles each).

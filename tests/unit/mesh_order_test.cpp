@@ -157,5 +157,67 @@ TEST(ReflectionLod, AShareOfOneKeepsEveryTriangle) {
     EXPECT_TRUE(simplifyForReflections(OrderedMesh{}, 0.5f).empty());
 }
 
+TEST(MeshClusters, CoverEveryTriangleOnceInRunsWithinTheLimits) {
+    const Mesh mesh = makeSphere(1.0f, 64, 32);
+    const OrderedMesh ordered = orderForVertexCache(mesh);
+    EXPECT_EQ(triangles(ordered.vertices, ordered.indices), triangles(mesh.vertices, mesh.indices));
+    ASSERT_GT(ordered.clusters.size(), 1u);
+    std::uint32_t next = 0;
+    for (const MeshCluster& c : ordered.clusters) {
+        EXPECT_EQ(c.first_index, next) << "clusters are consecutive runs";
+        EXPECT_EQ(c.index_count % 3, 0u);
+        EXPECT_LE(c.index_count / 3, kClusterTriangles);
+        const std::set<std::uint32_t> used(ordered.indices.begin() + c.first_index,
+                                           ordered.indices.begin() + c.first_index + c.index_count);
+        EXPECT_LE(used.size(), kClusterVertices);
+        // The sphere holds every corner.
+        for (std::uint32_t i : used)
+            EXPECT_LE(glm::distance(ordered.vertices[i].position, c.centre), c.radius * 1.0001f + 1e-6f);
+        next += c.index_count;
+    }
+    EXPECT_EQ(next, ordered.indices.size());
+}
+
+// From any eye that the cone test says sees a cluster's back, each of its triangles faces away
+// (counter-clockwise front faces: the eye is on the side its normal does not point to).
+// From afar, about half a sphere faces away; the test must find most of those clusters.
+TEST(MeshClusters, AClusterThatFacesAwayHasOnlyBackFacingTriangles) {
+    const OrderedMesh sphere = orderForVertexCache(makeSphere(1.0f, 64, 32));
+    std::size_t culled_far = 0, total = sphere.indices.size() / 3, checked = 0;
+    for (const float distance : {1.05f, 1.5f, 4.0f, 100.0f})
+        for (int k = 0; k < 40; ++k) {
+            // Eyes spread over the sphere around the mesh (a golden-angle spiral).
+            const float z = 1.0f - 2.0f * (float(k) + 0.5f) / 40.0f, r = std::sqrt(1.0f - z * z);
+            const float phi = 2.399963f * float(k);
+            const glm::vec3 eye = distance * glm::vec3(r * std::cos(phi), r * std::sin(phi), z);
+            for (const MeshCluster& c : sphere.clusters) {
+                if (!facesAwayFrom(c, eye)) continue;
+                for (std::uint32_t t = c.first_index; t < c.first_index + c.index_count; t += 3) {
+                    const glm::vec3 a = sphere.vertices[sphere.indices[t]].position,
+                                    b = sphere.vertices[sphere.indices[t + 1]].position,
+                                    d = sphere.vertices[sphere.indices[t + 2]].position;
+                    EXPECT_LE(glm::dot(glm::cross(b - a, d - a), eye - a), 1e-7f) << "a front face culled";
+                    ++checked;
+                }
+                if (distance == 100.0f) culled_far += c.index_count / 3;
+            }
+        }
+    EXPECT_GT(checked, 0u);
+    const double share = double(culled_far) / double(40 * total);
+    EXPECT_GT(share, 0.3) << "of the triangles skipped from afar, where half face away";
+    EXPECT_LT(share, 0.5);
+}
+
+TEST(MeshClusters, NoEyeCullsAFlatClusterFromItsFront) {
+    // A grid's clusters all face +z: from anywhere in front none faces away, from behind all.
+    const OrderedMesh grid = orderForVertexCache(unweldedGrid(24));
+    ASSERT_FALSE(grid.clusters.empty());
+    for (const MeshCluster& c : grid.clusters) {
+        EXPECT_FALSE(facesAwayFrom(c, {12.0f, 12.0f, 5.0f}));
+        EXPECT_FALSE(facesAwayFrom(c, {-40.0f, 30.0f, 0.5f}));
+        EXPECT_TRUE(facesAwayFrom(c, {12.0f, 12.0f, -5.0f}));
+    }
+}
+
 }  // namespace
 }  // namespace speculum
