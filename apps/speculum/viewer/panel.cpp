@@ -432,8 +432,8 @@ void Panel::drawTiming(PanelRequests& requests) {
         ImGui::EndTable();
     }
     ImGui::Text("passes %d   draw calls %d", stats_.passes, stats_.draw_calls);
-    ImGui::Text("triangles %lld (%lld culled)   culled objects %d   mirrors %d", stats_.triangles,
-                stats_.culled_triangles, stats_.culled_objects, stats_.mirrors_drawn);
+    ImGui::Text("triangles %lld (%lld culled)", stats_.triangles, stats_.culled_triangles);
+    ImGui::Text("objects culled %d   mirrors %d", stats_.culled_objects, stats_.mirrors_drawn);
     if (ImGui::Button("Screenshot (P)")) requests.screenshot = true;
 }
 
