@@ -284,18 +284,18 @@ struct Renderer::Impl {
             }
             switch (step.op) {
                 case PlanStep::Op::BeginTarget: {
-                    gl::TargetState& target = targets[static_cast<std::size_t>(step.node)];
+                    gl::TargetState& node_target = targets[static_cast<std::size_t>(step.node)];
                     if (node.target.kind == PlanTarget::Kind::ProbeFace) {
-                        target = bindProbeFace(
+                        node_target = bindProbeFace(
                             *probe, node.target.face, clear,
                             scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
                     } else {
                         if (node.target.kind == PlanTarget::Kind::MirrorTexture) {
                             ReflectionTexture& texture = pool.get(node.target.texture);
                             texture.ensure(node.view.width, node.view.height, samples);
-                            target = texture.drawTarget();
+                            node_target = texture.drawTarget();
                         } else {
-                            target = frame_ctx.target;
+                            node_target = frame_ctx.target;
                         }
                         ScopedPass pass(profiler, "clear");
                         // Radiance that displays as exactly the colour given (tone mapped
@@ -303,10 +303,10 @@ struct Renderer::Impl {
                         if (over_reflections && node.kind == NodeKind::Camera) {
                             // The radiance is read only inside mirrors, whose depth reset writes
                             // the background there first: its colour needs no clear.
-                            gl::clearDepthStencil(target);
-                            gl::clearColor(this->target.displayedDrawTarget(), acesFit(root_clear));
+                            gl::clearDepthStencil(node_target);
+                            gl::clearColor(target.displayedDrawTarget(), acesFit(root_clear));
                         } else {
-                            gl::clearAll(target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
+                            gl::clearAll(node_target, ctx.output == Output::DisplayedImage ? acesFit(root_clear) : root_clear);
                         }
                     }
                     break;
