@@ -196,10 +196,11 @@ bool sphereMayBeVisible(const MeshCluster& c, const glm::mat4& model, float scal
     return true;
 }
 
-// The runs of `mesh`'s indices whose clusters `culling` keeps, adjacent clusters merged; the
+// The index runs of the `clusters` that the tests asked for keep, adjacent ones merged; the
 // number of indices kept.
-GLsizei visibleRuns(const GpuMesh& mesh, const View& view, const glm::mat4& model, const glm::mat4& mirror_from_model,
-                    bool test_facing, bool test_frustum, std::vector<GLsizei>& counts, std::vector<GLsizei>& firsts) {
+GLsizei visibleRuns(const std::vector<MeshCluster>& clusters, const View& view, const glm::mat4& model,
+                    const glm::mat4& mirror_from_model, bool test_facing, bool test_frustum,
+                    std::vector<GLsizei>& counts, std::vector<GLsizei>& firsts) {
     counts.clear();
     firsts.clear();
     const glm::mat3 m3(model);
@@ -208,7 +209,7 @@ GLsizei visibleRuns(const GpuMesh& mesh, const View& view, const glm::mat4& mode
     // part's own space: back through the view, the mirror world, the model.
     const glm::vec3 eye = glm::vec3(glm::inverse(view.view * mirror_from_model) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     GLsizei kept = 0;
-    for (const MeshCluster& c : mesh.clusters) {
+    for (const MeshCluster& c : clusters) {
         if (test_facing && facesAwayFrom(c, eye)) continue;
         if (test_frustum && !sphereMayBeVisible(c, model, scale, view.cull_planes)) continue;
         const auto first = static_cast<GLsizei>(c.first_index), count = static_cast<GLsizei>(c.index_count);
@@ -245,13 +246,15 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     // The GL culls what faces away from a perspective eye only with the winding right.
     const bool test_facing = culling.back_faces && (!mirrored || ctx.options.flip_winding) &&
                              view.projection[3][3] == 0.0f;
-    if (!lod && (test_facing || culling.frustum) && !mesh.clusters.empty()) {
+    const std::vector<MeshCluster>& clusters = lod ? mesh.lod_clusters : mesh.clusters;
+    if ((test_facing || culling.frustum) && !clusters.empty()) {
         thread_local std::vector<GLsizei> counts, firsts;
-        const GLsizei kept = visibleRuns(mesh, view, m, mirror_from_model, test_facing, culling.frustum, counts, firsts);
+        const GLsizei kept =
+            visibleRuns(clusters, view, m, mirror_from_model, test_facing, culling.frustum, counts, firsts);
         gl::drawIndexedTriangleRuns(mesh.vertex_array, counts, firsts);
         ctx.stats.draw_calls += counts.empty() ? 0 : 1;
         ctx.stats.triangles += kept / 3;
-        ctx.stats.culled_triangles += (mesh.index_count - kept) / 3;
+        ctx.stats.culled_triangles += ((lod ? mesh.lod_index_count : mesh.index_count) - kept) / 3;
         return;
     }
     const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;

@@ -30,9 +30,11 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_l
     gpu.vertex_colors = std::any_of(mesh.vertices.begin(), mesh.vertices.end(),
                                     [](const Vertex& v) { return v.color != glm::u8vec4(255); });
     if (reflection_lod < 1.0f) {
-        const std::vector<std::uint32_t> lod = simplifyForReflections(mesh, reflection_lod);
+        std::vector<std::uint32_t> lod = simplifyForReflections(mesh, reflection_lod);
         if (lod.size() < mesh.indices.size()) {  // else the full mesh serves (too coarse to simplify)
             gpu.lod_index_count = static_cast<GLsizei>(lod.size());
+            gpu.lod_clusters = groupIntoClusters(lod, mesh.vertices);
+            for (MeshCluster& c : gpu.lod_clusters) c.first_index += static_cast<std::uint32_t>(gpu.index_count);
             mesh.indices.insert(mesh.indices.end(), lod.begin(), lod.end());
         }
     }

@@ -16,7 +16,8 @@ struct GpuMesh {
     GLsizei index_count = 0;
     GLsizei lod_index_count = 0;  // after the full ones; 0: no LOD (reflection_lod 1)
     bool vertex_colors = false;   // some vertex's colour is not white (surface_feature::kVertexColor)
-    std::vector<MeshCluster> clusters;  // the full mesh's indices in runs a view may skip
+    std::vector<MeshCluster> clusters;      // the full mesh's indices in runs a view may skip
+    std::vector<MeshCluster> lod_clusters;  // the same for its reflection LOD's
 };
 
 // The mipmap levels a texture of width × height is stored with: the full chain where its

@@ -11,6 +11,8 @@ namespace {
 
 glm::vec3 vec3Of(const float v[3]) { return {v[0], v[1], v[2]}; }
 
+}  // namespace
+
 // `indices` regrouped into clusters of at most kClusterVertices vertices and kClusterTriangles
 // triangles, with their bounds. meshoptimizer's greedy builder grows each cluster from its
 // neighbours, weighing closeness against the spread of normals (which a cluster's cone must
@@ -20,8 +22,10 @@ glm::vec3 vec3Of(const float v[3]) { return {v[0], v[1], v[2]}; }
 // out along its own normal from the mesh's centre, so that a closed mesh's outer surfaces tend
 // to be drawn first and hide what lies behind them; and each cluster's triangles are put in
 // vertex-cache order.
-std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, const float* positions,
-                                           std::size_t vertex_count) {
+std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, const std::vector<Vertex>& vertices) {
+    if (indices.empty() || vertices.empty()) return {};
+    const float* positions = &vertices[0].position.x;
+    const std::size_t vertex_count = vertices.size();
     const std::size_t bound = meshopt_buildMeshletsBound(indices.size(), kClusterVertices, kClusterTriangles);
     std::vector<meshopt_Meshlet> meshlets(bound);
     std::vector<unsigned int> meshlet_vertices(bound * kClusterVertices);
@@ -69,8 +73,6 @@ std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, 
     return sorted;
 }
 
-}  // namespace
-
 OrderedMesh orderForVertexCache(const Mesh& mesh) {
     OrderedMesh out;
     const std::size_t index_count = mesh.indices.size();
@@ -91,11 +93,10 @@ OrderedMesh orderForVertexCache(const Mesh& mesh) {
     meshopt_remapVertexBuffer(out.vertices.data(), mesh.vertices.data(), mesh.vertices.size(), sizeof(Vertex),
                               remap.data());
 
-    const float* positions = &out.vertices[0].position.x;
     // Triangles grouped into clusters that views can skip, the clusters ordered against
     // overdraw, each cluster's triangles in vertex-cache order; then the vertices in first-use
     // order (the clusters' bounds are positions, which that keeps).
-    out.clusters = groupIntoClusters(out.indices, positions, vertex_count);
+    out.clusters = groupIntoClusters(out.indices, out.vertices);
     meshopt_optimizeVertexFetch(out.vertices.data(), out.indices.data(), out.indices.size(), out.vertices.data(),
                                 vertex_count, sizeof(Vertex));
     return out;

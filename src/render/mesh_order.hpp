@@ -45,13 +45,18 @@ inline bool facesAwayFrom(const MeshCluster& cluster, glm::vec3 eye) {
 inline constexpr std::size_t kClusterVertices = 64, kClusterTriangles = 124;
 OrderedMesh orderForVertexCache(const Mesh& mesh);
 
+// `indices` (triangles of `vertices`) regrouped into clusters of at most kClusterVertices
+// vertices and kClusterTriangles triangles, outside in, each in vertex-cache order; their runs
+// and bounds.
+std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, const std::vector<Vertex>& vertices);
+
 // The same surface with about `ratio` of its triangles, for views where the mesh is seen only
 // in a reflection (render.reflection_lod): meshoptimizer's edge-collapse simplifier (Garland and
 // Heckbert's quadric error metric) over the welded mesh, each collapse moving a vertex onto a
 // neighbour, so every remaining vertex is one of the mesh's own. Open borders and attribute seams
 // stay where they are (no cracks open along them); collapsing stops before the error would pass kReflectionLodMaxError of
-// the mesh's extent. The indices refer to `mesh.vertices`, in vertex-cache order; a ratio outside
-// (0, 1), or NaN, keeps them all.
+// the mesh's extent. The indices refer to `mesh.vertices`, in vertex-cache order (not clusters:
+// see groupIntoClusters); a ratio outside (0, 1), or NaN, keeps them all.
 inline constexpr float kReflectionLodMaxError = 0.02f;
 std::vector<std::uint32_t> simplifyForReflections(const OrderedMesh& mesh, float ratio);
 

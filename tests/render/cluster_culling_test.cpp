@@ -1,5 +1,6 @@
 // Cluster culling (render.cull) leaves out only triangles that the GL would not draw: every view
-// (the camera's, reflections two deep, probe faces six-pass and layered, the winding artifact)
+// (the camera's, reflections two deep, probe faces six-pass and layered, the winding artifact,
+// simplified meshes in reflections)
 // renders exactly the same pixels with it on and off, while a large share of each sphere, the
 // part that faces away from the eye, is never sent.
 #include <string>
@@ -90,7 +91,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Variant{"Default", {}}, Variant{"LayeredProbe", {"render.probe_mode=layered"}},
                       Variant{"NoFlipWinding", {"render.flip_winding=false"}},
                       Variant{"ObliqueClip", {"render.clip_mode=oblique"}},
-                      Variant{"NoStencil", {"render.stencil=false"}}),
+                      Variant{"NoStencil", {"render.stencil=false"}},
+                      Variant{"ReflectionLod", {"render.reflection_lod=0.5"}}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 }  // namespace
