@@ -33,7 +33,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(embree 3 CONFIG REQUIRED)
 find_package(TBB CONFIG REQUIRED)
 find_package(tinyexr CONFIG REQUIRED)
-# Vertex-cache and overdraw order of the meshes the GPU draws (src/render/mesh_order.cpp).
+# Clusters, vertex-cache and overdraw order of the meshes the GPU draws, reflection LODs
+# (src/render/mesh_order.cpp).
 find_package(meshoptimizer CONFIG REQUIRED)
 
 set(SPECULUM_WARNINGS -Wall -Wextra -Wpedantic -Wshadow)

@@ -1,4 +1,4 @@
-// Vertex-cache and overdraw order, and reflections' level of detail, through meshoptimizer.
+// Clusters, vertex-cache and overdraw order, and reflections' level of detail, through meshoptimizer.
 #include "render/mesh_order.hpp"
 
 #include <algorithm>

@@ -1,6 +1,7 @@
 // The GPU's copy of a mesh, reordered for the vertex stage: identical vertices welded, triangles
-// in vertex-cache order, then grouped to lower overdraw, vertices in first-use order
-// (meshoptimizer; Forsyth's and Sander et al.'s orderings). The scene's own mesh, which the
+// grouped into clusters that a view can skip, the clusters ordered to lower overdraw, each in
+// vertex-cache order, vertices in first-use order (meshoptimizer; Forsyth's and Sander et al.'s
+// orderings). The scene's own mesh, which the
 // reference tracer and the tests read, keeps its order.
 #pragma once
 
@@ -36,9 +37,12 @@ struct OrderedMesh {
 // `cluster`: meshoptimizer's cone test. It holds in any affine image of that space too, since a
 // triangle's facing relative to a point is the sign of a determinant that an affine map only
 // scales (and a negative determinant flips the winding with it).
+// Strict, so that an eye at the apex itself (where the direction is undefined) culls nothing;
+// a cutoff of 1 is meshoptimizer's "normals spread too far" (with no apex or axis to test).
 inline bool facesAwayFrom(const MeshCluster& cluster, glm::vec3 eye) {
+    if (cluster.cone_cutoff >= 1.0f) return false;
     const glm::vec3 to_apex = cluster.cone_apex - eye;
-    return glm::dot(to_apex, cluster.cone_axis) >= cluster.cone_cutoff * glm::length(to_apex);
+    return glm::dot(to_apex, cluster.cone_axis) > cluster.cone_cutoff * glm::length(to_apex);
 }
 
 // Meshes of up to kClusterTriangles triangles are one cluster: a view tests it as a whole.

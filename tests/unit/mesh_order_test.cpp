@@ -208,6 +208,16 @@ TEST(MeshClusters, AClusterThatFacesAwayHasOnlyBackFacingTriangles) {
     EXPECT_LT(share, 0.5);
 }
 
+TEST(MeshClusters, AClosedBoxInOneClusterNeverFacesAway) {
+    // Its normals point every way: no cone holds them (cutoff 1), and no eye, not even one at
+    // its centre where meshoptimizer leaves the apex, may skip it.
+    const OrderedMesh box = orderForVertexCache(makeBox({1.0f, 1.0f, 1.0f}));
+    ASSERT_EQ(box.clusters.size(), 1u);
+    for (const glm::vec3 eye : {glm::vec3(0.0f), glm::vec3(0.1f, 0.2f, 0.0f), glm::vec3(0.0f, 0.0f, 5.0f),
+                                glm::vec3(-3.0f, 2.0f, -4.0f), box.clusters[0].cone_apex})
+        EXPECT_FALSE(facesAwayFrom(box.clusters[0], eye)) << eye.x << " " << eye.y << " " << eye.z;
+}
+
 TEST(MeshClusters, NoEyeCullsAFlatClusterFromItsFront) {
     // A grid's clusters all face +z: from anywhere in front none faces away, from behind all.
     const OrderedMesh grid = orderForVertexCache(unweldedGrid(24));
