@@ -1,8 +1,8 @@
 // The GPU's copy of a mesh, reordered for the vertex stage: identical vertices welded, triangles
 // grouped into clusters that a view can skip, the clusters ordered to lower overdraw, each in
 // vertex-cache order, vertices in first-use order (meshoptimizer; Forsyth's and Sander et al.'s
-// orderings). The scene's own mesh, which the
-// reference tracer and the tests read, keeps its order.
+// orderings). The scene's own mesh, which the reference tracer and the tests read, keeps its
+// order.
 #pragma once
 
 #include <cstdint>
@@ -17,7 +17,8 @@ namespace speculum {
 // A run of a mesh's triangles that a view may skip as a whole (Wihlidal, "Optimizing the
 // Graphics Pipeline with Compute", GDC 2016; meshoptimizer's cluster bounds): a sphere around
 // them, and a cone holding every triangle's normal. An eye for which
-// dot(normalize(cone_apex − eye), cone_axis) ≥ cone_cutoff sees the back of every one of them.
+// dot(normalize(cone_apex − eye), cone_axis) > cone_cutoff sees the back of every one of them
+// (facesAwayFrom).
 struct MeshCluster {
     glm::vec3 centre{0.0f};
     float radius = 0.0f;
