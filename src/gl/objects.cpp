@@ -1,6 +1,7 @@
 // The typed GL objects' operations: one DSA call each (objects.hpp).
 #include "gl/objects.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -44,6 +45,16 @@ void VertexArray::bind() const { glBindVertexArray(id()); }
 
 void Texture::storage(int levels, GLenum internal_format, int width, int height) {
     glTextureStorage2D(id(), levels, internal_format, width, height);
+}
+
+void Texture::storageMultisample(int samples, GLenum internal_format, int width, int height) {
+    glTextureStorage2DMultisample(id(), samples, internal_format, width, height, GL_TRUE);
+}
+
+int Texture::samples() const {
+    GLint samples = 0;
+    glGetTextureLevelParameteriv(id(), 0, GL_TEXTURE_SAMPLES, &samples);
+    return samples;
 }
 
 void Texture::storageLayers(int levels, GLenum internal_format, int width, int height, int layers) {
@@ -218,5 +229,7 @@ GLint getInteger(GLenum name) {
     glGetIntegerv(name, &value);
     return value;
 }
+
+int supportedSamples(int samples) { return std::clamp(samples, 1, std::max(getInteger(GL_MAX_SAMPLES), 1)); }
 
 }  // namespace speculum::gl

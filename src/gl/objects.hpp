@@ -128,6 +128,12 @@ public:
     Texture() = default;
     explicit Texture(GLenum target) : Object(target) {}  // GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
     void storage(int levels, GLenum internal_format, int width, int height);
+    // GL_TEXTURE_2D_MULTISAMPLE: `samples` per texel at the standard (fixed) sample locations,
+    // read by texelFetch(sampler2DMS, texel, sample).
+    // The driver may give more samples than asked for (llvmpipe makes 2 into 4): samples()
+    // says how many it holds.
+    void storageMultisample(int samples, GLenum internal_format, int width, int height);
+    int samples() const;
     // Array textures (GL_TEXTURE_2D_ARRAY; GL_TEXTURE_CUBE_MAP_ARRAY with layers = 6 × cubes).
     void storageLayers(int levels, GLenum internal_format, int width, int height, int layers);
     // Depth textures sampled through shadow samplers: texture() returns the share of the
@@ -219,5 +225,8 @@ void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);
 // Waits until the GL has finished all work submitted so far.
 void finish();
 GLint getInteger(GLenum name);
+// `samples` per pixel as a multisampled attachment may hold them: 1 to GL_MAX_SAMPLES (the GL
+// refuses more rather than clamping).
+int supportedSamples(int samples);
 
 }  // namespace speculum::gl

@@ -45,6 +45,7 @@ gl::Texture texture2d(GLenum format, int width, int height, int levels = 1) {
 }  // namespace
 
 void ReflectionTexture::ensure(int width, int height, int samples) {
+    samples = gl::supportedSamples(samples);  // as the frame's own target takes render.msaa
     const bool fits = width <= capacity_width_ && height <= capacity_height_ &&
                       4 * width * height > capacity_width_ * capacity_height_;
     if (fits && samples == samples_ && draw_) {

@@ -10,6 +10,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "gl/objects.hpp"
 #include "mirror_scenes.hpp"
 
 namespace speculum::test {
@@ -344,6 +345,29 @@ TEST(TextureMirror, TheGuardBandKeepsBentLookupsInsideTheTexture) {
         clamped_without_guard += std::llround((1.0 - agreement(wide, none, mask).within_3) * double(a.pixels));
     }
     EXPECT_GT(clamped_without_guard, 100) << "without a guard band the edge must show";
+}
+
+// render.msaa asks for up to 8 samples; a driver with fewer (llvmpipe: 4) gives the frame its
+// maximum, and a texture mirror's own multisampled texture must take the same rather than ask the
+// GL for more than it makes (which it refuses: GL_INVALID_OPERATION). Where the driver has 8, 8x
+// renders as well.
+TEST(TextureMirror, AnMsaaAboveTheDriversMaximumRendersAsTheMaximum) {
+    json s = baseScene({0, 0.7f, 3}, {0, 0.2f, 0});
+    s["objects"].push_back({{"name", "floor"}, {"shape", "quad"}, {"size", {8, 8}},
+                            {"transform", {{"rotate", {-90, 0, 0}}}}, {"material", unlit({0, 0, 0})},
+                            {"mirror", {{"reflectivity", 1.0}, {"method", "texture"}, {"roughness", 0.2}}}});
+    s["objects"].push_back({{"name", "bar"}, {"shape", "box"}, {"size", {1.6, 1.2, 0.05}},
+                            {"transform", {{"translate", {0, 0.6, 0}}}}, {"material", unlit({1, 1, 1})}});
+    Image eight;
+    ASSERT_NO_THROW(eight = render(s.dump(), 160, 120, {"render.msaa=8"}));
+    const int most = gl::supportedSamples(8);
+    if (most < 8) {
+        EXPECT_EQ(meanDifference(eight, render(s.dump(), 160, 120, {"render.msaa=" + std::to_string(most)})), 0.0)
+            << "the driver's maximum is " << most;
+    }
+    // The reflection is there: the bar's white at its mirror image, 0.3 below the floor.
+    const glm::vec2 reflected = project(parse(s.dump()).camera, 160, 120, {0.0f, -0.3f, 0.025f});
+    EXPECT_LE(maxChannelDifference(pixelAt(eight, reflected), {255, 255, 255}), 8);
 }
 
 }  // namespace
