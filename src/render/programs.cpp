@@ -80,6 +80,14 @@ const gl::Program& Programs::get(ProgramId id, int clip_planes) {
     return *slot;
 }
 
+const gl::Program& Programs::display(int samples) {
+    if (samples <= 1) return get(ProgramId::Display);
+    if (auto it = multisample_displays_.find(samples); it != multisample_displays_.end()) return it->second;
+    Recipe r = recipe(ProgramId::Display);
+    r.defines.push_back("SAMPLES " + std::to_string(samples));
+    return multisample_displays_.emplace(samples, gl::Program(r.sources, r.defines)).first->second;
+}
+
 void Programs::setLights(const std::vector<Light>& lights) {
     light_count_ = std::min(static_cast<int>(lights.size()), gpu::kMaxLights);
     positional_lights_ = 0;

@@ -61,7 +61,7 @@ enum class ProgramId {
     Skybox,
     SkyboxDisplayed,       // Skybox with the display transform (Output::DisplayedImage)
     SkyboxLayered,
-    Display,               // the resolved radiance through the display transform
+    Display,               // one sample's radiance through the display transform (display(1))
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
     CubeDownsample,        // one level of a radiance cube map's mip chain straight from level 0
@@ -91,6 +91,9 @@ public:
     // shadows are on. Features a kind does not use are ignored (a mirror's surface is opaque
     // and uncoated), and so are clip planes in a layered (probe) draw.
     const gl::Program& surface(SurfaceKind kind, unsigned features, int clip_planes);
+    // The display transform over radiance of `samples` per pixel (display.frag, its SAMPLES
+    // variant for more than one: they are averaged first).
+    const gl::Program& display(int samples);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
     // The scene's lights this frame (the first gpu::kMaxLights, as the view block holds them):
@@ -104,6 +107,7 @@ private:
         programs_;
     // By kind, features, shadows, lights and clip planes (node-stable).
     std::unordered_map<std::uint64_t, gl::Program> surfaces_;
+    std::unordered_map<int, gl::Program> multisample_displays_;  // display() by sample count > 1
     bool shadows_ = false;
     int light_count_ = 0;
     unsigned positional_lights_ = 0;  // bit i: light i is a point or spot light

@@ -17,7 +17,7 @@
 namespace speculum {
 
 void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) {
-    const GLint max_samples = gl::getInteger(GL_MAX_SAMPLES), max_size = gl::getInteger(GL_MAX_RENDERBUFFER_SIZE),
+    const GLint max_size = gl::getInteger(GL_MAX_RENDERBUFFER_SIZE),
                 max_fb_width = gl::getInteger(GL_MAX_FRAMEBUFFER_WIDTH),
                 max_fb_height = gl::getInteger(GL_MAX_FRAMEBUFFER_HEIGHT);
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
@@ -25,15 +25,14 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
         throw Error("", "", "image size " + size + " exceeds this GL driver's limit of " +
                                 std::to_string(std::min(max_size, max_fb_width)) + "x" +
                                 std::to_string(std::min(max_size, max_fb_height)) + " pixels");
-    samples = std::clamp(samples, 1, std::max(max_samples, 1));
+    samples = gl::supportedSamples(samples);
     if (width == width_ && height == height_ && samples == samples_ && framebuffer_ && ssr_gbuffer == hasSsrGbuffer())
         return;
 
-    // Radiance (RGBA16F) and depth-stencil (D24S8) per sample, the resolved radiance, the
-    // displayed image and the image read back: refused up front where a software rasteriser
-    // could not hold them in memory.
+    // Radiance (RGBA16F) and depth-stencil (D24S8) per sample, the displayed image and the image
+    // read back: refused up front where a software rasteriser could not hold them in memory.
     const std::uint64_t pixels = std::uint64_t(width) * std::uint64_t(height);
-    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * (ssr_gbuffer ? 36 : 12) + 8 + 4 + 4);
+    const std::uint64_t bytes = pixels * (std::uint64_t(samples) * (ssr_gbuffer ? 36 : 12) + 4 + 4);
     const std::string what = size + " with " + std::to_string(samples) + "x MSAA";
     if (currentRendererIsSoftware()) {
         const std::uint64_t available = availablePhysicalMemory();
@@ -45,25 +44,22 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
     height_ = height;
     samples_ = samples;
     const GLsizei s = samples > 1 ? samples : 0;
-    resolved_radiance_ = gl::Texture(GL_TEXTURE_2D);
-    resolved_radiance_.storage(1, GL_RGBA16F, width, height);
-    resolved_radiance_.setFilter(GL_NEAREST, GL_NEAREST);
-    gl::checkAllocation("resolve target " + size);
-    color_.reset();
+    // A texture either way, which the display pass reads: with MSAA it averages the samples
+    // itself (display.frag's SAMPLES), so no resolve blit stores them first.
+    radiance_ = gl::Texture(samples > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D);
     if (samples > 1) {
-        color_ = gl::Renderbuffer::create();
-        color_.storage(GL_RGBA16F, width, height, s);
+        radiance_.storageMultisample(samples, GL_RGBA16F, width, height);
+        radiance_samples_ = std::max(radiance_.samples(), 1);
+    } else {
+        radiance_samples_ = 1;
+        radiance_.storage(1, GL_RGBA16F, width, height);
+        radiance_.setFilter(GL_NEAREST, GL_NEAREST);
     }
     depth_stencil_ = gl::Renderbuffer::create();
     depth_stencil_.storage(GL_DEPTH24_STENCIL8, width, height, s);
     gl::checkAllocation("render target " + what);
     framebuffer_ = gl::Framebuffer::create();
-    // One sample: the passes draw straight into the texture the display pass reads, with no copy
-    // between (a full-screen blit a frame on a software rasteriser).
-    if (samples > 1)
-        framebuffer_.attach(GL_COLOR_ATTACHMENT0, color_);
-    else
-        framebuffer_.attach(GL_COLOR_ATTACHMENT0, resolved_radiance_, 0);
+    framebuffer_.attach(GL_COLOR_ATTACHMENT0, radiance_, 0);
     framebuffer_.attach(GL_DEPTH_STENCIL_ATTACHMENT, depth_stencil_);
     ssr_normal_.reset();
     ssr_weight_.reset();
@@ -83,10 +79,6 @@ void RenderTarget::ensure(int width, int height, int samples, bool ssr_gbuffer) 
                                 " in all): use a smaller --size or render.msaa");
     };
     if (!framebuffer_.complete()) incomplete("render target");
-
-    resolved_ = gl::Framebuffer::create();
-    resolved_.attach(GL_COLOR_ATTACHMENT0, resolved_radiance_, 0);
-    if (!resolved_.complete()) incomplete("resolve target");
 
     displayed_color_ = gl::Renderbuffer::create();
     // sRGB storage: the display pass writes tone-mapped linear values and the store encodes them
@@ -119,10 +111,9 @@ void RenderTarget::clearSsrGbuffer() {
 }
 
 void RenderTarget::resolve(const gl::Program& display, GLuint empty_vertex_array) const {
-    if (samples_ > 1) framebuffer_.blitColorTo(resolved_.id(), width_, height_);
     gl::apply(gl::presets::fullscreen({displayed_.id(), width_, height_, true}));
     display.use();
-    resolved_radiance_.bind(gpu::kSourceUnit);
+    radiance_.bind(gpu::kSourceUnit);
     gl::drawFullscreenTriangle(empty_vertex_array);
     gl::bindTextureUnit(gpu::kSourceUnit, 0);
 }

@@ -1,6 +1,5 @@
 // The renderer's own framebuffer: multisampled radiance (RGBA16F) with depth and an 8-bit
-// stencil; its resolve (single-sampled radiance; with one sample, the framebuffer's own colour),
-// and the displayed image (sRGB-encoded RGBA8) made from it.
+// stencil, and the displayed image (sRGB-encoded RGBA8) made from it by the display pass.
 #pragma once
 
 #include "gl/objects.hpp"
@@ -31,10 +30,14 @@ public:
     // the sRGB store): the radiance attachment and the display pass are skipped. Empty with MSAA.
     gl::TargetState displayedDrawTarget() const { return {displayed_direct_.id(), width_, height_, true}; }
     bool canDrawDisplayed() const { return static_cast<bool>(displayed_direct_); }
-    // With one sample: drawTarget()'s radiance, as a texture (its colour attachment).
-    GLuint radianceTexture() const { return resolved_radiance_.id(); }
-    // Averages the samples' radiance, then applies the display transform (`display`: the
-    // Display program) into the displayed image: light is averaged, then tone mapped.
+    // drawTarget()'s radiance, as a texture (its colour attachment): GL_TEXTURE_2D with one
+    // sample, GL_TEXTURE_2D_MULTISAMPLE with more.
+    GLuint radianceTexture() const { return radiance_.id(); }
+    // The samples per pixel the radiance holds (1 without MSAA): at least those asked for.
+    int samples() const { return radiance_samples_; }
+    // Averages the samples' radiance and applies the display transform into the displayed
+    // image, in one pass (`display`: Programs::display(samples())): light is averaged, then
+    // tone mapped.
     void resolve(const gl::Program& display, GLuint empty_vertex_array) const;
     // Copies the displayed image (after resolve) into `framebuffer` (0: the default one).
     void blitTo(GLuint framebuffer) const;
@@ -44,12 +47,12 @@ public:
     int height() const { return height_; }
 
 private:
-    int width_ = 0, height_ = 0, samples_ = 0;
+    int width_ = 0, height_ = 0, samples_ = 0;  // samples_: as asked for
+    int radiance_samples_ = 1;                   // as the driver made them
     gl::Framebuffer framebuffer_;
-    gl::Renderbuffer color_, depth_stencil_;  // colour: with MSAA only (else resolved_radiance_)
+    gl::Texture radiance_;  // attachment 0
+    gl::Renderbuffer depth_stencil_;
     gl::Renderbuffer ssr_normal_, ssr_weight_, ssr_fallback_;  // see ensure()
-    gl::Framebuffer resolved_;        // the samples averaged: radiance
-    gl::Texture resolved_radiance_;
     gl::Framebuffer displayed_;       // the display transform applied: RGBA8
     gl::Renderbuffer displayed_color_;
     gl::Framebuffer displayed_direct_;  // displayed_color_ with depth_stencil_ (one sample only)

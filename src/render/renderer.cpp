@@ -168,7 +168,7 @@ struct Renderer::Impl {
     void resolve() {
         if (display_path != DisplayPath::Resolve) return;
         ScopedPass pass(profiler, "resolve");
-        target.resolve(programs.get(ProgramId::Display), cube_passes.emptyVertexArray());
+        target.resolve(programs.display(target.samples()), cube_passes.emptyVertexArray());
     }
 
     void finishFrame() {

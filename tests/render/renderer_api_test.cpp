@@ -1,9 +1,13 @@
 // The renderer's contract with a caller: the one upload policy, probe images tied to the scene
 // they belong to, and the displayed image the same whichever way the frame reaches it.
+#include <epoxy/gl.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <set>
+#include <vector>
 
 #include "render_fixture.hpp"
 #include "scene/shapes.hpp"
@@ -168,6 +172,35 @@ TEST(RendererApi, TheCameraViewOverStencilMirrorsDrawsTheDisplayedImageWithTheSa
     std::string flat = scene;
     flat.replace(flat.find("VEIL"), 4, "");
     EXPECT_GT(test::meanDifference(a, test::render(test::parse(flat, {"render.reflections=false"}), kW, kH)), 3.0);
+}
+
+// The display pass averages the multisampled radiance itself (display.frag's SAMPLES), so it must
+// average as many samples as the driver made, which may be more than asked for (llvmpipe makes 2
+// into 4). Along a long slanted edge of a white unlit quad over black, a pixel holds k of its S
+// samples covered, k = 0 … S, each a grey of its own: S + 1 levels in the image, with S the
+// smallest count the GL lists for RGBA16F that is at least the one asked for.
+TEST(RendererApi, MultisampledEdgesAverageEverySampleTheDriverMade) {
+    GLint count = 0;
+    glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_NUM_SAMPLE_COUNTS, 1, &count);
+    ASSERT_GT(count, 0);
+    std::vector<GLint> supported(static_cast<std::size_t>(count));
+    glGetInternalformativ(GL_TEXTURE_2D_MULTISAMPLE, GL_RGBA16F, GL_SAMPLES, count, supported.data());
+    for (int asked : {2, 4, 8}) {
+        int made = 0;  // the smallest listed count ≥ asked, else the largest (the target clamps)
+        for (GLint n : supported)
+            if (n >= asked && (made == 0 || n < made)) made = n;
+        if (made == 0) made = *std::max_element(supported.begin(), supported.end());
+        const Scene scene = test::parse(R"({"camera": {"position": [0, 0, 4], "target": [0, 0, 0]},
+          "environment": {"color": [0, 0, 0]},
+          "objects": [{"name": "card", "shape": "quad", "size": [3, 3], "transform": {"rotate": [0, 0, 7.3]},
+                       "material": {"unlit": true, "color": [1, 1, 1]}}]})",
+                                        {"render.msaa=" + std::to_string(asked)});
+        const Image image = test::render(scene, 320, 240);
+        std::set<int> levels;
+        for (int y = 0; y < image.height; ++y)
+            for (int x = 0; x < image.width; ++x) levels.insert(image.at(x, y).g);
+        EXPECT_EQ(static_cast<int>(levels.size()), made + 1) << "render.msaa=" << asked << ", the driver's " << made;
+    }
 }
 
 }  // namespace
