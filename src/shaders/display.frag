@@ -5,8 +5,8 @@
 // at most, measured on llvmpipe against the shader's own transfer function).
 // With SAMPLES (the sample count, > 1), the multisampled radiance is averaged here, in the same
 // pass: one read of the samples and one store of the displayed pixel, where a resolve blit
-// first would store the average and read it back (4.3 of an 11.3 ms resolve, 1280x720 4x MSAA
-// on llvmpipe).
+// first would store the average and read it back (39 M of the sphere grid's 1054 M instructions
+// a frame at 1280x720, 4x MSAA, on llvmpipe).
 // Variants: | SAMPLES=2 | SAMPLES=4 | SAMPLES=8
 #ifdef SAMPLES
 layout(binding = 3) uniform sampler2DMS u_radiance;  // kSourceUnit: the multisampled image
