@@ -247,6 +247,7 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     const bool test_facing = culling.back_faces && (!mirrored || ctx.options.flip_winding) &&
                              view.projection[3][3] == 0.0f;
     const std::vector<MeshCluster>& clusters = lod ? mesh.lod_clusters : mesh.clusters;
+    const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;
     if ((test_facing || culling.frustum) && !clusters.empty()) {
         thread_local std::vector<GLsizei> counts, firsts;
         const GLsizei kept =
@@ -254,10 +255,9 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
         gl::drawIndexedTriangleRuns(mesh.vertex_array, counts, firsts);
         ctx.stats.draw_calls += counts.empty() ? 0 : 1;
         ctx.stats.triangles += kept / 3;
-        ctx.stats.culled_triangles += ((lod ? mesh.lod_index_count : mesh.index_count) - kept) / 3;
+        ctx.stats.culled_triangles += (count - kept) / 3;
         return;
     }
-    const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;
     gl::drawIndexedTriangles(mesh.vertex_array, count, lod ? mesh.index_count : 0);
     ctx.stats.draw_calls += 1;
     ctx.stats.triangles += count / 3;

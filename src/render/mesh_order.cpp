@@ -52,9 +52,12 @@ std::vector<MeshCluster> groupIntoClusters(std::vector<std::uint32_t>& indices, 
     }
     mesh_centre /= float(indices.size() / 3);
     std::vector<std::size_t> order(meshlets.size());
-    for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    const auto outward = [&](std::size_t i) { return glm::dot(clusters[i].centre - mesh_centre, clusters[i].cone_axis); };
-    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outward(a) > outward(b); });
+    std::vector<float> outward(meshlets.size());  // the sort key, once per cluster
+    for (std::size_t i = 0; i < order.size(); ++i) {
+        order[i] = i;
+        outward[i] = glm::dot(clusters[i].centre - mesh_centre, clusters[i].cone_axis);
+    }
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return outward[a] > outward[b]; });
 
     std::vector<MeshCluster> sorted;
     sorted.reserve(clusters.size());
