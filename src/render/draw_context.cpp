@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstring>
 #include <span>
+#include <vector>
 
 #include "render/frame_plan.hpp"
 
@@ -187,12 +188,16 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
 namespace {
 
 // Whether a cluster of a part drawn through `model` (object to world, no reflection) may be
-// seen inside `planes` (world space, inside where n·p + d ≥ 0): its sphere, scaled by the
-// longest axis of the model matrix, is not wholly behind any of them.
-bool sphereMayBeVisible(const MeshCluster& c, const glm::mat4& model, float scale, std::span<const glm::vec4> planes) {
+// seen inside `planes` (world space, inside where n·p + d ≥ 0, not normalised; `normal_lengths`
+// their |n|): its sphere, scaled by the longest axis of the model matrix, is not wholly behind
+// any of them.
+bool sphereMayBeVisible(const MeshCluster& c, const glm::mat4& model, float scale, std::span<const glm::vec4> planes,
+                        std::span<const float> normal_lengths) {
     const glm::vec3 centre = glm::vec3(model * glm::vec4(c.centre, 1.0f));
-    for (const glm::vec4& p : planes)
-        if (glm::dot(glm::vec3(p), centre) + p.w < -c.radius * scale * glm::length(glm::vec3(p))) return false;
+    for (std::size_t i = 0; i < planes.size(); ++i) {
+        const glm::vec4& p = planes[i];
+        if (glm::dot(glm::vec3(p), centre) + p.w < -c.radius * scale * normal_lengths[i]) return false;
+    }
     return true;
 }
 
@@ -208,10 +213,14 @@ GLsizei visibleRuns(const std::vector<MeshCluster>& clusters, const View& view, 
     // The eye, the view's centre of projection (an oblique projection keeps it), in the
     // part's own space: back through the view, the mirror world, the model.
     const glm::vec3 eye = glm::vec3(glm::inverse(view.view * mirror_from_model) * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    // The planes' |n|, once per draw rather than once per cluster.
+    thread_local std::vector<float> normal_lengths;
+    normal_lengths.clear();
+    for (const glm::vec4& p : view.cull_planes) normal_lengths.push_back(glm::length(glm::vec3(p)));
     GLsizei kept = 0;
     for (const MeshCluster& c : clusters) {
         if (test_facing && facesAwayFrom(c, eye)) continue;
-        if (test_frustum && !sphereMayBeVisible(c, model, scale, view.cull_planes)) continue;
+        if (test_frustum && !sphereMayBeVisible(c, model, scale, view.cull_planes, normal_lengths)) continue;
         const auto first = static_cast<GLsizei>(c.first_index), count = static_cast<GLsizei>(c.index_count);
         if (!counts.empty() && firsts.back() + counts.back() == first)
             counts.back() += count;

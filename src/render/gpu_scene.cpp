@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <utility>
 
 #include "gl/debug.hpp"
 #include "render/mesh_order.hpp"
@@ -26,7 +27,7 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_l
     OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
-    gpu.clusters = mesh.clusters;
+    gpu.clusters = std::move(mesh.clusters);  // the LOD below needs the vertices and indices only
     gpu.vertex_colors = std::any_of(mesh.vertices.begin(), mesh.vertices.end(),
                                     [](const Vertex& v) { return v.color != glm::u8vec4(255); });
     if (reflection_lod < 1.0f) {

@@ -47,7 +47,7 @@ public:
     int height() const { return height_; }
 
 private:
-    int width_ = 0, height_ = 0, samples_ = 0;  // samples_: as asked for
+    int width_ = 0, height_ = 0, samples_ = 0;  // samples_: as asked for (to GL_MAX_SAMPLES)
     int radiance_samples_ = 1;                   // as the driver made them
     gl::Framebuffer framebuffer_;
     gl::Texture radiance_;  // attachment 0

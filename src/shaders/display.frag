@@ -11,7 +11,7 @@
 #ifdef SAMPLES
 layout(binding = 3) uniform sampler2DMS u_radiance;  // kSourceUnit: the multisampled image
 #else
-layout(binding = 3) uniform sampler2D u_radiance;  // kSourceUnit: the resolved image
+layout(binding = 3) uniform sampler2D u_radiance;  // kSourceUnit: the one-sample image
 #endif
 layout(location = 0) out vec4 o_color;
 
