@@ -9,6 +9,7 @@ set(SHADER_FILES
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/fullscreen.vert
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/skybox_layered.geom
+    ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_faces.geom
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_convert.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/prefilter.frag
     ${CMAKE_CURRENT_SOURCE_DIR}/shaders/cube_downsample.frag

@@ -106,9 +106,9 @@ void Texture::readFace(int face, int size, float* out, std::size_t bytes, int le
 
 void Texture::bind(GLuint unit) const { glBindTextureUnit(unit, id()); }
 
-void Texture::copyFaceTo(const Texture& to, int face, int size) const {
-    glCopyImageSubData(id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, to.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, face, size,
-                       size, 1);
+void Texture::copyFacesTo(const Texture& to, int first_face, int count, int size) const {
+    glCopyImageSubData(id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0, first_face, to.id(), GL_TEXTURE_CUBE_MAP, 0, 0, 0,
+                       first_face, size, size, count);
 }
 
 void Texture::readLevel(int level, GLenum format, GLenum type, std::size_t bytes, void* out) const {

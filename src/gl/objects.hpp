@@ -155,8 +155,9 @@ public:
     // RGBA floats of one face of a cube map's `level`, `size` texels a side.
     void readFace(int face, int size, float* out, std::size_t bytes, int level = 0) const;
     void bind(GLuint unit) const;
-    // Copies cube face `face` of level 0 into level 0 of `to` (same size and format).
-    void copyFaceTo(const Texture& to, int face, int size) const;
+    // Copies cube faces first_face .. first_face + count − 1 of level 0 into level 0 of `to`
+    // (same size and format): one copy for all six, not six.
+    void copyFacesTo(const Texture& to, int first_face, int count, int size) const;
 };
 
 // Binds texture `texture` (0: none) to `unit`: for ids held in a pass's inputs.

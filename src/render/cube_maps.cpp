@@ -167,15 +167,22 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
         level_samples[static_cast<std::size_t>(level)] = prefilterSamples(roughness, count, cube.size);
         lowest_lod = std::min(lowest_lod, level_samples[static_cast<std::size_t>(level)].lowest_lod);
     }
-    // Level 0 is the mirror-sharp one: a copy.
-    for (int face = 0; face < 6; ++face)
-        if (faces & (1u << face) && levels & 1u)
-            cube.radiance.copyFaceTo(cube.prefiltered, face, cube.size);
+    // Level 0 is the mirror-sharp one: a copy, of all six faces at once where all changed.
+    constexpr unsigned kAllFaces = 0x3F;
+    if (levels & 1u) {
+        if (faces == kAllFaces)
+            cube.radiance.copyFacesTo(cube.prefiltered, 0, 6, cube.size);
+        else
+            for (int face = 0; face < 6; ++face)
+                if (faces & (1u << face)) cube.radiance.copyFacesTo(cube.prefiltered, face, 1, cube.size);
+    }
     // A mirror's probe needs level 0 alone, and no chain.
     const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
     if (filtered == 0) return;
     rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
-    const gl::Program& program = programs.get(ProgramId::Prefilter);
+    // All six faces: one layered draw a level (see cube_faces.geom).
+    const bool layered = faces == kAllFaces;
+    const gl::Program& program = programs.get(layered ? ProgramId::PrefilterLayered : ProgramId::Prefilter);
     program.use();
     cube.radiance.bind(gpu::kSourceUnit);
     for (int level = 1; level < cube.levels; ++level) {
@@ -186,6 +193,12 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
         program.set("u_sample_count", static_cast<int>(s.samples.size()));
         program.set("u_samples", std::span<const glm::vec4>(s.samples));
         program.set("u_weight_sum", s.weight_sum);
+        if (layered) {
+            framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level);
+            gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
+            gl::drawFullscreenTriangle(emptyVertexArray());
+            continue;
+        }
         for (int face = 0; face < 6; ++face) {
             if (!(faces & (1u << face))) continue;
             framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level, face);
@@ -204,6 +217,7 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
         cube.radiance.generateMipmaps();
         return;
     }
+    // All six faces in one layered draw (see cube_faces.geom).
     const gl::Program& program = programs.get(ProgramId::CubeDownsample);
     program.use();
     program.set("u_factor", 1 << lowest_level);
@@ -212,12 +226,9 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
     cube.radiance.setLevelRange(0, 0);
     cube.radiance.bind(gpu::kSourceUnit);
     gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> lowest_level, cube.size >> lowest_level}));
-    for (int face = 0; face < 6; ++face) {
-        framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, lowest_level, face);
-        gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
-        program.set("u_face", face);
-        gl::drawFullscreenTriangle(emptyVertexArray());
-    }
+    framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, lowest_level);
+    gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
+    gl::drawFullscreenTriangle(emptyVertexArray());
     // glGenerateMipmap fills the levels above the base level from it.
     cube.radiance.setLevelRange(lowest_level, last);
     cube.radiance.generateMipmaps();

@@ -30,6 +30,7 @@ Recipe recipe(ProgramId id) {
     const ShaderSource fullscreen{GL_VERTEX_SHADER, "shaders/fullscreen.vert"};
     const ShaderSource skybox_frag{GL_FRAGMENT_SHADER, "shaders/skybox.frag"};
     const ShaderSource skybox_geom{GL_GEOMETRY_SHADER, "shaders/skybox_layered.geom"};
+    const ShaderSource cube_faces_geom{GL_GEOMETRY_SHADER, "shaders/cube_faces.geom"};
     const ShaderSource blur_frag{GL_FRAGMENT_SHADER, "shaders/reflection_blur.frag"};
     switch (id) {
         case ProgramId::ReflectionRadius: return Recipe{{fullscreen, blur_frag}, {"RADIUS"}};
@@ -46,8 +47,10 @@ Recipe recipe(ProgramId id) {
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}}};
         case ProgramId::Prefilter:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}};
+        case ProgramId::PrefilterLayered:
+            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}, {"LAYERED"}};
         case ProgramId::CubeDownsample:
-            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}};
+            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}};
         case ProgramId::DebugLines:
             return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}};
         case ProgramId::DebugColor:

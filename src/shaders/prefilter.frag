@@ -6,8 +6,17 @@
 // With the split sum's v = n, a sample's light direction in the normal's frame, its weight n·l
 // and its level are the same for every texel; CubePasses::prefilter computes them once
 // (prefilterSamples in render/cube_maps.cpp) and each texel only turns them into its frame.
+// With LAYERED, all six faces in one draw (cube_faces.geom), the face from the geometry shader.
+// Variants: | LAYERED
+#ifdef LAYERED
+in vec2 g_clip;
+flat in int g_face;
+#define v_clip g_clip
+#define u_face g_face
+#else
 in vec2 v_clip;
 uniform int u_face;
+#endif
 uniform int u_sample_count;
 uniform vec4 u_samples[kMaxPrefilterSamples];  // xyz: l in the frame (tangent, bitangent, n),
                                                // so z = n·l, the weight; w: the source level
