@@ -212,26 +212,24 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
 void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level) {
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
     const int last = fullChainLevels(cube.size) - 1;
-    // Below level 2 the direct mean saves nothing over the 2×2 chain.
-    if (lowest_level < 2) {
-        cube.radiance.generateMipmaps();
-        return;
-    }
-    // All six faces in one layered draw (see cube_faces.geom).
+    // Level `lowest_level` straight from level 0 (below level 2 that saves nothing), then each
+    // level above it from the one below: glGenerateMipmap's 2×2 box filter, but one layered draw
+    // a level (see cube_faces.geom) where llvmpipe blits each face of each level on its own.
+    const int first = lowest_level < 2 ? 1 : lowest_level;
     const gl::Program& program = programs.get(ProgramId::CubeDownsample);
     program.use();
-    program.set("u_factor", 1 << lowest_level);
-    program.set("u_source_size", static_cast<float>(cube.size));
-    // Sampling reads level 0 only while level `lowest_level` is drawn.
-    cube.radiance.setLevelRange(0, 0);
     cube.radiance.bind(gpu::kSourceUnit);
-    gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> lowest_level, cube.size >> lowest_level}));
-    framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, lowest_level);
-    gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
-    gl::drawFullscreenTriangle(emptyVertexArray());
-    // glGenerateMipmap fills the levels above the base level from it.
-    cube.radiance.setLevelRange(lowest_level, last);
-    cube.radiance.generateMipmaps();
+    for (int level = first; level <= last; ++level) {
+        const int source = level == first ? 0 : level - 1;
+        // Sampling reads the source level only while `level` is drawn.
+        cube.radiance.setLevelRange(source, source);
+        program.set("u_factor", 1 << (level - source));
+        program.set("u_source_size", static_cast<float>(cube.size >> source));
+        gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> level, cube.size >> level}));
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, level);
+        gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
+        gl::drawFullscreenTriangle(emptyVertexArray());
+    }
     cube.radiance.setLevelRange(0, last);
 }
 
