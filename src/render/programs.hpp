@@ -65,7 +65,7 @@ enum class ProgramId {
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
     PrefilterLayered,      // the same on all six faces in one draw
-    CubeDownsample,        // one level of a radiance cube map's mip chain straight from level 0
+    CubeDownsample,        // one level of a radiance cube map's mip chain from a level below it
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
     DepthAlphaTest,        // shadow casters of MASK and BLEND parts: cut by their alpha

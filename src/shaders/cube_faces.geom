@@ -1,7 +1,8 @@
 // The full-screen triangle on all six faces of a layered cube map attachment in one draw, the
 // face in gl_Layer and g_face: one draw and one framebuffer a level instead of six (llvmpipe
-// rasterises every framebuffer as a scene of its own). probe_bench's prefilter measured 6.9 →
-// 6.2 ms at 128² and 12.2 → 11.1 ms at 256² (medians of 5).
+// rasterises every framebuffer as a scene of its own, and waits for it before a level drawn
+// there is read). With the radiance chain drawn this way too, probe_bench's prefilter pass took
+// 6.7 → 4.9 ms with a 128² probe and 12.2 → 10.0 ms at 256² (medians of five rounds).
 layout(triangles, invocations = 6) in;
 layout(triangle_strip, max_vertices = 3) out;
 
