@@ -180,10 +180,10 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
     if (filtered == 0) return;
     rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
-    // All six faces: one layered draw a level (see cube_faces.geom).
-    const bool layered = faces == kAllFaces;
-    const gl::Program& program = programs.get(layered ? ProgramId::PrefilterLayered : ProgramId::Prefilter);
+    // The faces asked for: one layered draw a level (see cube_faces.geom).
+    const gl::Program& program = programs.get(ProgramId::Prefilter);
     program.use();
+    program.set("u_face_mask", static_cast<int>(faces));
     cube.radiance.bind(gpu::kSourceUnit);
     for (int level = 1; level < cube.levels; ++level) {
         if (!(levels & (1u << level))) continue;
@@ -193,19 +193,9 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
         program.set("u_sample_count", static_cast<int>(s.samples.size()));
         program.set("u_samples", std::span<const glm::vec4>(s.samples));
         program.set("u_weight_sum", s.weight_sum);
-        if (layered) {
-            framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level);
-            gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
-            gl::drawFullscreenTriangle(emptyVertexArray());
-            continue;
-        }
-        for (int face = 0; face < 6; ++face) {
-            if (!(faces & (1u << face))) continue;
-            framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level, face);
-            gl::checkFramebufferComplete(framebuffer_.id(), "cube map face");
-            program.set("u_face", face);
-            gl::drawFullscreenTriangle(emptyVertexArray());
-        }
+        framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level);
+        gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
+        gl::drawFullscreenTriangle(emptyVertexArray());
     }
 }
 
@@ -218,6 +208,7 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
     const int first = lowest_level < 2 ? 1 : lowest_level;
     const gl::Program& program = programs.get(ProgramId::CubeDownsample);
     program.use();
+    program.set("u_face_mask", 0x3F);  // every face: the prefilter's lobes cross the edges
     cube.radiance.bind(gpu::kSourceUnit);
     for (int level = first; level <= last; ++level) {
         const int source = level == first ? 0 : level - 1;

@@ -46,9 +46,7 @@ Recipe recipe(ProgramId id) {
         case ProgramId::CubeConvert:
             return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}}};
         case ProgramId::Prefilter:
-            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}};
-        case ProgramId::PrefilterLayered:
-            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}, {"LAYERED"}};
+            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}};
         case ProgramId::CubeDownsample:
             return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}};
         case ProgramId::DebugLines:

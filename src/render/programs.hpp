@@ -64,7 +64,6 @@ enum class ProgramId {
     Display,               // one sample's radiance through the display transform (display(1))
     CubeConvert,           // environment images into a radiance cube map
     Prefilter,             // GGX prefiltering of a radiance cube map
-    PrefilterLayered,      // the same on all six faces in one draw
     CubeDownsample,        // one level of a radiance cube map's mip chain from a level below it
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
