@@ -37,26 +37,26 @@ Recipe recipe(ProgramId id) {
         case ProgramId::ReflectionAverage: return Recipe{{fullscreen, blur_frag}, {"AVERAGE"}};
         case ProgramId::ReflectionDownsample: return Recipe{{fullscreen, blur_frag}, {"DOWNSAMPLE"}};
         case ProgramId::ReflectionBlur: return Recipe{{fullscreen, blur_frag}, {"BLUR"}};
-        case ProgramId::DepthOnly: return Recipe{{mesh_vert, depth_frag}};
+        case ProgramId::DepthOnly: return Recipe{{mesh_vert, depth_frag}, {}};
         case ProgramId::DepthFar: return Recipe{{mesh_vert, depth_frag}, {"FAR_DEPTH"}};
-        case ProgramId::Skybox: return Recipe{{fullscreen, skybox_frag}};
+        case ProgramId::Skybox: return Recipe{{fullscreen, skybox_frag}, {}};
         case ProgramId::SkyboxDisplayed: return Recipe{{fullscreen, skybox_frag}, {"DISPLAY_OUT"}};
         case ProgramId::SkyboxLayered: return Recipe{{fullscreen, skybox_geom, skybox_frag}, {"LAYERED"}};
-        case ProgramId::Display: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/display.frag"}}};
+        case ProgramId::Display: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/display.frag"}}, {}};
         case ProgramId::CubeConvert:
-            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}}};
+            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/cube_convert.frag"}}, {}};
         case ProgramId::Prefilter:
-            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}};
+            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/prefilter.frag"}}, {}};
         case ProgramId::CubeDownsample:
-            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}};
+            return Recipe{{fullscreen, cube_faces_geom, {GL_FRAGMENT_SHADER, "shaders/cube_downsample.frag"}}, {}};
         case ProgramId::DebugLines:
-            return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}};
+            return Recipe{{{GL_VERTEX_SHADER, "shaders/debug_lines.vert"}, {GL_FRAGMENT_SHADER, "shaders/debug_lines.frag"}}, {}};
         case ProgramId::DebugColor:
-            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}}};
+            return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/debug_color.frag"}}, {}};
         case ProgramId::DepthAlphaTest: return Recipe{{mesh_vert, depth_frag}, {"ALPHA_TEST"}};
-        case ProgramId::SsrPyramid: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_pyramid.frag"}}};
-        case ProgramId::SsrTrace: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_trace.frag"}}};
-        case ProgramId::SsrResolve: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_resolve.frag"}}};
+        case ProgramId::SsrPyramid: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_pyramid.frag"}}, {}};
+        case ProgramId::SsrTrace: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_trace.frag"}}, {}};
+        case ProgramId::SsrResolve: return Recipe{{fullscreen, {GL_FRAGMENT_SHADER, "shaders/ssr_resolve.frag"}}, {}};
         case ProgramId::Count: break;
     }
     return {};
