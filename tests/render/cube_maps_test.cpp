@@ -1,6 +1,9 @@
 // The radiance cube's mip chain as the prefilter rebuilds it (render/cube_maps.hpp): from the
 // lowest level its samples read, each texel the mean of the level-0 block under it, checked
-// against those means computed here from the uploaded texels.
+// against those means computed here from the uploaded texels; and the faces a prefilter of some
+// faces changes (round robin's), checked against a uniform environment, which prefilters to itself.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -62,6 +65,73 @@ TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
     std::vector<float> sharp(std::size_t(size) * size * 4);
     cube.prefiltered.readFace(2, size, sharp.data(), sharp.size() * sizeof(float));
     EXPECT_EQ(sharp, texels[2]);
+}
+
+// Each prefiltered level of `cube`, face by face: levels[level][face] holds its RGBA texels.
+std::vector<std::array<std::vector<float>, 6>> prefilteredLevels(const RadianceCube& cube) {
+    std::vector<std::array<std::vector<float>, 6>> out(static_cast<std::size_t>(cube.levels));
+    for (int level = 1; level < cube.levels; ++level) {
+        const int n = std::max(1, cube.size >> level);
+        for (int face = 0; face < 6; ++face) {
+            std::vector<float>& texels = out[std::size_t(level)][std::size_t(face)];
+            texels.resize(std::size_t(n) * n * 4);
+            cube.prefiltered.readFace(face, n, texels.data(), texels.size() * sizeof(float), level);
+        }
+    }
+    return out;
+}
+
+float largestRed(const std::vector<float>& rgba) {
+    float m = 0.0f;
+    for (std::size_t i = 0; i < rgba.size(); i += 4) m = std::max(m, rgba[i]);
+    return m;
+}
+
+// Round robin re-renders one face a frame and prefilters that face alone: the other faces'
+// levels stay as they were, though the changed face lies inside their lobes; the face that is
+// prefiltered reads its neighbours as they are now.
+TEST(CubeMaps, PrefilteringSomeFacesLeavesTheOthersAsTheyWere) {
+    test::sharedRenderer();
+    const int size = 32;
+    RadianceCube cube = makeRadianceCube(size);
+    ASSERT_GE(cube.levels, 3);
+    const auto fill = [&](int face, float value) {
+        const std::vector<float> texels(std::size_t(size) * size * 4, value);
+        cube.radiance.upload(face, size, size, GL_RGBA, GL_FLOAT, texels.data());
+    };
+    const unsigned all_levels = (1u << cube.levels) - 1u;
+    Programs programs;
+    CubePasses passes;
+    // A uniform environment prefilters to itself: the weights are normalised (Σ n·l).
+    for (int face = 0; face < 6; ++face) fill(face, 0.25f);
+    passes.prefilter(cube, programs, 16, 0x3F, all_levels);
+    const auto before = prefilteredLevels(cube);
+    for (int level = 1; level < cube.levels; ++level)
+        for (int face = 0; face < 6; ++face) {
+            const std::vector<float>& rgba = before[std::size_t(level)][std::size_t(face)];
+            for (std::size_t i = 0; i < rgba.size(); ++i)
+                if (i % 4 != 3) ASSERT_NEAR(rgba[i], 0.25f, 1e-3f) << "level " << level << ", face " << face;
+        }
+
+    // +X brightens and is prefiltered alone.
+    fill(0, 1.0f);
+    passes.prefilter(cube, programs, 16, 1u << 0, all_levels);
+    const auto after_x = prefilteredLevels(cube);
+    for (int level = 1; level < cube.levels; ++level) {
+        EXPECT_GT(largestRed(after_x[std::size_t(level)][0]), 0.5f) << "+X follows its new texels, level " << level;
+        for (int face = 1; face < 6; ++face)
+            EXPECT_EQ(after_x[std::size_t(level)][std::size_t(face)], before[std::size_t(level)][std::size_t(face)])
+                << "face " << face << " was not asked for, level " << level;
+    }
+    // +Y, next to +X, is prefiltered alone: its lobes reach into +X's new texels.
+    passes.prefilter(cube, programs, 16, 1u << 2, all_levels);
+    const auto after_y = prefilteredLevels(cube);
+    for (int level = 1; level < cube.levels; ++level) {
+        EXPECT_GT(largestRed(after_y[std::size_t(level)][2]), 0.26f) << "+Y reads +X as it is now, level " << level;
+        for (int face : {0, 1, 3, 4, 5})
+            EXPECT_EQ(after_y[std::size_t(level)][std::size_t(face)], after_x[std::size_t(level)][std::size_t(face)])
+                << "face " << face << " was not asked for, level " << level;
+    }
 }
 
 }  // namespace
