@@ -15,6 +15,7 @@ struct Aabb {
         min = glm::min(min, p);
         max = glm::max(max, p);
     }
+    bool operator==(const Aabb&) const = default;
 };
 
 // A plane through `point` with unit `normal`; the normal side is the front.

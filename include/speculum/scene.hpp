@@ -124,6 +124,7 @@ struct Material {
     // Each texture's coordinate set and KHR_texture_transform (after uv_scale).
     TextureTransform base_color_uv, metallic_roughness_uv, normal_uv, emissive_uv, occlusion_uv;
     TextureTransform clearcoat_uv, clearcoat_roughness_uv, clearcoat_normal_uv, specular_uv, specular_color_uv;
+    bool operator==(const Material&) const = default;
 };
 
 struct Vertex {

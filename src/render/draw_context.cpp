@@ -300,12 +300,21 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
     if (&program != in_use_) {
         program.use();
         if (prepare_) prepare_(program);
-        bindEnvironment(ctx_, program, env);
         in_use_ = &program;
+    }
+    if (&program != environment_program_ || !(env == environment_)) {
+        bindEnvironment(ctx_, program, env);
+        environment_program_ = &program;
+        environment_ = env;
     }
     const bool back_faces_culled = per_part_culling && !drawsBackFaces(object, part);
     if (per_part_culling) gl::setBackFaceCulling(back_faces_culled);
-    setMaterial(ctx_, program, object, part.material);
+    if (&program != material_program_ || !(part.material == material_) || object.normal_offset != normal_offset_) {
+        setMaterial(ctx_, program, object, part.material);
+        material_program_ = &program;
+        material_ = part.material;
+        normal_offset_ = object.normal_offset;
+    }
     // A layered draw reaches six faces through `view`'s eye: their frusta differ, the eye not.
     const ClusterCulling culling{.frustum = ctx_.options.cull && kind_ != SurfaceKind::Layered,
                                  .back_faces = ctx_.options.cull && back_faces_culled};

@@ -27,6 +27,7 @@ struct EnvironmentSource {
     Aabb box;
     glm::vec3 probe_position{0.0f};
     bool probe = false;  // the object's own probe (not the scene's environment)
+    bool operator==(const EnvironmentSource&) const = default;
 };
 
 struct FramePlan;
@@ -126,6 +127,15 @@ private:
     SurfaceKind kind_;
     std::function<void(const gl::Program&)> prepare_;
     const gl::Program* in_use_ = nullptr;  // the current program, for this object
+    // What the last part set, so that a part like it sets nothing again (many objects share a
+    // material's values, and each uniform and binding costs the driver per draw): the program
+    // its material or environment went to, and their values. Texture units are the context's,
+    // so a material is set again on any other program, whose units may have been rebound.
+    const gl::Program* material_program_ = nullptr;
+    Material material_;
+    glm::vec2 normal_offset_{0.0f};
+    const gl::Program* environment_program_ = nullptr;
+    EnvironmentSource environment_;
 };
 
 // The stencil-levels debug view keeps each mirror's level after its surface pass (final image

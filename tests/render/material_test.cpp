@@ -482,6 +482,44 @@ TEST_F(Materials, VertexColoursMultiplyTheBaseColour) {
     EXPECT_EQ(r.wrong, 0) << "OBJ: worst " << r.worst << "; first " << r.first_wrong;
 }
 
+// The scene pass sets a part's material only where it differs from the last part's or the
+// program changed (render/draw_context.cpp): two quads with one material, the second's mesh
+// with vertex colours and so another program, must each show the material's colour (the
+// second's times its vertices', 0.5 stored as 128 / 255, in linear: glTF's COLOR_0 rule).
+TEST_F(Materials, OneMaterialOnTwoProgramsIsSetOnEach) {
+    write("white.obj",
+          "v -1 -1 0 .5 .5 .5\nv 1 -1 0 .5 .5 .5\nv 1 1 0 .5 .5 .5\nv -1 1 0 .5 .5 .5\nvn 0 0 1\nf 1//1 2//1 3//1\nf 1//1 3//1 4//1\n");
+    const json material = {{"color", {0.8, 0.3, 0.1}}, {"unlit", true}};
+    json s = quadScene((dir_ / "white.obj").string());
+    s["objects"] = json::array({{{"name", "plain"}, {"shape", "quad"}, {"size", {0.9, 0.9}},
+                                 {"transform", {{"translate", {-0.6, 0, 0}}}}, {"material", material}},
+                                {{"name", "coloured"}, {"shape", "mesh"}, {"model", (dir_ / "white.obj").string()},
+                                 {"transform", {{"translate", {0.6, 0, 0}}, {"scale", 0.45}}}, {"material", material}}});
+    const Scene scene = parse(s.dump());
+    ASSERT_EQ(scene.objects.at(0).parts.at(0).material, scene.objects.at(1).parts.at(0).material);
+    const Image image = render(scene, kW, kH);
+    // Unlit: the colour is a display value, written as it is; the vertex colour scales it in
+    // linear (IEC 61966-2-1's curve both ways).
+    const auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
+    const auto encode = [](float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; };
+    const glm::vec3 colour{0.8f, 0.3f, 0.1f};
+    glm::u8vec3 plain, coloured;
+    for (int c = 0; c < 3; ++c) {
+        plain[c] = static_cast<unsigned char>(std::lround(colour[c] * 255.0f));
+        coloured[c] = static_cast<unsigned char>(std::lround(encode(decode(colour[c]) * 128.0f / 255.0f) * 255.0f));
+    }
+    const struct {
+        glm::vec3 centre;
+        glm::u8vec3 expected;
+    } quads[] = {{{-0.6f, 0, 0}, plain}, {{0.6f, 0, 0}, coloured}};
+    for (const auto& q : quads) {
+        const glm::u8vec4 got = pixelAt(image, project(scene.camera, kW, kH, q.centre));
+        EXPECT_LE(maxChannelDifference(got, q.expected), 1)
+            << "at x = " << q.centre.x << ": " << int(got.r) << " " << int(got.g) << " " << int(got.b) << ", expected "
+            << int(q.expected.r) << " " << int(q.expected.g) << " " << int(q.expected.b);
+    }
+}
+
 // ---- alphaMode ---------------------------------------------------------------------------------
 
 // Bilinear (GL_LINEAR, repeat) of one channel of an image's stored bytes, from its definition.
