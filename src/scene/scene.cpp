@@ -32,12 +32,13 @@ glm::mat3 TextureTransform::matrix() const {
 }
 
 glm::mat4 Transform::matrix() const {
-    // M = T · Rz · Ry · Rx · S (rotation about X first).
+    // M = T · Rz · Ry · Rx · S (rotation about X first). A zero angle's rotation is the identity:
+    // skipped, since most objects have one or none and the renderer asks for M per draw.
     const glm::vec3 r = glm::radians(rotate_deg);
     glm::mat4 m = glm::translate(glm::mat4(1.0f), translate);
-    m = glm::rotate(m, r.z, {0, 0, 1});
-    m = glm::rotate(m, r.y, {0, 1, 0});
-    m = glm::rotate(m, r.x, {1, 0, 0});
+    if (r.z != 0.0f) m = glm::rotate(m, r.z, {0, 0, 1});
+    if (r.y != 0.0f) m = glm::rotate(m, r.y, {0, 1, 0});
+    if (r.x != 0.0f) m = glm::rotate(m, r.x, {1, 0, 0});
     return glm::scale(m, scale);
 }
 
