@@ -339,6 +339,10 @@ void Panel::drawDebug(Session& session) {
             help = "Texture mirrors show their blur radius: black 0, blue, green, yellow, white 48 texels.\n"
                    "Distance blur: small where a reflected object touches the plane.";
             break;
+        case DebugView::ReflectionSource:
+            help = "Which reflection answered each pixel, with render.ssr on: magenta planar mirror,\n"
+                   "green SSR (by its confidence), orange probe, blue environment, grey unlit, dark grey sky.";
+            break;
     }
     if (help) {
         ImGui::SameLine();
