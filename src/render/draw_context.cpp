@@ -302,16 +302,16 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
         if (prepare_) prepare_(program);
         in_use_ = &program;
     }
-    if (&program != environment_program_ || !(env == environment_)) {
+    const bool other_program = &program != set_on_;
+    set_on_ = &program;
+    if (other_program || !(env == environment_)) {
         bindEnvironment(ctx_, program, env);
-        environment_program_ = &program;
         environment_ = env;
     }
     const bool back_faces_culled = per_part_culling && !drawsBackFaces(object, part);
     if (per_part_culling) gl::setBackFaceCulling(back_faces_culled);
-    if (&program != material_program_ || !(part.material == material_) || object.normal_offset != normal_offset_) {
+    if (other_program || !(part.material == material_) || object.normal_offset != normal_offset_) {
         setMaterial(ctx_, program, object, part.material);
-        material_program_ = &program;
         material_ = part.material;
         normal_offset_ = object.normal_offset;
     }

@@ -129,12 +129,11 @@ private:
     const gl::Program* in_use_ = nullptr;  // the current program, for this object
     // What the last part set, so that a part like it sets nothing again (many objects share a
     // material's values, and each uniform and binding costs the driver per draw): the program
-    // its material or environment went to, and their values. Texture units are the context's,
+    // its material and environment went to, and their values. Texture units are the context's,
     // so a material is set again on any other program, whose units may have been rebound.
-    const gl::Program* material_program_ = nullptr;
+    const gl::Program* set_on_ = nullptr;
     Material material_;
     glm::vec2 normal_offset_{0.0f};
-    const gl::Program* environment_program_ = nullptr;
     EnvironmentSource environment_;
 };
 
