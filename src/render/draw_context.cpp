@@ -284,7 +284,7 @@ void SurfaceDrawer::drawObject(const View& view, int object_index, bool per_part
     const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
     in_use_ = nullptr;  // the pass's uniforms may have changed since the last object
     for (std::size_t p = 0; p < object.parts.size(); ++p) {
-        const bool blended = object.parts[p].material.alpha_mode == AlphaMode::Blend && !object.mirror;
+        const bool blended = drawnBlended(object, object.parts[p]);
         if ((parts == PartFilter::Opaque && blended) || (parts == PartFilter::Blended && !blended)) continue;
         drawPart(view, object_index, static_cast<int>(p), per_part_culling);
     }
@@ -326,10 +326,10 @@ std::vector<BlendedPart> sortedBlendedParts(const DrawContext& ctx, const View& 
     const glm::vec3 eye = view.eye;
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         const Object& object = ctx.scene.objects[i];
-        if (skip[i] || object.mirror) continue;  // a mirror's surface is drawn opaque
+        if (skip[i]) continue;
         for (std::size_t p = 0; p < object.parts.size(); ++p) {
             const MeshPart& part = object.parts[p];
-            if (part.material.alpha_mode != AlphaMode::Blend) continue;
+            if (!drawnBlended(object, part)) continue;
             const Aabb& bounds = ctx.scene.meshes.at(static_cast<std::size_t>(part.mesh)).bounds;
             // Sorted where they are drawn: in the mirror world (R · world), seen from the real
             // eye, so that a reflection's order reverses as the mirror reverses depth.

@@ -2,6 +2,7 @@
 // frame's counters. Passes take it by reference; none of them owns it.
 #pragma once
 
+#include <algorithm>
 #include <functional>
 #include <vector>
 
@@ -95,6 +96,16 @@ unsigned surfaceFeatures(const Material& material, const EnvironmentSource& envi
 
 // Which of an object's parts a pass draws: a blended one (glTF BLEND) waits for the blend pass.
 enum class PartFilter { All, Opaque, Blended };
+
+// Whether a part is drawn blended, in the blend pass: a BLEND material's, except on a mirror,
+// whose surface is drawn opaque (its stencil mark covers all of it).
+inline bool drawnBlended(const Object& object, const MeshPart& part) {
+    return part.material.alpha_mode == AlphaMode::Blend && !object.mirror;
+}
+inline bool hasBlendedParts(const Object& object) {
+    return std::any_of(object.parts.begin(), object.parts.end(),
+                       [&](const MeshPart& part) { return drawnBlended(object, part); });
+}
 
 // The blended parts (glTF BLEND) of the scene's visible objects, sorted back to front by the
 // distance of each part's centre from the view's eye, in the view's mirror world; `skip(i)`

@@ -17,6 +17,7 @@
 #include "speculum/context.hpp"
 #include "speculum/error.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -151,11 +152,7 @@ struct Renderer::Impl {
     // mirrors without stencil or blending, resolve as usual.
     static DisplayPath displayPath(const Scene& scene, const FramePlan& plan, bool ssr) {
         if (ssr || scene.render.debug_view != DebugView::None) return DisplayPath::Resolve;
-        for (const Object& object : scene.objects) {
-            if (object.mirror) continue;  // a mirror's surface is opaque
-            for (const MeshPart& part : object.parts)
-                if (part.material.alpha_mode == AlphaMode::Blend) return DisplayPath::Resolve;
-        }
+        if (std::any_of(scene.objects.begin(), scene.objects.end(), hasBlendedParts)) return DisplayPath::Resolve;
         if (plan.nodes.size() == 1) return DisplayPath::Direct;
         if (!scene.render.stencil || !scene.render.blend) return DisplayPath::Resolve;
         for (const PlanNode& node : plan.nodes)

@@ -50,11 +50,8 @@ void runBlendPass(const DrawContext& ctx, const ScenePassInput& in) {
     std::vector<bool> skip(ctx.scene.objects.size(), false);
     for (std::size_t i = 0; i < ctx.scene.objects.size(); ++i) {
         const Object& object = ctx.scene.objects[i];
-        // Most objects have no blended part: they need no culling here (a mirror's surface is opaque).
-        const bool blended = !object.mirror && std::any_of(object.parts.begin(), object.parts.end(), [](const MeshPart& p) {
-            return p.material.alpha_mode == AlphaMode::Blend;
-        });
-        skip[i] = !blended || static_cast<int>(i) == view.hidden_object || in.drawn_elsewhere[i] ||
+        // Most objects have no blended part: they need no culling here.
+        skip[i] = !hasBlendedParts(object) || static_cast<int>(i) == view.hidden_object || in.drawn_elsewhere[i] ||
                   (ctx.options.cull && !boxMayBeVisible(ctx.scene.objectBounds(object), object.modelMatrix(),
                                                         view.cull_planes.data(), static_cast<int>(view.cull_planes.size())));
     }
