@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
-"""How the frame grows with triangles, objects and reflection depth, for one or two builds.
+"""How the frame grows with triangles, objects, mirrors and reflection depth, for one or two builds.
 
 usage: scaling.py SPECULUM [SPECULUM_B] [--rounds N] [--frames N] [--size WxH]
 
 Runs `speculum bench` on generated scenes (a torus knot of 10k, 100k and 1M triangles over a
 floor mirror, the knot scene of ../shared/peers' side-by-side with OpenSceneGraph; 10, 100 and
-1000 boxes over the same mirror; the default scene at reflection depths 0 to 3), alternating the
+1000 boxes over the same mirror; the knot over that mirror cut into 1, 4, 16 and 64 mirror tiles,
+so that the mirrored pixels stay the same and each tile adds a reflected view; the default scene
+at reflection depths 0 to 3), alternating the
 builds round by round, and prints Markdown tables of the medians (ms per frame) and, with two
 builds, their ratio B/A. Set GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824 (Mesa frees
 large buffers every frame). MSAA is off in the generated scenes, as in the side-by-side.
@@ -58,6 +60,22 @@ def boxes_scene(count):
     return scene(objects)
 
 
+def tiles_scene(work, per_side):
+    """The 50k-triangle knot over the side-by-side's mirror cut into per_side² tiles, each a mirror."""
+    doc = knot_scene(work, 50_000)
+    doc["objects"].pop()  # the whole mirror
+    size = MIRROR["size"][0] / per_side
+    cx, y, cz = MIRROR["transform"]["translate"]
+    for i in range(per_side * per_side):
+        x, z = i % per_side, i // per_side
+        tile = json.loads(json.dumps(MIRROR))
+        tile["name"] = f"tile{i}"
+        tile["size"] = [size, size]
+        tile["transform"]["translate"] = [cx + (x - (per_side - 1) / 2) * size, y, cz + (z - (per_side - 1) / 2) * size]
+        doc["objects"].append(tile)
+    return doc
+
+
 def bench(binary, path, size, frames, sets):
     """The median frame of one run; `path` "" is the built-in default scene."""
     cmd = [binary, "bench"] + ([path] if path else []) + ["--size", size, "--frames", str(frames)]
@@ -93,6 +111,9 @@ def main():
         path = write(f"boxes{n}", boxes_scene(n))
         for refl in ("false", "true"):
             rows.append(("objects", f"{n} boxes, reflections {refl}", path, [f"render.reflections={refl}"]))
+    for k in (1, 2, 4, 8):
+        path = write(f"tiles{k * k}", tiles_scene(work, k))
+        rows.append(("mirrors", f"knot 50k over {k * k} mirror tile{'s' if k > 1 else ''}", path, []))
     for depth in (0, 1, 2, 3):
         sets = ["render.reflections=false"] if depth == 0 else [f"render.max_depth={depth}"]
         rows.append(("depth", f"default scene, max_depth {depth}" + (" (reflections off)" if depth == 0 else ""),

@@ -371,5 +371,42 @@ TEST(PlanarMirror, FresnelReflectsMoreAtGrazingAngles) {
     EXPECT_GT(grazing, head_on + 40.0f);
 }
 
+TEST(PlanarMirror, AMirrorCutIntoTilesShowsWhatTheWholeMirrorShows) {
+    // Coplanar tiles that cover a mirror are the same surface, so every pixel must agree with
+    // the whole mirror's: each tile's reflected view, scissor, stencil level and culling only
+    // cut the one reflection into pieces. Lit objects, so that reflected lights are checked too;
+    // a 3×2 tiling of a 3×2 floor seen at an angle, so that the seams cross the reflection.
+    auto scene = [](int columns, int rows) {
+        json s = baseScene({0.7f, 1.6f, 3.2f}, {0, 0.2f, 0});
+        s["lights"].push_back({{"type", "directional"}, {"direction", {-0.3, -1, -0.5}}, {"intensity", 2.5}});
+        s["objects"].push_back({{"name", "ball"}, {"shape", "sphere"}, {"radius", 0.35},
+                                {"transform", {{"translate", {0.2, 0.45, 0.1}}}},
+                                {"material", {{"color", {0.9, 0.3, 0.2}}, {"roughness", 0.4}}}});
+        s["objects"].push_back({{"name", "box"}, {"shape", "box"}, {"size", {0.4, 0.7, 0.4}},
+                                {"transform", {{"translate", {-0.8, 0.35, -0.4}}, {"rotate", {0, 30, 0}}}},
+                                {"material", {{"color", {0.2, 0.6, 0.9}}, {"roughness", 0.3}}}});
+        const glm::vec2 size{3.0f / columns, 2.0f / rows};
+        for (int r = 0; r < rows; ++r)
+            for (int c = 0; c < columns; ++c) {
+                const glm::vec3 centre{-1.5f + (c + 0.5f) * size.x, 0, -1.0f + (r + 0.5f) * size.y};
+                json tile = mirrorQuad("tile" + std::to_string(r * columns + c), centre, {-90, 0, 0}, size);
+                tile["material"] = {{"color", {0.3, 0.3, 0.35}}};
+                s["objects"].push_back(tile);
+            }
+        return s.dump();
+    };
+    const Image whole = render(scene(1, 1), kW, kH);
+    const Image tiled = render(scene(3, 2), kW, kH);
+    const Image without_reflections = render(scene(1, 1), kW, kH, {"render.reflections=false"});
+    int differing = 0, reflected = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) {
+            if (whole.at(x, y) != tiled.at(x, y)) ++differing;
+            if (whole.at(x, y) != without_reflections.at(x, y)) ++reflected;
+        }
+    EXPECT_EQ(differing, 0);
+    EXPECT_GT(reflected, 2000) << "the mirror should show the objects' reflections";
+}
+
 }  // namespace
 }  // namespace speculum::test
