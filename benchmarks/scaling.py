@@ -13,6 +13,7 @@ builds, their ratio B/A. Set GLIBC_TUNABLES=glibc.malloc.trim_threshold=10737418
 large buffers every frame). MSAA is off in the generated scenes, as in the side-by-side.
 """
 import argparse
+import copy
 import json
 import os
 import statistics
@@ -30,19 +31,23 @@ MIRROR = {"name": "mirror", "shape": "quad", "size": [14.0487, 14.0487],
           "material": {"color": [0.3, 0.3, 0.35]}, "mirror": {"reflectivity": 0.7}}
 
 
-def scene(objects):
+def scene(objects, mirrors=(MIRROR,)):
     return {"camera": CAMERA, "environment": {"color": [0.2, 0.2, 0.4]},
             "lights": [{"type": "directional", "direction": [0, -0.707107, -0.707107], "intensity": 2.5}],
-            "objects": objects + [MIRROR], "render": {"msaa": 1, "max_depth": 1, "shadows": False}}
+            "objects": objects + list(mirrors), "render": {"msaa": 1, "max_depth": 1, "shadows": False}}
 
 
-def knot_scene(work, triangles):
+def knot(work, triangles):
     obj = os.path.join(work, f"knot{triangles}.obj")
     if not os.path.exists(obj):  # 2 · nu · 25 triangles
         subprocess.run([sys.executable, os.path.join(HERE, "gen_torusknot.py"), obj, str(triangles // 50), "25"],
                        check=True)
-    return scene([{"name": "knot", "shape": "mesh", "model": os.path.basename(obj),
-                   "material": {"color": [0.9, 0.45, 0.15], "roughness": 0.4}}])
+    return {"name": "knot", "shape": "mesh", "model": os.path.basename(obj),
+            "material": {"color": [0.9, 0.45, 0.15], "roughness": 0.4}}
+
+
+def knot_scene(work, triangles):
+    return scene([knot(work, triangles)])
 
 
 def boxes_scene(count):
@@ -62,18 +67,17 @@ def boxes_scene(count):
 
 def tiles_scene(work, per_side):
     """The 50k-triangle knot over the side-by-side's mirror cut into per_side² tiles, each a mirror."""
-    doc = knot_scene(work, 50_000)
-    doc["objects"].pop()  # the whole mirror
     size = MIRROR["size"][0] / per_side
     cx, y, cz = MIRROR["transform"]["translate"]
+    tiles = []
     for i in range(per_side * per_side):
         x, z = i % per_side, i // per_side
-        tile = json.loads(json.dumps(MIRROR))
+        tile = copy.deepcopy(MIRROR)
         tile["name"] = f"tile{i}"
         tile["size"] = [size, size]
         tile["transform"]["translate"] = [cx + (x - (per_side - 1) / 2) * size, y, cz + (z - (per_side - 1) / 2) * size]
-        doc["objects"].append(tile)
-    return doc
+        tiles.append(tile)
+    return scene([knot(work, 50_000)], tiles)
 
 
 def bench(binary, path, size, frames, sets):

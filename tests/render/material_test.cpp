@@ -63,6 +63,7 @@ Image quadrants(const glm::u8vec4 (&colours)[4]) {
 }
 
 float srgbDecode(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+float srgbEncode(float c) { return c < 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; }
 glm::vec3 srgbDecode(glm::u8vec4 c) {
     return {srgbDecode(c.r / 255.0f), srgbDecode(c.g / 255.0f), srgbDecode(c.b / 255.0f)};
 }
@@ -137,8 +138,7 @@ TEST_F(Materials, UnlitTextureDisplaysItsTexelsScaledByTheLinearFactor) {
             if (!insideQuadrant(uv)) return false;
             const glm::vec3 linear = factor * srgbDecode(colours[quadrantOf(uv)]);
             glm::vec3 display;
-            for (int i = 0; i < 3; ++i)
-                display[i] = linear[i] < 0.0031308f ? 12.92f * linear[i] : 1.055f * std::pow(linear[i], 1.0f / 2.4f) - 0.055f;
+            for (int i = 0; i < 3; ++i) display[i] = srgbEncode(linear[i]);
             out = fromDisplay(display);
             return true;
         };
@@ -500,13 +500,11 @@ TEST_F(Materials, OneMaterialOnTwoProgramsIsSetOnEach) {
     const Image image = render(scene, kW, kH);
     // Unlit: the colour is a display value, written as it is; the vertex colour scales it in
     // linear (IEC 61966-2-1's curve both ways).
-    const auto decode = [](float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); };
-    const auto encode = [](float c) { return c <= 0.0031308f ? 12.92f * c : 1.055f * std::pow(c, 1.0f / 2.4f) - 0.055f; };
     const glm::vec3 colour{0.8f, 0.3f, 0.1f};
     glm::u8vec3 plain, coloured;
     for (int c = 0; c < 3; ++c) {
         plain[c] = static_cast<unsigned char>(std::lround(colour[c] * 255.0f));
-        coloured[c] = static_cast<unsigned char>(std::lround(encode(decode(colour[c]) * 128.0f / 255.0f) * 255.0f));
+        coloured[c] = static_cast<unsigned char>(std::lround(srgbEncode(srgbDecode(colour[c]) * 128.0f / 255.0f) * 255.0f));
     }
     const struct {
         glm::vec3 centre;
