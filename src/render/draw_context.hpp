@@ -94,6 +94,13 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
 // mesh with or without vertex colours.
 unsigned surfaceFeatures(const Material& material, const EnvironmentSource& environment, bool vertex_colors);
 
+// Meshes of at most this many triangles take their material flat (surface_feature::kFlatMaterial):
+// quads, boxes, the sphere shape (2,208) and low-poly models, whose triangles are few and mostly
+// cover many pixels each; dense meshes keep the uniforms. A property of the mesh, not of the
+// view, so that a part never switches programs (compiling one mid-animation) as it moves.
+// Measured flat against uniform at 1280x720: 64 spheres (4x MSAA) 0.95x the frame, the 50k knot 1.03x.
+inline constexpr int kFlatMaterialMaxTriangles = 4096;
+
 // Which of an object's parts a pass draws: a blended one (glTF BLEND) waits for the blend pass.
 enum class PartFilter { All, Opaque, Blended };
 

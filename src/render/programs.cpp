@@ -66,7 +66,7 @@ Recipe recipe(ProgramId id) {
 constexpr const char* kFeatureDefines[surface_feature::kCount] = {
     "BASE_COLOR_MAP", "METALLIC_ROUGHNESS_MAP", "NORMAL_MAP", "EMISSIVE_MAP", "OCCLUSION_MAP",
     "ALPHA_MASK",     "CLEARCOAT",              "UNLIT",      "ENVIRONMENT_CUBE", "BOX_PROJECTION",
-    "SPECULAR_MAPS",  "DISPLAY_OUT",            "VERTEX_COLOR"};
+    "SPECULAR_MAPS",  "DISPLAY_OUT",            "VERTEX_COLOR", "FLAT_MATERIAL"};
 
 }  // namespace
 

@@ -48,7 +48,16 @@ inline constexpr unsigned kBoxProjection = 1u << 9;         // BOX_PROJECTION: p
 inline constexpr unsigned kSpecularMaps = 1u << 10;         // SPECULAR_MAPS: KHR_materials_specular's textures
 inline constexpr unsigned kDisplayOut = 1u << 11;           // DISPLAY_OUT: tone mapped output (Output::DisplayedImage)
 inline constexpr unsigned kVertexColor = 1u << 12;          // VERTEX_COLOR: COLOR_0 not all white
-inline constexpr int kCount = 13;
+// FLAT_MATERIAL: the material's constants read per vertex and passed to the fragments flat.
+// llvmpipe (Mesa 22) loads each uniform component again on every fragment: on the knot scene's
+// floor alone (2 triangles, 177k pixels at 1280x720, callgrind) one vec3 uniform cost 1.6 M
+// instructions a frame and the same value flat 0.2 M; all eleven flat took the floor's frame
+// from 36.7 M to 27.8 M. A flat input costs every vertex and triangle on llvmpipe's one vertex
+// thread instead, which the 50k-triangle knot (about 4 pixels a triangle) paid for: 4 % slower.
+// So it is chosen for meshes with few triangles (kFlatMaterialMaxTriangles,
+// render/draw_context.hpp). The values are the uniforms' own, so the images are the same.
+inline constexpr unsigned kFlatMaterial = 1u << 13;
+inline constexpr int kCount = 14;
 }  // namespace surface_feature
 
 enum class ProgramId {

@@ -24,7 +24,7 @@
 // With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
 // the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
 // environment reflection's weight F_env with the source that answered, and that reflection.
-// Variants: LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | MIRROR_SURFACE FAR_DEPTH LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=1 | MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=3 | CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=255 | CLEARCOAT LAYERED LIGHT_COUNT=3 LIGHT_POSITIONAL=5 | SHADOWS LIGHT_COUNT=1 LIGHT_POSITIONAL=2 | SHADOWS MIRROR_SURFACE LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=0 | SHADOWS MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | SHADOWS CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=3 | SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=3 VERTEX_COLOR LIGHT_POSITIONAL=255 | UNLIT LIGHT_COUNT=1 LIGHT_POSITIONAL=5 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION LIGHT_COUNT=0 VERTEX_COLOR LIGHT_POSITIONAL=2 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=2 LIGHT_POSITIONAL=0 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE LIGHT_COUNT=8 LIGHT_POSITIONAL=1 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE LIGHT_COUNT=3 LIGHT_POSITIONAL=3 | BASE_COLOR_MAP UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=255 | SSR_GBUFFER LIGHT_COUNT=0 LIGHT_POSITIONAL=5 | SSR_GBUFFER CLEARCOAT SHADOWS LIGHT_COUNT=2 LIGHT_POSITIONAL=2 | SSR_GBUFFER UNLIT LIGHT_COUNT=8 LIGHT_POSITIONAL=0 | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP LIGHT_COUNT=3 LIGHT_POSITIONAL=1 | SPECULAR_MAPS LIGHT_COUNT=1 LIGHT_POSITIONAL=3 | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE LIGHT_COUNT=0 LIGHT_POSITIONAL=255 | DISPLAY_OUT LIGHT_COUNT=2 LIGHT_POSITIONAL=5 | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP LIGHT_COUNT=8 VERTEX_COLOR LIGHT_POSITIONAL=2 | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT LIGHT_COUNT=3 LIGHT_POSITIONAL=0 | DISPLAY_OUT UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=1
+// Variants: LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LAYERED DISPLAY_OUT MIRROR_SURFACE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | FLAT_MATERIAL SSR_GBUFFER UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | MIRROR_SURFACE FAR_DEPTH LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=1 | MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=3 | CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=255 | CLEARCOAT LAYERED LIGHT_COUNT=3 LIGHT_POSITIONAL=5 | SHADOWS LIGHT_COUNT=1 LIGHT_POSITIONAL=2 | SHADOWS MIRROR_SURFACE LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=0 | SHADOWS MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | SHADOWS CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=3 | SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=3 VERTEX_COLOR LIGHT_POSITIONAL=255 | UNLIT LIGHT_COUNT=1 LIGHT_POSITIONAL=5 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION LIGHT_COUNT=0 VERTEX_COLOR LIGHT_POSITIONAL=2 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=2 LIGHT_POSITIONAL=0 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE LIGHT_COUNT=8 LIGHT_POSITIONAL=1 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE LIGHT_COUNT=3 LIGHT_POSITIONAL=3 | BASE_COLOR_MAP UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=255 | SSR_GBUFFER LIGHT_COUNT=0 LIGHT_POSITIONAL=5 | SSR_GBUFFER CLEARCOAT SHADOWS LIGHT_COUNT=2 LIGHT_POSITIONAL=2 | SSR_GBUFFER UNLIT LIGHT_COUNT=8 LIGHT_POSITIONAL=0 | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP LIGHT_COUNT=3 LIGHT_POSITIONAL=1 | SPECULAR_MAPS LIGHT_COUNT=1 LIGHT_POSITIONAL=3 | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE LIGHT_COUNT=0 LIGHT_POSITIONAL=255 | DISPLAY_OUT LIGHT_COUNT=2 LIGHT_POSITIONAL=5 | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP LIGHT_COUNT=8 VERTEX_COLOR LIGHT_POSITIONAL=2 | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT LIGHT_COUNT=3 LIGHT_POSITIONAL=0 | DISPLAY_OUT UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=1
 #if !defined(LIGHT_COUNT) || !defined(LIGHT_POSITIONAL)
 #error "LIGHT_COUNT, LIGHT_POSITIONAL: the scene's lights, defined by render/programs.cpp"
 #endif
@@ -60,9 +60,43 @@ vec2 textureUv(int slot) {
     return (u_uv_transform[slot] * vec3(uv, 1.0)).xy;
 }
 
+// The material's constants, and the environment's that every fragment reads: with FLAT_MATERIAL
+// (render/programs.hpp surface_feature::kFlatMaterial) flat inputs from mesh.vert, which reads
+// the uniforms per vertex; else the uniforms themselves. The same names either way.
+#ifdef FLAT_MATERIAL
+#ifdef LAYERED
+flat in vec4 g_base, g_emission, g_dielectric, g_env, g_switches;
+#define material_base g_base
+#define material_emission g_emission
+#define material_dielectric g_dielectric
+#define material_env g_env
+#define material_switches g_switches
+#else
+flat in vec4 v_base, v_emission, v_dielectric, v_env, v_switches;
+#define material_base v_base
+#define material_emission v_emission
+#define material_dielectric v_dielectric
+#define material_env v_env
+#define material_switches v_switches
+#endif
+#else
 uniform vec3 u_color;
+uniform float u_alpha;           // baseColorFactor's alpha
+uniform vec3 u_emissive;
+uniform float u_metallic;
 uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
 uniform float u_dielectric_f90;  // Material::dielectricF90()
+uniform vec3 u_env_radiance;     // a uniform environment's radiance
+uniform float u_roughness;
+uniform int u_alpha_mode;        // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
+uniform int u_env_specular;      // 0: no environment reflection (render.reflections off)
+uniform int u_env_fresnel;       // render.fresnel
+#define material_base vec4(u_color, u_alpha)
+#define material_emission vec4(u_emissive, u_metallic)
+#define material_dielectric vec4(u_dielectric_f0, u_dielectric_f90)
+#define material_env vec4(u_env_radiance, u_roughness)
+#define material_switches vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0)
+#endif
 #ifdef SPECULAR_MAPS
 // KHR_materials_specular's textures: 1 specularTexture (A scales u_specular), 2
 // specularColorTexture (RGB, sRGB-decoded, scales u_specular_color).
@@ -84,12 +118,7 @@ layout(binding = 10) uniform sampler2D u_clearcoat_texture;            // kClear
 layout(binding = 11) uniform sampler2D u_clearcoat_roughness_texture;  // kClearcoatRoughnessUnit, G
 layout(binding = 12) uniform sampler2D u_clearcoat_normal_texture;     // kClearcoatNormalUnit
 #endif
-uniform float u_alpha;         // baseColorFactor's alpha
-uniform int u_alpha_mode;      // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
 uniform float u_alpha_cutoff;
-uniform float u_metallic;
-uniform float u_roughness;
-uniform vec3 u_emissive;
 #ifdef BASE_COLOR_MAP
 layout(binding = 0) uniform sampler2D u_base_color_texture;  // kBaseColorUnit, sRGB
 #endif
@@ -169,12 +198,8 @@ Coat coatHere() {
 // The environment this object reflects.
 #ifdef ENVIRONMENT_CUBE
 layout(binding = 2) uniform samplerCube u_environment;  // kEnvironmentUnit
-#else
-uniform vec3 u_env_radiance;        // a uniform radiance
 #endif
 uniform float u_env_max_lod;        // roughness 1 → the last prefiltered level
-uniform int u_env_specular;         // 0: no environment reflection (render.reflections off)
-uniform int u_env_fresnel;          // render.fresnel
 #ifdef BOX_PROJECTION
 uniform vec3 u_box_min;             // Lagarde: parallax-corrected lookups against a box
 uniform vec3 u_box_max;
@@ -294,7 +319,7 @@ vec3 environment(vec3 direction, float lod) {
 #ifdef ENVIRONMENT_CUBE
     return textureLod(u_environment, direction, lod).rgb;
 #else
-    return u_env_radiance;
+    return material_env.rgb;
 #endif
 }
 
@@ -355,8 +380,8 @@ float shadowVisibility(int i, vec3 p, vec3 n) {
 // A dielectric's F0 and F90 here: Material::dielectricF0() and dielectricF90() with the
 // extension's textures, F0 = min(f0_ior · specularColor, 1) · specular, F90 = specular.
 void dielectricFresnel(out vec3 f0, out float f90) {
-    f0 = u_dielectric_f0;
-    f90 = u_dielectric_f90;
+    f0 = material_dielectric.rgb;
+    f90 = material_dielectric.a;
 #ifdef SPECULAR_MAPS
     float specular = u_specular;
     vec3 color = u_specular_color;
@@ -408,11 +433,11 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
 #endif
     // Split-sum with the roughness-aware Schlick term (Fdez-Agüera's form of Karis 2013): a
     // perfect mirror (metallic 1, roughness 0, white) returns the environment exactly.
-    vec3 f_env = u_env_fresnel != 0
+    vec3 f_env = material_switches.z != 0.0
                      ? f0 + (max(f90 * (1.0 - roughness), f0) - f0) * pow5(1.0 - n_dot_v)
                      : f0;
     vec3 irradiance = environment(n_world, u_env_max_lod);
-    vec3 specular_env = u_env_specular != 0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
+    vec3 specular_env = material_switches.y != 0.0 ? environment(r_world, roughness * u_env_max_lod) : vec3(0.0);
     vec3 k_diffuse = (1.0 - f_env) * (1.0 - metallic);
 #ifdef SSR_GBUFFER
     ssr_f_env = f_env * ao;
@@ -448,13 +473,13 @@ vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
                         geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
         radiance_out += specular * view_block.light_color[i].rgb * falloff * n_dot_l;
     }
-    if (u_env_specular == 0) return radiance_out;
+    if (material_switches.y == 0.0) return radiance_out;
     vec3 r_world = to_world * reflect(-v, n_coat);
 #ifdef BOX_PROJECTION
     r_world = boxProjected(position_world, r_world);
 #endif
     vec3 f0 = vec3(0.04);
-    vec3 f_env = u_env_fresnel != 0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow5(1.0 - n_dot_v) : f0;
+    vec3 f_env = material_switches.z != 0.0 ? f0 + (max(vec3(1.0 - roughness), f0) - f0) * pow5(1.0 - n_dot_v) : f0;
     return radiance_out + f_env * environment(r_world, roughness * u_env_max_lod);
 }
 #endif
@@ -464,17 +489,17 @@ void main() {
     // its four interpolants and their fetch go.
 #ifdef VERTEX_COLOR
     vec3 linear_factors = v_color.rgb;
-    float alpha = u_alpha * v_color.a;
+    float alpha = material_base.a * v_color.a;
 #else
     vec3 linear_factors = vec3(1.0);
-    float alpha = u_alpha;
+    float alpha = material_base.a;
 #endif
 #ifdef BASE_COLOR_MAP
     vec4 texel = texture(u_base_color_texture, textureUv(kBaseColorSlot));
     linear_factors *= texel.rgb;
     alpha *= texel.a;
 #endif
-    vec3 base = u_color * linear_factors;
+    vec3 base = material_base.rgb * linear_factors;
 #if defined(ALPHA_MASK) && !defined(MIRROR_SURFACE) && !defined(MIRROR_TEXTURE)
     // A mirror's own surface is always opaque: its stencil mark covers all of it.
     if (alpha < u_alpha_cutoff) discard;
@@ -496,11 +521,11 @@ void main() {
     // The colour is a display value (docs/scene-format.md); the map's texels and COLOR_0 are
     // linear (the map decoded from sRGB), so they scale its linear value: a texel under a white
     // colour displays as stored, as glTF's KHR_materials_unlit shows it.
-    radiance = fromDisplay(srgbEncode(srgbDecode(u_color) * linear_factors));
+    radiance = fromDisplay(srgbEncode(srgbDecode(material_base.rgb) * linear_factors));
 #else
     {
-        float metallic = u_metallic;
-        float roughness = u_roughness;
+        float metallic = material_emission.a;
+        float roughness = material_env.a;
 #ifdef METALLIC_ROUGHNESS_MAP
         vec4 mr = texture(u_metallic_roughness_texture, textureUv(kMetallicRoughnessSlot));
         roughness *= mr.g;
@@ -513,7 +538,7 @@ void main() {
 #endif
         // §3.9.5: emissiveFactor × emissiveTexture (sRGB); KHR_materials_emissive_strength is
         // folded into u_emissive at import.
-        vec3 emissive = u_emissive;
+        vec3 emissive = material_emission.rgb;
 #ifdef EMISSIVE_MAP
         emissive *= texture(u_emissive_texture, textureUv(kEmissiveSlot)).rgb;
 #endif
@@ -560,7 +585,7 @@ void main() {
     if (u_reflection_debug == 1) o_color = vec4(reflection.rgb, 1.0);
     if (u_reflection_debug == 2) o_color = vec4(fromDisplay(radiusColor(u_reflection_blurred != 0 ? reflection.a : 0.0)), 1.0);
 #else
-    o_color = vec4(surface, u_alpha_mode == 2 ? clamp(alpha, 0.0, 1.0) : 1.0);
+    o_color = vec4(surface, material_switches.x == 2.0 ? clamp(alpha, 0.0, 1.0) : 1.0);
 #endif
 #ifdef DISPLAY_OUT
     // Output::DisplayedImage: display.frag's tone curve here, its sRGB encoding the target's.
@@ -585,7 +610,7 @@ void main() {
 #else
     o_ssr_normal = vec4(n, ssr_roughness);
 #endif
-    o_ssr_weight = vec4(u_env_specular != 0 ? ssr_f_env : vec3(0.0), source);
+    o_ssr_weight = vec4(material_switches.y != 0.0 ? ssr_f_env : vec3(0.0), source);
     o_ssr_fallback = vec4(ssr_fallback, 1.0);
 #endif
 }

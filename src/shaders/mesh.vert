@@ -3,7 +3,7 @@
 // CLIP_PLANES: how many of the view's planes clip (View::clipPlaneCount), compiled in: llvmpipe's
 // vertex path carries and clips every distance written, and the camera's view has none
 // (render/programs.hpp has the measurements).
-// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0
+// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0 | FLAT_MATERIAL CLIP_PLANES=3 | FLAT_MATERIAL LAYERED CLIP_PLANES=0
 #ifndef CLIP_PLANES
 #error "CLIP_PLANES: the view's clip plane count, defined by render/programs.cpp"
 #endif
@@ -32,6 +32,27 @@ out vec2 v_uv;
 out vec4 v_tangent;   // mirror-world space, w: the bitangent's sign
 out vec2 v_uv1;
 out vec4 v_color;
+
+#ifdef FLAT_MATERIAL
+// The material's and the environment's constants, read here per vertex and handed on flat
+// (render/programs.hpp surface_feature::kFlatMaterial says when, and why).
+uniform vec3 u_color;
+uniform float u_alpha;           // baseColorFactor's alpha
+uniform vec3 u_emissive;
+uniform float u_metallic;
+uniform vec3 u_dielectric_f0;    // Material::dielectricF0(): KHR_materials_ior and _specular
+uniform float u_dielectric_f90;  // Material::dielectricF90()
+uniform vec3 u_env_radiance;     // a uniform environment's radiance
+uniform float u_roughness;
+uniform int u_alpha_mode;        // 0 OPAQUE, 1 MASK, 2 BLEND (glTF 2.0 §3.9.4)
+uniform int u_env_specular;      // 0: no environment reflection (render.reflections off)
+uniform int u_env_fresnel;       // render.fresnel
+flat out vec4 v_base;        // u_color, u_alpha
+flat out vec4 v_emission;    // u_emissive, u_metallic
+flat out vec4 v_dielectric;  // u_dielectric_f0, u_dielectric_f90
+flat out vec4 v_env;         // u_env_radiance, u_roughness
+flat out vec4 v_switches;    // u_alpha_mode, u_env_specular, u_env_fresnel (exact as floats)
+#endif
 #if CLIP_PLANES > 0 && !defined(LAYERED)
 out float gl_ClipDistance[CLIP_PLANES];
 #endif
@@ -48,6 +69,13 @@ void main() {
     v_uv = a_uv * u_uv_scale;
     v_uv1 = a_uv1 * u_uv_scale;
     v_color = a_color;
+#ifdef FLAT_MATERIAL
+    v_base = vec4(u_color, u_alpha);
+    v_emission = vec4(u_emissive, u_metallic);
+    v_dielectric = vec4(u_dielectric_f0, u_dielectric_f90);
+    v_env = vec4(u_env_radiance, u_roughness);
+    v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0);
+#endif
     // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
     // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's
     // handedness: cross(Mn, Mt) = −M(n × t) for orthogonal M, so w flips to keep b = M b.

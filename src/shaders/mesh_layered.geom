@@ -12,12 +12,26 @@ in vec2 v_uv[];
 in vec4 v_tangent[];
 in vec2 v_uv1[];
 in vec4 v_color[];
+#ifdef FLAT_MATERIAL
+flat in vec4 v_base[];
+flat in vec4 v_emission[];
+flat in vec4 v_dielectric[];
+flat in vec4 v_env[];
+flat in vec4 v_switches[];
+#endif
 out vec3 g_position;
 out vec3 g_normal;
 out vec2 g_uv;
 out vec4 g_tangent;
 out vec2 g_uv1;
 out vec4 g_color;
+#ifdef FLAT_MATERIAL
+flat out vec4 g_base;
+flat out vec4 g_emission;
+flat out vec4 g_dielectric;
+flat out vec4 g_env;
+flat out vec4 g_switches;
+#endif
 
 void main() {
     if ((u_face_mask & (1 << gl_InvocationID)) == 0) return;
@@ -30,6 +44,13 @@ void main() {
         g_tangent = v_tangent[i];
         g_uv1 = v_uv1[i];
         g_color = v_color[i];
+#ifdef FLAT_MATERIAL
+        g_base = v_base[i];
+        g_emission = v_emission[i];
+        g_dielectric = v_dielectric[i];
+        g_env = v_env[i];
+        g_switches = v_switches[i];
+#endif
         EmitVertex();
     }
     EndPrimitive();
