@@ -24,7 +24,7 @@
 // With SSR_GBUFFER (the camera's own scene pass while render.ssr is on), three more outputs for
 // the screen-space reflections' resolve (render/ssr_pass.hpp): the normal and roughness, the
 // environment reflection's weight F_env with the source that answered, and that reflection.
-// Variants: LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LAYERED DISPLAY_OUT MIRROR_SURFACE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | FLAT_MATERIAL SSR_GBUFFER UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | MIRROR_SURFACE FAR_DEPTH LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=1 | MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=3 | CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=255 | CLEARCOAT LAYERED LIGHT_COUNT=3 LIGHT_POSITIONAL=5 | SHADOWS LIGHT_COUNT=1 LIGHT_POSITIONAL=2 | SHADOWS MIRROR_SURFACE LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=0 | SHADOWS MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | SHADOWS CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=3 | SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=3 VERTEX_COLOR LIGHT_POSITIONAL=255 | UNLIT LIGHT_COUNT=1 LIGHT_POSITIONAL=5 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION LIGHT_COUNT=0 VERTEX_COLOR LIGHT_POSITIONAL=2 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=2 LIGHT_POSITIONAL=0 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE LIGHT_COUNT=8 LIGHT_POSITIONAL=1 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE LIGHT_COUNT=3 LIGHT_POSITIONAL=3 | BASE_COLOR_MAP UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=255 | SSR_GBUFFER LIGHT_COUNT=0 LIGHT_POSITIONAL=5 | SSR_GBUFFER CLEARCOAT SHADOWS LIGHT_COUNT=2 LIGHT_POSITIONAL=2 | SSR_GBUFFER UNLIT LIGHT_COUNT=8 LIGHT_POSITIONAL=0 | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP LIGHT_COUNT=3 LIGHT_POSITIONAL=1 | SPECULAR_MAPS LIGHT_COUNT=1 LIGHT_POSITIONAL=3 | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE LIGHT_COUNT=0 LIGHT_POSITIONAL=255 | DISPLAY_OUT LIGHT_COUNT=2 LIGHT_POSITIONAL=5 | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP LIGHT_COUNT=8 VERTEX_COLOR LIGHT_POSITIONAL=2 | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT LIGHT_COUNT=3 LIGHT_POSITIONAL=0 | DISPLAY_OUT UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=1
+// Variants: LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | FLAT_MATERIAL LAYERED DISPLAY_OUT MIRROR_SURFACE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | FLAT_MATERIAL LAYERED CLEARCOAT SHADOWS LIGHT_COUNT=1 LIGHT_POSITIONAL=1 | FLAT_MATERIAL MIRROR_TEXTURE LIGHT_COUNT=3 LIGHT_POSITIONAL=2 | FLAT_MATERIAL SSR_GBUFFER UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=0 | MIRROR_SURFACE FAR_DEPTH LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=1 | MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=3 | CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=255 | CLEARCOAT LAYERED LIGHT_COUNT=3 LIGHT_POSITIONAL=5 | SHADOWS LIGHT_COUNT=1 LIGHT_POSITIONAL=2 | SHADOWS MIRROR_SURFACE LAYERED LIGHT_COUNT=0 LIGHT_POSITIONAL=0 | SHADOWS MIRROR_TEXTURE LIGHT_COUNT=2 LIGHT_POSITIONAL=1 | SHADOWS CLEARCOAT LIGHT_COUNT=8 LIGHT_POSITIONAL=3 | SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=3 VERTEX_COLOR LIGHT_POSITIONAL=255 | UNLIT LIGHT_COUNT=1 LIGHT_POSITIONAL=5 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ALPHA_MASK ENVIRONMENT_CUBE BOX_PROJECTION LIGHT_COUNT=0 VERTEX_COLOR LIGHT_POSITIONAL=2 | BASE_COLOR_MAP METALLIC_ROUGHNESS_MAP NORMAL_MAP EMISSIVE_MAP OCCLUSION_MAP ENVIRONMENT_CUBE BOX_PROJECTION SHADOWS CLEARCOAT LAYERED LIGHT_COUNT=2 LIGHT_POSITIONAL=0 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_TEXTURE LIGHT_COUNT=8 LIGHT_POSITIONAL=1 | BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS MIRROR_SURFACE LIGHT_COUNT=3 LIGHT_POSITIONAL=3 | BASE_COLOR_MAP UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=255 | SSR_GBUFFER LIGHT_COUNT=0 LIGHT_POSITIONAL=5 | SSR_GBUFFER CLEARCOAT SHADOWS LIGHT_COUNT=2 LIGHT_POSITIONAL=2 | SSR_GBUFFER UNLIT LIGHT_COUNT=8 LIGHT_POSITIONAL=0 | SSR_GBUFFER ENVIRONMENT_CUBE BASE_COLOR_MAP OCCLUSION_MAP LIGHT_COUNT=3 LIGHT_POSITIONAL=1 | SPECULAR_MAPS LIGHT_COUNT=1 LIGHT_POSITIONAL=3 | SPECULAR_MAPS CLEARCOAT SHADOWS ENVIRONMENT_CUBE LIGHT_COUNT=0 LIGHT_POSITIONAL=255 | DISPLAY_OUT LIGHT_COUNT=2 LIGHT_POSITIONAL=5 | DISPLAY_OUT MIRROR_SURFACE SHADOWS BASE_COLOR_MAP LIGHT_COUNT=8 VERTEX_COLOR LIGHT_POSITIONAL=2 | DISPLAY_OUT BASE_COLOR_MAP NORMAL_MAP ENVIRONMENT_CUBE SHADOWS CLEARCOAT LIGHT_COUNT=3 LIGHT_POSITIONAL=0 | DISPLAY_OUT UNLIT ALPHA_MASK LIGHT_COUNT=1 LIGHT_POSITIONAL=1
 #if !defined(LIGHT_COUNT) || !defined(LIGHT_POSITIONAL)
 #error "LIGHT_COUNT, LIGHT_POSITIONAL: the scene's lights, defined by render/programs.cpp"
 #endif
@@ -96,6 +96,34 @@ uniform int u_env_fresnel;       // render.fresnel
 #define material_dielectric vec4(u_dielectric_f0, u_dielectric_f90)
 #define material_env vec4(u_env_radiance, u_roughness)
 #define material_switches vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0)
+#endif
+// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
+// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
+#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
+#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
+#define FLAT_VIEW
+#endif
+#endif
+#ifdef FLAT_VIEW
+#ifdef LAYERED
+flat in vec4 g_eye;
+flat in vec4 g_light_position[LIGHT_COUNT];
+flat in vec4 g_light_color[LIGHT_COUNT];
+#define view_eye g_eye
+#define view_light_position g_light_position
+#define view_light_color g_light_color
+#else
+flat in vec4 v_eye;
+flat in vec4 v_light_position[LIGHT_COUNT];
+flat in vec4 v_light_color[LIGHT_COUNT];
+#define view_eye v_eye
+#define view_light_position v_light_position
+#define view_light_color v_light_color
+#endif
+#else
+#define view_eye view_block.eye_position
+#define view_light_position view_block.light_position
+#define view_light_color view_block.light_color
 #endif
 #ifdef SPECULAR_MAPS
 // KHR_materials_specular's textures: 1 specularTexture (A scales u_specular), 2
@@ -326,7 +354,7 @@ vec3 environment(vec3 direction, float lod) {
 // Light i as it arrives at this fragment: the unit direction `l` towards it (mirror world) and
 // its attenuation (1 for directional lights; KHR_lights_punctual's for point and spot lights).
 float lightArriving(int i, out vec3 l) {
-    vec4 lp = view_block.light_position[i];
+    vec4 lp = view_light_position[i];
     if (((LIGHT_POSITIONAL >> i) & 1) == 0) {  // directional: a constant once the loop unrolls
         l = lp.xyz;
         return 1.0;
@@ -423,7 +451,7 @@ vec3 shade(vec3 n, vec3 v, vec3 base, float metallic, float roughness, float ao)
         vec3 specular = distributionGgx(max(dot(n, h), 0.0), alpha) *
                         geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
         vec3 diffuse = (1.0 - f) * (1.0 - metallic) * base / kPi;
-        radiance_out += (diffuse + specular) * view_block.light_color[i].rgb * falloff * n_dot_l;
+        radiance_out += (diffuse + specular) * view_light_color[i].rgb * falloff * n_dot_l;
     }
 
     // The environment, looked up in world space.
@@ -471,7 +499,7 @@ vec3 clearcoatLayer(vec3 n_coat, float roughness, vec3 v) {
         vec3 f = fresnelSchlick(vec3(0.04), dot(h, v));
         vec3 specular = distributionGgx(max(dot(n_coat, h), 0.0), alpha) *
                         geometrySmith(n_dot_v, n_dot_l, light_roughness) * f / (4.0 * n_dot_v * n_dot_l);
-        radiance_out += specular * view_block.light_color[i].rgb * falloff * n_dot_l;
+        radiance_out += specular * view_light_color[i].rgb * falloff * n_dot_l;
     }
     if (material_switches.y == 0.0) return radiance_out;
     vec3 r_world = to_world * reflect(-v, n_coat);
@@ -508,7 +536,7 @@ void main() {
     // sample viewer turns the whole frame), so one map serves both sides.
     vec3 n = normalMapped(normalize(v_normal));
     if (!gl_FrontFacing) n = -n;  // double-sided surfaces and the back of mirrors
-    vec3 v = normalize(view_block.eye_position.xyz - v_position);
+    vec3 v = normalize(view_eye.xyz - v_position);
 #ifdef CLEARCOAT
     // The coat here, once for its layer and for SSR's weight below.
     Coat coat = coatHere();

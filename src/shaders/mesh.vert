@@ -3,7 +3,7 @@
 // CLIP_PLANES: how many of the view's planes clip (View::clipPlaneCount), compiled in: llvmpipe's
 // vertex path carries and clips every distance written, and the camera's view has none
 // (render/programs.hpp has the measurements).
-// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0 | FLAT_MATERIAL CLIP_PLANES=3 | FLAT_MATERIAL LAYERED CLIP_PLANES=0
+// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0 | FLAT_MATERIAL CLIP_PLANES=3 LIGHT_COUNT=1 | FLAT_MATERIAL LAYERED CLIP_PLANES=0 LIGHT_COUNT=2 | FLAT_MATERIAL CLIP_PLANES=0 LIGHT_COUNT=3
 #ifndef CLIP_PLANES
 #error "CLIP_PLANES: the view's clip plane count, defined by render/programs.cpp"
 #endif
@@ -53,6 +53,18 @@ flat out vec4 v_dielectric;  // u_dielectric_f0, u_dielectric_f90
 flat out vec4 v_env;         // u_env_radiance, u_roughness
 flat out vec4 v_switches;    // u_alpha_mode, u_env_specular, u_env_fresnel (exact as floats)
 #endif
+// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
+// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
+#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
+#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
+#define FLAT_VIEW
+#endif
+#endif
+#ifdef FLAT_VIEW
+flat out vec4 v_eye;                              // view_block.eye_position
+flat out vec4 v_light_position[LIGHT_COUNT];      // view_block.light_position
+flat out vec4 v_light_color[LIGHT_COUNT];         // view_block.light_color
+#endif
 #if CLIP_PLANES > 0 && !defined(LAYERED)
 out float gl_ClipDistance[CLIP_PLANES];
 #endif
@@ -75,6 +87,13 @@ void main() {
     v_dielectric = vec4(u_dielectric_f0, u_dielectric_f90);
     v_env = vec4(u_env_radiance, u_roughness);
     v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0);
+#endif
+#ifdef FLAT_VIEW
+    v_eye = view_block.eye_position;
+    for (int i = 0; i < LIGHT_COUNT; ++i) {
+        v_light_position[i] = view_block.light_position[i];
+        v_light_color[i] = view_block.light_color[i];
+    }
 #endif
     // A tangent lies in the surface, so it goes by the model matrix itself, not the normal
     // matrix. A transform with negative determinant (R, a negative scale) reverses the frame's

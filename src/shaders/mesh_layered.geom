@@ -12,6 +12,21 @@ in vec2 v_uv[];
 in vec4 v_tangent[];
 in vec2 v_uv1[];
 in vec4 v_color[];
+// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
+// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
+#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
+#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
+#define FLAT_VIEW
+#endif
+#endif
+#ifdef FLAT_VIEW
+flat in vec4 v_eye[];
+flat in vec4 v_light_position[][LIGHT_COUNT];
+flat in vec4 v_light_color[][LIGHT_COUNT];
+flat out vec4 g_eye;
+flat out vec4 g_light_position[LIGHT_COUNT];
+flat out vec4 g_light_color[LIGHT_COUNT];
+#endif
 #ifdef FLAT_MATERIAL
 flat in vec4 v_base[];
 flat in vec4 v_emission[];
@@ -50,6 +65,11 @@ void main() {
         g_dielectric = v_dielectric[i];
         g_env = v_env[i];
         g_switches = v_switches[i];
+#endif
+#ifdef FLAT_VIEW
+        g_eye = v_eye[i];
+        g_light_position = v_light_position[i];
+        g_light_color = v_light_color[i];
 #endif
         EmitVertex();
     }
