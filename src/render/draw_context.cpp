@@ -294,9 +294,10 @@ void SurfaceDrawer::drawPart(const View& view, int object_index, int part_index,
     const Object& object = ctx_.scene.objects.at(static_cast<std::size_t>(object_index));
     const MeshPart& part = object.parts.at(static_cast<std::size_t>(part_index));
     const EnvironmentSource& env = ctx_.environments.at(static_cast<std::size_t>(object_index));
-    unsigned features = surfaceFeatures(part.material, env, ctx_.gpu.mesh(part.mesh).vertex_colors);
+    const GpuMesh& mesh = ctx_.gpu.mesh(part.mesh);
+    unsigned features = surfaceFeatures(part.material, env, mesh.vertex_colors);
     if (ctx_.output == Output::DisplayedImage) features |= surface_feature::kDisplayOut;
-    if (ctx_.gpu.mesh(part.mesh).index_count / 3 <= kFlatMaterialMaxTriangles) features |= surface_feature::kFlatMaterial;
+    if (mesh.index_count / 3 <= kFlatMaterialMaxTriangles) features |= surface_feature::kFlatMaterial;
     const gl::Program& program = ctx_.programs.surface(kind_, features, view.clipPlaneCount());
     if (&program != in_use_) {
         program.use();

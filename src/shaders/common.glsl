@@ -96,6 +96,15 @@ static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxL
 #else
 } shadow_block;
 
+// FLAT_MATERIAL (render/programs.hpp) with one or two lights: the view's eye and lights reach the
+// fragments flat from mesh.vert too, decided here once for all three stages. 16 output vectors
+// at most, within the 64 components GL 4.5 promises a vertex shader.
+#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
+#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
+#define FLAT_VIEW
+#endif
+#endif
+
 // KHR_lights_punctual's attenuation of a positional light at squared distance d2 whose direction
 // to the surface makes cos_axis with the spot's axis: inverse square, windowed by the range as the
 // extension recommends, clamp(1 − (d / range)⁴, 0, 1) / d², times the spot's smooth cone,

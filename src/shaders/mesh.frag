@@ -97,13 +97,6 @@ uniform int u_env_fresnel;       // render.fresnel
 #define material_env vec4(u_env_radiance, u_roughness)
 #define material_switches vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0)
 #endif
-// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
-// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
-#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
-#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
-#define FLAT_VIEW
-#endif
-#endif
 #ifdef FLAT_VIEW
 #ifdef LAYERED
 flat in vec4 g_eye;

@@ -53,13 +53,6 @@ flat out vec4 v_dielectric;  // u_dielectric_f0, u_dielectric_f90
 flat out vec4 v_env;         // u_env_radiance, u_roughness
 flat out vec4 v_switches;    // u_alpha_mode, u_env_specular, u_env_fresnel (exact as floats)
 #endif
-// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
-// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
-#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
-#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
-#define FLAT_VIEW
-#endif
-#endif
 #ifdef FLAT_VIEW
 flat out vec4 v_eye;                              // view_block.eye_position
 flat out vec4 v_light_position[LIGHT_COUNT];      // view_block.light_position

@@ -12,13 +12,6 @@ in vec2 v_uv[];
 in vec4 v_tangent[];
 in vec2 v_uv1[];
 in vec4 v_color[];
-// With one or two lights, the view's eye and lights arrive flat too (FLAT_VIEW): 16 output
-// vectors at most, within the 64 components GL 4.5 promises a vertex shader.
-#if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
-#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
-#define FLAT_VIEW
-#endif
-#endif
 #ifdef FLAT_VIEW
 flat in vec4 v_eye[];
 flat in vec4 v_light_position[][LIGHT_COUNT];

@@ -1150,16 +1150,10 @@ TEST(FlatMaterials, MaterialsShadeTheSameFlatFromTheVerticesAsFromUniforms) {
     const Image b = render(uniforms, w, h);
     // Something to compare: the ball, the box and the reflections differ from the sky.
     const glm::u8vec3 sky = toDisplayBytes(fromDisplay(glm::vec3(0.25f, 0.3f, 0.4f)));
-    int drawn = 0, differing = 0;
-    for (int y = 0; y < h; ++y)
-        for (int x = 0; x < w; ++x) {
-            const std::size_t i = (std::size_t(y) * w + x) * 4;
-            const glm::u8vec4 pa{a.rgba[i], a.rgba[i + 1], a.rgba[i + 2], a.rgba[i + 3]};
-            const glm::u8vec4 pb{b.rgba[i], b.rgba[i + 1], b.rgba[i + 2], b.rgba[i + 3]};
-            if (maxChannelDifference(pa, sky) > 8) ++drawn;
-            if (pa != pb) ++differing;
-        }
-    EXPECT_GT(drawn, w * h / 4);
+    EXPECT_GT(w * h - findColor(a, sky, 8).count, w * h / 4);
+    int differing = 0;
+    for (std::size_t p = 0; p < a.rgba.size(); p += 4)
+        differing += !std::equal(a.rgba.begin() + p, a.rgba.begin() + p + 4, b.rgba.begin() + p);
     EXPECT_EQ(differing, 0);
 }
 
