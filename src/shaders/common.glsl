@@ -98,9 +98,16 @@ static_assert(sizeof(ViewBlock) == 4 * 64 + 2 * 16 + (kMaxClipPlanes + 4 * kMaxL
 
 // FLAT_MATERIAL (render/programs.hpp) with one or two lights: the view's eye and lights reach the
 // fragments flat from mesh.vert too, decided here once for all three stages. 16 output vectors
-// at most, within the 64 components GL 4.5 promises a vertex shader.
+// at most, within the 64 components GL 4.5 promises a vertex shader: a mirror's surface spends
+// one on its blend (FLAT_MIRROR_BLEND), so it takes one light flat, not two.
+#if defined(FLAT_MATERIAL) && (defined(MIRROR_SURFACE) || defined(MIRROR_TEXTURE))
+#define FLAT_MIRROR_BLEND
+#define FLAT_VIEW_MAX_LIGHTS 1
+#else
+#define FLAT_VIEW_MAX_LIGHTS 2
+#endif
 #if defined(FLAT_MATERIAL) && defined(LIGHT_COUNT)
-#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= 2
+#if LIGHT_COUNT >= 1 && LIGHT_COUNT <= FLAT_VIEW_MAX_LIGHTS
 #define FLAT_VIEW
 #endif
 #endif

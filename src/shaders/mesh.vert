@@ -3,7 +3,7 @@
 // CLIP_PLANES: how many of the view's planes clip (View::clipPlaneCount), compiled in: llvmpipe's
 // vertex path carries and clips every distance written, and the camera's view has none
 // (render/programs.hpp has the measurements).
-// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0 | FLAT_MATERIAL CLIP_PLANES=3 LIGHT_COUNT=1 | FLAT_MATERIAL LAYERED CLIP_PLANES=0 LIGHT_COUNT=2 | FLAT_MATERIAL CLIP_PLANES=0 LIGHT_COUNT=3
+// Variants: CLIP_PLANES=0 | CLIP_PLANES=3 FAR_DEPTH | LAYERED CLIP_PLANES=0 | FLAT_MATERIAL CLIP_PLANES=3 LIGHT_COUNT=1 | FLAT_MATERIAL LAYERED CLIP_PLANES=0 LIGHT_COUNT=2 | FLAT_MATERIAL CLIP_PLANES=0 LIGHT_COUNT=3 | FLAT_MATERIAL MIRROR_SURFACE CLIP_PLANES=3 LIGHT_COUNT=1 | FLAT_MATERIAL MIRROR_TEXTURE LAYERED CLIP_PLANES=0 LIGHT_COUNT=2
 #ifndef CLIP_PLANES
 #error "CLIP_PLANES: the view's clip plane count, defined by render/programs.cpp"
 #endif
@@ -51,7 +51,13 @@ flat out vec4 v_base;        // u_color, u_alpha
 flat out vec4 v_emission;    // u_emissive, u_metallic
 flat out vec4 v_dielectric;  // u_dielectric_f0, u_dielectric_f90
 flat out vec4 v_env;         // u_env_radiance, u_roughness
-flat out vec4 v_switches;    // u_alpha_mode, u_env_specular, u_env_fresnel (exact as floats)
+flat out vec4 v_switches;    // u_alpha_mode, u_env_specular, u_env_fresnel, u_fresnel (exact as floats)
+#endif
+#ifdef FLAT_MIRROR_BLEND
+uniform float u_reflectivity;  // the mirror's blend over its reflection (mesh.frag)
+uniform vec3 u_tint;
+uniform int u_fresnel;
+flat out vec4 v_mirror_blend;  // u_tint, u_reflectivity
 #endif
 #ifdef FLAT_VIEW
 flat out vec4 v_eye;                              // view_block.eye_position
@@ -79,7 +85,12 @@ void main() {
     v_emission = vec4(u_emissive, u_metallic);
     v_dielectric = vec4(u_dielectric_f0, u_dielectric_f90);
     v_env = vec4(u_env_radiance, u_roughness);
+#ifdef FLAT_MIRROR_BLEND
+    v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), float(u_fresnel));
+    v_mirror_blend = vec4(u_tint, u_reflectivity);
+#else
     v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0);
+#endif
 #endif
 #ifdef FLAT_VIEW
     v_eye = view_block.eye_position;

@@ -27,6 +27,10 @@ flat in vec4 v_dielectric[];
 flat in vec4 v_env[];
 flat in vec4 v_switches[];
 #endif
+#ifdef FLAT_MIRROR_BLEND
+flat in vec4 v_mirror_blend[];
+flat out vec4 g_mirror_blend;
+#endif
 out vec3 g_position;
 out vec3 g_normal;
 out vec2 g_uv;
@@ -58,6 +62,9 @@ void main() {
         g_dielectric = v_dielectric[i];
         g_env = v_env[i];
         g_switches = v_switches[i];
+#endif
+#ifdef FLAT_MIRROR_BLEND
+        g_mirror_blend = v_mirror_blend[i];
 #endif
 #ifdef FLAT_VIEW
         g_eye = v_eye[i];

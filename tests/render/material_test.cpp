@@ -1115,46 +1115,56 @@ TEST(Samplers, GltfSamplersReachTheScenesTexturesAndAnImageWithTwoSamplersIsHeld
 // Meshes of few triangles take their material's constants flat from their vertices
 // (FLAT_MATERIAL), dense ones as uniforms: the same materials must shade the same pixels either
 // way, in the camera's view, in a mirror's reflection and surface, and in a layered probe's faces.
+// The mirrors' blends (tint, reflectivity, Fresnel) come flat too; with one light so do the eye
+// and the light for every surface (FLAT_VIEW), with two for all but the mirrors' (common.glsl).
 TEST(FlatMaterials, MaterialsShadeTheSameFlatFromTheVerticesAsFromUniforms) {
-    const std::string scene_json = R"({
-      "camera": {"position": [0, 1.6, 4.5], "target": [0, 0.4, 0], "fov_y": 45},
-      "environment": {"color": [0.25, 0.3, 0.4]},
-      "lights": [{"type": "point", "position": [1.5, 3, 2], "intensity": 12},
-                 {"type": "directional", "direction": [-0.3, -1, -0.5], "intensity": 0.8}],
-      "objects": [
-        {"name": "ball", "shape": "sphere", "radius": 0.6, "transform": {"translate": [-0.5, 0.7, 0]},
-         "material": {"color": [0.8, 0.35, 0.2], "metallic": 0.3, "roughness": 0.45, "emissive": [0.05, 0.02, 0.0]}},
-        {"name": "chrome", "shape": "box", "size": [0.5, 0.5, 0.5], "transform": {"translate": [0.8, 0.35, 0.3]},
-         "material": {"color": [0.9, 0.9, 0.9], "metallic": 1, "roughness": 0.1},
-         "probe": {"resolution": 32, "update": "every_frame"}},
-        {"name": "floor", "shape": "quad", "size": [6, 6], "transform": {"rotate": [-90, 0, 0]},
-         "material": {"color": [0.3, 0.3, 0.35], "roughness": 0.6}, "mirror": {"reflectivity": 0.6}}
-      ],
-      "render": {"msaa": 1, "probe_mode": "layered"}
-    })";
-    const Scene flat = parse(scene_json);
-    // Every mesh's triangles repeated past the limit: each copy draws the same depths, so LESS
-    // keeps the first, and the materials arrive as uniforms.
-    Scene uniforms = flat;
-    for (Mesh& mesh : uniforms.meshes) {
-        const std::vector<std::uint32_t> once = mesh.indices;
-        const std::size_t triangles = once.size() / 3;
-        ASSERT_LE(triangles, static_cast<std::size_t>(kFlatMaterialMaxTriangles)) << "the scene's meshes must be flat ones";
-        while (mesh.indices.size() / 3 <= static_cast<std::size_t>(kFlatMaterialMaxTriangles))
-            mesh.indices.insert(mesh.indices.end(), once.begin(), once.end());
+    const std::string point_light = R"({"type": "point", "position": [1.5, 3, 2], "intensity": 12})";
+    const std::string sun = R"({"type": "directional", "direction": [-0.3, -1, -0.5], "intensity": 0.8})";
+    for (const std::string& lights : {point_light, point_light + ", " + sun}) {
+        SCOPED_TRACE("lights: " + lights);
+        const std::string scene_json = R"({
+          "camera": {"position": [0, 1.6, 4.5], "target": [0, 0.4, 0], "fov_y": 45},
+          "environment": {"color": [0.25, 0.3, 0.4]},
+          "lights": [)" + lights + R"(],
+          "objects": [
+            {"name": "ball", "shape": "sphere", "radius": 0.6, "transform": {"translate": [-0.5, 0.7, 0]},
+             "material": {"color": [0.8, 0.35, 0.2], "metallic": 0.3, "roughness": 0.45, "emissive": [0.05, 0.02, 0.0]}},
+            {"name": "chrome", "shape": "box", "size": [0.5, 0.5, 0.5], "transform": {"translate": [0.8, 0.35, 0.3]},
+             "material": {"color": [0.9, 0.9, 0.9], "metallic": 1, "roughness": 0.1},
+             "probe": {"resolution": 32, "update": "every_frame"}},
+            {"name": "floor", "shape": "quad", "size": [6, 6], "transform": {"rotate": [-90, 0, 0]},
+             "material": {"color": [0.3, 0.3, 0.35], "roughness": 0.6},
+             "mirror": {"reflectivity": 0.6, "tint": [0.9, 0.75, 1.0], "fresnel": true}},
+            {"name": "wall", "shape": "quad", "size": [4, 1.2], "transform": {"translate": [0, 0.9, -1.5]},
+             "material": {"color": [0.2, 0.25, 0.2], "roughness": 0.3},
+             "mirror": {"method": "texture", "reflectivity": 0.5, "tint": [1.0, 0.85, 0.7]}}
+          ],
+          "render": {"msaa": 1, "probe_mode": "layered"}
+        })";
+        const Scene flat = parse(scene_json);
+        // Every mesh's triangles repeated past the limit: each copy draws the same depths, so LESS
+        // keeps the first, and the materials arrive as uniforms.
+        Scene uniforms = flat;
+        for (Mesh& mesh : uniforms.meshes) {
+            const std::vector<std::uint32_t> once = mesh.indices;
+            const std::size_t triangles = once.size() / 3;
+            ASSERT_LE(triangles, static_cast<std::size_t>(kFlatMaterialMaxTriangles)) << "the scene's meshes must be flat ones";
+            while (mesh.indices.size() / 3 <= static_cast<std::size_t>(kFlatMaterialMaxTriangles))
+                mesh.indices.insert(mesh.indices.end(), once.begin(), once.end());
+        }
+        constexpr int w = 240, h = 160;
+        render(flat, w, h);  // the probe's first capture, as the second render's
+        const Image a = render(flat, w, h);
+        render(uniforms, w, h);
+        const Image b = render(uniforms, w, h);
+        // Something to compare: the ball, the box and the reflections differ from the sky.
+        const glm::u8vec3 sky = toDisplayBytes(fromDisplay(glm::vec3(0.25f, 0.3f, 0.4f)));
+        EXPECT_GT(w * h - findColor(a, sky, 8).count, w * h / 4);
+        int differing = 0;
+        for (std::size_t p = 0; p < a.rgba.size(); p += 4)
+            differing += !std::equal(a.rgba.begin() + p, a.rgba.begin() + p + 4, b.rgba.begin() + p);
+        EXPECT_EQ(differing, 0);
     }
-    constexpr int w = 240, h = 160;
-    render(flat, w, h);  // the probe's first capture, as the second render's
-    const Image a = render(flat, w, h);
-    render(uniforms, w, h);
-    const Image b = render(uniforms, w, h);
-    // Something to compare: the ball, the box and the reflections differ from the sky.
-    const glm::u8vec3 sky = toDisplayBytes(fromDisplay(glm::vec3(0.25f, 0.3f, 0.4f)));
-    EXPECT_GT(w * h - findColor(a, sky, 8).count, w * h / 4);
-    int differing = 0;
-    for (std::size_t p = 0; p < a.rgba.size(); p += 4)
-        differing += !std::equal(a.rgba.begin() + p, a.rgba.begin() + p + 4, b.rgba.begin() + p);
-    EXPECT_EQ(differing, 0);
 }
 
 }  // namespace
