@@ -48,6 +48,9 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1, .write_mask = 0x00,
                  .on_pass = gl::StencilOp::Keep};
+    // Under a sky cube the reflection's sky pass covers every pixel left at the far plane, so
+    // the background written here would be drawn over: the depth alone.
+    s.color_write = ctx.sky_cube == 0;
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar, in.view.clipPlaneCount());
