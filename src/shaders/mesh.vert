@@ -85,12 +85,11 @@ void main() {
     v_emission = vec4(u_emissive, u_metallic);
     v_dielectric = vec4(u_dielectric_f0, u_dielectric_f90);
     v_env = vec4(u_env_radiance, u_roughness);
-#ifdef FLAT_MIRROR_BLEND
-    v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), float(u_fresnel));
-    v_mirror_blend = vec4(u_tint, u_reflectivity);
-#else
     v_switches = vec4(float(u_alpha_mode), float(u_env_specular), float(u_env_fresnel), 0.0);
 #endif
+#ifdef FLAT_MIRROR_BLEND
+    v_switches.w = float(u_fresnel);
+    v_mirror_blend = vec4(u_tint, u_reflectivity);
 #endif
 #ifdef FLAT_VIEW
     v_eye = view_block.eye_position;
