@@ -126,6 +126,31 @@ void checkSize(int width, int height, const std::string& name) {
 
 }  // namespace
 
+std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
+    const auto bigEndian = [&](std::size_t at) {
+        return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
+               (std::uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
+    };
+    // From the first chunk, past the 8-byte signature, to IEND. A file that ends between chunks
+    // or inside a CRC is stb_image's to refuse: it allocates by the lengths alone.
+    for (std::size_t at = 8; at + 8 <= bytes.size();) {
+        const std::uint32_t length = bigEndian(at);
+        const std::string_view type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
+        const std::size_t follow = bytes.size() - (at + 8);
+        if (length > follow) {
+            const bool letters = std::all_of(type.begin(), type.end(), [](char c) {
+                return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z');
+            });
+            return (letters ? "its " + std::string(type) + " chunk" : std::string("a chunk")) + " at byte " +
+                   std::to_string(at) + " claims " + std::to_string(length) + " bytes of data, but only " +
+                   std::to_string(follow) + " follow";
+        }
+        if (type == "IEND") break;
+        at += 12 + std::size_t(length);
+    }
+    return "";
+}
+
 Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name) {
     if (bytes.size() > std::size_t(INT32_MAX)) throw Error(name, "", "is too large to decode");
     const int size = static_cast<int>(bytes.size());
@@ -151,6 +176,9 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
         if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
             checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);
     }
+    if (format == Format::Png)
+        if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
+            throw Error(name, "", "truncated PNG image: " + overrun);
     int width = 0, height = 0, channels = 0;
     if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
         throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");

@@ -16,6 +16,12 @@ namespace speculum {
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::size_t kMaxImagePixels = std::size_t(64) << 20;
 
+// Where a PNG's chunks (ISO/IEC 15948 §5.3: a 4-byte big-endian length, a 4-byte type, the
+// data, a CRC) claim more data than `bytes` holds after them: the reason, naming the chunk,
+// else empty. stb_image grows its buffer to an IDAT chunk's claimed length before reading the
+// data, so a few bytes claiming 2^30 would cost it 1 to 2 GiB.
+std::string pngChunkOverrun(std::span<const std::uint8_t> bytes);
+
 // PNG, JPEG, BMP or TGA as RGBA8. Throws Error(name, "", reason): not one of those formats (with
 // the format it is, where known), beyond the bounds, truncated, or corrupt.
 Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name);

@@ -20,6 +20,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 
+#include "image/image_decode.hpp"
 #include "math/srgb.hpp"
 #include "scene/files.hpp"
 #include "scene/gltf_checks.hpp"
@@ -97,6 +98,9 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
         h = int(std::min<std::uint32_t>(be32(20), 1u << 30));
         checkSize();
     }
+    if (format == "PNG")
+        if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
+            throw Error(file, key, "the PNG image is truncated: " + overrun);
     if (!stbi_info_from_memory(bytes.data(), size, &w, &h, &channels)) {
         const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
         if (format.empty()) throw Error(file, key, "not an image format Speculum reads (PNG, JPEG, TGA, BMP, ...)");

@@ -650,8 +650,33 @@ TEST_F(ModelImportImages, UndecodableImagesAreDroppedWithAWarningNamingThem) {
     const std::vector<std::uint8_t> png =
         readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Suzanne/Suzanne_BaseColor.png");
     ASSERT_GT(png.size(), 1000u);
+    // Cut inside its IDAT chunk (PNG §5.3: length, type, data, CRC), whose length and place are
+    // read from the file here.
+    const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::end("IDAT") - 1);
+    ASSERT_NE(idat, png.end());
+    const auto chunk = std::size_t(idat - png.begin()) - 4;
+    const std::uint32_t length = std::uint32_t(png[chunk]) << 24 | std::uint32_t(png[chunk + 1]) << 16 |
+                                 std::uint32_t(png[chunk + 2]) << 8 | png[chunk + 3];
+    ASSERT_GT(chunk + 8 + length, 1000u);
     write("cut.png", std::vector<std::uint8_t>(png.begin(), png.begin() + 1000));
-    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.png"), "images[0]: 'cut.png': the PNG data is corrupt or truncated"));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.png"),
+                                    "images[0]: 'cut.png': the PNG image is truncated: its IDAT chunk at byte " +
+                                        std::to_string(chunk) + " claims " + std::to_string(length) +
+                                        " bytes of data, but only " + std::to_string(1000 - chunk - 8) + " follow"));
+    // Cut after its pixel data, within the CRC: stb_image decodes no further, so it still fails.
+    write("cut_crc.png", std::vector<std::uint8_t>(png.begin(), png.begin() + std::ptrdiff_t(chunk + 8 + length)));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut_crc.png"),
+                                    "images[0]: 'cut_crc.png': the PNG data is corrupt or truncated"));
+
+    // The whole file, its IDAT chunk claiming 2^30 - 1 bytes (the fuzzer's find: stb_image sized
+    // its buffer by the claim, up to 2 GiB, before reading the data).
+    std::vector<std::uint8_t> claims = png;
+    for (std::size_t i = 0; i < 4; ++i) claims[chunk + i] = i == 0 ? 0x3f : 0xff;
+    write("claims.png", claims);
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("claims.png"),
+                                    "images[0]: 'claims.png': the PNG image is truncated: its IDAT chunk at byte " +
+                                        std::to_string(chunk) + " claims 1073741823 bytes of data, but only " +
+                                        std::to_string(png.size() - chunk - 8) + " follow"));
 }
 
 // Other viewers draw a model whose texture file is missing with its factors, and so does Speculum:
@@ -1032,6 +1057,17 @@ TEST(ModelImportRegressions, CorpusFilesFailCleanly) {
             Scene scene;
             if (name == "regress-triangle-strip.gltf") {
                 EXPECT_NO_THROW(importModel(entry.path().string(), scene)) << name;
+                continue;
+            }
+            if (name == "regress-png-idat-claims-2gib.glb") {
+                // The fuzzer's find: an IDAT chunk claiming 1.9 GB in a 62 KB file, which stb_image
+                // would have sized its buffer by. The texture is dropped; the model loads.
+                std::vector<std::string> warnings;
+                const auto warn = [&](const std::string& w) { warnings.push_back(w); };
+                EXPECT_NO_THROW(importModel(entry.path().string(), scene, warn));
+                EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
+                    return w.find("images[1]: the PNG image is truncated: its IDAT chunk") != std::string::npos;
+                })) << name;
                 continue;
             }
             try {

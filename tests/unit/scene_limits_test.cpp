@@ -1,5 +1,6 @@
 // Hostile input to the scene loader, the file reader and the image decoders: each is one
 // speculum::Error naming the file (and the key), found before any large allocation, never a hang.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include "test_dir.hpp"
@@ -280,6 +281,30 @@ TEST_F(SceneLimits, ImagesThatAreNoneOfTheFormatsSayWhatTheyAre) {
     png[33] ^= 0xff;
     const std::string bad = write("bad.png", png);
     EXPECT_TRUE(throwsError([&] { readImage(bad); }, bad, {"PNG"}));
+}
+
+TEST_F(SceneLimits, PngChunksClaimingMoreThanTheFileHoldsAreRefusedBeforeDecoding) {
+    const Bytes png = encoded("png");
+    // PNG §5.3: each chunk is a 4-byte big-endian length, its type, the data and a CRC.
+    const auto idat = std::search(png.begin(), png.end(), std::begin("IDAT"), std::end("IDAT") - 1);
+    ASSERT_NE(idat, png.end());
+    const auto chunk = std::size_t(idat - png.begin()) - 4;
+    Bytes claims = png;
+    for (std::size_t i = 0; i < 4; ++i) claims[chunk + i] = i == 0 ? 0x3f : 0xff;  // 2^30 - 1
+    const std::string path = write("claims.png", claims);
+    EXPECT_TRUE(throwsError([&] { readImage(path); }, path,
+                            {("truncated PNG image: its IDAT chunk at byte " + std::to_string(chunk) +
+                              " claims 1073741823 bytes of data, but only " + std::to_string(png.size() - chunk - 8) +
+                              " follow")
+                                 .c_str()}));
+    // A chunk type that is not four letters is not quoted.
+    Bytes odd = claims;
+    odd[chunk + 4] = 0x01;
+    const std::string odd_path = write("odd.png", odd);
+    EXPECT_TRUE(throwsError([&] { readImage(odd_path); }, odd_path, {"truncated PNG image: a chunk at byte"}));
+    // The file as written decodes.
+    const std::string whole = write("whole.png", png);
+    EXPECT_EQ(readImage(whole).width, 16);
 }
 
 TEST_F(SceneLimits, ImageHeadersClaimingHugeSizesAreRefusedBeforeDecoding) {
