@@ -72,8 +72,9 @@ run() {
     {
         echo "# machine"; uname -a; nvidia-smi 2>&1 | head -15 || true
         # glvnd's libEGL from the machine where it has one; the bundle's otherwise.
-        if [ -z "$(system_library libEGL.so.1)" ]; then libs=$libs:$b/glvnd; echo "libEGL.so.1: the bundle's"; fi
-        echo "libEGL.so.1: $(system_library libEGL.so.1)"
+        local egl; egl=$(system_library libEGL.so.1)
+        [ -n "$egl" ] || libs=$libs:$b/glvnd
+        echo "libEGL.so.1: ${egl:-none here, so the bundled glvnd}"
         # The NVIDIA driver's EGL vendor: its glvnd file if the machine has one, else one written here.
         local vendor; vendor=$(grep -ls nvidia /usr/share/glvnd/egl_vendor.d/*.json /etc/glvnd/egl_vendor.d/*.json 2>/dev/null | head -1 || true)
         local nv; nv=$(system_library libEGL_nvidia.so.0)

@@ -31,6 +31,11 @@ std::uint32_t littleEndian(std::span<const std::uint8_t> bytes, std::size_t at, 
     return value;
 }
 
+std::uint32_t bigEndian32(std::span<const std::uint8_t> bytes, std::size_t at) {
+    return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
+           (std::uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
+}
+
 // The format by its signature (TGA has none: it is what stb_image recognises of the rest).
 Format sniff(std::span<const std::uint8_t> bytes) {
     if (startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) return Format::Png;
@@ -127,14 +132,10 @@ void checkSize(int width, int height, const std::string& name) {
 }  // namespace
 
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
-    const auto bigEndian = [&](std::size_t at) {
-        return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
-               (std::uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
-    };
     // From the first chunk, past the 8-byte signature, to IEND. A file that ends between chunks
     // or inside a CRC is stb_image's to refuse: it allocates by the lengths alone.
     for (std::size_t at = 8; at + 8 <= bytes.size();) {
-        const std::uint32_t length = bigEndian(at);
+        const std::uint32_t length = bigEndian32(bytes, at);
         const std::string_view type(reinterpret_cast<const char*>(&bytes[at + 4]), 4);
         const std::size_t follow = bytes.size() - (at + 8);
         if (length > follow) {
@@ -168,11 +169,7 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
     // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type";
     // the size is read from the IHDR chunk here to say what is wrong.
     if (format == Format::Png && bytes.size() >= 24 && std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) == "IHDR") {
-        const auto bigEndian = [&](std::size_t at) {
-            return (std::uint32_t(bytes[at]) << 24) | (std::uint32_t(bytes[at + 1]) << 16) |
-                   (std::uint32_t(bytes[at + 2]) << 8) | bytes[at + 3];
-        };
-        const std::uint32_t w = bigEndian(16), h = bigEndian(20);
+        const std::uint32_t w = bigEndian32(bytes, 16), h = bigEndian32(bytes, 20);
         if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
             checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);
     }
