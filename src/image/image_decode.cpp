@@ -131,6 +131,13 @@ void checkSize(int width, int height, const std::string& name) {
 
 }  // namespace
 
+std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
+    if (!startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}) || bytes.size() < 24 ||
+        std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) != "IHDR")
+        return std::nullopt;
+    return PngSize{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
+}
+
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
     // From the first chunk, past the 8-byte signature, to IEND. A file that ends between chunks
     // or inside a CRC is stb_image's to refuse: it allocates by the lengths alone.
@@ -166,10 +173,9 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
                                       " image; 8-bit images must be PNG, JPEG, BMP or TGA");
     }
     const std::string corrupt = std::string("corrupt or truncated ") + nameOf(format) + " image";
-    // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type";
-    // the size is read from the IHDR chunk here to say what is wrong.
-    if (format == Format::Png && bytes.size() >= 24 && std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) == "IHDR") {
-        const std::uint32_t w = bigEndian32(bytes, 16), h = bigEndian32(bytes, 20);
+    // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type".
+    if (const std::optional<PngSize> png = format == Format::Png ? pngHeaderSize(bytes) : std::nullopt) {
+        const std::uint32_t w = png->width, h = png->height;
         if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
             checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);
     }

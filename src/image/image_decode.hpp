@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -15,6 +16,15 @@ namespace speculum {
 // (256 MiB as RGBA8; six 8192 x 8192 cube faces are 1.5 GiB).
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::size_t kMaxImagePixels = std::size_t(64) << 20;
+
+// A PNG's width and height as its IHDR chunk gives them (ISO/IEC 15948 §11.2.2: big-endian, at
+// bytes 16 and 20), where `bytes` start with the signature and that chunk; else none. stb_image
+// refuses a PNG of more than 2^30 bytes without saying its size, so both decoders read it here
+// first to say what is wrong.
+struct PngSize {
+    std::uint32_t width = 0, height = 0;
+};
+std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes);
 
 // Where a PNG's chunks (ISO/IEC 15948 §5.3: a 4-byte big-endian length, a 4-byte type, the
 // data, a CRC) claim more data than `bytes` holds after them: the reason, naming the chunk,

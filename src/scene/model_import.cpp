@@ -87,15 +87,10 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
             throw Error(file, key, "the image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels; at most " +
                                        std::to_string(gltf::kMaxTextureSide) + " a side are supported");
     };
-    // stb refuses images over 2^30 bytes as "too large" without their size: read a PNG's size
-    // from its IHDR chunk first (PNG §11.2.2) so that the message can give it.
-    if (format == "PNG" && bytes.size() >= 24 && std::memcmp(bytes.data() + 12, "IHDR", 4) == 0) {
-        auto be32 = [&](std::size_t at) {
-            return std::uint32_t(bytes[at]) << 24 | std::uint32_t(bytes[at + 1]) << 16 |
-                   std::uint32_t(bytes[at + 2]) << 8 | std::uint32_t(bytes[at + 3]);
-        };
-        w = int(std::min<std::uint32_t>(be32(16), 1u << 30));
-        h = int(std::min<std::uint32_t>(be32(20), 1u << 30));
+    // stb refuses images over 2^30 bytes as "too large" without their size.
+    if (const std::optional<PngSize> png = pngHeaderSize(bytes)) {
+        w = int(std::min<std::uint32_t>(png->width, 1u << 30));
+        h = int(std::min<std::uint32_t>(png->height, 1u << 30));
         checkSize();
     }
     if (format == "PNG")

@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -305,6 +306,31 @@ TEST_F(SceneLimits, PngChunksClaimingMoreThanTheFileHoldsAreRefusedBeforeDecodin
     // The file as written decodes.
     const std::string whole = write("whole.png", png);
     EXPECT_EQ(readImage(whole).width, 16);
+}
+
+TEST_F(SceneLimits, PngHeaderSizeIsTheSizeTheEncoderWasGiven) {
+    // stb_image_write's PNG of the 16x16 test image, and one of 5x3 pixels: the IHDR reader gives
+    // the sizes the encoder was given, and nothing where the bytes are not a PNG with its IHDR.
+    const Bytes square = encoded("png");
+    const std::optional<PngSize> s = pngHeaderSize(square);
+    ASSERT_TRUE(s.has_value());
+    EXPECT_EQ(s->width, 16u);
+    EXPECT_EQ(s->height, 16u);
+    const std::vector<std::uint8_t> rgb(5 * 3 * 3, 128);
+    Bytes wide;
+    stbi_write_png_to_func(appendBytes, &wide, 5, 3, 3, rgb.data(), 5 * 3);
+    const std::optional<PngSize> w = pngHeaderSize(wide);
+    ASSERT_TRUE(w.has_value());
+    EXPECT_EQ(w->width, 5u);
+    EXPECT_EQ(w->height, 3u);
+    EXPECT_FALSE(pngHeaderSize(Bytes(square.begin(), square.begin() + 23)).has_value());  // IHDR cut short
+    Bytes renamed = square;
+    renamed[12] = 'X';  // the first chunk is not IHDR
+    EXPECT_FALSE(pngHeaderSize(renamed).has_value());
+    Bytes unsigned_png = square;
+    unsigned_png[1] = 'Q';  // not the PNG signature
+    EXPECT_FALSE(pngHeaderSize(unsigned_png).has_value());
+    EXPECT_FALSE(pngHeaderSize(encoded("jpg")).has_value());
 }
 
 TEST_F(SceneLimits, ImageHeadersClaimingHugeSizesAreRefusedBeforeDecoding) {
