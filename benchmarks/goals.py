@@ -23,6 +23,7 @@ import scaling
 REPO = os.path.dirname(scaling.HERE)
 SCENES = os.path.join(REPO, "scenes")
 PLAIN = ["render.reflections=false"]
+NO_PROBES = ["render.probes=false"]
 
 # (name, target, (scene, size, sets) of the frame measured, (scene, size, sets) of the frame it is
 # divided by); scene "knot" is the side-by-side's, "" the built-in default scene.
@@ -35,10 +36,10 @@ PAIRS = [
      ("sphere_grid.json", "1280x720", []), ("sphere_grid.json", "1280x720", PLAIN)),
     ("default scene, mirror / plain (4x MSAA)", 1.5, ("", "1280x720", []), ("", "1280x720", PLAIN)),
     ("probe_bench, 128² every frame / no probes", 1.2,
-     ("probe_bench.json", "1280x720", []), ("probe_bench.json", "1280x720", ["render.probes=false"])),
+     ("probe_bench.json", "1280x720", []), ("probe_bench.json", "1280x720", NO_PROBES)),
     ("probe_bench, 256² every frame / no probes", 1.35,
      ("probe_bench.json", "1280x720", ["objects.chrome_ball.probe.resolution=256"]),
-     ("probe_bench.json", "1280x720", ["render.probes=false"])),
+     ("probe_bench.json", "1280x720", NO_PROBES)),
 ]
 
 

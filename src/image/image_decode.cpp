@@ -10,6 +10,7 @@
 #include <array>
 #include <cstdint>
 #include <initializer_list>
+#include <iterator>
 #include <optional>
 #include <string_view>
 
@@ -17,6 +18,12 @@
 #include "speculum/error.hpp"
 
 namespace speculum {
+
+bool hasPngSignature(std::span<const std::uint8_t> bytes) {
+    static constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
+    return bytes.size() >= sizeof kSignature && std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin());
+}
+
 namespace {
 
 enum class Format { Png, Jpeg, Bmp, Tga, Gif, Psd, Pic, Pnm, RadianceHdr, Unknown };
@@ -38,7 +45,7 @@ std::uint32_t bigEndian32(std::span<const std::uint8_t> bytes, std::size_t at) {
 
 // The format by its signature (TGA has none: it is what stb_image recognises of the rest).
 Format sniff(std::span<const std::uint8_t> bytes) {
-    if (startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'})) return Format::Png;
+    if (hasPngSignature(bytes)) return Format::Png;
     if (startsWith(bytes, {0xff, 0xd8, 0xff})) return Format::Jpeg;
     if (startsWith(bytes, {'B', 'M'})) return Format::Bmp;
     if (startsWith(bytes, {'G', 'I', 'F', '8'})) return Format::Gif;
@@ -132,7 +139,7 @@ void checkSize(int width, int height, const std::string& name) {
 }  // namespace
 
 std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
-    if (!startsWith(bytes, {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'}) || bytes.size() < 24 ||
+    if (!hasPngSignature(bytes) || bytes.size() < 24 ||
         std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) != "IHDR")
         return std::nullopt;
     return PngSize{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
@@ -174,7 +181,7 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
     }
     const std::string corrupt = std::string("corrupt or truncated ") + nameOf(format) + " image";
     // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type".
-    if (const std::optional<PngSize> png = format == Format::Png ? pngHeaderSize(bytes) : std::nullopt) {
+    if (const std::optional<PngSize> png = pngHeaderSize(bytes)) {
         const std::uint32_t w = png->width, h = png->height;
         if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
             checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);

@@ -17,6 +17,9 @@ namespace speculum {
 inline constexpr int kMaxImageSide = 16384;
 inline constexpr std::size_t kMaxImagePixels = std::size_t(64) << 20;
 
+// Whether `bytes` start with the PNG signature (ISO/IEC 15948 §5.2).
+bool hasPngSignature(std::span<const std::uint8_t> bytes);
+
 // A PNG's width and height as its IHDR chunk gives them (ISO/IEC 15948 §11.2.2: big-endian, at
 // bytes 16 and 20), where `bytes` start with the signature and that chunk; else none. stb_image
 // refuses a PNG of more than 2^30 bytes without saying its size, so both decoders read it here

@@ -63,8 +63,7 @@ void computeNormals(Mesh& mesh) {
 // ---- images -----------------------------------------------------------------------------
 
 std::string imageSignature(const std::vector<std::uint8_t>& bytes) {
-    static const std::uint8_t png[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
-    if (bytes.size() >= 8 && std::memcmp(bytes.data(), png, 8) == 0) return "PNG";
+    if (hasPngSignature(bytes)) return "PNG";
     if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return "JPEG";
     return "";
 }
