@@ -24,6 +24,10 @@ bool hasPngSignature(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= sizeof kSignature && std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin());
 }
 
+bool hasJpegSignature(std::span<const std::uint8_t> bytes) {
+    return bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
+}
+
 namespace {
 
 enum class Format { Png, Jpeg, Bmp, Tga, Gif, Psd, Pic, Pnm, RadianceHdr, Unknown };
@@ -46,7 +50,7 @@ std::uint32_t bigEndian32(std::span<const std::uint8_t> bytes, std::size_t at) {
 // The format by its signature (TGA has none: it is what stb_image recognises of the rest).
 Format sniff(std::span<const std::uint8_t> bytes) {
     if (hasPngSignature(bytes)) return Format::Png;
-    if (startsWith(bytes, {0xff, 0xd8, 0xff})) return Format::Jpeg;
+    if (hasJpegSignature(bytes)) return Format::Jpeg;
     if (startsWith(bytes, {'B', 'M'})) return Format::Bmp;
     if (startsWith(bytes, {'G', 'I', 'F', '8'})) return Format::Gif;
     if (startsWith(bytes, {'8', 'B', 'P', 'S'})) return Format::Psd;
@@ -125,6 +129,15 @@ bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
     return std::search(scan, bytes.end(), kEndOfImage.begin(), kEndOfImage.end()) != bytes.end();
 }
 
+std::string truncation(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
+    const std::size_t least = leastBytes(format, bytes, width, height);
+    if (bytes.size() < least)
+        return std::to_string(bytes.size()) + " bytes, a " + std::to_string(width) + "x" + std::to_string(height) +
+               " image needs at least " + std::to_string(least);
+    if (format == Format::Jpeg && !jpegIsComplete(bytes)) return "no end-of-image marker after the last scan";
+    return "";
+}
+
 void checkSize(int width, int height, const std::string& name) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width < 1 || height < 1) throw Error(name, "", "the image is empty (" + size + ")");
@@ -143,6 +156,10 @@ std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
         std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) != "IHDR")
         return std::nullopt;
     return PngSize{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
+}
+
+std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height) {
+    return truncation(sniff(bytes), bytes, width, height);
 }
 
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
@@ -193,12 +210,8 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
     if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
         throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");
     checkSize(width, height, name);
-    const std::size_t least = leastBytes(format, bytes, width, height);
-    if (bytes.size() < least || (format == Format::Jpeg && !jpegIsComplete(bytes)))
-        throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " +
-                                  (bytes.size() < least ? std::to_string(bytes.size()) + " bytes, a " + std::to_string(width) + "x" +
-                                               std::to_string(height) + " image needs at least " + std::to_string(least)
-                                         : std::string("no end-of-image marker after the last scan")));
+    if (const std::string why = truncation(format, bytes, width, height); !why.empty())
+        throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " + why);
 
     stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &width, &height, &channels, 4);
     if (!pixels) throw Error(name, "", corrupt + " (" + stbi_failure_reason() + ")");

@@ -19,6 +19,9 @@ inline constexpr std::size_t kMaxImagePixels = std::size_t(64) << 20;
 
 // Whether `bytes` start with the PNG signature (ISO/IEC 15948 §5.2).
 bool hasPngSignature(std::span<const std::uint8_t> bytes);
+// Whether `bytes` start as a JPEG does: the start-of-image marker and a marker after it (ITU T.81
+// §B.1.1.3, §B.2.1).
+bool hasJpegSignature(std::span<const std::uint8_t> bytes);
 
 // A PNG's width and height as its IHDR chunk gives them (ISO/IEC 15948 §11.2.2: big-endian, at
 // bytes 16 and 20), where `bytes` start with the signature and that chunk; else none. stb_image
@@ -34,6 +37,14 @@ std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes);
 // else empty. stb_image grows its buffer to an IDAT chunk's claimed length before reading the
 // data, so a few bytes claiming 2^30 would cost it 1 to 2 GiB.
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes);
+
+// Where `bytes`, an image whose header (as stb_image reads it) gives `width` x `height`, hold less
+// than that image needs: the reason, else empty. stb_image reads zeros past the end of a BMP, TGA
+// or JPEG and returns a silently wrong image (a JPEG's with a large header after seconds), so both
+// decoders ask this first: a BMP or TGA shorter than its rows or run-length packets, a JPEG with
+// less than a bit for each 8 x 8 block or no end-of-image marker after its last scan. A PNG's
+// chunks are pngChunkOverrun's to check, before the header is read.
+std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height);
 
 // PNG, JPEG, BMP or TGA as RGBA8. Throws Error(name, "", reason): not one of those formats (with
 // the format it is, where known), beyond the bounds, truncated, or corrupt.

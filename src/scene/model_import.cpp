@@ -64,7 +64,7 @@ void computeNormals(Mesh& mesh) {
 
 std::string imageSignature(const std::vector<std::uint8_t>& bytes) {
     if (hasPngSignature(bytes)) return "PNG";
-    if (bytes.size() >= 3 && bytes[0] == 0xFF && bytes[1] == 0xD8 && bytes[2] == 0xFF) return "JPEG";
+    if (hasJpegSignature(bytes)) return "JPEG";
     return "";
 }
 
@@ -102,6 +102,8 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
         throw Error(file, key, "the " + format + " header is corrupt or truncated (" + why + ")");
     }
     checkSize();
+    if (const std::string why = imageTruncation(bytes, w, h); !why.empty())
+        throw Error(file, key, "the " + (format.empty() ? std::string("image") : format + " image") + " is truncated: " + why);
     const std::size_t decoded = std::size_t(w) * std::size_t(h) * 4;
     if (decoded > budget)
         throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +

@@ -19,6 +19,7 @@
 #include <initializer_list>
 #include <limits>
 #include <nlohmann/json.hpp>
+#include <stb/stb_image_write.h>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -717,6 +718,60 @@ TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
     png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
     write("huge.png", png);
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': the image is 20000x20000 pixels; at most"));
+}
+
+// stb_image decodes the missing end of a JPEG, BMP or TGA as zeros: a texture cut short loads as
+// a silently wrong image unless it is refused first.
+TEST_F(ModelImportImages, TruncatedImagesAreDroppedNotDecodedAsZeros) {
+    // 64 x 64 texels of noise, encoded by stb_image_write (independent of the decoder).
+    std::vector<std::uint8_t> rgba(64 * 64 * 4);
+    for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = std::uint8_t((i * 2654435761u) >> 24);
+    const auto encode = [&](auto writer) {
+        std::vector<std::uint8_t> out;
+        writer(+[](void* context, void* data, int size) {
+            auto* bytes = static_cast<std::vector<std::uint8_t>*>(context);
+            bytes->insert(bytes->end(), static_cast<std::uint8_t*>(data), static_cast<std::uint8_t*>(data) + size);
+        }, &out);
+        return out;
+    };
+    const std::vector<std::uint8_t> jpg =
+        encode([&](stbi_write_func* f, void* c) { stbi_write_jpg_to_func(f, c, 64, 64, 4, rgba.data(), 90); });
+    ASSERT_GT(jpg.size(), 2000u);
+    write("whole.jpg", jpg);
+    EXPECT_TRUE(loadsWithNoWarning(texturedGltf("whole.jpg")));
+    // Cut in half: stb_image notices this one itself, but says only "expected marker".
+    write("cut.jpg", std::vector<std::uint8_t>(jpg.begin(), jpg.begin() + std::ptrdiff_t(jpg.size() / 2)));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.jpg"),
+                                    "images[0]: 'cut.jpg': the JPEG image is truncated: no end-of-image marker"));
+
+    // Its frame header (ITU T.81 §B.2.2: SOF0, length, precision, height, width) made to claim
+    // 8192 x 8192, within the bound on a side, over the same few kilobytes: each of the 2^20
+    // 8 x 8 blocks needs at least a bit, 131072 bytes in all. stb_image decoded it without a word,
+    // zeros past the data, in 1.7 s and 256 MiB.
+    std::vector<std::uint8_t> claims = jpg;
+    std::size_t frame = 0;
+    while (frame + 9 < claims.size() && !(claims[frame] == 0xff && claims[frame + 1] == 0xc0)) ++frame;
+    ASSERT_LT(frame + 9, claims.size()) << "no baseline frame header";
+    for (std::size_t at : {frame + 5, frame + 7}) claims[at] = 0x20, claims[at + 1] = 0x00;
+    write("claims.jpg", claims);
+    const auto start = std::chrono::steady_clock::now();
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("claims.jpg"),
+                                    "images[0]: 'claims.jpg': the JPEG image is truncated: " +
+                                        std::to_string(claims.size()) +
+                                        " bytes, a 8192x8192 image needs at least 131072"));
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+
+    // An OBJ's texture may be a BMP: one cut inside its rows (54 bytes of headers, then 64 rows
+    // of 64 x 3 bytes), which stb_image decoded without a word.
+    const std::vector<std::uint8_t> bmp =
+        encode([&](stbi_write_func* f, void* c) { stbi_write_bmp_to_func(f, c, 64, 64, 3, rgba.data()); });
+    ASSERT_EQ(bmp.size(), 54u + 64u * 64u * 3u);
+    write("cut.bmp", std::vector<std::uint8_t>(bmp.begin(), bmp.begin() + 1000));
+    write("cut.mtl", "newmtl cut\nKd 1 1 1\nmap_Kd cut.bmp\n");
+    const std::string obj = write("cut.obj", "mtllib cut.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl cut\nf 1 2 3\n");
+    EXPECT_TRUE(loadsWithOneWarning(obj, "material 'cut': texture " + (dir_ / "cut.bmp").string() +
+                                             ": the image is truncated: 1000 bytes, a 64x64 image needs at least " +
+                                             std::to_string(bmp.size())));
 }
 
 // ---- OBJ --------------------------------------------------------------------------------------
