@@ -133,13 +133,15 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     }
 }
 
-gl::TargetState bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name) {
+gl::TargetState bindProbeFace(ProbeState& state, int face, std::optional<glm::vec3> clear_radiance,
+                              const std::string& object_name) {
     gl::Framebuffer& fbo = state.framebuffer;
     fbo.attach(GL_DEPTH_STENCIL_ATTACHMENT, state.depth);
     fbo.attach(GL_COLOR_ATTACHMENT0, state.cube.radiance, 0, face);
     gl::checkFramebufferComplete(fbo.id(), "objects." + object_name + ".probe");
     const gl::TargetState target{fbo.id(), state.resolution, state.resolution};
-    gl::clearAll(target, clear_radiance);
+    if (clear_radiance) gl::clearAll(target, *clear_radiance);
+    else gl::clearDepthStencil(target);
     return target;
 }
 

@@ -2,6 +2,8 @@
 // a framebuffer object, one pass per face or one layered pass for all six, then prefiltered.
 #pragma once
 
+#include <optional>
+
 #include <string>
 #include <vector>
 
@@ -50,7 +52,9 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in);
 
 // Six-pass capture, one face at a time: attaches face `face` (+X, −X, +Y, −Y, +Z, −Z) as the
 // probe framebuffer's colour target, clears it and returns it. The face's plan (planProbeFaces)
-// is then drawn into it like any view, planar mirrors included.
-gl::TargetState bindProbeFace(ProbeState& state, int face, glm::vec3 clear_radiance, const std::string& object_name);
+// is then drawn into it like any view, planar mirrors included. Its colour is cleared to
+// `clear_radiance`, or left where the face's passes write every pixel (`clear_radiance` empty).
+gl::TargetState bindProbeFace(ProbeState& state, int face, std::optional<glm::vec3> clear_radiance,
+                              const std::string& object_name);
 
 }  // namespace speculum

@@ -282,9 +282,14 @@ struct Renderer::Impl {
             switch (step.op) {
                 case PlanStep::Op::BeginTarget: {
                     gl::TargetState& node_target = targets[static_cast<std::size_t>(step.node)];
+                    // Under a sky cube a root view's every pixel is drawn over, by a surface or
+                    // by the sky wherever the depth stays at the far plane (runSkyboxPass; a
+                    // root view has no scissor): its colour needs no clear. At 1280x720 with
+                    // 4x MSAA that is 29 MB of half floats a frame that llvmpipe need not write.
+                    const bool sky_covers = ctx.sky_cube != 0;
                     if (node.target.kind == PlanTarget::Kind::ProbeFace) {
                         node_target = bindProbeFace(
-                            *probe, node.target.face, clear,
+                            *probe, node.target.face, sky_covers ? std::nullopt : std::optional(clear),
                             scene.objects.at(static_cast<std::size_t>(node.target.probe_object)).name);
                     } else {
                         if (node.target.kind == PlanTarget::Kind::MirrorTexture) {
@@ -297,7 +302,9 @@ struct Renderer::Impl {
                         ScopedPass pass(profiler, "clear");
                         // Radiance that displays as exactly the colour given (tone mapped
                         // already where the passes write the displayed image).
-                        if (over_reflections && node.kind == NodeKind::Camera) {
+                        if (sky_covers && node.kind == NodeKind::Camera) {
+                            gl::clearDepthStencil(node_target);
+                        } else if (over_reflections && node.kind == NodeKind::Camera) {
                             // The radiance is read only inside mirrors, whose depth reset writes
                             // the background there first: its colour needs no clear.
                             gl::clearDepthStencil(node_target);

@@ -276,6 +276,39 @@ TEST_F(CubemapEnvironment, BackgroundAndMirrorShowTheFaceAndHalfTheLookupPredict
     }
 }
 
+// Under a sky cube the frame's colour is not cleared: every pixel is drawn over, by a surface or
+// by the sky where the depth stays at the far plane. So nothing of the frame before may show:
+// the same frame drawn after a magenta frame and after a green one (the same targets, the same
+// size) must be the same image, with one sample and with four, with a stencil mirror, a texture
+// mirror and a probe in view.
+TEST_F(CubemapEnvironment, UnderASkyNoPixelKeepsTheFrameBefore) {
+    json sc = scene({0.3f, 1.2f, 3.0f}, {0, 0, 0});
+    sc["objects"].push_back({{"name", "floor"}, {"shape", "quad"}, {"size", {3, 3}},
+                             {"transform", {{"translate", {0, -0.6, 0}}, {"rotate", {-90, 0, 0}}}},
+                             {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
+                             {"mirror", {{"reflectivity", 0.6}}}});
+    sc["objects"].push_back({{"name", "pool"}, {"shape", "quad"}, {"size", {1, 1}},
+                             {"transform", {{"translate", {1.4, -0.3, -1}}, {"rotate", {0, -30, 0}}}},
+                             {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
+                             {"mirror", {{"reflectivity", 0.6}, {"method", "texture"}, {"roughness", 0.1}}}});
+    sc["objects"].push_back({{"name", "probed"}, {"shape", "sphere"}, {"radius", 0.3},
+                             {"transform", {{"translate", {-1.1, 0, 0}}}}, {"material", chrome()},
+                             {"probe", {{"resolution", 32}, {"update", "every_frame"}}}});
+    for (const int msaa : {1, 4}) {
+        const std::string samples = "render.msaa=" + std::to_string(msaa);
+        std::vector<Image> images;
+        for (const char* before : {"[1, 0, 1]", "[0, 1, 0]"}) {
+            render(parse(std::string(R"({"environment": {"color": )") + before + R"(}, "objects": []})", {samples}), kW, kH);
+            images.push_back(render(parse(sc.dump(), {samples}), kW, kH));
+        }
+        EXPECT_EQ(meanDifference(images[0], images[1]), 0.0) << samples;
+        int magenta = 0;
+        for (int y = 0; y < kH; ++y)
+            for (int x = 0; x < kW; ++x) magenta += maxChannelDifference(images[0].at(x, y), {255, 0, 255}) <= 40;
+        EXPECT_EQ(magenta, 0) << samples;
+    }
+}
+
 TEST_F(CubemapEnvironment, RoughnessWidensEdgesAndKeepsEnergy) {
     // Black everywhere but the +Z face's upper half, white: seen from +z, the sphere's centre
     // reflects +Z, and its centre column crosses the white/black edge at the centre row.
