@@ -280,7 +280,8 @@ TEST_F(CubemapEnvironment, BackgroundAndMirrorShowTheFaceAndHalfTheLookupPredict
 // by the sky where the depth stays at the far plane. So nothing of the frame before may show:
 // the same frame drawn after a magenta frame and after a green one (the same targets, the same
 // size) must be the same image, with one sample and with four, with a stencil mirror, a texture
-// mirror and a probe in view.
+// mirror and a probe in view, and so with the stencil off, with SSR and in the stencil-levels
+// debug view.
 TEST_F(CubemapEnvironment, UnderASkyNoPixelKeepsTheFrameBefore) {
     json sc = scene({0.3f, 1.2f, 3.0f}, {0, 0, 0});
     sc["objects"].push_back({{"name", "floor"}, {"shape", "quad"}, {"size", {3, 3}},
@@ -294,19 +295,22 @@ TEST_F(CubemapEnvironment, UnderASkyNoPixelKeepsTheFrameBefore) {
     sc["objects"].push_back({{"name", "probed"}, {"shape", "sphere"}, {"radius", 0.3},
                              {"transform", {{"translate", {-1.1, 0, 0}}}}, {"material", chrome()},
                              {"probe", {{"resolution", 32}, {"update", "every_frame"}}}});
-    for (const int msaa : {1, 4}) {
-        const std::string samples = "render.msaa=" + std::to_string(msaa);
-        std::vector<Image> images;
-        for (const char* before : {"[1, 0, 1]", "[0, 1, 0]"}) {
-            render(parse(std::string(R"({"environment": {"color": )") + before + R"(}, "objects": []})", {samples}), kW, kH);
-            images.push_back(render(parse(sc.dump(), {samples}), kW, kH));
+    for (const int msaa : {1, 4})
+        for (const char* option : {"render.stencil=true", "render.stencil=false", "render.ssr=true",
+                                   "render.debug_view=\"stencil_levels\""}) {
+            const std::vector<std::string> overrides = {"render.msaa=" + std::to_string(msaa), option};
+            std::vector<Image> images;
+            for (const char* before : {"[1, 0, 1]", "[0, 1, 0]"}) {
+                render(parse(std::string(R"({"environment": {"color": )") + before + R"(}, "objects": []})", overrides),
+                       kW, kH);
+                images.push_back(render(parse(sc.dump(), overrides), kW, kH));
+            }
+            EXPECT_EQ(meanDifference(images[0], images[1]), 0.0) << overrides[0] << " " << option;
+            int magenta = 0;
+            for (int y = 0; y < kH; ++y)
+                for (int x = 0; x < kW; ++x) magenta += maxChannelDifference(images[0].at(x, y), {255, 0, 255}) <= 40;
+            EXPECT_EQ(magenta, 0) << overrides[0] << " " << option;
         }
-        EXPECT_EQ(meanDifference(images[0], images[1]), 0.0) << samples;
-        int magenta = 0;
-        for (int y = 0; y < kH; ++y)
-            for (int x = 0; x < kW; ++x) magenta += maxChannelDifference(images[0].at(x, y), {255, 0, 255}) <= 40;
-        EXPECT_EQ(magenta, 0) << samples;
-    }
 }
 
 TEST_F(CubemapEnvironment, RoughnessWidensEdgesAndKeepsEnergy) {
