@@ -7,7 +7,6 @@
 #include <stb_image.h>
 
 #include <algorithm>
-#include <array>
 #include <cstdint>
 #include <initializer_list>
 #include <iterator>
@@ -80,35 +79,42 @@ const char* nameOf(Format format) {
 
 // Where run-length TGA data (Truevision TGA 2.0 specification, image types 9 to 11) of `pixels`
 // pixels of `pixel` bytes ends: each packet is a byte, then one pixel repeated (count - 127
-// times, high bit set) or count + 1 literal pixels. One past the data where it ends early.
+// times, high bit set) or count + 1 literal pixels, of which stb_image reads only those the
+// image still needs. One past the data where it ends early.
 std::size_t tgaRunLengthEnd(std::span<const std::uint8_t> bytes, std::size_t at, std::size_t pixels,
                             std::size_t pixel) {
     std::size_t done = 0;
     while (done < pixels) {
         if (at >= bytes.size()) return bytes.size() + 1;
         const std::uint8_t packet = bytes[at++];
-        const std::size_t count = std::size_t(packet & 0x7f) + 1;
+        const std::size_t count = std::min(std::size_t(packet & 0x7f) + 1, pixels - done);
         at += (packet & 0x80) ? pixel : count * pixel;
         done += count;
     }
     return at;
 }
 
-// The fewest bytes the header's size needs, where the format says without decoding; 0 where it
-// does not (PNG: stb_image checks its zlib stream itself).
+// The fewest bytes the header's size needs, where the format says without decoding, as
+// stb_image reads them; 0 where it does not (PNG: stb_image checks its zlib stream itself).
 std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
     const auto pixels = std::size_t(width) * std::size_t(height);
-    if (format == Format::Bmp && bytes.size() >= 34 && littleEndian(bytes, 14, 4) >= 40) {
+    if (format == Format::Bmp && bytes.size() >= 34 && littleEndian(bytes, 14, 4) >= 40 && height > 0) {
         // BITMAPINFOHEADER: bits per pixel at 28, compression at 30 (0: none, 3: bit fields).
+        // Rows pad to 4 bytes, but stb_image does not need the last row's padding.
         const std::uint32_t bits = littleEndian(bytes, 28, 2);
         const std::uint32_t compression = littleEndian(bytes, 30, 4);
         if (compression != 0 && compression != 3) return 0;
-        const std::size_t row = (std::size_t(width) * bits + 31) / 32 * 4;  // rows pad to 4 bytes
-        return littleEndian(bytes, 10, 4) + row * std::size_t(height);
+        const std::size_t row = (std::size_t(width) * bits + 31) / 32 * 4;
+        const std::size_t last_row = (std::size_t(width) * bits + 7) / 8;
+        return littleEndian(bytes, 10, 4) + row * std::size_t(height - 1) + last_row;
     }
     if (format == Format::Tga && bytes.size() >= 18) {
+        // After the header and the image ID, a colour map where its type (byte 1) says so:
+        // stb_image skips its first-entry index in bytes, then reads its entries.
         const std::size_t id = bytes[0];
-        const std::size_t palette = littleEndian(bytes, 5, 2) * ((bytes[7] + 7u) / 8u);
+        const bool mapped = bytes[1] != 0;
+        const std::size_t palette =
+            mapped ? littleEndian(bytes, 3, 2) + littleEndian(bytes, 5, 2) * ((bytes[7] + 7u) / 8u) : 0;
         const std::size_t pixel = (bytes[16] + 7u) / 8u;
         const std::size_t start = 18 + id + palette;
         return bytes[2] >= 9 ? tgaRunLengthEnd(bytes, start, pixels, pixel) : start + pixels * pixel;
@@ -120,13 +126,32 @@ std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int w
     return 0;
 }
 
-// A JPEG ends with the end-of-image marker after its last scan; no marker can occur inside
-// entropy-coded data (a 0xff there is followed by 0x00), so a truncated file lacks it.
+// Whether a JPEG's marker segments, walked from its start-of-image, reach the end-of-image
+// marker (ITU T.81 §B.1.1: 0xFF, a code, then for most codes a 2-byte length that counts
+// itself). After a start-of-scan header come entropy-coded data, where a 0xFF is followed by
+// 0x00 (a stuffed byte) or a restart marker (0xD0 to 0xD7); any other code is the next marker.
+// So a file cut short lacks the marker, and what follows it (a motion photo's video, a second
+// picture) is not the image's. Bytes between segments are skipped, as stb_image skips them.
 bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
-    constexpr std::array<std::uint8_t, 2> kStartOfScan{0xff, 0xda}, kEndOfImage{0xff, 0xd9};
-    const auto scan = std::find_end(bytes.begin(), bytes.end(), kStartOfScan.begin(), kStartOfScan.end());
-    if (scan == bytes.end()) return false;
-    return std::search(scan, bytes.end(), kEndOfImage.begin(), kEndOfImage.end()) != bytes.end();
+    const auto restart = [](std::uint8_t code) { return code >= 0xd0 && code <= 0xd7; };
+    std::size_t at = 2;  // past the start-of-image marker
+    while (at + 1 < bytes.size()) {
+        const std::uint8_t code = bytes[at + 1];
+        if (bytes[at] != 0xff || code == 0xff) {  // padding, or fill bytes before a marker
+            ++at;
+            continue;
+        }
+        at += 2;
+        if (code == 0xd9) return true;
+        if (code == 0x01 || restart(code)) continue;  // TEM and RSTn stand alone
+        if (at + 2 > bytes.size()) return false;
+        at += std::size_t(bytes[at]) << 8 | bytes[at + 1];
+        if (code == 0xda)
+            while (at + 1 < bytes.size() &&
+                   !(bytes[at] == 0xff && bytes[at + 1] != 0x00 && !restart(bytes[at + 1])))
+                ++at;
+    }
+    return false;
 }
 
 std::string truncation(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
@@ -156,6 +181,13 @@ std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
         std::string_view(reinterpret_cast<const char*>(&bytes[12]), 4) != "IHDR")
         return std::nullopt;
     return PngSize{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
+}
+
+bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& height) {
+    if (bytes.size() > std::size_t(INT32_MAX)) return false;
+    if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, nullptr)) return false;
+    if (height < 0) height = height == INT32_MIN ? 0 : -height;
+    return true;
 }
 
 std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height) {
@@ -207,7 +239,7 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
         if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
             throw Error(name, "", "truncated PNG image: " + overrun);
     int width = 0, height = 0, channels = 0;
-    if (!stbi_info_from_memory(bytes.data(), size, &width, &height, &channels))
+    if (!imageHeaderSize(bytes, width, height))
         throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");
     checkSize(width, height, name);
     if (const std::string why = truncation(format, bytes, width, height); !why.empty())

@@ -38,6 +38,11 @@ std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes);
 // data, so a few bytes claiming 2^30 would cost it 1 to 2 GiB.
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes);
 
+// The width and height stb_image's header reader gives, but for a top-down BMP's height, which
+// it gives negative (its loader flips the rows) and which comes back positive here. False where
+// stb_image cannot read the header.
+bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& height);
+
 // Where `bytes`, an image whose header (as stb_image reads it) gives `width` x `height`, hold less
 // than that image needs: the reason, else empty. stb_image reads zeros past the end of a BMP, TGA
 // or JPEG and returns a silently wrong image (a JPEG's with a large header after seconds), so both

@@ -95,7 +95,7 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
     if (format == "PNG")
         if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
             throw Error(file, key, "the PNG image is truncated: " + overrun);
-    if (!stbi_info_from_memory(bytes.data(), size, &w, &h, &channels)) {
+    if (!imageHeaderSize(bytes, w, h)) {
         const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
         if (format.empty()) throw Error(file, key, "not an image format Speculum reads (PNG, JPEG, TGA, BMP, ...)");
         if (why == "too large") throw Error(file, key, "the " + format + " image is too large to decode");

@@ -6,6 +6,8 @@
 #include "test_dir.hpp"
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
+
+#include <cstring>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -266,6 +268,61 @@ TEST_F(SceneLimits, TruncatedImagesAreErrorsNotSilentlyBlackPixels) {
             EXPECT_TRUE(throwsError([&] { readImage(path); }, path, {"truncated"})) << format << " cut at " << cut;
         }
     }
+}
+
+// Whole images that the truncation checks must let through, as stb_image decodes them: data
+// after a JPEG's end (a motion photo's video, here bytes that look like a start of scan), a TGA
+// whose colour-map fields are set with no colour map, a run-length TGA whose last packet claims
+// more pixels than the image has left, a BMP without its last row's padding, a top-down BMP.
+TEST_F(SceneLimits, WholeImagesWithTheirQuirksAreNotTakenForTruncated) {
+    const auto same = [&](const std::string& name, const Bytes& bytes, const Image& expected) -> testing::AssertionResult {
+        try {
+            const Image image = readImage(write(name, bytes));
+            if (image.width == expected.width && image.height == expected.height && image.rgba == expected.rgba)
+                return testing::AssertionSuccess();
+            return testing::AssertionFailure() << name << " decodes to other pixels";
+        } catch (const std::exception& e) {
+            return testing::AssertionFailure() << e.what();
+        }
+    };
+    const Bytes jpg = encoded("jpg");
+    const Image jpg_image = readImage(write("plain.jpg", jpg));
+    Bytes trailer = jpg;
+    trailer.insert(trailer.end(), {0xff, 0xda, 0x00, 0x08, 0x01, 0x01, 0x00, 0x00, 0x3f, 0x00, 0x12, 0x34});
+    EXPECT_TRUE(same("trailer.jpg", trailer, jpg_image));
+
+    const Bytes tga = encoded("tga");
+    const Image tga_image = readImage(write("plain.tga", tga));
+    Bytes no_map = tga;
+    no_map[6] = 1;  // colour-map length 256 (bytes 5-6, little-endian), with colour-map type 0
+    no_map[7] = 24;
+    EXPECT_TRUE(same("no_map.tga", no_map, tga_image));
+
+    // 2 x 2 pixels of one colour, run-length (type 10): one literal packet claiming 8 pixels,
+    // holding the 4 the image needs.
+    Bytes rle(18, 0);
+    rle[2] = 10, rle[12] = 2, rle[14] = 2, rle[16] = 24;
+    rle.push_back(0x07);
+    for (int i = 0; i < 4; ++i) rle.insert(rle.end(), {30, 20, 10});  // B, G, R
+    Image one_colour{2, 2, {}};
+    for (int i = 0; i < 4; ++i) one_colour.rgba.insert(one_colour.rgba.end(), {10, 20, 30, 255});
+    EXPECT_TRUE(same("rle.tga", rle, one_colour));
+
+    // 3 x 3 pixels of 3 bytes: rows of 9 bytes padded to 12, after 54 bytes of headers.
+    Bytes rgb(27);
+    for (std::size_t i = 0; i < rgb.size(); ++i) rgb[i] = std::uint8_t(i * 9);
+    Bytes bmp;
+    stbi_write_bmp_to_func(appendBytes, &bmp, 3, 3, 3, rgb.data());
+    ASSERT_EQ(bmp.size(), 54u + 3u * 12u);
+    const Image bmp_image = readImage(write("plain.bmp", bmp));
+    EXPECT_TRUE(same("unpadded.bmp", Bytes(bmp.begin(), bmp.end() - 3), bmp_image));
+    // Top-down: the height negative (bytes 22-25, little-endian) and the rows in the other order.
+    Bytes top_down(bmp.begin(), bmp.begin() + 54);
+    const std::int32_t height = -3;
+    std::memcpy(&top_down[22], &height, 4);
+    for (int row = 2; row >= 0; --row)
+        top_down.insert(top_down.end(), bmp.begin() + 54 + row * 12, bmp.begin() + 54 + (row + 1) * 12);
+    EXPECT_TRUE(same("top_down.bmp", top_down, bmp_image));
 }
 
 TEST_F(SceneLimits, ImagesThatAreNoneOfTheFormatsSayWhatTheyAre) {
