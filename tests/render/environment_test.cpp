@@ -1,6 +1,7 @@
 // Environment-map reflections, checked against the geometry: which cube face and texel a view or
 // reflection direction must show, which wall a reflection ray must hit, how probes update.
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -279,38 +280,74 @@ TEST_F(CubemapEnvironment, BackgroundAndMirrorShowTheFaceAndHalfTheLookupPredict
 // Under a sky cube the frame's colour is not cleared: every pixel is drawn over, by a surface or
 // by the sky where the depth stays at the far plane. So nothing of the frame before may show:
 // the same frame drawn after a magenta frame and after a green one (the same targets, the same
-// size) must be the same image, with one sample and with four, with a stencil mirror, a texture
-// mirror and a probe in view, and so with the stencil off, with SSR and in the stencil-levels
-// debug view.
+// size; drawn through the display pass, so that both the radiance and the displayed image hold
+// the colour) must be the same image. With one sample and with four; with nothing but the
+// camera's view (which then draws the displayed image), with a stencil mirror (whose surface
+// then blends in the displayed image) and with a texture mirror and a probe too; with the
+// stencil off, with SSR and in the stencil-levels debug view.
 TEST_F(CubemapEnvironment, UnderASkyNoPixelKeepsTheFrameBefore) {
-    json sc = scene({0.3f, 1.2f, 3.0f}, {0, 0, 0});
-    sc["objects"].push_back({{"name", "floor"}, {"shape", "quad"}, {"size", {3, 3}},
-                             {"transform", {{"translate", {0, -0.6, 0}}, {"rotate", {-90, 0, 0}}}},
-                             {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
-                             {"mirror", {{"reflectivity", 0.6}}}});
-    sc["objects"].push_back({{"name", "pool"}, {"shape", "quad"}, {"size", {1, 1}},
-                             {"transform", {{"translate", {1.4, -0.3, -1}}, {"rotate", {0, -30, 0}}}},
-                             {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
-                             {"mirror", {{"reflectivity", 0.6}, {"method", "texture"}, {"roughness", 0.1}}}});
-    sc["objects"].push_back({{"name", "probed"}, {"shape", "sphere"}, {"radius", 0.3},
-                             {"transform", {{"translate", {-1.1, 0, 0}}}}, {"material", chrome()},
-                             {"probe", {{"resolution", 32}, {"update", "every_frame"}}}});
-    for (const int msaa : {1, 4})
-        for (const char* option : {"render.stencil=true", "render.stencil=false", "render.ssr=true",
-                                   "render.debug_view=\"stencil_levels\""}) {
-            const std::vector<std::string> overrides = {"render.msaa=" + std::to_string(msaa), option};
-            std::vector<Image> images;
-            for (const char* before : {"[1, 0, 1]", "[0, 1, 0]"}) {
-                render(parse(std::string(R"({"environment": {"color": )") + before + R"(}, "objects": []})", overrides),
-                       kW, kH);
-                images.push_back(render(parse(sc.dump(), overrides), kW, kH));
+    const json lone = scene({0.3f, 1.2f, 3.0f}, {0, 0, 0});
+    json stencil = lone;
+    stencil["objects"].push_back({{"name", "floor"}, {"shape", "quad"}, {"size", {3, 3}},
+                                  {"transform", {{"translate", {0, -0.6, 0}}, {"rotate", {-90, 0, 0}}}},
+                                  {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
+                                  {"mirror", {{"reflectivity", 0.6}}}});
+    json all = stencil;
+    all["objects"].push_back({{"name", "pool"}, {"shape", "quad"}, {"size", {1, 1}},
+                              {"transform", {{"translate", {1.4, -0.3, -1}}, {"rotate", {0, -30, 0}}}},
+                              {"material", {{"color", {0.1, 0.1, 0.1}}, {"roughness", 0.2}}},
+                              {"mirror", {{"reflectivity", 0.6}, {"method", "texture"}, {"roughness", 0.1}}}});
+    all["objects"].push_back({{"name", "probed"}, {"shape", "sphere"}, {"radius", 0.3},
+                              {"transform", {{"translate", {-1.1, 0, 0}}}}, {"material", chrome()},
+                              {"probe", {{"resolution", 32}, {"update", "every_frame"}}}});
+    for (const json* sc : std::initializer_list<const json*>{&lone, &stencil, &all})
+        for (const int msaa : {1, 4})
+            for (const char* option : {"render.stencil=true", "render.stencil=false", "render.ssr=true",
+                                       "render.debug_view=\"stencil_levels\""}) {
+                const std::vector<std::string> overrides = {"render.msaa=" + std::to_string(msaa), option};
+                const std::string what = std::to_string(sc->at("objects").size()) + " objects, " + overrides[0] + ", " + option;
+                std::vector<Image> images;
+                for (const char* before : {"[1, 0, 1]", "[0, 1, 0]"}) {
+                    std::vector<std::string> through_display = overrides;
+                    through_display.push_back("render.debug_view=\"stencil_levels\"");
+                    render(parse(std::string(R"({"environment": {"color": )") + before + R"(}, "objects": []})",
+                                 through_display),
+                           kW, kH);
+                    images.push_back(render(parse(sc->dump(), overrides), kW, kH));
+                }
+                EXPECT_EQ(meanDifference(images[0], images[1]), 0.0) << what;
+                int magenta = 0;
+                for (int y = 0; y < kH; ++y)
+                    for (int x = 0; x < kW; ++x)
+                        magenta += maxChannelDifference(images[0].at(x, y), {255, 0, 255}) <= 40;
+                EXPECT_EQ(magenta, 0) << what;
             }
-            EXPECT_EQ(meanDifference(images[0], images[1]), 0.0) << overrides[0] << " " << option;
-            int magenta = 0;
-            for (int y = 0; y < kH; ++y)
-                for (int x = 0; x < kW; ++x) magenta += maxChannelDifference(images[0].at(x, y), {255, 0, 255}) <= 40;
-            EXPECT_EQ(magenta, 0) << overrides[0] << " " << option;
-        }
+}
+
+// The same for a probe's faces, which a new scene would give new cube maps: one frame with an
+// unlit magenta box around the probed ball fills its faces with magenta, and the next, the box
+// moved away, must show the ball as a frame with the box away from the start does.
+TEST_F(CubemapEnvironment, UnderASkyNoProbeTexelKeepsTheFrameBefore) {
+    json sc = scene({0, 0.4f, 2.5f}, {0, 0, 0});
+    sc["objects"][0]["probe"] = {{"resolution", 32}, {"update", "every_frame"}};
+    sc["objects"].push_back({{"name", "cage"}, {"shape", "box"}, {"size", {1.4, 1.4, 1.4}},
+                             {"material", unlit({255, 0, 255})}});
+    sc["objects"][1]["material"]["double_sided"] = true;
+    Scene s = parse(sc.dump());
+    Object& cage = s.objects.at(1);
+    Renderer& r = sharedRenderer();
+    r.upload(s);
+    r.render(s, kW, kH);
+    cage.transform.translate = {0, 100, 0};  // out of the view and of the probe's faces
+    r.render(s, kW, kH);
+    r.render(s, kW, kH);  // the ball's look-up now reads the faces the frame before captured
+    const Image after = r.readImage();
+    const Image fresh = render(s, kW, kH);
+    EXPECT_EQ(meanDifference(after, fresh), 0.0);
+    int magenta = 0;
+    for (int y = 0; y < kH; ++y)
+        for (int x = 0; x < kW; ++x) magenta += maxChannelDifference(after.at(x, y), {255, 0, 255}) <= 40;
+    EXPECT_EQ(magenta, 0);
 }
 
 TEST_F(CubemapEnvironment, RoughnessWidensEdgesAndKeepsEnergy) {
