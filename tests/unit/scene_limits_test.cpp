@@ -290,6 +290,14 @@ TEST_F(SceneLimits, WholeImagesWithTheirQuirksAreNotTakenForTruncated) {
     Bytes trailer = jpg;
     trailer.insert(trailer.end(), {0xff, 0xda, 0x00, 0x08, 0x01, 0x01, 0x00, 0x00, 0x3f, 0x00, 0x12, 0x34});
     EXPECT_TRUE(same("trailer.jpg", trailer, jpg_image));
+    // A thumbnail inside an APP1 segment, start and end markers included: the walk skips the
+    // segment by its length, so the thumbnail's end marker neither ends a cut file's walk
+    // early nor makes the whole file look cut.
+    Bytes thumbnail = jpg;
+    thumbnail.insert(thumbnail.begin() + 2, {0xff, 0xe1, 0x00, 0x06, 0xff, 0xd8, 0xff, 0xd9});
+    EXPECT_TRUE(same("thumbnail.jpg", thumbnail, jpg_image));
+    const std::string cut = write("thumbnail_cut.jpg", Bytes(thumbnail.begin(), thumbnail.end() - 20));
+    EXPECT_TRUE(throwsError([&] { readImage(cut); }, cut, {"truncated JPEG image", "no end-of-image marker"}));
 
     const Bytes tga = encoded("tga");
     const Image tga_image = readImage(write("plain.tga", tga));
