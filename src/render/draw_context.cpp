@@ -2,6 +2,7 @@
 #include "render/draw_context.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstring>
 #include <span>
 #include <vector>
@@ -239,11 +240,13 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     // mesh.vert's matrices, multiplied once per draw rather than once per vertex.
     const glm::mat4 m = object.modelMatrix() * part.local;
     const glm::mat4 mirror_from_model = view.reflection * m;
-    program.set("u_model", m);
-    program.set("u_mirror_from_model", mirror_from_model);
-    program.set("u_clip_from_model", view.projection * view.view * mirror_from_model);
-    program.set("u_normal_matrix", glm::mat3(view.reflection) * glm::transpose(glm::inverse(glm::mat3(m))));
-    program.set("u_uv_scale", part.material.uv_scale);
+    // mesh.vert's u_object, in one call: the normal matrix in the last one's first three
+    // columns, the uv scale in its fourth.
+    glm::mat4 normal_and_uv(glm::mat3(view.reflection) * glm::transpose(glm::inverse(glm::mat3(m))));
+    normal_and_uv[3] = glm::vec4(part.material.uv_scale, 0.0f, 0.0f);
+    const std::array<glm::mat4, 4> object_matrices{m, mirror_from_model,
+                                                   view.projection * view.view * mirror_from_model, normal_and_uv};
+    program.set("u_object[0]", std::span<const glm::mat4>(object_matrices));
     // Winding follows the sign of the whole transform's determinant, so a negative scale
     // inside a reflection comes out right too.
     const bool mirrored = glm::determinant(glm::mat3(view.reflection) * glm::mat3(m)) < 0.0f;

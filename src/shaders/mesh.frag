@@ -53,7 +53,10 @@ in vec4 v_color;
 // Each texture's coordinate set (0: v_uv, 1: v_uv1) and KHR_texture_transform, by slot
 // (kBaseColorSlot ...).
 uniform mat3 u_uv_transform[kTextureSlots];
-uniform vec2 u_uv_scale;  // material.uv_scale, applied in mesh.vert before the transforms
+// material.uv_scale, applied in mesh.vert before the transforms: in the last column of the
+// draw's matrices there (mesh.vert's u_object, the same uniform in both stages).
+uniform mat4 u_object[4];
+#define u_uv_scale u_object[3][3].xy
 uniform int u_uv_set[kTextureSlots];
 vec2 textureUv(int slot) {
     vec2 uv = u_uv_set[slot] == 1 ? v_uv1 : v_uv;

@@ -15,12 +15,16 @@ layout(location = 4) in vec2 a_uv1;      // glTF TEXCOORD_1
 layout(location = 5) in vec4 a_color;    // glTF COLOR_0 (white without one)
 
 // This draw's matrices, multiplied on the CPU once (render/draw_context.cpp drawMesh) rather than
-// per vertex.
-uniform mat4 u_model;              // M: world space, where the clip planes are
-uniform mat4 u_mirror_from_model;  // R · M: into the mirror world, where shading happens
-uniform mat4 u_clip_from_model;    // P · V · R · M
-uniform mat3 u_normal_matrix;      // mat3(R) · (M⁻¹)ᵀ (R orthogonal, so it carries normals too)
-uniform vec2 u_uv_scale;  // material.uv_scale: textures repeat
+// per vertex, and set in one call: each glUniform* call costs llvmpipe about 2.5 k instructions,
+// a fifth of a small mesh's draw.
+uniform mat4 u_object[4];
+#define u_model u_object[0]              // M: world space, where the clip planes are
+#define u_mirror_from_model u_object[1]  // R · M: into the mirror world, where shading happens
+#define u_clip_from_model u_object[2]    // P · V · R · M
+// mat3(R) · (M⁻¹)ᵀ (R orthogonal, so it carries normals too) in columns 0–2 of the last;
+// material.uv_scale (textures repeat) in its last column.
+#define u_normal_matrix mat3(u_object[3])
+#define u_uv_scale u_object[3][3].xy
 
 // The mark, depth-reset, surface and scene passes are separate programs drawing the same
 // triangles: without invariance a mirror's edge pixel could be INCR'd and never DECR'd.
