@@ -23,6 +23,11 @@ void Buffer::bindUniformRange(GLuint binding, std::size_t offset, std::size_t by
     glBindBufferRange(GL_UNIFORM_BUFFER, binding, id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
 }
 
+void Buffer::bindStorageRange(GLuint binding, std::size_t offset, std::size_t bytes) const {
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, binding, id(), static_cast<GLintptr>(offset),
+                      static_cast<GLsizeiptr>(bytes));
+}
+
 void VertexArray::floatAttribute(GLuint location, GLint components, std::size_t offset) {
     glEnableVertexArrayAttrib(id(), location);
     glVertexArrayAttribFormat(id(), location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));
@@ -198,23 +203,25 @@ void drawFullscreenTriangle(GLuint empty_vertex_array) {
     glDrawArrays(GL_TRIANGLES, 0, 3);
 }
 
-void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index) {
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index,
+                          GLint base_vertex) {
     vertex_array.bind();
-    glDrawElements(GL_TRIANGLES, index_count, GL_UNSIGNED_INT,
-                   reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_index) * sizeof(GLuint)));
+    glDrawElementsBaseVertex(GL_TRIANGLES, index_count, GL_UNSIGNED_INT,
+                             reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_index) * sizeof(GLuint)),
+                             base_vertex);
 }
 
 void drawIndexedTriangleRuns(const VertexArray& vertex_array, std::span<const GLsizei> index_counts,
-                             std::span<const GLsizei> first_indices) {
+                             std::span<const GLsizei> first_indices, std::span<const GLint> base_vertices) {
     if (index_counts.empty()) return;
     vertex_array.bind();
-    // glMultiDrawElements takes byte offsets into the element buffer, as pointers.
+    // glMultiDrawElementsBaseVertex takes byte offsets into the element buffer, as pointers.
     thread_local std::vector<const void*> offsets;
     offsets.resize(first_indices.size());
     for (std::size_t i = 0; i < first_indices.size(); ++i)
         offsets[i] = reinterpret_cast<const void*>(static_cast<std::uintptr_t>(first_indices[i]) * sizeof(GLuint));
-    glMultiDrawElements(GL_TRIANGLES, index_counts.data(), GL_UNSIGNED_INT, offsets.data(),
-                        static_cast<GLsizei>(index_counts.size()));
+    glMultiDrawElementsBaseVertex(GL_TRIANGLES, index_counts.data(), GL_UNSIGNED_INT, offsets.data(),
+                                  static_cast<GLsizei>(index_counts.size()), base_vertices.data());
 }
 
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count) {

@@ -102,6 +102,7 @@ public:
     void allocateDynamic(std::size_t bytes);
     void write(std::size_t offset, std::size_t bytes, const void* data);
     void bindUniformRange(GLuint binding, std::size_t offset, std::size_t bytes) const;
+    void bindStorageRange(GLuint binding, std::size_t offset, std::size_t bytes) const;
 
 private:
     explicit Buffer(Object&& o) : Object(std::move(o)) {}
@@ -216,12 +217,15 @@ public:
 
 // Draw calls: the bound program and vertex array.
 void drawFullscreenTriangle(GLuint empty_vertex_array);
-// `index_count` indices of the element buffer from `first_index` on.
-void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index = 0);
+// `index_count` indices of the element buffer from `first_index` on, each index plus
+// `base_vertex` (a mesh's first vertex in a buffer that holds several).
+void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index = 0,
+                          GLint base_vertex = 0);
 // Several runs of the element buffer in one call: run i is index_counts[i] indices from
-// first_indices[i] on.
+// first_indices[i] on, each plus base_vertices[i]. A DRAW_BATCH shader tells the runs apart
+// by gl_DrawIDARB, i.
 void drawIndexedTriangleRuns(const VertexArray& vertex_array, std::span<const GLsizei> index_counts,
-                             std::span<const GLsizei> first_indices);
+                             std::span<const GLsizei> first_indices, std::span<const GLint> base_vertices);
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);
 // Waits until the GL has finished all work submitted so far.
 void finish();

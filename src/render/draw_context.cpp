@@ -262,15 +262,19 @@ void drawMesh(const DrawContext& ctx, const gl::Program& program, const View& vi
     const GLsizei count = lod ? mesh.lod_index_count : mesh.index_count;
     if ((test_facing || culling.frustum) && !clusters.empty()) {
         thread_local std::vector<GLsizei> counts, firsts;
+        thread_local std::vector<GLint> base_vertices;
         const GLsizei kept =
             visibleRuns(clusters, view, m, mirror_from_model, test_facing, culling.frustum, counts, firsts);
-        gl::drawIndexedTriangleRuns(mesh.vertex_array, counts, firsts);
+        for (GLsizei& first : firsts) first += mesh.first_index;
+        base_vertices.assign(counts.size(), mesh.base_vertex);
+        gl::drawIndexedTriangleRuns(ctx.gpu.vertexArray(), counts, firsts, base_vertices);
         ctx.stats.draw_calls += counts.empty() ? 0 : 1;
         ctx.stats.triangles += kept / 3;
         ctx.stats.culled_triangles += (count - kept) / 3;
         return;
     }
-    gl::drawIndexedTriangles(mesh.vertex_array, count, lod ? mesh.index_count : 0);
+    gl::drawIndexedTriangles(ctx.gpu.vertexArray(), count, mesh.first_index + (lod ? mesh.index_count : 0),
+                             mesh.base_vertex);
     ctx.stats.draw_calls += 1;
     ctx.stats.triangles += count / 3;
 }

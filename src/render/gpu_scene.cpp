@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -23,7 +24,10 @@ static_assert(sizeof(Vertex) == 60, "Vertex: position, normal, uv, tangent, uv1,
 // others; the C++ API does not).
 float lodShare(float share) { return share > 0.0f && share < 1.0f ? share : 1.0f; }
 
-GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_lod) {
+// A mesh in vertex-cache order with its clusters, and its reflection LOD's indices after its
+// own; its vertices and indices appended to `vertices` and `indices`.
+GpuMesh orderMesh(const Mesh& scene_mesh, float reflection_lod, std::vector<Vertex>& vertices,
+                  std::vector<std::uint32_t>& indices) {
     OrderedMesh mesh = orderForVertexCache(scene_mesh);
     GpuMesh gpu;
     gpu.index_count = static_cast<GLsizei>(mesh.indices.size());
@@ -39,21 +43,10 @@ GpuMesh uploadMesh(const Mesh& scene_mesh, std::size_t index, float reflection_l
             mesh.indices.insert(mesh.indices.end(), lod.begin(), lod.end());
         }
     }
-    gpu.vertex_array = gl::VertexArray::create();
-    gpu.vertices = gl::Buffer::create();
-    gpu.indices = gl::Buffer::create();
-    gpu.vertices.storage(mesh.vertices.size() * sizeof(Vertex), mesh.vertices.data());
-    gpu.indices.storage(mesh.indices.size() * sizeof(std::uint32_t), mesh.indices.data());
-    gl::checkAllocation("meshes[" + std::to_string(index) + "] (" + std::to_string(mesh.vertices.size()) +
-                        " vertices, " + std::to_string(mesh.indices.size() / 3) + " triangles)");
-    gpu.vertex_array.vertexBuffer(gpu.vertices, sizeof(Vertex));
-    gpu.vertex_array.elementBuffer(gpu.indices);
-    gpu.vertex_array.floatAttribute(0, 3, offsetof(Vertex, position));
-    gpu.vertex_array.floatAttribute(1, 3, offsetof(Vertex, normal));
-    gpu.vertex_array.floatAttribute(2, 2, offsetof(Vertex, uv));
-    gpu.vertex_array.floatAttribute(3, 4, offsetof(Vertex, tangent));
-    gpu.vertex_array.floatAttribute(4, 2, offsetof(Vertex, uv1));
-    gpu.vertex_array.normalizedByteAttribute(5, 4, offsetof(Vertex, color));
+    gpu.base_vertex = static_cast<GLint>(vertices.size());
+    gpu.first_index = static_cast<GLsizei>(indices.size());
+    vertices.insert(vertices.end(), mesh.vertices.begin(), mesh.vertices.end());
+    indices.insert(indices.end(), mesh.indices.begin(), mesh.indices.end());
     return gpu;
 }
 
@@ -99,12 +92,38 @@ int textureLevels(const TextureSampler& sampler, int width, int height) {
     return 1 + static_cast<int>(std::floor(std::log2(std::max({width, height, 1}))));
 }
 
-void GpuScene::upload(const Scene& scene) {
+void GpuScene::uploadMeshes(const Scene& scene) {
     meshes_.clear();
+    std::vector<Vertex> vertices;
+    std::vector<std::uint32_t> indices;
+    for (const Mesh& mesh : scene.meshes) meshes_.push_back(orderMesh(mesh, reflection_lod_, vertices, indices));
+    // GL sizes and offsets are signed 32-bit: the scene loader's limits keep far below them.
+    if (vertices.size() > std::size_t(std::numeric_limits<GLint>::max()) ||
+        indices.size() > std::size_t(std::numeric_limits<GLint>::max() / 4))
+        throw Error("", "meshes", "hold more vertices or indices than one GL buffer can address");
+    vertex_array_ = gl::VertexArray::create();
+    vertices_ = gl::Buffer::create();
+    indices_ = gl::Buffer::create();
+    // A zero-sized store is no error, but a scene without meshes needs none.
+    if (!vertices.empty()) vertices_.storage(vertices.size() * sizeof(Vertex), vertices.data());
+    if (!indices.empty()) indices_.storage(indices.size() * sizeof(std::uint32_t), indices.data());
+    gl::checkAllocation("meshes (" + std::to_string(vertices.size()) + " vertices, " +
+                        std::to_string(indices.size() / 3) + " triangles in " + std::to_string(scene.meshes.size()) +
+                        " meshes)");
+    vertex_array_.vertexBuffer(vertices_, sizeof(Vertex));
+    vertex_array_.elementBuffer(indices_);
+    vertex_array_.floatAttribute(0, 3, offsetof(Vertex, position));
+    vertex_array_.floatAttribute(1, 3, offsetof(Vertex, normal));
+    vertex_array_.floatAttribute(2, 2, offsetof(Vertex, uv));
+    vertex_array_.floatAttribute(3, 4, offsetof(Vertex, tangent));
+    vertex_array_.floatAttribute(4, 2, offsetof(Vertex, uv1));
+    vertex_array_.normalizedByteAttribute(5, 4, offsetof(Vertex, color));
+}
+
+void GpuScene::upload(const Scene& scene) {
     textures_.clear();
     reflection_lod_ = lodShare(scene.render.reflection_lod);
-    for (std::size_t i = 0; i < scene.meshes.size(); ++i)
-        meshes_.push_back(uploadMesh(scene.meshes[i], i, reflection_lod_));
+    uploadMeshes(scene);
     // A texture used as base colour or emission is sRGB-encoded, every other one
     // (metallic-roughness, normal and occlusion maps) linear (glTF 2.0, 3.9.2).
     std::vector<bool> srgb(scene.textures.size(), false);
@@ -120,8 +139,7 @@ bool GpuScene::ensureReflectionLod(const Scene& scene, float reflection_lod) {
     reflection_lod = lodShare(reflection_lod);
     if (reflection_lod == reflection_lod_) return false;
     reflection_lod_ = reflection_lod;
-    for (std::size_t i = 0; i < meshes_.size() && i < scene.meshes.size(); ++i)
-        meshes_[i] = uploadMesh(scene.meshes[i], i, reflection_lod_);
+    uploadMeshes(scene);
     return true;
 }
 
