@@ -23,11 +23,6 @@ void Buffer::bindUniformRange(GLuint binding, std::size_t offset, std::size_t by
     glBindBufferRange(GL_UNIFORM_BUFFER, binding, id(), static_cast<GLintptr>(offset), static_cast<GLsizeiptr>(bytes));
 }
 
-void Buffer::bindStorageRange(GLuint binding, std::size_t offset, std::size_t bytes) const {
-    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, binding, id(), static_cast<GLintptr>(offset),
-                      static_cast<GLsizeiptr>(bytes));
-}
-
 void VertexArray::floatAttribute(GLuint location, GLint components, std::size_t offset) {
     glEnableVertexArrayAttrib(id(), location);
     glVertexArrayAttribFormat(id(), location, components, GL_FLOAT, GL_FALSE, static_cast<GLuint>(offset));

@@ -102,7 +102,6 @@ public:
     void allocateDynamic(std::size_t bytes);
     void write(std::size_t offset, std::size_t bytes, const void* data);
     void bindUniformRange(GLuint binding, std::size_t offset, std::size_t bytes) const;
-    void bindStorageRange(GLuint binding, std::size_t offset, std::size_t bytes) const;
 
 private:
     explicit Buffer(Object&& o) : Object(std::move(o)) {}
@@ -222,8 +221,7 @@ void drawFullscreenTriangle(GLuint empty_vertex_array);
 void drawIndexedTriangles(const VertexArray& vertex_array, GLsizei index_count, GLsizei first_index = 0,
                           GLint base_vertex = 0);
 // Several runs of the element buffer in one call: run i is index_counts[i] indices from
-// first_indices[i] on, each plus base_vertices[i]. A DRAW_BATCH shader tells the runs apart
-// by gl_DrawIDARB, i.
+// first_indices[i] on, each plus base_vertices[i].
 void drawIndexedTriangleRuns(const VertexArray& vertex_array, std::span<const GLsizei> index_counts,
                              std::span<const GLsizei> first_indices, std::span<const GLint> base_vertices);
 void drawLines(const VertexArray& vertex_array, GLsizei vertex_count);

@@ -104,7 +104,7 @@ void GpuScene::uploadMeshes(const Scene& scene) {
     vertex_array_ = gl::VertexArray::create();
     vertices_ = gl::Buffer::create();
     indices_ = gl::Buffer::create();
-    // A zero-sized store is no error, but a scene without meshes needs none.
+    // glNamedBufferStorage refuses a zero size: a scene without meshes stores nothing.
     if (!vertices.empty()) vertices_.storage(vertices.size() * sizeof(Vertex), vertices.data());
     if (!indices.empty()) indices_.storage(indices.size() * sizeof(std::uint32_t), indices.data());
     gl::checkAllocation("meshes (" + std::to_string(vertices.size()) + " vertices, " +

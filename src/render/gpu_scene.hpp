@@ -10,8 +10,7 @@
 namespace speculum {
 
 // A mesh's place in the scene's one vertex and one index buffer (GpuScene::vertexArray): every
-// mesh drawn through the same vertex array, so that draws of different meshes can share one
-// multi-draw (SurfaceDrawer's batches) and no draw rebinds vertex buffers.
+// mesh is drawn through the same vertex array, so that no draw rebinds vertex buffers.
 struct GpuMesh {
     GLint base_vertex = 0;        // its first vertex in the scene's vertex buffer
     GLsizei first_index = 0;      // its first index in the scene's index buffer

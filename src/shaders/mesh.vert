@@ -15,8 +15,8 @@ layout(location = 4) in vec2 a_uv1;      // glTF TEXCOORD_1
 layout(location = 5) in vec4 a_color;    // glTF COLOR_0 (white without one)
 
 // This draw's matrices, multiplied on the CPU once (render/draw_context.cpp drawMesh) rather than
-// per vertex, and set in one call: each glUniform* call costs llvmpipe about 2.5 k instructions,
-// a fifth of a small mesh's draw.
+// per vertex, and set in one call rather than five: on 1000 boxes (2,000 draws a frame) that
+// took llvmpipe 108.3 M → 101.4 M instructions a frame.
 uniform mat4 u_object[4];
 #define u_model u_object[0]              // M: world space, where the clip planes are
 #define u_mirror_from_model u_object[1]  // R · M: into the mirror world, where shading happens
