@@ -17,6 +17,9 @@ gl::PipelineState baseState(const DrawContext& ctx, const MirrorPassInput& in) {
     return s;
 }
 
+// Whether the mark writes the reflection's background (a plain colour, no sky pass over it).
+bool backgroundInMark(const DrawContext& ctx) { return ctx.sky_cube == 0 && !keepsStencilLevels(ctx); }
+
 // The surface's blend over its reflection, the same for both methods (mesh.frag).
 void setBlend(const gl::Program& program, const Mirror& mirror) {
     program.set("u_reflectivity", mirror.reflectivity);
@@ -30,13 +33,19 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     if (!ctx.options.stencil) return;  // nothing confines the reflection
     gl::PipelineState s = baseState(ctx, in);
     s.depth = {.test = true, .compare = gl::Compare::Less, .write = false};
-    s.color_write = false;
+    // The reflection's background, written where the mark is set (each marked sample, no more):
+    // under a sky cube the reflection's sky pass covers every pixel left at the far plane, so
+    // none is written; in the stencil levels view the reset writes it, as it always did.
+    const bool background = backgroundInMark(ctx);
+    s.color_write = background;
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level, .write_mask = 0xFF,
                  .on_pass = gl::StencilOp::Increment};
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
-    const gl::Program& program = ctx.programs.get(ProgramId::DepthOnly, in.view.clipPlaneCount());
+    const gl::Program& program =
+        ctx.programs.get(background ? ProgramId::DepthBackground : ProgramId::DepthOnly, in.view.clipPlaneCount());
     program.use();
+    if (background) program.set("u_background", ctx.background);
     drawObject(ctx, program, in.view, in.mirror);
 }
 
@@ -48,9 +57,8 @@ void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
     s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1, .write_mask = 0x00,
                  .on_pass = gl::StencilOp::Keep};
-    // Under a sky cube the reflection's sky pass covers every pixel left at the far plane, so
-    // the background written here would be drawn over: the depth alone.
-    s.color_write = ctx.sky_cube == 0;
+    // The mark wrote the background, but in the stencil levels view (whose siblings stay at L+1).
+    s.color_write = ctx.sky_cube == 0 && !backgroundInMark(ctx);
     gl::apply(s);
     ctx.uniforms.bindSlot(in.view_block);
     const gl::Program& program = ctx.programs.get(ProgramId::DepthFar, in.view.clipPlaneCount());

@@ -1,6 +1,6 @@
 // The three passes around one mirror's reflection (Kilgard, "Improving Shadows and Reflections
 // via the Stencil Buffer"; nested levels counted in the stencil value):
-//   mark:    where the mirror is visible at level L, stencil L → L+1
+//   mark:    where the mirror is visible at level L, stencil L → L+1, and the background colour
 //   reset:   depth to the far plane where stencil == L+1, so the reflection can be drawn there
 //   surface: the mirror's own surface over its reflection, its depth written, stencil L+1 → L
 #pragma once

@@ -18,7 +18,8 @@ struct Recipe {
 // The programs whose vertex stage is mesh.vert, which needs CLIP_PLANES (it stops at #error
 // without).
 bool drawsMeshes(ProgramId id) {
-    return id == ProgramId::DepthOnly || id == ProgramId::DepthFar || id == ProgramId::DepthAlphaTest;
+    return id == ProgramId::DepthOnly || id == ProgramId::DepthBackground || id == ProgramId::DepthFar ||
+           id == ProgramId::DepthAlphaTest;
 }
 
 std::string clipPlanesDefine(int clip_planes) { return "CLIP_PLANES " + std::to_string(clip_planes); }
@@ -38,7 +39,8 @@ Recipe recipe(ProgramId id) {
         case ProgramId::ReflectionDownsample: return Recipe{{fullscreen, blur_frag}, {"DOWNSAMPLE"}};
         case ProgramId::ReflectionBlur: return Recipe{{fullscreen, blur_frag}, {"BLUR"}};
         case ProgramId::DepthOnly: return Recipe{{mesh_vert, depth_frag}, {}};
-        case ProgramId::DepthFar: return Recipe{{mesh_vert, depth_frag}, {"FAR_DEPTH"}};
+        case ProgramId::DepthBackground: return Recipe{{mesh_vert, depth_frag}, {"BACKGROUND"}};
+        case ProgramId::DepthFar: return Recipe{{mesh_vert, depth_frag}, {"FAR_DEPTH", "BACKGROUND"}};
         case ProgramId::Skybox: return Recipe{{fullscreen, skybox_frag}, {}};
         case ProgramId::SkyboxDisplayed: return Recipe{{fullscreen, skybox_frag}, {"DISPLAY_OUT"}};
         case ProgramId::SkyboxLayered: return Recipe{{fullscreen, skybox_geom, skybox_frag}, {"LAYERED"}};

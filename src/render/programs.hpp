@@ -65,8 +65,9 @@ enum class ProgramId {
     ReflectionAverage,     // their mean (uniform blur)
     ReflectionDownsample,  // the blur's pyramid: colour averaged, radius the minimum
     ReflectionBlur,        // the separable blur
-    DepthOnly,
-    DepthFar,
+    DepthOnly,             // depth and stencil (mirror marks under a sky cube, opaque shadow casters)
+    DepthBackground,       // DepthOnly writing the view's background colour (mirror marks)
+    DepthFar,              // at the far plane, the background colour where written (mirror depth resets)
     Skybox,
     SkyboxDisplayed,       // Skybox with the display transform (Output::DisplayedImage)
     SkyboxLayered,
@@ -93,8 +94,8 @@ enum class ProgramId {
 // variant (mesh.vert, mesh.frag), 111 M with the light kinds.
 class Programs {
 public:
-    // `clip_planes` counts for the programs that draw meshes (DepthOnly, DepthFar,
-    // DepthAlphaTest) and is ignored by the others.
+    // `clip_planes` counts for the programs that draw meshes (DepthOnly, DepthBackground,
+    // DepthFar, DepthAlphaTest) and is ignored by the others.
     const gl::Program& get(ProgramId id, int clip_planes = 0);
     // mesh.frag for `kind` with `features` (surface_feature bits), in its SHADOWS variant while
     // shadows are on. Features a kind does not use are ignored (a mirror's surface is opaque

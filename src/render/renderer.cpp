@@ -305,8 +305,9 @@ struct Renderer::Impl {
                         if (sky_covers && node.kind == NodeKind::Camera) {
                             gl::clearDepthStencil(node_target);
                         } else if (over_reflections && node.kind == NodeKind::Camera) {
-                            // The radiance is read only inside mirrors, whose depth reset writes
-                            // the background there first: its colour needs no clear.
+                            // The radiance is read only inside mirrors, whose stencil mark (or
+                            // depth reset) writes the background there first: its colour needs
+                            // no clear.
                             gl::clearDepthStencil(node_target);
                             gl::clearColor(target.displayedDrawTarget(), acesFit(root_clear));
                         } else {
