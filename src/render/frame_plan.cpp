@@ -78,6 +78,11 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
                 plan.steps.push_back({PlanStep::Op::TextureSurface, index});
             } else {
                 plan.steps.push_back({PlanStep::Op::MarkMirror, index});
+                // The stencil levels debug view leaves earlier siblings at L+1, which the reset
+                // (stencil == L+1) also covers: kept there, so that the view is as it was.
+                if (options.stencil && (options.debug_view == DebugView::StencilLevels ||
+                                        markMayHoldDepth(scene, view, static_cast<int>(i))))
+                    plan.steps.push_back({PlanStep::Op::ResetMirrorDepth, index});
                 planReflections(plan, scene, options, index);
                 plan.steps.push_back({PlanStep::Op::MirrorSurface, index});
             }
@@ -110,7 +115,8 @@ int FramePlan::passCount(const Scene& scene) const {
     for (const PlanStep& s : steps) {
         switch (s.op) {
             case PlanStep::Op::DrawView: passes += 1; break;
-            case PlanStep::Op::MirrorSurface: passes += 3; break;
+            case PlanStep::Op::MirrorSurface: passes += 2; break;  // with its mark
+            case PlanStep::Op::ResetMirrorDepth: passes += 1; break;
             case PlanStep::Op::TextureSurface: passes += 1; break;
             case PlanStep::Op::ResolveReflection: {
                 const Mirror& m = *scene.objects.at(std::size_t(nodes[std::size_t(s.node)].mirror)).mirror;
@@ -124,6 +130,33 @@ int FramePlan::passCount(const Scene& scene) const {
         }
     }
     return passes;
+}
+
+bool markMayHoldDepth(const Scene& scene, const View& parent, int mirror) {
+    Plane plane = scene.objects.at(static_cast<std::size_t>(mirror)).worldMirrorPlane();
+    if (plane.signedDistance(parent.virtual_eye) < 0.0f) plane.normal = -plane.normal;
+    // In front by a margin relative to the distance r from the eye, ten times a 24-bit depth
+    // buffer's relative resolution (r/near · 2^-24) at r = 1,700 near distances: an object
+    // nearly on the plane, whose pixels depth rounding could mark, keeps the reset.
+    constexpr float kMargin = 1e-3f;
+    for (std::size_t i = 0; i < scene.objects.size(); ++i) {
+        const Object& object = scene.objects[i];
+        const int index = static_cast<int>(i);
+        if (index == mirror || index == parent.hidden_object) continue;  // neither is drawn in `parent` first
+        const Aabb box = scene.objectBounds(object);
+        if (box.empty()) continue;
+        const glm::mat4 model = object.modelMatrix();
+        // Outside the parent's frustum (through its scissor) it draws nothing there.
+        if (!boxMayBeVisible(box, model, parent.cull_planes.data(), static_cast<int>(parent.cull_planes.size())))
+            continue;
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
+                                   c & 4 ? box.max.z : box.min.z);
+            const glm::vec3 world(model * glm::vec4(corner, 1.0f));
+            if (plane.signedDistance(world) <= kMargin * glm::length(world - parent.virtual_eye)) return true;
+        }
+    }
+    return false;
 }
 
 std::vector<bool> FramePlan::mirrorsDrawnBy(int node, std::size_t object_count) const {

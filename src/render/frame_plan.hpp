@@ -46,7 +46,8 @@ struct PlanNode {
 struct PlanStep {
     enum class Op {
         BeginTarget,    // node: a root or a texture mirror; bind its target and clear it
-        MarkMirror,     // node: a reflection; stencil mark and depth reset of its mirror, in the parent's view
+        MarkMirror,     // node: a reflection; stencil mark of its mirror, in the parent's view
+        ResetMirrorDepth,  // node: a reflection; the far plane inside its mark, where it may hold nearer depth
         DrawView,       // node: its scene pass (opaque and alpha-tested parts)
         FinishView,     // node: its sky, then its blended parts, over its view and its mirrors
         MirrorSurface,  // node: a reflection; its mirror's surface over it, in the parent's view
@@ -62,7 +63,8 @@ struct FramePlan {
 
     // The reflections of the plan (stencil and texture mirror nodes): FrameStats::mirrors_drawn.
     int reflectionCount() const;
-    // Passes the steps run: three per stencil reflection (mark, reset, surface), one per view,
+    // Passes the steps run: two or three per stencil reflection (mark, the reset where it has one,
+    // surface), one per view,
     // and per texture reflection its surface and its resolve (one pass, or four with the blur).
     int passCount(const Scene& scene) const;
     // The frame's reflection textures (TextureMirror nodes).
@@ -99,6 +101,14 @@ void planView(FramePlan& plan, const Scene& scene, const RenderOptions& options,
 
 // The camera's view at width × height and its reflections.
 FramePlan planCamera(const Scene& scene, int width, int height);
+
+// Whether the depth inside the mark of `mirror` (an object index) in `parent` may be nearer than
+// the far plane, so that its reflection needs the depth reset first. The mark sets the stencil
+// only where the mirror is nearer than the depth drawn there, and the view's region started at
+// the far plane, so only an object drawn in `parent` that reaches behind the mirror's plane (as
+// the parent's eye sees it) can have left depth there: the mirror's own surface is drawn later
+// by its pass, the sky and blended parts after the reflection.
+bool markMayHoldDepth(const Scene& scene, const View& parent, int mirror);
 
 // The faces (bit i: face i) of the probe on `probe_object`, each from the object's centre and
 // without the object itself, and their reflections.

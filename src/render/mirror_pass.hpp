@@ -1,7 +1,9 @@
 // The three passes around one mirror's reflection (Kilgard, "Improving Shadows and Reflections
 // via the Stencil Buffer"; nested levels counted in the stencil value):
 //   mark:    where the mirror is visible at level L, stencil L → L+1, and the background colour
-//   reset:   depth to the far plane where stencil == L+1, so the reflection can be drawn there
+//   reset:   depth to the far plane where stencil == L+1, so the reflection can be drawn there;
+//            planned only where something behind the mirror may have left nearer depth there
+//            (markMayHoldDepth in render/frame_plan.hpp)
 //   surface: the mirror's own surface over its reflection, its depth written, stencil L+1 → L
 #pragma once
 

@@ -320,6 +320,11 @@ struct Renderer::Impl {
                     const MirrorPassInput in = mirror_input(node);
                     ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorMark(ctx, in);
+                    break;
+                }
+                case PlanStep::Op::ResetMirrorDepth: {
+                    const MirrorPassInput in = mirror_input(node);
+                    ScopedPass pass(profiler, "mirror_stencil");
                     runMirrorDepthReset(ctx, in);
                     break;
                 }

@@ -55,7 +55,9 @@ TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
             EXPECT_EQ(node.view.hidden_object, node.mirror);
         }
         EXPECT_EQ(plan.reflectionCount(), depth);
-        EXPECT_EQ(plan.passCount(scene), 3 * depth + depth + 1);
+        // Nothing stands behind either mirror: each reflection's mark and surface, no depth
+        // reset (markMayHoldDepth), and each view's scene pass.
+        EXPECT_EQ(plan.passCount(scene), 2 * depth + depth + 1);
     }
 }
 
@@ -121,6 +123,58 @@ TEST(FramePlan, WithoutTheStencilOrWithSsrEachViewIsDrawnAfterItsMirrors) {
     // SSR needs reflections to trace: without them the order is the usual one.
     ssr.render.reflections = false;
     EXPECT_EQ(viewOrder(ssr.render, NodeKind::Camera), ViewOrder::ObjectsBeforeMirrors);
+}
+
+// A floor mirror (y = 0, 10 × 10) seen from above, under a ball, with `extra` objects.
+Scene ballOverFloorMirror(const std::string& extra = "", const std::string& render = "") {
+    const std::string text = R"({
+      "camera": {"position": [0, 3, 8], "target": [0, 0.5, 0], "fov_y": 45},
+      "objects": [
+        {"name": "floor", "shape": "quad", "size": [10, 10], "transform": {"rotate": [-90, 0, 0]}, "mirror": {}},
+        {"name": "ball", "shape": "sphere", "radius": 0.5, "transform": {"translate": [0, 1, 0]}})" +
+                             extra + R"(
+      ],
+      "render": {"max_depth": 1)" + render + "}}";
+    return parseScene(text, "floor.json", ".");
+}
+
+TEST(FramePlan, AMirrorsDepthIsResetOnlyWhereSomethingMayReachBehindIt) {
+    const auto resets = [](const Scene& scene) {
+        const FramePlan plan = planCamera(scene, 320, 180);
+        EXPECT_EQ(plan.reflectionCount(), 1);
+        const int reset = stepOf(plan, PlanStep::Op::ResetMirrorDepth, 1);
+        if (reset < 0) {
+            EXPECT_EQ(plan.passCount(scene), 2 + 2);  // mark and surface; the two views
+            return false;
+        }
+        EXPECT_EQ(reset, stepOf(plan, PlanStep::Op::MarkMirror, 1) + 1);  // between the mark and the reflection
+        EXPECT_EQ(plan.passCount(scene), 3 + 2);
+        return true;
+    };
+    // The ball is above the floor: inside the mark the depth is the far plane already.
+    EXPECT_FALSE(resets(ballOverFloorMirror()));
+    // A box through the floor: its lower half, behind the mirror, was drawn where the mirror is marked.
+    const std::string through = R"(,
+        {"name": "post", "shape": "box", "size": [0.4, 2, 0.4], "transform": {"translate": [2, 0, 0]}})";
+    EXPECT_TRUE(resets(ballOverFloorMirror(through)));
+    // The same box behind the camera (outside its frustum) draws nothing there.
+    const std::string behind_camera = R"(,
+        {"name": "post", "shape": "box", "size": [0.4, 2, 0.4], "transform": {"translate": [0, 0, 12]}})";
+    EXPECT_FALSE(resets(ballOverFloorMirror(behind_camera)));
+    // Resting on the floor: within the margin of the plane, where depth rounding could mark it.
+    const std::string resting = R"(,
+        {"name": "pebble", "shape": "sphere", "radius": 0.3, "transform": {"translate": [-2, 0.3, 0]}})";
+    EXPECT_TRUE(resets(ballOverFloorMirror(resting)));
+    // A second floor under the mirror, coplanar with it: the mirror is marked only where nearer.
+    const std::string coplanar = R"(,
+        {"name": "tiles", "shape": "quad", "size": [20, 20], "transform": {"rotate": [-90, 0, 0]}})";
+    EXPECT_TRUE(resets(ballOverFloorMirror(coplanar)));
+    // The stencil levels view keeps the reset (its siblings stay at L+1, which the reset covers).
+    EXPECT_TRUE(resets(ballOverFloorMirror("", R"(, "debug_view": "stencil_levels")")));
+    // Without the stencil there is no mark to reset.
+    Scene no_stencil = ballOverFloorMirror(through);
+    no_stencil.render.stencil = false;
+    EXPECT_FALSE(resets(no_stencil));
 }
 
 TEST(FramePlan, MirrorsOutOfViewOrSeenFromBehindGiveNoNode) {
