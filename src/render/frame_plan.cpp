@@ -79,10 +79,16 @@ void planReflections(FramePlan& plan, const Scene& scene, const RenderOptions& o
             } else {
                 plan.steps.push_back({PlanStep::Op::MarkMirror, index});
                 // The stencil levels debug view leaves earlier siblings at L+1, which the reset
-                // (stencil == L+1) also covers: kept there, so that the view is as it was.
-                if (options.stencil && (options.debug_view == DebugView::StencilLevels ||
-                                        markMayHoldDepth(scene, view, static_cast<int>(i))))
-                    plan.steps.push_back({PlanStep::Op::ResetMirrorDepth, index});
+                // (stencil == L+1) also covers: kept whole there, so that the view is as it was.
+                // Without the scissor (whose saving that switch measures) a reset is whole too.
+                PlanNode& planned = plan.nodes.back();
+                if (options.stencil) {
+                    const ScreenRect behind = depthResetRect(scene, view, static_cast<int>(i), rect);
+                    const bool whole = options.debug_view == DebugView::StencilLevels ||
+                                       (!options.scissor && !behind.empty());
+                    planned.depth_reset_rect = whole ? rect : behind;
+                }
+                if (!planned.depth_reset_rect.empty()) plan.steps.push_back({PlanStep::Op::ResetMirrorDepth, index});
                 planReflections(plan, scene, options, index);
                 plan.steps.push_back({PlanStep::Op::MirrorSurface, index});
             }
@@ -132,13 +138,17 @@ int FramePlan::passCount(const Scene& scene) const {
     return passes;
 }
 
-bool markMayHoldDepth(const Scene& scene, const View& parent, int mirror) {
+ScreenRect depthResetRect(const Scene& scene, const View& parent, int mirror, const ScreenRect& rect) {
     Plane plane = scene.objects.at(static_cast<std::size_t>(mirror)).worldMirrorPlane();
     if (plane.signedDistance(parent.virtual_eye) < 0.0f) plane.normal = -plane.normal;
     // In front by a margin relative to the distance r from the eye, ten times a 24-bit depth
     // buffer's relative resolution (r/near · 2^-24) at r = 1,700 near distances: an object
     // nearly on the plane, whose pixels depth rounding could mark, keeps the reset.
     constexpr float kMargin = 1e-3f;
+    // The box's faces, as corner indices (bit 0: x, bit 1: y, bit 2: z at the maximum).
+    constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
+    const glm::mat4 to_clip = parent.worldToClip();
+    ScreenRect pixels;
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {
         const Object& object = scene.objects[i];
         const int index = static_cast<int>(i);
@@ -149,14 +159,26 @@ bool markMayHoldDepth(const Scene& scene, const View& parent, int mirror) {
         // Outside the parent's frustum (through its scissor) it draws nothing there.
         if (!boxMayBeVisible(box, model, parent.cull_planes.data(), static_cast<int>(parent.cull_planes.size())))
             continue;
+        glm::vec3 corners[8];
+        bool behind = false;
         for (int c = 0; c < 8; ++c) {
             const glm::vec3 corner(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
                                    c & 4 ? box.max.z : box.min.z);
-            const glm::vec3 world(model * glm::vec4(corner, 1.0f));
-            if (plane.signedDistance(world) <= kMargin * glm::length(world - parent.virtual_eye)) return true;
+            corners[c] = glm::vec3(model * glm::vec4(corner, 1.0f));
+            behind |= plane.signedDistance(corners[c]) <= kMargin * glm::length(corners[c] - parent.virtual_eye);
+        }
+        if (!behind) continue;
+        // Its fragments lie inside its box's faces on screen (clipped at the near plane).
+        for (const auto& face : kFaces) {
+            const glm::vec3 quad[4] = {corners[face[0]], corners[face[1]], corners[face[2]], corners[face[3]]};
+            const ScreenRect r = projectedBounds(quad, 4, to_clip, parent.width, parent.height).intersect(rect);
+            if (r.empty()) continue;
+            pixels = pixels.empty() ? r
+                                    : ScreenRect{std::min(pixels.x0, r.x0), std::min(pixels.y0, r.y0),
+                                                 std::max(pixels.x1, r.x1), std::max(pixels.y1, r.y1)};
         }
     }
-    return false;
+    return pixels;
 }
 
 std::vector<bool> FramePlan::mirrorsDrawnBy(int node, std::size_t object_count) const {

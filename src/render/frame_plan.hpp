@@ -37,6 +37,9 @@ struct PlanNode {
     PlanTarget target;       // where its pixels go: its own (roots, texture mirrors) or its parent's
     int target_node = -1;    // the node whose BeginTarget binds that target (itself, or an ancestor)
     int stencil_level = 0;   // its stencil value in that target: 0 for a target's own view
+    // StencilMirror: the pixels of `rect` whose depth its reset returns to the far plane
+    // (depthResetRect; empty: no reset).
+    ScreenRect depth_reset_rect;
     // TextureMirror: the parent's pixels its texture covers (rect and guard band); the texture
     // holds them at the mirror's resolution scale, view.width × view.height pixels.
     ScreenRect texture_rect;
@@ -102,13 +105,14 @@ void planView(FramePlan& plan, const Scene& scene, const RenderOptions& options,
 // The camera's view at width × height and its reflections.
 FramePlan planCamera(const Scene& scene, int width, int height);
 
-// Whether the depth inside the mark of `mirror` (an object index) in `parent` may be nearer than
-// the far plane, so that its reflection needs the depth reset first. The mark sets the stencil
-// only where the mirror is nearer than the depth drawn there, and the view's region started at
-// the far plane, so only an object drawn in `parent` that reaches behind the mirror's plane (as
-// the parent's eye sees it) can have left depth there: the mirror's own surface is drawn later
-// by its pass, the sky and blended parts after the reflection.
-bool markMayHoldDepth(const Scene& scene, const View& parent, int mirror);
+// The pixels of `rect` (the mirror's screen rectangle in `parent`) where the depth inside the
+// mark of `mirror` (an object index) may be nearer than the far plane, so that its reflection
+// needs the depth reset there first; empty where it needs none. The mark sets the stencil only
+// where the mirror is nearer than the depth drawn there, and the view's region started at the
+// far plane, so only an object drawn in `parent` that reaches behind the mirror's plane (as the
+// parent's eye sees it) can have left depth there, inside its own screen bounds: the mirror's
+// own surface is drawn later by its pass, the sky and blended parts after the reflection.
+ScreenRect depthResetRect(const Scene& scene, const View& parent, int mirror, const ScreenRect& rect);
 
 // The faces (bit i: face i) of the probe on `probe_object`, each from the object's centre and
 // without the object itself, and their reflections.

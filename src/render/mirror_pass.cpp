@@ -49,11 +49,12 @@ void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in) {
     drawObject(ctx, program, in.view, in.mirror);
 }
 
-void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in) {
+void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in, const ScreenRect& pixels) {
     // Without a stencil there is no region to reset: the reflection is drawn over the whole view
     // against the depth already there, as the textbook's first attempt does.
     if (!ctx.options.stencil) return;
     gl::PipelineState s = baseState(ctx, in);
+    if (ctx.options.scissor) s.scissor = {true, pixels.x0, pixels.y0, pixels.width(), pixels.height()};
     s.depth = {.test = true, .compare = gl::Compare::Always, .write = true};
     s.stencil = {.test = true, .compare = gl::Compare::Equal, .ref = in.stencil_level + 1, .write_mask = 0x00,
                  .on_pass = gl::StencilOp::Keep};

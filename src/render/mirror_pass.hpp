@@ -2,8 +2,8 @@
 // via the Stencil Buffer"; nested levels counted in the stencil value):
 //   mark:    where the mirror is visible at level L, stencil L → L+1, and the background colour
 //   reset:   depth to the far plane where stencil == L+1, so the reflection can be drawn there;
-//            planned only where something behind the mirror may have left nearer depth there
-//            (markMayHoldDepth in render/frame_plan.hpp)
+//            planned only where something behind the mirror may have left nearer depth, and
+//            only inside that object's screen bounds (depthResetRect in render/frame_plan.hpp)
 //   surface: the mirror's own surface over its reflection, its depth written, stencil L+1 → L
 #pragma once
 
@@ -20,7 +20,8 @@ struct MirrorPassInput {
 };
 
 void runMirrorMark(const DrawContext& ctx, const MirrorPassInput& in);
-void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in);
+// Inside `pixels` (PlanNode::depth_reset_rect, within in.rect) where the scissor is on.
+void runMirrorDepthReset(const DrawContext& ctx, const MirrorPassInput& in, const ScreenRect& pixels);
 void runMirrorSurface(const DrawContext& ctx, const MirrorPassInput& in);
 
 // A texture mirror's surface in the view that sees it, inside that view's stencil level,

@@ -325,7 +325,7 @@ struct Renderer::Impl {
                 case PlanStep::Op::ResetMirrorDepth: {
                     const MirrorPassInput in = mirror_input(node);
                     ScopedPass pass(profiler, "mirror_stencil");
-                    runMirrorDepthReset(ctx, in);
+                    runMirrorDepthReset(ctx, in, node.depth_reset_rect);
                     break;
                 }
                 case PlanStep::Op::DrawView: {

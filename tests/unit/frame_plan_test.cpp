@@ -56,7 +56,7 @@ TEST(FramePlan, FacingMirrorsGiveExactlyMaxDepthLevels) {
         }
         EXPECT_EQ(plan.reflectionCount(), depth);
         // Nothing stands behind either mirror: each reflection's mark and surface, no depth
-        // reset (markMayHoldDepth), and each view's scene pass.
+        // reset (depthResetRect), and each view's scene pass.
         EXPECT_EQ(plan.passCount(scene), 2 * depth + depth + 1);
     }
 }
@@ -138,43 +138,73 @@ Scene ballOverFloorMirror(const std::string& extra = "", const std::string& rend
     return parseScene(text, "floor.json", ".");
 }
 
+// The reset's pixels, or an empty rectangle where the plan has no reset.
+ScreenRect resetPixels(const Scene& scene) {
+    const FramePlan plan = planCamera(scene, 320, 180);
+    EXPECT_EQ(plan.reflectionCount(), 1);
+    const PlanNode& node = plan.nodes.at(1);
+    const int reset = stepOf(plan, PlanStep::Op::ResetMirrorDepth, 1);
+    EXPECT_EQ(reset >= 0, !node.depth_reset_rect.empty());
+    if (reset < 0) {
+        EXPECT_EQ(plan.passCount(scene), 2 + 2);  // mark and surface; the two views
+        return {};
+    }
+    EXPECT_EQ(reset, stepOf(plan, PlanStep::Op::MarkMirror, 1) + 1);  // between the mark and the reflection
+    EXPECT_EQ(plan.passCount(scene), 3 + 2);
+    EXPECT_EQ(node.depth_reset_rect.intersect(node.rect), node.depth_reset_rect) << "outside the mirror";
+    return node.depth_reset_rect;
+}
+
 TEST(FramePlan, AMirrorsDepthIsResetOnlyWhereSomethingMayReachBehindIt) {
-    const auto resets = [](const Scene& scene) {
-        const FramePlan plan = planCamera(scene, 320, 180);
-        EXPECT_EQ(plan.reflectionCount(), 1);
-        const int reset = stepOf(plan, PlanStep::Op::ResetMirrorDepth, 1);
-        if (reset < 0) {
-            EXPECT_EQ(plan.passCount(scene), 2 + 2);  // mark and surface; the two views
-            return false;
-        }
-        EXPECT_EQ(reset, stepOf(plan, PlanStep::Op::MarkMirror, 1) + 1);  // between the mark and the reflection
-        EXPECT_EQ(plan.passCount(scene), 3 + 2);
-        return true;
-    };
+    const Scene ball = ballOverFloorMirror();
+    const ScreenRect mirror = planCamera(ball, 320, 180).nodes.at(1).rect;
     // The ball is above the floor: inside the mark the depth is the far plane already.
-    EXPECT_FALSE(resets(ballOverFloorMirror()));
-    // A box through the floor: its lower half, behind the mirror, was drawn where the mirror is marked.
+    EXPECT_TRUE(resetPixels(ball).empty());
+    // A post through the floor: its lower half, behind the mirror, was drawn where the mirror is
+    // marked.
     const std::string through = R"(,
         {"name": "post", "shape": "box", "size": [0.4, 2, 0.4], "transform": {"translate": [2, 0, 0]}})";
-    EXPECT_TRUE(resets(ballOverFloorMirror(through)));
-    // The same box behind the camera (outside its frustum) draws nothing there.
+    const Scene post = ballOverFloorMirror(through);
+    const ScreenRect reset = resetPixels(post);
+    ASSERT_FALSE(reset.empty());
+    // Only its own pixels are reset: the window bounds of its box's corners, within the mirror's.
+    const glm::mat4 to_clip = planCamera(post, 320, 180).nodes.front().view.worldToClip();
+    glm::vec2 low(1e9f), high(-1e9f);
+    for (float x : {1.8f, 2.2f})
+        for (float y : {-1.0f, 1.0f})
+            for (float z : {-0.2f, 0.2f}) {
+                const glm::vec4 c = to_clip * glm::vec4(x, y, z, 1.0f);
+                const glm::vec2 window = (glm::vec2(c) / c.w * 0.5f + 0.5f) * glm::vec2(320.0f, 180.0f);
+                low = glm::min(low, window);
+                high = glm::max(high, window);
+            }
+    const ScreenRect expected = ScreenRect{static_cast<int>(std::floor(low.x)), static_cast<int>(std::floor(low.y)),
+                                           static_cast<int>(std::ceil(high.x)), static_cast<int>(std::ceil(high.y))}
+                                    .intersect(mirror);
+    EXPECT_EQ(reset, expected);
+    EXPECT_LT(reset.width(), mirror.width() / 4);
+    // Without the scissor the reset is whole (the switch measures what the scissor saves).
+    Scene no_scissor = post;
+    no_scissor.render.scissor = false;
+    EXPECT_EQ(resetPixels(no_scissor), mirror);
+    // The same post behind the camera (outside its frustum) draws nothing there.
     const std::string behind_camera = R"(,
         {"name": "post", "shape": "box", "size": [0.4, 2, 0.4], "transform": {"translate": [0, 0, 12]}})";
-    EXPECT_FALSE(resets(ballOverFloorMirror(behind_camera)));
+    EXPECT_TRUE(resetPixels(ballOverFloorMirror(behind_camera)).empty());
     // Resting on the floor: within the margin of the plane, where depth rounding could mark it.
     const std::string resting = R"(,
         {"name": "pebble", "shape": "sphere", "radius": 0.3, "transform": {"translate": [-2, 0.3, 0]}})";
-    EXPECT_TRUE(resets(ballOverFloorMirror(resting)));
+    EXPECT_FALSE(resetPixels(ballOverFloorMirror(resting)).empty());
     // A second floor under the mirror, coplanar with it: the mirror is marked only where nearer.
     const std::string coplanar = R"(,
         {"name": "tiles", "shape": "quad", "size": [20, 20], "transform": {"rotate": [-90, 0, 0]}})";
-    EXPECT_TRUE(resets(ballOverFloorMirror(coplanar)));
-    // The stencil levels view keeps the reset (its siblings stay at L+1, which the reset covers).
-    EXPECT_TRUE(resets(ballOverFloorMirror("", R"(, "debug_view": "stencil_levels")")));
+    EXPECT_EQ(resetPixels(ballOverFloorMirror(coplanar)), mirror);
+    // The stencil levels view keeps the whole reset (its siblings stay at L+1, which it covers).
+    EXPECT_EQ(resetPixels(ballOverFloorMirror("", R"(, "debug_view": "stencil_levels")")), mirror);
     // Without the stencil there is no mark to reset.
-    Scene no_stencil = ballOverFloorMirror(through);
+    Scene no_stencil = post;
     no_stencil.render.stencil = false;
-    EXPECT_FALSE(resets(no_stencil));
+    EXPECT_TRUE(resetPixels(no_stencil).empty());
 }
 
 TEST(FramePlan, MirrorsOutOfViewOrSeenFromBehindGiveNoNode) {
