@@ -190,6 +190,65 @@ bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& heigh
     return true;
 }
 
+std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes) {
+    if (sniff(bytes) != Format::Jpeg) return "";
+    const auto restart = [](std::uint8_t code) { return code >= 0xd0 && code <= 0xd7; };
+    bool defined[2][4] = {};  // [DC, AC][table id]
+    bool progressive = false;
+    int scan = 0;
+    std::size_t at = 2;  // the segments as jpegIsComplete walks them
+    while (at + 1 < bytes.size()) {
+        const std::uint8_t code = bytes[at + 1];
+        if (bytes[at] != 0xff || code == 0xff) {
+            ++at;
+            continue;
+        }
+        at += 2;
+        if (code == 0xd9) break;
+        if (code == 0x01 || restart(code)) continue;
+        if (at + 2 > bytes.size()) break;
+        const std::size_t end = std::min(bytes.size(), at + (std::size_t(bytes[at]) << 8 | bytes[at + 1]));
+        const std::span<const std::uint8_t> segment = bytes.subspan(std::min(at + 2, end), end - std::min(at + 2, end));
+        if (code == 0xc2) progressive = true;
+        if (code == 0xc4) {
+            // Tables: class and id in one byte, 16 code-length counts, then that many values.
+            for (std::size_t t = 0; t + 17 <= segment.size();) {
+                const int table_class = segment[t] >> 4, id = segment[t] & 15;
+                if (table_class <= 1 && id <= 3) defined[table_class][id] = true;
+                std::size_t values = 0;
+                for (std::size_t i = 1; i <= 16; ++i) values += segment[t + i];
+                t += 17 + values;
+            }
+        }
+        if (code == 0xda && !segment.empty()) {
+            ++scan;
+            // Components, each with its DC and AC table ids, then Ss, Se and Ah/Al (§B.2.3).
+            const std::size_t components = segment[0];
+            const std::size_t spectral = 1 + 2 * components;
+            if (spectral + 3 > segment.size()) break;  // stb_image refuses a short scan header itself
+            const int ss = segment[spectral], ah = segment[spectral + 2] >> 4;
+            // A progressive scan codes DC (its first pass only) or AC, a sequential one both.
+            const bool uses_dc = !progressive || (ss == 0 && ah == 0);
+            const bool uses_ac = !progressive || ss > 0;
+            for (std::size_t c = 0; c < components; ++c) {
+                const int dc = segment[2 + 2 * c] >> 4, ac = segment[2 + 2 * c] & 15;
+                const auto missing = [&](const char* kind, int id) {
+                    return "scan " + std::to_string(scan) + " decodes with Huffman table " + kind + " " +
+                           std::to_string(id) + ", which no DHT segment before it defines";
+                };
+                if (uses_dc && (dc > 3 || !defined[0][dc])) return missing("DC", dc);
+                if (uses_ac && (ac > 3 || !defined[1][ac])) return missing("AC", ac);
+            }
+        }
+        at = end;
+        if (code == 0xda)
+            while (at + 1 < bytes.size() &&
+                   !(bytes[at] == 0xff && bytes[at + 1] != 0x00 && !restart(bytes[at + 1])))
+                ++at;
+    }
+    return "";
+}
+
 std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height) {
     return truncation(sniff(bytes), bytes, width, height);
 }
@@ -244,6 +303,7 @@ Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& nam
     checkSize(width, height, name);
     if (const std::string why = truncation(format, bytes, width, height); !why.empty())
         throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " + why);
+    if (const std::string why = jpegUndefinedTable(bytes); !why.empty()) throw Error(name, "", corrupt + ": " + why);
 
     stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &width, &height, &channels, 4);
     if (!pixels) throw Error(name, "", corrupt + " (" + stbi_failure_reason() + ")");

@@ -51,6 +51,12 @@ bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& heigh
 // chunks are pngChunkOverrun's to check, before the header is read.
 std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height);
 
+// Where a JPEG's scan decodes with a Huffman table that no DHT segment before it defines (ITU
+// T.81 §B.2.4.2: a table is specified before the scan that uses it): the reason, naming the
+// scan and the table, else empty (also for any other format). stb_image 2.27 reads such a
+// table from memory it never initialised, and asserts or decodes garbage.
+std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes);
+
 // PNG, JPEG, BMP or TGA as RGBA8. Throws Error(name, "", reason): not one of those formats (with
 // the format it is, where known), beyond the bounds, truncated, or corrupt.
 Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name);

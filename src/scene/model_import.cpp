@@ -104,6 +104,8 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
     checkSize();
     if (const std::string why = imageTruncation(bytes, w, h); !why.empty())
         throw Error(file, key, "the " + (format.empty() ? std::string("image") : format + " image") + " is truncated: " + why);
+    if (const std::string why = jpegUndefinedTable(bytes); !why.empty())
+        throw Error(file, key, "the JPEG image is corrupt: " + why);
     const std::size_t decoded = std::size_t(w) * std::size_t(h) * 4;
     if (decoded > budget)
         throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +

@@ -298,6 +298,17 @@ TEST_F(SceneLimits, WholeImagesWithTheirQuirksAreNotTakenForTruncated) {
     EXPECT_TRUE(same("thumbnail.jpg", thumbnail, jpg_image));
     const std::string cut = write("thumbnail_cut.jpg", Bytes(thumbnail.begin(), thumbnail.end() - 20));
     EXPECT_TRUE(throwsError([&] { readImage(cut); }, cut, {"truncated JPEG image", "no end-of-image marker"}));
+    // A scan whose first component decodes with AC table 3, which no DHT defines (a fuzzer's
+    // find: stb_image reads such a table from memory it never initialised, and may assert).
+    Bytes undefined = jpg;
+    std::size_t sos = 2;
+    while (sos + 7 < undefined.size() && !(undefined[sos] == 0xff && undefined[sos + 1] == 0xda)) ++sos;
+    ASSERT_LT(sos + 7, undefined.size()) << "no start of scan in stb_image_write's JPEG";
+    undefined[sos + 6] = std::uint8_t((undefined[sos + 6] & 0xf0) | 3);  // FF DA, length, Ns, Cs1, then Td1/Ta1
+    const std::string table = write("undefined_table.jpg", undefined);
+    EXPECT_TRUE(throwsError([&] { readImage(table); }, table,
+                            {"corrupt or truncated JPEG image", "scan 1 decodes with Huffman table AC 3",
+                             "no DHT segment before it defines"}));
 
     const Bytes tga = encoded("tga");
     const Image tga_image = readImage(write("plain.tga", tga));
