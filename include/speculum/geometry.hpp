@@ -11,6 +11,10 @@ struct Aabb {
     glm::vec3 min{1e30f};
     glm::vec3 max{-1e30f};
     bool empty() const { return min.x > max.x; }
+    // Corner i of 8: bit 0 picks max.x over min.x, bit 1 max.y, bit 2 max.z.
+    glm::vec3 corner(int i) const {
+        return {i & 1 ? max.x : min.x, i & 2 ? max.y : min.y, i & 4 ? max.z : min.z};
+    }
     void extend(glm::vec3 p) {
         min = glm::min(min, p);
         max = glm::max(max, p);

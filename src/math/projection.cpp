@@ -35,6 +35,12 @@ ScreenRect ScreenRect::intersect(const ScreenRect& o) const {
     return {std::max(x0, o.x0), std::max(y0, o.y0), std::min(x1, o.x1), std::min(y1, o.y1)};
 }
 
+ScreenRect ScreenRect::unite(const ScreenRect& o) const {
+    if (empty()) return o;
+    if (o.empty()) return *this;
+    return {std::min(x0, o.x0), std::min(y0, o.y0), std::max(x1, o.x1), std::max(y1, o.y1)};
+}
+
 ScreenRect projectedBounds(const glm::vec3* points, int count, const glm::mat4& view_projection,
                            int viewport_width, int viewport_height) {
     std::vector<glm::vec4> clip(count);

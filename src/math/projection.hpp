@@ -22,6 +22,8 @@ struct ScreenRect {
     int width() const { return x1 - x0; }
     int height() const { return y1 - y0; }
     ScreenRect intersect(const ScreenRect& o) const;
+    // The smallest rectangle holding both; an empty one adds nothing.
+    ScreenRect unite(const ScreenRect& o) const;
     friend bool operator==(const ScreenRect&, const ScreenRect&) = default;
 };
 

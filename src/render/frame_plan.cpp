@@ -145,7 +145,7 @@ ScreenRect depthResetRect(const Scene& scene, const View& parent, int mirror, co
     // buffer's relative resolution (r/near · 2^-24) at r = 1,700 near distances: an object
     // nearly on the plane, whose pixels depth rounding could mark, keeps the reset.
     constexpr float kMargin = 1e-3f;
-    // The box's faces, as corner indices (bit 0: x, bit 1: y, bit 2: z at the maximum).
+    // The box's faces, as corner indices (Aabb::corner).
     constexpr int kFaces[6][4] = {{0, 2, 6, 4}, {1, 3, 7, 5}, {0, 1, 5, 4}, {2, 3, 7, 6}, {0, 1, 3, 2}, {4, 5, 7, 6}};
     const glm::mat4 to_clip = parent.worldToClip();
     ScreenRect pixels;
@@ -162,20 +162,14 @@ ScreenRect depthResetRect(const Scene& scene, const View& parent, int mirror, co
         glm::vec3 corners[8];
         bool behind = false;
         for (int c = 0; c < 8; ++c) {
-            const glm::vec3 corner(c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y,
-                                   c & 4 ? box.max.z : box.min.z);
-            corners[c] = glm::vec3(model * glm::vec4(corner, 1.0f));
+            corners[c] = glm::vec3(model * glm::vec4(box.corner(c), 1.0f));
             behind |= plane.signedDistance(corners[c]) <= kMargin * glm::length(corners[c] - parent.virtual_eye);
         }
         if (!behind) continue;
         // Its fragments lie inside its box's faces on screen (clipped at the near plane).
         for (const auto& face : kFaces) {
             const glm::vec3 quad[4] = {corners[face[0]], corners[face[1]], corners[face[2]], corners[face[3]]};
-            const ScreenRect r = projectedBounds(quad, 4, to_clip, parent.width, parent.height).intersect(rect);
-            if (r.empty()) continue;
-            pixels = pixels.empty() ? r
-                                    : ScreenRect{std::min(pixels.x0, r.x0), std::min(pixels.y0, r.y0),
-                                                 std::max(pixels.x1, r.x1), std::max(pixels.y1, r.y1)};
+            pixels = pixels.unite(projectedBounds(quad, 4, to_clip, parent.width, parent.height).intersect(rect));
         }
     }
     return pixels;

@@ -17,8 +17,7 @@ namespace {
 
 std::vector<glm::vec3> corners(const Aabb& box) {
     std::vector<glm::vec3> out;
-    for (int c = 0; c < 8; ++c)
-        out.push_back({c & 1 ? box.max.x : box.min.x, c & 2 ? box.max.y : box.min.y, c & 4 ? box.max.z : box.min.z});
+    for (int c = 0; c < 8; ++c) out.push_back(box.corner(c));
     return out;
 }
 

@@ -121,16 +121,10 @@ View textureMirrorView(const View& reflected, const View& parent, const ScreenRe
 
 ScreenRect mirrorScreenRect(const std::vector<glm::vec3>& tris, const View& view) {
     const glm::mat4 to_clip = view.worldToClip();
-    ScreenRect bounds{view.width, view.height, 0, 0};
-    bool any = false;
-    for (std::size_t i = 0; i + 2 < tris.size(); i += 3) {
-        const ScreenRect r = projectedBounds(&tris[i], 3, to_clip, view.width, view.height);
-        if (r.empty()) continue;
-        any = true;
-        bounds = {std::min(bounds.x0, r.x0), std::min(bounds.y0, r.y0), std::max(bounds.x1, r.x1),
-                  std::max(bounds.y1, r.y1)};
-    }
-    return any ? bounds : ScreenRect{};
+    ScreenRect bounds;
+    for (std::size_t i = 0; i + 2 < tris.size(); i += 3)
+        bounds = bounds.unite(projectedBounds(&tris[i], 3, to_clip, view.width, view.height));
+    return bounds;
 }
 
 }  // namespace speculum

@@ -61,11 +61,7 @@ Aabb Scene::objectBounds(const Object& object) const {
     for (const MeshPart& part : object.parts) {
         const Aabb& b = meshes.at(part.mesh).bounds;
         if (b.empty()) continue;
-        for (int corner = 0; corner < 8; ++corner) {
-            glm::vec3 p{corner & 1 ? b.max.x : b.min.x, corner & 2 ? b.max.y : b.min.y,
-                        corner & 4 ? b.max.z : b.min.z};
-            box.extend(glm::vec3(part.local * glm::vec4(p, 1.0f)));
-        }
+        for (int c = 0; c < 8; ++c) box.extend(glm::vec3(part.local * glm::vec4(b.corner(c), 1.0f)));
     }
     return box;
 }

@@ -78,6 +78,19 @@ TEST(ProjectedBounds, PolygonCrossingTheEyePlaneIsClippedNotInverted) {
     EXPECT_TRUE(projectedBounds(behind, 3, vp, 200, 200).empty());
 }
 
+TEST(ScreenRect, UniteHoldsBothAndAnEmptyOneAddsNothing) {
+    const ScreenRect a{2, 3, 10, 8}, b{5, 1, 12, 6};
+    EXPECT_EQ(a.unite(b), (ScreenRect{2, 1, 12, 8}));
+    EXPECT_EQ(b.unite(a), (ScreenRect{2, 1, 12, 8}));
+    // Empty rectangles, wherever their corners lie, leave the other as it is.
+    const ScreenRect none{}, inverted{50, 50, 40, 60};
+    EXPECT_EQ(a.unite(none), a);
+    EXPECT_EQ(none.unite(a), a);
+    EXPECT_EQ(a.unite(inverted), a);
+    EXPECT_EQ(inverted.unite(a), a);
+    EXPECT_TRUE(none.unite(inverted).empty());
+}
+
 TEST(FrustumCulling, BoxesInsideAndOutside) {
     const glm::mat4 vp = glm::perspective(glm::radians(60.0f), 1.0f, 0.1f, 50.0f) *
                          glm::lookAt(glm::vec3(0, 0, 5), glm::vec3(0), glm::vec3(0, 1, 0));
