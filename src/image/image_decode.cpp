@@ -126,13 +126,15 @@ std::size_t leastBytes(Format format, std::span<const std::uint8_t> bytes, int w
     return 0;
 }
 
-// Whether a JPEG's marker segments, walked from its start-of-image, reach the end-of-image
-// marker (ITU T.81 §B.1.1: 0xFF, a code, then for most codes a 2-byte length that counts
-// itself). After a start-of-scan header come entropy-coded data, where a 0xFF is followed by
-// 0x00 (a stuffed byte) or a restart marker (0xD0 to 0xD7); any other code is the next marker.
-// So a file cut short lacks the marker, and what follows it (a motion photo's video, a second
-// picture) is not the image's. Bytes between segments are skipped, as stb_image skips them.
-bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
+// Walks a JPEG's marker segments from its start-of-image (ITU T.81 §B.1.1: 0xFF, a code, then
+// for most codes a 2-byte length that counts itself), calling visit(code, segment) with each
+// segment's bytes past its length (cut at the end of the file); a visit that returns false
+// stops the walk. After a start-of-scan header come entropy-coded data, where a 0xFF is
+// followed by 0x00 (a stuffed byte) or a restart marker (0xD0 to 0xD7); any other code is the
+// next marker. Bytes between segments are skipped, as stb_image skips them. Returns whether the
+// walk reached the end-of-image marker.
+template <typename Visit>
+bool walkJpegSegments(std::span<const std::uint8_t> bytes, Visit&& visit) {
     const auto restart = [](std::uint8_t code) { return code >= 0xd0 && code <= 0xd7; };
     std::size_t at = 2;  // past the start-of-image marker
     while (at + 1 < bytes.size()) {
@@ -145,13 +147,22 @@ bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
         if (code == 0xd9) return true;
         if (code == 0x01 || restart(code)) continue;  // TEM and RSTn stand alone
         if (at + 2 > bytes.size()) return false;
-        at += std::size_t(bytes[at]) << 8 | bytes[at + 1];
+        const std::size_t next = at + (std::size_t(bytes[at]) << 8 | bytes[at + 1]);
+        const std::size_t from = std::min(at + 2, bytes.size()), to = std::min(next, bytes.size());
+        if (!visit(code, bytes.subspan(from, to > from ? to - from : 0))) return false;
+        at = next;
         if (code == 0xda)
             while (at + 1 < bytes.size() &&
                    !(bytes[at] == 0xff && bytes[at + 1] != 0x00 && !restart(bytes[at + 1])))
                 ++at;
     }
     return false;
+}
+
+// Whether a JPEG's segments reach the end-of-image marker: a file cut short lacks it, and what
+// follows it (a motion photo's video, a second picture) is not the image's.
+bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
+    return walkJpegSegments(bytes, [](std::uint8_t, std::span<const std::uint8_t>) { return true; });
 }
 
 std::string truncation(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
@@ -192,23 +203,11 @@ bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& heigh
 
 std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes) {
     if (sniff(bytes) != Format::Jpeg) return "";
-    const auto restart = [](std::uint8_t code) { return code >= 0xd0 && code <= 0xd7; };
     bool defined[2][4] = {};  // [DC, AC][table id]
     bool progressive = false;
     int scan = 0;
-    std::size_t at = 2;  // the segments as jpegIsComplete walks them
-    while (at + 1 < bytes.size()) {
-        const std::uint8_t code = bytes[at + 1];
-        if (bytes[at] != 0xff || code == 0xff) {
-            ++at;
-            continue;
-        }
-        at += 2;
-        if (code == 0xd9) break;
-        if (code == 0x01 || restart(code)) continue;
-        if (at + 2 > bytes.size()) break;
-        const std::size_t end = std::min(bytes.size(), at + (std::size_t(bytes[at]) << 8 | bytes[at + 1]));
-        const std::span<const std::uint8_t> segment = bytes.subspan(std::min(at + 2, end), end - std::min(at + 2, end));
+    std::string why;
+    walkJpegSegments(bytes, [&](std::uint8_t code, std::span<const std::uint8_t> segment) {
         if (code == 0xc2) progressive = true;
         if (code == 0xc4) {
             // Tables: class and id in one byte, 16 code-length counts, then that many values.
@@ -220,33 +219,29 @@ std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes) {
                 t += 17 + values;
             }
         }
-        if (code == 0xda && !segment.empty()) {
-            ++scan;
-            // Components, each with its DC and AC table ids, then Ss, Se and Ah/Al (§B.2.3).
-            const std::size_t components = segment[0];
-            const std::size_t spectral = 1 + 2 * components;
-            if (spectral + 3 > segment.size()) break;  // stb_image refuses a short scan header itself
-            const int ss = segment[spectral], ah = segment[spectral + 2] >> 4;
-            // A progressive scan codes DC (its first pass only) or AC, a sequential one both.
-            const bool uses_dc = !progressive || (ss == 0 && ah == 0);
-            const bool uses_ac = !progressive || ss > 0;
-            for (std::size_t c = 0; c < components; ++c) {
-                const int dc = segment[2 + 2 * c] >> 4, ac = segment[2 + 2 * c] & 15;
-                const auto missing = [&](const char* kind, int id) {
-                    return "scan " + std::to_string(scan) + " decodes with Huffman table " + kind + " " +
-                           std::to_string(id) + ", which no DHT segment before it defines";
-                };
-                if (uses_dc && (dc > 3 || !defined[0][dc])) return missing("DC", dc);
-                if (uses_ac && (ac > 3 || !defined[1][ac])) return missing("AC", ac);
-            }
+        if (code != 0xda || segment.empty()) return true;
+        ++scan;
+        // Components, each with its DC and AC table ids, then Ss, Se and Ah/Al (§B.2.3).
+        const std::size_t components = segment[0];
+        const std::size_t spectral = 1 + 2 * components;
+        if (spectral + 3 > segment.size()) return false;  // stb_image refuses a short scan header itself
+        const int ss = segment[spectral], ah = segment[spectral + 2] >> 4;
+        // A progressive scan codes DC (its first pass only) or AC, a sequential one both.
+        const bool uses_dc = !progressive || (ss == 0 && ah == 0);
+        const bool uses_ac = !progressive || ss > 0;
+        const auto undefined = [&](const char* kind, int id, int table_class) {
+            if (id <= 3 && defined[table_class][id]) return false;
+            why = "scan " + std::to_string(scan) + " decodes with Huffman table " + kind + " " + std::to_string(id) +
+                  ", which no DHT segment before it defines";
+            return true;
+        };
+        for (std::size_t c = 0; c < components; ++c) {
+            const int dc = segment[2 + 2 * c] >> 4, ac = segment[2 + 2 * c] & 15;
+            if ((uses_dc && undefined("DC", dc, 0)) || (uses_ac && undefined("AC", ac, 1))) return false;
         }
-        at = end;
-        if (code == 0xda)
-            while (at + 1 < bytes.size() &&
-                   !(bytes[at] == 0xff && bytes[at + 1] != 0x00 && !restart(bytes[at + 1])))
-                ++at;
-    }
-    return "";
+        return true;
+    });
+    return why;
 }
 
 std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height) {
