@@ -4,11 +4,11 @@
 // bitangent's sign).
 #include <cstdlib>
 #include <filesystem>
-#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
 #include "../unit/normal_map_card.hpp"
+#include "../unit/test_dir.hpp"
 #include "render/display.hpp"
 #include "render_fixture.hpp"
 
@@ -26,7 +26,7 @@ constexpr int kTolerance = 2;
 // The map written as a PNG, once per test program.
 std::string mapPath() {
     static const std::string path = [] {
-        const fs::path p = fs::path(testing::TempDir()) / ("speculum_normal_map_" + std::to_string(::getpid()) + ".png");
+        const fs::path p = processTestDir() / "normal_map.png";
         writePng(card::map(), p.string());
         return p.string();
     }();

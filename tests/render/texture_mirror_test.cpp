@@ -1,7 +1,6 @@
 // Texture mirrors (mirror.method "texture"), checked against the stencil method and the geometry:
 // at roughness 0 the two methods give the same image; the oblique near plane cuts the
 // reflection exactly at the mirror; a rough floor blurs its reflection with height above it.
-#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "gl/objects.hpp"
+#include "../unit/test_dir.hpp"
 #include "mirror_scenes.hpp"
 
 namespace speculum::test {
@@ -246,9 +246,7 @@ std::pair<std::string, glm::vec3> constantNormalMap(float degrees) {
         image.rgba[std::size_t(i) * 4 + 2] = bytes.z;
         image.rgba[std::size_t(i) * 4 + 3] = 255;
     }
-    // Named by the process as well: two runs of the suite at once must not share it.
-    const std::string path = ::testing::TempDir() + "speculum_tilt_" + std::to_string(::getpid()) + "_" +
-                             std::to_string(int(degrees * 100)) + ".png";
+    const std::string path = (processTestDir() / ("tilt_" + std::to_string(int(degrees * 100)) + ".png")).string();
     writePng(image, path);
     return {path, glm::vec3(bytes) / 255.0f * 2.0f - 1.0f};
 }

@@ -24,7 +24,6 @@ protected:
     void SetUp() override {
         dir_ = speculum::test::freshTestDir("speculum_env_");
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     // A solid square PNG of `size` pixels (or width × height).
     std::string png(const std::string& name, int width, int height, glm::u8vec3 c) const {

@@ -94,7 +94,6 @@ class ModelImportHardening : public testing::Test {
     void SetUp() override {
         dir_ = speculum::test::freshTestDir("speculum_model_hardening_");
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     std::string write(const std::string& name, const std::string& bytes) const {
         const fs::path path = dir_ / name;

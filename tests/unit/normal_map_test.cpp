@@ -110,7 +110,6 @@ class NormalMapFiles : public testing::Test {
         dir_ = speculum::test::freshTestDir("speculum_normal_map_");
         writePng(card::map(), (dir_ / "map.png").string());
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     void write(const std::string& name, const std::string& bytes) const {
         std::ofstream(dir_ / name, std::ios::binary) << bytes;

@@ -78,7 +78,6 @@ class SceneLimits : public testing::Test {
     void SetUp() override {
         dir_ = speculum::test::freshTestDir("speculum_limits_");
     }
-    void TearDown() override { fs::remove_all(dir_); }
     std::string write(const std::string& name, const Bytes& bytes) const {
         const std::string path = (dir_ / name).string();
         std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),

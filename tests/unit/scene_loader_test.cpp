@@ -80,7 +80,6 @@ class SceneLoaderFiles : public testing::Test {
     void SetUp() override {
         dir_ = speculum::test::freshTestDir("speculum_scene_loader_");
     }
-    void TearDown() override { fs::remove_all(dir_); }
 
     void write(const std::string& name, const std::string& text) const {
         fs::create_directories((dir_ / name).parent_path());

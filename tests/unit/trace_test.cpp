@@ -18,6 +18,7 @@
 #include "speculum/shapes.hpp"
 #include "speculum/trace.hpp"
 #include "trace/environment.hpp"
+#include "test_dir.hpp"
 #include "trace/shading.hpp"
 
 namespace speculum {
@@ -534,8 +535,7 @@ TEST(Trace, ExrRoundTripsWithinHalfPrecisionAndExactlyAsFloat) {
     for (int i = 0; i < 7 * 5 * 3; ++i) image.rgb.push_back(value(rng));
     image.rgb[0] = 0.0f;
     image.rgb[4] = 1.0f / 3.0f;
-    const auto dir = std::filesystem::temp_directory_path() / ("speculum_trace_test_" + std::to_string(::getpid()));
-    std::filesystem::create_directories(dir);
+    const std::filesystem::path dir = test::freshTestDir("speculum_trace_");
     const std::string half_path = (dir / "half.exr").string(), float_path = (dir / "float.exr").string();
     writeExr(image, half_path, /*half=*/true);
     writeExr(image, float_path, /*half=*/false);
@@ -549,7 +549,6 @@ TEST(Trace, ExrRoundTripsWithinHalfPrecisionAndExactlyAsFloat) {
     EXPECT_GT(std::filesystem::file_size(float_path), std::filesystem::file_size(half_path));
     EXPECT_THROW(checkExrOutput((dir / "x.png").string()), Error);
     EXPECT_THROW(checkExrOutput((dir / "no" / "such" / "x.exr").string()), Error);
-    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
