@@ -180,17 +180,17 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
     if (filtered == 0) return;
     rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
-    // The faces asked for: one layered draw a level (see cube_faces.geom).
-    const gl::Program& program = programs.get(ProgramId::Prefilter);
-    program.use();
-    program.set("u_face_mask", static_cast<int>(faces));
+    // The faces asked for: one layered draw a level (see cube_faces.geom), by a program with
+    // the level's sample count compiled in.
     cube.radiance.bind(gpu::kSourceUnit);
     for (int level = 1; level < cube.levels; ++level) {
         if (!(levels & (1u << level))) continue;
         const PrefilterSamples& s = level_samples[static_cast<std::size_t>(level)];
         const int size = std::max(1, cube.size >> level);
         gl::apply(gl::presets::fullscreen({framebuffer_.id(), size, size}));
-        program.set("u_sample_count", static_cast<int>(s.samples.size()));
+        const gl::Program& program = programs.prefilter(static_cast<int>(s.samples.size()));
+        program.use();
+        program.set("u_face_mask", static_cast<int>(faces));
         program.set("u_samples", std::span<const glm::vec4>(s.samples));
         program.set("u_weight_sum", s.weight_sum);
         framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.prefiltered, level);

@@ -73,6 +73,7 @@ constexpr const char* kFeatureDefines[surface_feature::kCount] = {
 }  // namespace
 
 const gl::Program& Programs::get(ProgramId id, int clip_planes) {
+    assert(id != ProgramId::Prefilter && "its sample count is compiled in: Programs::prefilter");
     if (!drawsMeshes(id)) clip_planes = 0;
     auto& slot = programs_.at(static_cast<std::size_t>(id)).at(static_cast<std::size_t>(clip_planes));
     if (!slot) {
@@ -83,12 +84,20 @@ const gl::Program& Programs::get(ProgramId id, int clip_planes) {
     return *slot;
 }
 
+const gl::Program& Programs::counted(ProgramId id, const char* define, int count) {
+    if (auto it = counted_.find({id, count}); it != counted_.end()) return it->second;
+    Recipe r = recipe(id);
+    r.defines.push_back(std::string(define) + " " + std::to_string(count));
+    return counted_.emplace(std::pair{id, count}, gl::Program(r.sources, r.defines)).first->second;
+}
+
 const gl::Program& Programs::display(int samples) {
-    if (samples <= 1) return get(ProgramId::Display);
-    if (auto it = multisample_displays_.find(samples); it != multisample_displays_.end()) return it->second;
-    Recipe r = recipe(ProgramId::Display);
-    r.defines.push_back("SAMPLES " + std::to_string(samples));
-    return multisample_displays_.emplace(samples, gl::Program(r.sources, r.defines)).first->second;
+    return samples <= 1 ? get(ProgramId::Display) : counted(ProgramId::Display, "SAMPLES", samples);
+}
+
+const gl::Program& Programs::prefilter(int sample_count) {
+    assert(sample_count >= 1 && sample_count <= gpu::kMaxPrefilterSamples);
+    return counted(ProgramId::Prefilter, "SAMPLE_COUNT", sample_count);
 }
 
 void Programs::setLights(const std::vector<Light>& lights) {

@@ -3,8 +3,10 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <unordered_map>
+#include <utility>
 
 #include "gl/program.hpp"
 #include "speculum/scene.hpp"
@@ -73,7 +75,7 @@ enum class ProgramId {
     SkyboxLayered,
     Display,               // one sample's radiance through the display transform (display(1))
     CubeConvert,           // environment images into a radiance cube map
-    Prefilter,             // GGX prefiltering of a radiance cube map
+    Prefilter,             // GGX prefiltering of a radiance cube map (Programs::prefilter)
     CubeDownsample,        // one level of a radiance cube map's mip chain from a level below it
     DebugColor,            // a flat colour blended over the image (debug views)
     DebugLines,            // coloured lines in world space (debug views)
@@ -104,6 +106,9 @@ public:
     // The display transform over radiance of `samples` per pixel (display.frag, its SAMPLES
     // variant for more than one: they are averaged first).
     const gl::Program& display(int samples);
+    // GGX prefiltering with `sample_count` samples (1 ... gpu::kMaxPrefilterSamples), compiled in
+    // (prefilter.frag's SAMPLE_COUNT).
+    const gl::Program& prefilter(int sample_count);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
     // The scene's lights this frame (the first gpu::kMaxLights, as the view block holds them):
@@ -117,7 +122,10 @@ private:
         programs_;
     // By kind, features, shadows, lights and clip planes (node-stable).
     std::unordered_map<std::uint64_t, gl::Program> surfaces_;
-    std::unordered_map<int, gl::Program> multisample_displays_;  // display() by sample count > 1
+    // `id` with `define` set to `count` (display.frag's SAMPLES, prefilter.frag's SAMPLE_COUNT),
+    // compiled on first use of each count.
+    const gl::Program& counted(ProgramId id, const char* define, int count);
+    std::map<std::pair<ProgramId, int>, gl::Program> counted_;  // node-stable
     bool shadows_ = false;
     int light_count_ = 0;
     unsigned positional_lights_ = 0;  // bit i: light i is a point or spot light

@@ -45,7 +45,7 @@ SPECULUM_CONST kTextureSlots = 10;
 SPECULUM_CONST kShadowCubeUnit = 14;  // point lights' cube shadow maps (a cube map array)
 SPECULUM_CONST kShadowUnit = 15;      // directional and spot lights' shadow maps (a 2D array)
 SPECULUM_CONST kShadowBlockBinding = 1;
-SPECULUM_CONST kMaxPrefilterSamples = 64;  // prefilter.frag's u_samples
+SPECULUM_CONST kMaxPrefilterSamples = 64;  // prefilter.frag's SAMPLE_COUNT
 
 // One per view: the camera, or a reflection of it through a chain of mirrors. Geometry is drawn
 // through V · R (the textbook's reflected modelview): R takes world space into the mirror world,

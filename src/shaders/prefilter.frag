@@ -7,12 +7,21 @@
 // and its level are the same for every texel; CubePasses::prefilter computes them once
 // (prefilterSamples in render/cube_maps.cpp) and each texel only turns them into its frame.
 // The faces of a level are one draw (cube_faces.geom), which gives each its face.
+//
+// SAMPLE_COUNT (1 ... kMaxPrefilterSamples) is compiled in (Programs::prefilter): with a
+// constant trip count Mesa unrolls the loop, so each sample's uniform is read at a constant
+// index and its level is the same for every pixel. With a 256² probe every frame that took
+// probe_bench's frame from 1,614 M to 1,590 M instructions on llvmpipe (callgrind), about 8 % of
+// the level-1 draw, against a uniform count; the sums, and the images, are the same.
+// Variants: SAMPLE_COUNT=1 | SAMPLE_COUNT=8 | SAMPLE_COUNT=16 | SAMPLE_COUNT=64
+#ifndef SAMPLE_COUNT
+#error SAMPLE_COUNT must be defined (1 ... kMaxPrefilterSamples)
+#endif
 in vec2 g_clip;
 flat in int g_face;
-uniform int u_sample_count;
-uniform vec4 u_samples[kMaxPrefilterSamples];  // xyz: l in the frame (tangent, bitangent, n),
-                                               // so z = n·l, the weight; w: the source level
-uniform float u_weight_sum;                    // Σ n·l
+uniform vec4 u_samples[SAMPLE_COUNT];  // xyz: l in the frame (tangent, bitangent, n), so
+                                       // z = n·l, the weight; w: the source level
+uniform float u_weight_sum;            // Σ n·l
 layout(binding = 3) uniform samplerCube u_source;
 layout(location = 0) out vec4 o_radiance;
 
@@ -23,7 +32,7 @@ void main() {
     vec3 bitangent = cross(n, tangent);
 
     vec3 sum = vec3(0.0);
-    for (int i = 0; i < u_sample_count; ++i) {
+    for (int i = 0; i < SAMPLE_COUNT; ++i) {
         vec4 s = u_samples[i];
         vec3 l = tangent * s.x + bitangent * s.y + n * s.z;
         sum += textureLod(u_source, l, s.w).rgb * s.z;
