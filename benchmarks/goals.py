@@ -12,8 +12,10 @@ ratios, with their range. The comparisons with the peers are their own scripts'
 GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824 (Mesa frees large buffers every frame).
 """
 import argparse
+import atexit
 import json
 import os
+import shutil
 import statistics
 import sys
 import tempfile
@@ -51,6 +53,7 @@ def main():
     ap.add_argument("--only", nargs="*", default=[], help="pairs whose name contains one of these")
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="speculum-goals-")
+    atexit.register(shutil.rmtree, work, ignore_errors=True)  # its meshes and scenes: not left in /tmp
     knot = os.path.join(work, "knot.json")
     with open(knot, "w") as f:
         json.dump(scaling.knot_scene(work, 50_000), f)

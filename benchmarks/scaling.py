@@ -13,9 +13,11 @@ builds, their ratio B/A. Set GLIBC_TUNABLES=glibc.malloc.trim_threshold=10737418
 large buffers every frame). MSAA is off in the generated scenes, as in the side-by-side.
 """
 import argparse
+import atexit
 import copy
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -99,6 +101,7 @@ def main():
     args = ap.parse_args()
     builds = [args.a] + ([args.b] if args.b else [])
     work = tempfile.mkdtemp(prefix="speculum-scaling-")
+    atexit.register(shutil.rmtree, work, ignore_errors=True)  # its meshes and scenes: not left in /tmp
 
     def write(name, doc):
         path = os.path.join(work, name + ".json")

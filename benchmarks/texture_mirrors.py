@@ -11,8 +11,10 @@ Groups: the default scene's floor mirror by method, resolution scale and roughne
 mirrors by depth; 1, 2 and 4 wall mirrors.
 """
 import argparse
+import atexit
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -53,6 +55,7 @@ def main():
         sys.exit(f"texture_mirrors.py: no {speculum}; build it first (--build DIR)")
 
     tmp = tempfile.mkdtemp(prefix="speculum-texture-bench-")
+    atexit.register(shutil.rmtree, tmp, ignore_errors=True)  # its meshes and scenes: not left in /tmp
     scenes = {}
     for n in (1, 2, 4):
         path = os.path.join(tmp, f"walls{n}.json")
