@@ -174,14 +174,21 @@ std::string truncation(Format format, std::span<const std::uint8_t> bytes, int w
     return "";
 }
 
-void checkSize(int width, int height, const std::string& name) {
+// stb_image's reason for its last failure, in parentheses, or nothing where it gave none (it
+// returns null before its first failure in a thread, and some paths fail without one).
+std::string stbReason(const std::string& lead = "") {
+    const char* reason = stbi_failure_reason();
+    return reason && *reason ? " (" + lead + reason + ")" : "";
+}
+
+void checkSize(int width, int height, std::size_t max_pixels, const std::string& name) {
     const std::string size = std::to_string(width) + "x" + std::to_string(height);
     if (width < 1 || height < 1) throw Error(name, "", "the image is empty (" + size + ")");
     if (width > kMaxImageSide || height > kMaxImageSide)
         throw Error(name, "", "is " + size + ", larger than the limit of " + std::to_string(kMaxImageSide) +
                                   " pixels a side");
-    if (std::size_t(width) * std::size_t(height) > kMaxImagePixels)
-        throw Error(name, "", "is " + size + ", more than the limit of " + std::to_string(kMaxImagePixels >> 20) +
+    if (std::size_t(width) * std::size_t(height) > max_pixels)
+        throw Error(name, "", "is " + size + ", more than the limit of " + std::to_string(max_pixels >> 20) +
                                   " Mpixel for an image");
 }
 
@@ -269,39 +276,40 @@ std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
     return "";
 }
 
-Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name) {
+Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name, const LdrImageRules& rules) {
     if (bytes.size() > std::size_t(INT32_MAX)) throw Error(name, "", "is too large to decode");
     const int size = static_cast<int>(bytes.size());
     const Format format = sniff(bytes);
-    switch (format) {
-        case Format::Png: case Format::Jpeg: case Format::Bmp: case Format::Tga: break;
-        case Format::Unknown:
-            throw Error(name, "", bytes.empty() ? "is empty (not a PNG, JPEG, BMP or TGA image)"
-                                                : "is not a PNG, JPEG, BMP or TGA image");
-        default:
-            throw Error(name, "", std::string("is a ") + nameOf(format) +
-                                      " image; 8-bit images must be PNG, JPEG, BMP or TGA");
-    }
+    const char* const formats = rules.png_or_jpeg_only ? "PNG or JPEG" : "PNG, JPEG, BMP or TGA";
+    const bool taken = format == Format::Png || format == Format::Jpeg ||
+                       (!rules.png_or_jpeg_only && (format == Format::Bmp || format == Format::Tga));
+    if (format == Format::Unknown)
+        throw Error(name, "", bytes.empty() ? "is empty (not a " + std::string(formats) + " image)"
+                                            : "is not a " + std::string(formats) + " image");
+    if (!taken)
+        throw Error(name, "", std::string("is a ") + nameOf(format) + " image; " + rules.what + " must be " + formats);
     const std::string corrupt = std::string("corrupt or truncated ") + nameOf(format) + " image";
     // stb_image's header reader refuses a PNG of more than 2^30 bytes as an "unknown image type".
     if (const std::optional<PngSize> png = pngHeaderSize(bytes)) {
         const std::uint32_t w = png->width, h = png->height;
-        if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > kMaxImagePixels)
-            checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)), name);
+        if (w > std::uint32_t(kMaxImageSide) || h > std::uint32_t(kMaxImageSide) || std::uint64_t(w) * h > rules.max_pixels)
+            checkSize(int(std::min<std::uint32_t>(w, INT32_MAX)), int(std::min<std::uint32_t>(h, INT32_MAX)),
+                      rules.max_pixels, name);
     }
     if (format == Format::Png)
         if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
             throw Error(name, "", "truncated PNG image: " + overrun);
     int width = 0, height = 0, channels = 0;
     if (!imageHeaderSize(bytes, width, height))
-        throw Error(name, "", corrupt + " (its header cannot be read: " + stbi_failure_reason() + ")");
-    checkSize(width, height, name);
+        throw Error(name, "", corrupt + stbReason("its header cannot be read: "));
+    checkSize(width, height, rules.max_pixels, name);
     if (const std::string why = truncation(format, bytes, width, height); !why.empty())
         throw Error(name, "", "truncated " + std::string(nameOf(format)) + " image: " + why);
     if (const std::string why = jpegUndefinedTable(bytes); !why.empty()) throw Error(name, "", corrupt + ": " + why);
+    if (rules.admit) rules.admit(width, height);
 
     stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &width, &height, &channels, 4);
-    if (!pixels) throw Error(name, "", corrupt + " (" + stbi_failure_reason() + ")");
+    if (!pixels) throw Error(name, "", corrupt + stbReason());
     Image image{width, height, std::vector<std::uint8_t>(pixels, pixels + std::size_t(width) * height * 4)};
     stbi_image_free(pixels);
     return image;

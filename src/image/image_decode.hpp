@@ -1,9 +1,11 @@
-// 8-bit images (cube-map faces) decoded through stb_image, after checks of their own: the format
-// by its signature, the size from the header before any pixel is decoded, and the data's length.
+// 8-bit images (cube-map faces, models' textures) decoded through stb_image, after checks of
+// their own: the format by its signature, the size from the header before any pixel is decoded,
+// and the data's length.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <span>
 #include <string>
@@ -57,8 +59,23 @@ std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int 
 // table from memory it never initialised, and asserts or decodes garbage.
 std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes);
 
-// PNG, JPEG, BMP or TGA as RGBA8. Throws Error(name, "", reason): not one of those formats (with
-// the format it is, where known), beyond the bounds, truncated, or corrupt.
-Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name);
+// What a caller of decodeLdrImage takes, beyond the bound on a side (kMaxImageSide).
+struct LdrImageRules {
+    // glTF's images are PNG or JPEG (glTF 2.0 §3.8.1); cube faces and OBJ textures may also be
+    // BMP or TGA. No other format reaches stb_image, whose other loaders a hostile file can spin.
+    bool png_or_jpeg_only = false;
+    // Which images these are, for the message refusing another format ("glTF images").
+    std::string what = "8-bit images";
+    // Pixels an image may have; a model's textures are bounded together instead, by `admit`.
+    std::size_t max_pixels = kMaxImagePixels;
+    // Given the width and height once every check has passed, before stb_image allocates; throws
+    // to refuse the image.
+    std::function<void(int width, int height)> admit;
+};
+
+// An image of the formats `rules` take, as RGBA8: cube faces (readImage) and models' textures
+// alike. Throws Error(name, "", reason): another format (named, where known), beyond the bounds,
+// truncated, corrupt, or refused by rules.admit.
+Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name, const LdrImageRules& rules = {});
 
 }  // namespace speculum

@@ -18,7 +18,6 @@ inline constexpr std::size_t kMaxNodeDepth = 1024;         // root to deepest no
 inline constexpr std::size_t kMaxParts = 1'000'000;        // drawn primitives (node × primitive)
 inline constexpr std::size_t kMaxVertices = 1u << 24;      // 16,777,216 over a model's meshes
 inline constexpr std::size_t kMaxTriangles = 1u << 24;     // 16,777,216 over a model's meshes
-inline constexpr int kMaxTextureSide = 16384;              // pixels, width and height
 inline constexpr std::size_t kMaxTextureBytes = std::size_t(1) << 30;  // decoded RGBA, per model
 inline constexpr std::size_t kMaxJsonDepth = 256;          // nesting of arrays and objects
 inline constexpr std::size_t kMaxBuffers = 4096;           // buffers[] entries

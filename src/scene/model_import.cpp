@@ -1,5 +1,6 @@
-// Model import: glTF 2.0 through tinygltf, Wavefront OBJ through tinyobjloader, textures through
-// stb_image. Every file access goes through scene/files.hpp so that embedded models load too.
+// Model import: glTF 2.0 through tinygltf, Wavefront OBJ through tinyobjloader, textures as every
+// 8-bit image is decoded (image/image_decode.hpp). Every file access goes through
+// scene/files.hpp so that embedded models load too.
 #include "scene/model_import.hpp"
 
 #include <algorithm>
@@ -13,7 +14,6 @@
 #include <regex>
 #include <string_view>
 
-#include <stb_image.h>
 #include <tiny_gltf.h>
 #include <tiny_obj_loader.h>
 
@@ -62,63 +62,23 @@ void computeNormals(Mesh& mesh) {
 
 // ---- images -----------------------------------------------------------------------------
 
-std::string imageSignature(const std::vector<std::uint8_t>& bytes) {
-    if (hasPngSignature(bytes)) return "PNG";
-    if (hasJpegSignature(bytes)) return "JPEG";
-    return "";
-}
-
-// Decodes to RGBA8 after checking the size the header gives (stbi_info decodes nothing), so a
-// hostile header cannot make a huge allocation. `png_or_jpeg_only`: glTF allows no other format
-// (glTF 2.0 §3.8.1); an OBJ's textures may be anything stb reads. `budget` is what the model may
-// still decode, in bytes.
+// A model's texture, decoded with the checks every 8-bit image has (image/image_decode.hpp).
+// `png_or_jpeg_only`: glTF allows no other format (glTF 2.0 §3.8.1); an OBJ's textures may also
+// be BMP or TGA. `budget` is what the model may still decode, in bytes: a model's textures are
+// bounded together, each only by the bound on a side.
 Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& file, const std::string& key,
                   bool png_or_jpeg_only, std::size_t& budget) {
-    const std::string format = imageSignature(bytes);
-    if (bytes.empty()) throw Error(file, key, "the image is empty");
-    if (png_or_jpeg_only && format.empty()) throw Error(file, key, "not a PNG or JPEG image");
-    if (bytes.size() > std::size_t(std::numeric_limits<int>::max()))
-        throw Error(file, key, "the image file is larger than 2 GB");
-    const int size = static_cast<int>(bytes.size());
-    int w = 0, h = 0, channels = 0;
-    auto checkSize = [&] {
-        if (w <= 0 || h <= 0 || w > gltf::kMaxTextureSide || h > gltf::kMaxTextureSide)
-            throw Error(file, key, "the image is " + std::to_string(w) + "x" + std::to_string(h) + " pixels; at most " +
-                                       std::to_string(gltf::kMaxTextureSide) + " a side are supported");
+    LdrImageRules rules;
+    rules.png_or_jpeg_only = png_or_jpeg_only;
+    rules.what = png_or_jpeg_only ? "glTF images" : "OBJ textures";
+    rules.max_pixels = std::size_t(kMaxImageSide) * kMaxImageSide;
+    rules.admit = [&](int width, int height) {
+        if (std::size_t(width) * std::size_t(height) * 4 > budget)
+            throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
+                                       " bytes decoded, the most Speculum loads");
     };
-    // stb refuses images over 2^30 bytes as "too large" without their size.
-    if (const std::optional<PngSize> png = pngHeaderSize(bytes)) {
-        w = int(std::min<std::uint32_t>(png->width, 1u << 30));
-        h = int(std::min<std::uint32_t>(png->height, 1u << 30));
-        checkSize();
-    }
-    if (format == "PNG")
-        if (const std::string overrun = pngChunkOverrun(bytes); !overrun.empty())
-            throw Error(file, key, "the PNG image is truncated: " + overrun);
-    if (!imageHeaderSize(bytes, w, h)) {
-        const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
-        if (format.empty()) throw Error(file, key, "not an image format Speculum reads (PNG, JPEG, TGA, BMP, ...)");
-        if (why == "too large") throw Error(file, key, "the " + format + " image is too large to decode");
-        throw Error(file, key, "the " + format + " header is corrupt or truncated (" + why + ")");
-    }
-    checkSize();
-    if (const std::string why = imageTruncation(bytes, w, h); !why.empty())
-        throw Error(file, key, "the " + (format.empty() ? std::string("image") : format + " image") + " is truncated: " + why);
-    if (const std::string why = jpegUndefinedTable(bytes); !why.empty())
-        throw Error(file, key, "the JPEG image is corrupt: " + why);
-    const std::size_t decoded = std::size_t(w) * std::size_t(h) * 4;
-    if (decoded > budget)
-        throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
-                                   " bytes decoded, the most Speculum loads");
-    stbi_uc* pixels = stbi_load_from_memory(bytes.data(), size, &w, &h, &channels, 4);
-    if (!pixels) {
-        const std::string why = stbi_failure_reason() ? stbi_failure_reason() : "unknown";
-        throw Error(file, key, "the " + (format.empty() ? std::string("image") : format) +
-                                   " data is corrupt or truncated (" + why + ")");
-    }
-    budget -= decoded;
-    Image image{w, h, std::vector<std::uint8_t>(pixels, pixels + decoded)};
-    stbi_image_free(pixels);
+    Image image = decodeLdrImage(bytes, file, rules);
+    budget -= image.rgba.size();
     return image;
 }
 

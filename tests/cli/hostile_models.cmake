@@ -123,7 +123,7 @@ function(expect_one_warning name pattern)
     file(REMOVE "${WORK_DIR}/${name}.png")  # expect_error checks that nothing is left behind
 endfunction()
 expect_one_warning(garbage_texture
-                   "speculum: warning: [^\n]*garbage_texture\\.gltf: images\\[0\\]: 'garbage\\.texture': not a PNG or JPEG image \\(texture dropped")
+                   "speculum: warning: [^\n]*garbage_texture\\.gltf: images\\[0\\]: 'garbage\\.texture': is not a PNG or JPEG image \\(texture dropped")
 write(no_mtl.obj "mtllib none.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl paint\nf 1 2 3\n")
 model_scene(no_mtl no_mtl.obj)
 expect_one_warning(no_mtl "speculum: warning: [^\n]*no_mtl\\.obj: line 1: material library not found: [^\n]*none\\.mtl")

@@ -28,6 +28,7 @@
 #include "scene/gltf_checks.hpp"
 #include "scene/model_import.hpp"
 #include "speculum/error.hpp"
+#include "speculum/image.hpp"
 
 namespace speculum {
 namespace {
@@ -645,7 +646,7 @@ class ModelImportImages : public ModelImportHardening {
 
 TEST_F(ModelImportImages, UndecodableImagesAreDroppedWithAWarningNamingThem) {
     write("garbage.png", std::string("this is not an image at all"));
-    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("garbage.png"), "images[0]: 'garbage.png': not a PNG or JPEG"));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("garbage.png"), "images[0]: 'garbage.png': is not a PNG or JPEG image"));
 
     const std::vector<std::uint8_t> png =
         readBytes(std::string(SPECULUM_ASSET_DIR) + "/models/Suzanne/Suzanne_BaseColor.png");
@@ -660,13 +661,13 @@ TEST_F(ModelImportImages, UndecodableImagesAreDroppedWithAWarningNamingThem) {
     ASSERT_GT(chunk + 8 + length, 1000u);
     write("cut.png", std::vector<std::uint8_t>(png.begin(), png.begin() + 1000));
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.png"),
-                                    "images[0]: 'cut.png': the PNG image is truncated: its IDAT chunk at byte " +
+                                    "images[0]: 'cut.png': truncated PNG image: its IDAT chunk at byte " +
                                         std::to_string(chunk) + " claims " + std::to_string(length) +
                                         " bytes of data, but only " + std::to_string(1000 - chunk - 8) + " follow"));
     // Cut after its pixel data, within the CRC: stb_image decodes no further, so it still fails.
     write("cut_crc.png", std::vector<std::uint8_t>(png.begin(), png.begin() + std::ptrdiff_t(chunk + 8 + length)));
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut_crc.png"),
-                                    "images[0]: 'cut_crc.png': the PNG data is corrupt or truncated"));
+                                    "images[0]: 'cut_crc.png': corrupt or truncated PNG image"));
 
     // The whole file, its IDAT chunk claiming 2^30 - 1 bytes (the fuzzer's find: stb_image sized
     // its buffer by the claim, up to 2 GiB, before reading the data).
@@ -674,7 +675,7 @@ TEST_F(ModelImportImages, UndecodableImagesAreDroppedWithAWarningNamingThem) {
     for (std::size_t i = 0; i < 4; ++i) claims[chunk + i] = i == 0 ? 0x3f : 0xff;
     write("claims.png", claims);
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("claims.png"),
-                                    "images[0]: 'claims.png': the PNG image is truncated: its IDAT chunk at byte " +
+                                    "images[0]: 'claims.png': truncated PNG image: its IDAT chunk at byte " +
                                         std::to_string(chunk) + " claims 1073741823 bytes of data, but only " +
                                         std::to_string(png.size() - chunk - 8) + " follow"));
 }
@@ -716,7 +717,52 @@ TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
         for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
     png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
     write("huge.png", png);
-    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': the image is 20000x20000 pixels; at most"));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': is 20000x20000, larger than the limit of 16384 pixels a side"));
+}
+
+// A tiny uncompressed 24-bit TGA (an OBJ's texture may be a TGA, a glTF's may not): one texel.
+std::string oneTexelTga(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    std::string tga(18, '\0');
+    tga[2] = 2;    // uncompressed true colour
+    tga[12] = 1;   // width
+    tga[14] = 1;   // height
+    tga[16] = 24;  // bits per pixel
+    tga += {char(b), char(g), char(r)};
+    return tga;
+}
+
+// A model's textures go through the decoder cube faces do, with the formats each file type allows
+// (glTF 2.0 §3.8.1: PNG or JPEG) and its own bound: the model's textures together, not 64 Mpixel
+// an image.
+TEST_F(ModelImportImages, EachModelFormatTakesItsOwnImageFormats) {
+    // A one-texel TGA, which an OBJ may use (ModelImportHardening.ObjTexturePathsWithWindowsSeparatorsResolve)
+    // and a glTF may not.
+    write("texel.tga", oneTexelTga(255, 0, 0));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("texel.tga"),
+                                    "images[0]: 'texel.tga': is a TGA image; glTF images must be PNG or JPEG "
+                                    "(texture dropped"));
+    // A GIF reaches neither: stb_image's GIF loader is never given a model's file.
+    write("texel.gif", std::string("GIF89a\x01\0\x01\0\0\0\0;", 13));
+    write("gif.mtl", "newmtl gif\nKd 1 1 1\nmap_Kd texel.gif\n");
+    const std::string obj = write("gif.obj", "mtllib gif.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl gif\nf 1 2 3\n");
+    EXPECT_TRUE(loadsWithOneWarning(obj, "material 'gif': texture " + (dir_ / "texel.gif").string() +
+                                             ": is a GIF image; OBJ textures must be PNG, JPEG, BMP or TGA"));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("texel.gif"), "images[0]: 'texel.gif': is a GIF image; glTF"));
+
+    // 9000 x 8000 (72 Mpixel, 288 MB decoded): over a cube face's bound, within a model's 1 GiB, so
+    // this PNG, its header and no pixel data, gets as far as stb_image, which finds no data.
+    std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+    for (std::uint32_t side : {9000u, 8000u})
+        for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
+    png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
+    write("wide.png", png);
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("wide.png"), "images[0]: 'wide.png': corrupt or truncated PNG image"));
+    try {
+        readImage((dir_ / "wide.png").string());
+        ADD_FAILURE() << "a 72 Mpixel cube face was read";
+    } catch (const Error& e) {
+        EXPECT_EQ(e.reason(), "is 9000x8000, more than the limit of 64 Mpixel for an image");
+    }
 }
 
 // stb_image decodes the missing end of a JPEG, BMP or TGA as zeros: a texture cut short loads as
@@ -741,7 +787,7 @@ TEST_F(ModelImportImages, TruncatedImagesAreDroppedNotDecodedAsZeros) {
     // Cut in half: stb_image notices this one itself, but says only "expected marker".
     write("cut.jpg", std::vector<std::uint8_t>(jpg.begin(), jpg.begin() + std::ptrdiff_t(jpg.size() / 2)));
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("cut.jpg"),
-                                    "images[0]: 'cut.jpg': the JPEG image is truncated: no end-of-image marker"));
+                                    "images[0]: 'cut.jpg': truncated JPEG image: no end-of-image marker after the last scan"));
 
     // Its frame header (ITU T.81 §B.2.2: SOF0, length, precision, height, width) made to claim
     // 8192 x 8192, within the bound on a side, over the same few kilobytes: each of the 2^20
@@ -755,7 +801,7 @@ TEST_F(ModelImportImages, TruncatedImagesAreDroppedNotDecodedAsZeros) {
     write("claims.jpg", claims);
     const auto start = std::chrono::steady_clock::now();
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("claims.jpg"),
-                                    "images[0]: 'claims.jpg': the JPEG image is truncated: " +
+                                    "images[0]: 'claims.jpg': truncated JPEG image: " +
                                         std::to_string(claims.size()) +
                                         " bytes, a 8192x8192 image needs at least 131072"));
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
@@ -769,7 +815,7 @@ TEST_F(ModelImportImages, TruncatedImagesAreDroppedNotDecodedAsZeros) {
     write("cut.mtl", "newmtl cut\nKd 1 1 1\nmap_Kd cut.bmp\n");
     const std::string obj = write("cut.obj", "mtllib cut.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl cut\nf 1 2 3\n");
     EXPECT_TRUE(loadsWithOneWarning(obj, "material 'cut': texture " + (dir_ / "cut.bmp").string() +
-                                             ": the image is truncated: 1000 bytes, a 64x64 image needs at least " +
+                                             ": truncated BMP image: 1000 bytes, a 64x64 image needs at least " +
                                              std::to_string(bmp.size())));
 }
 
@@ -1045,17 +1091,6 @@ TEST_F(ModelImportHardening, SparseAccessorsMoveTheVerticesTheyName) {
     EXPECT_TRUE(gltfFailsWith(outside, "accessors[0].sparse.values", {"need 16 bytes", "bufferView 5 has 12"}));
 }
 
-// A tiny uncompressed 24-bit TGA (an OBJ's texture may be any format stb reads): one texel.
-std::string oneTexelTga(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    std::string tga(18, '\0');
-    tga[2] = 2;    // uncompressed true colour
-    tga[12] = 1;   // width
-    tga[14] = 1;   // height
-    tga[16] = 24;  // bits per pixel
-    tga += {char(b), char(g), char(r)};
-    return tga;
-}
-
 // An .mtl written on Windows names its textures with backslashes; they resolve as '/'.
 TEST_F(ModelImportHardening, ObjTexturePathsWithWindowsSeparatorsResolve) {
     fs::create_directories(dir_ / "textures");
@@ -1089,7 +1124,7 @@ TEST_F(ModelImportHardening, ObjMissingTexturesAndLibrariesLoadWithOneWarningEac
     write("garbage.png", std::string("not an image"));
     write("bad.mtl", "newmtl red\nKd 1 0 0\nmap_Kd garbage.png\n");
     EXPECT_TRUE(loadsWithOneWarning(write("bad.obj", "mtllib bad.mtl\n" + triangle),
-                                    "material 'red': texture " + (dir_ / "garbage.png").string() + ": not an image format"));
+                                    "material 'red': texture " + (dir_ / "garbage.png").string() + ": is not a PNG, JPEG, BMP or TGA image"));
 
     EXPECT_TRUE(loadsWithOneWarning(write("missing.obj", "v 0 0 0\nmtllib none.mtl\n" + triangle),
                                     "line 2: material library not found: " + (dir_ / "none.mtl").string()));
@@ -1120,7 +1155,7 @@ TEST(ModelImportRegressions, CorpusFilesFailCleanly) {
                 const auto warn = [&](const std::string& w) { warnings.push_back(w); };
                 EXPECT_NO_THROW(importModel(entry.path().string(), scene, warn));
                 EXPECT_TRUE(std::any_of(warnings.begin(), warnings.end(), [](const std::string& w) {
-                    return w.find("images[1]: the PNG image is truncated: its IDAT chunk") != std::string::npos;
+                    return w.find("images[1]: truncated PNG image: its IDAT chunk") != std::string::npos;
                 })) << name;
                 continue;
             }
