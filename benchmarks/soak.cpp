@@ -2,6 +2,10 @@
 // process's resident memory, its heap in use and the number of live GL objects. All three must
 // stay flat once the first frames have allocated what the scene needs; a leak of one object or
 // a few bytes a frame shows as a slope. Prints one JSON object; exits 1 when a bound is passed.
+// Growth is the median of the later half of the samples less that of the earlier half. The heap
+// in use steps by about 1 MiB, up or down, for tens of frames at a time with no leak (llvmpipe
+// on a loaded machine: 47.2 MiB for frames 10 to 40, 48.2 for 50 to 60, 46.4 at 70, ...), so a
+// first-to-last difference moved by 2 MiB and more; a leak moves every later sample.
 //
 //   speculum_soak [SCENE] [--frames N] [--every K] [--size WxH] [--set KEY=VALUE]...
 //                 [--max-heap-growth-mib M] [--max-rss-growth-mib M]
@@ -9,6 +13,7 @@
 #include <malloc.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -38,6 +43,20 @@ struct Sample {
     long gl_objects;
 };
 
+// The median of the later half of `values` less the median of the earlier half (an odd middle
+// value in neither); 0 for fewer than two.
+double medianGrowth(const std::vector<double>& values) {
+    const std::size_t half = values.size() / 2;
+    if (half == 0) return 0.0;
+    const auto median = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        const std::size_t n = v.size();
+        return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+    };
+    return median({values.end() - std::ptrdiff_t(half), values.end()}) -
+           median({values.begin(), values.begin() + std::ptrdiff_t(half)});
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -53,8 +72,8 @@ int main(int argc, char** argv) {
     app.add_option("--every", every, "Sample every K frames")->check(CLI::Range(1, 1000000));
     app.add_option("--size", size, "Image size WIDTHxHEIGHT");
     app.add_option("--set", overrides, "Override a scene key (replaces the default overrides)");
-    app.add_option("--max-heap-growth-mib", max_heap_growth, "Allowed heap growth after the first sample");
-    app.add_option("--max-rss-growth-mib", max_rss_growth, "Allowed resident growth after the first sample");
+    app.add_option("--max-heap-growth-mib", max_heap_growth, "Allowed heap growth (later half of the samples over the earlier, by median)");
+    app.add_option("--max-rss-growth-mib", max_rss_growth, "Allowed resident growth (later half of the samples over the earlier, by median)");
     CLI11_PARSE(app, argc, argv);
     if (scene_file.empty()) scene_file = SPECULUM_SOURCE_DIR "/scenes/probe_room.json";
     int width = 0, height = 0;
@@ -77,16 +96,18 @@ int main(int argc, char** argv) {
             if ((frame + 1) % every == 0 || frame + 1 == frames)
                 samples.push_back({frame + 1, residentMib(), heapInUseMib(), speculum::gl::live_objects.load()});
         }
+        std::vector<double> heap, rss;
+        for (const Sample& s : samples) heap.push_back(s.heap_mib), rss.push_back(s.rss_mib);
+        const double heap_growth = medianGrowth(heap), rss_growth = medianGrowth(rss);
         const Sample& first = samples.front();
-        const Sample& last = samples.back();
         long max_objects = first.gl_objects, min_objects = first.gl_objects;
         for (const Sample& s : samples) {
             max_objects = std::max(max_objects, s.gl_objects);
             min_objects = std::min(min_objects, s.gl_objects);
         }
         const bool objects_flat = max_objects == min_objects;
-        const bool heap_flat = last.heap_mib - first.heap_mib <= max_heap_growth;
-        const bool rss_flat = last.rss_mib - first.rss_mib <= max_rss_growth;
+        const bool heap_flat = heap_growth <= max_heap_growth;
+        const bool rss_flat = rss_growth <= max_rss_growth;
 
         nlohmann::ordered_json out;
         out["scene"] = scene_file;
@@ -101,8 +122,8 @@ int main(int argc, char** argv) {
                              {"gl_objects", s.gl_objects}});
         out["samples"] = curve;
         out["gl_objects_flat"] = objects_flat;
-        out["heap_growth_mib"] = last.heap_mib - first.heap_mib;
-        out["rss_growth_mib"] = last.rss_mib - first.rss_mib;
+        out["heap_growth_mib"] = heap_growth;  // medianGrowth: later half less earlier half
+        out["rss_growth_mib"] = rss_growth;
         std::cout << out.dump(2) << std::endl;
         if (!objects_flat) std::fprintf(stderr, "speculum_soak: live GL objects changed: %ld to %ld\n", min_objects, max_objects);
         if (!heap_flat) std::fprintf(stderr, "speculum_soak: the heap grew by more than %.1f MiB\n", max_heap_growth);

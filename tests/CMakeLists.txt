@@ -83,9 +83,10 @@ add_test(NAME structure.no_raw_gl_in_render COMMAND ${CMAKE_COMMAND} -DSOURCE_DI
 
 # A short soak: every frame of an animated scene with probes and nested mirrors leaves the live
 # GL objects and the heap where the first frames put them (benchmarks/soak.cpp; 10,000 frames
-# there, a few hundred here).
+# there, 500 here: 2 MiB between the halves' medians is a leak of 8 KiB a frame, beyond the
+# 1 MiB steps llvmpipe's heap takes by itself).
 if(SPECULUM_BUILD_BENCHMARKS)
-    add_test(NAME soak.short COMMAND speculum_soak --frames 300 --every 50 --size 96x54 --max-heap-growth-mib 2)
+    add_test(NAME soak.short COMMAND speculum_soak --frames 500 --every 25 --size 96x54 --max-heap-growth-mib 2)
     set_tests_properties(soak.short PROPERTIES
                          ENVIRONMENT "${GL_TEST_ENVIRONMENT};GLIBC_TUNABLES=glibc.malloc.trim_threshold=1073741824"
                          LABELS "render;soak")
