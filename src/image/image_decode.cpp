@@ -17,17 +17,19 @@
 #include "speculum/error.hpp"
 
 namespace speculum {
+namespace {
 
+// Whether `bytes` start with the PNG signature (ISO/IEC 15948 §5.2).
 bool hasPngSignature(std::span<const std::uint8_t> bytes) {
     static constexpr std::uint8_t kSignature[] = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n'};
     return bytes.size() >= sizeof kSignature && std::equal(std::begin(kSignature), std::end(kSignature), bytes.begin());
 }
 
+// Whether `bytes` start as a JPEG does: the start-of-image marker and a marker after it (ITU T.81
+// §B.1.1.3, §B.2.1).
 bool hasJpegSignature(std::span<const std::uint8_t> bytes) {
     return bytes.size() >= 3 && bytes[0] == 0xff && bytes[1] == 0xd8 && bytes[2] == 0xff;
 }
-
-namespace {
 
 enum class Format { Png, Jpeg, Bmp, Tga, Gif, Psd, Pic, Pnm, RadianceHdr, Unknown };
 
@@ -165,6 +167,12 @@ bool jpegIsComplete(std::span<const std::uint8_t> bytes) {
     return walkJpegSegments(bytes, [](std::uint8_t, std::span<const std::uint8_t>) { return true; });
 }
 
+// Where `bytes`, a `format` image whose header (as stb_image reads it) gives `width` x `height`,
+// hold less than that image needs: the reason, else empty. stb_image reads zeros past the end of
+// a BMP, TGA or JPEG and returns a silently wrong image (a JPEG's with a large header after
+// seconds), so decodeLdrImage asks this first: a BMP or TGA shorter than its rows or run-length
+// packets, a JPEG with less than a bit for each 8 x 8 block or no end-of-image marker after its
+// last scan. A PNG's chunks are pngChunkOverrun's to check, before the header is read.
 std::string truncation(Format format, std::span<const std::uint8_t> bytes, int width, int height) {
     const std::size_t least = leastBytes(format, bytes, width, height);
     if (bytes.size() < least)
@@ -201,6 +209,11 @@ std::optional<PngSize> pngHeaderSize(std::span<const std::uint8_t> bytes) {
     return PngSize{bigEndian32(bytes, 16), bigEndian32(bytes, 20)};
 }
 
+namespace {
+
+// The width and height stb_image's header reader gives, but for a top-down BMP's height, which
+// it gives negative (its loader flips the rows) and which comes back positive here. False where
+// stb_image cannot read the header.
 bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& height) {
     if (bytes.size() > std::size_t(INT32_MAX)) return false;
     if (!stbi_info_from_memory(bytes.data(), static_cast<int>(bytes.size()), &width, &height, nullptr)) return false;
@@ -208,6 +221,10 @@ bool imageHeaderSize(std::span<const std::uint8_t> bytes, int& width, int& heigh
     return true;
 }
 
+// Where a JPEG's scan decodes with a Huffman table that no DHT segment before it defines (ITU
+// T.81 §B.2.4.2: a table is specified before the scan that uses it): the reason, naming the
+// scan and the table, else empty (also for any other format). stb_image 2.27 reads such a
+// table from memory it never initialised, and asserts or decodes garbage.
 std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes) {
     if (sniff(bytes) != Format::Jpeg) return "";
     bool defined[2][4] = {};  // [DC, AC][table id]
@@ -251,10 +268,10 @@ std::string jpegUndefinedTable(std::span<const std::uint8_t> bytes) {
     return why;
 }
 
-std::string imageTruncation(std::span<const std::uint8_t> bytes, int width, int height) {
-    return truncation(sniff(bytes), bytes, width, height);
-}
-
+// Where a PNG's chunks (ISO/IEC 15948 §5.3: a 4-byte big-endian length, a 4-byte type, the
+// data, a CRC) claim more data than `bytes` holds after them: the reason, naming the chunk,
+// else empty. stb_image grows its buffer to an IDAT chunk's claimed length before reading the
+// data, so a few bytes claiming 2^30 would cost it 1 to 2 GiB.
 std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
     // From the first chunk, past the 8-byte signature, to IEND. A file that ends between chunks
     // or inside a CRC is stb_image's to refuse: it allocates by the lengths alone.
@@ -275,6 +292,8 @@ std::string pngChunkOverrun(std::span<const std::uint8_t> bytes) {
     }
     return "";
 }
+
+}  // namespace
 
 Image decodeLdrImage(std::span<const std::uint8_t> bytes, const std::string& name, const LdrImageRules& rules) {
     if (bytes.size() > std::size_t(INT32_MAX)) throw Error(name, "", "is too large to decode");
