@@ -62,6 +62,12 @@ void computeNormals(Mesh& mesh) {
 
 // ---- images -----------------------------------------------------------------------------
 
+// Why a texture past the model's budget (gltf::kMaxTextureBytes, decoded RGBA) is not loaded.
+std::string overTextureBudget() {
+    return "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
+           " bytes decoded, the most Speculum loads";
+}
+
 // A model's texture, decoded with the checks every 8-bit image has (image/image_decode.hpp).
 // `png_or_jpeg_only`: glTF allows no other format (glTF 2.0 §3.8.1); an OBJ's textures may also
 // be BMP or TGA. `budget` is what the model may still decode, in bytes: a model's textures are
@@ -73,9 +79,7 @@ Image decodeImage(const std::vector<std::uint8_t>& bytes, const std::string& fil
     rules.what = png_or_jpeg_only ? "glTF images" : "OBJ textures";
     rules.max_pixels = std::size_t(kMaxImageSide) * kMaxImageSide;
     rules.admit = [&](int width, int height) {
-        if (std::size_t(width) * std::size_t(height) * 4 > budget)
-            throw Error(file, key, "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
-                                       " bytes decoded, the most Speculum loads");
+        if (std::size_t(width) * std::size_t(height) * 4 > budget) throw Error(file, key, overTextureBudget());
     };
     Image image = decodeLdrImage(bytes, file, rules);
     budget -= image.rgba.size();
@@ -577,11 +581,18 @@ private:
     }
 
     // A glTF texture is an image with a sampler: one scene texture per pair used, so that the
-    // texture object carries its sampler's state (an image used with two samplers is held twice).
+    // texture object carries its sampler's state (an image used with two samplers is held twice,
+    // and counts twice against the model's budget: past it, that texture is dropped with a
+    // warning, as an image past it is). Each texture is decided once, however many use it.
     int textureFor(int texture_index, const std::string& key) {
         if (texture_index < 0) return -1;
         if (std::size_t(texture_index) >= model_.textures.size())
             throw Error(path_, key, "texture " + std::to_string(texture_index) + " does not exist");
+        if (auto it = textures_.find(texture_index); it != textures_.end()) return it->second;
+        return textures_[texture_index] = sceneTextureFor(texture_index);
+    }
+
+    int sceneTextureFor(int texture_index) {
         const tinygltf::Texture& texture = model_.textures[std::size_t(texture_index)];
         const TextureSampler sampler = texture.sampler >= 0 && std::size_t(texture.sampler) < model_.samplers.size()
                                            ? samplerFor(model_.samplers[std::size_t(texture.sampler)])
@@ -591,10 +602,12 @@ private:
         for (const auto& [source, index] : copies_)
             if (source == texture.source && scene_.sampler(index) == sampler) return index;
         const std::size_t bytes = scene_.textures[std::size_t(image)].rgba.size();
-        if (bytes > texture_budget_)
-            throw Error(path_, item("textures", std::size_t(texture_index)),
-                        "the model's textures need more than " + gltf::withThousands(gltf::kMaxTextureBytes) +
-                            " bytes decoded, the most Speculum loads");
+        if (bytes > texture_budget_) {
+            warn_(Error(path_, item("textures", std::size_t(texture_index)),
+                        overTextureBudget() + " (texture dropped, the material's factors are used)")
+                      .what());
+            return -1;
+        }
         texture_budget_ -= bytes;
         scene_.textures.push_back(scene_.textures[std::size_t(image)]);
         scene_.samplers.resize(scene_.textures.size());
@@ -785,6 +798,7 @@ private:
     std::map<std::pair<int, int>, int> meshes_;
     std::map<int, int> images_;
     std::vector<std::pair<int, int>> copies_;  // (image, scene texture): images again, with another sampler
+    std::map<int, int> textures_;              // glTF texture -> scene texture, -1 where dropped
     std::size_t texture_budget_ = gltf::kMaxTextureBytes;
     struct ExternalFiles {
         std::map<std::string, std::vector<std::uint8_t>> read;  // by path, within this import

@@ -710,14 +710,96 @@ TEST_F(ModelImportImages, MissingImageLoadsWithOneWarning) {
     EXPECT_EQ(err, "speculum: warning: " + warnings[0] + "\nspeculum: warning: " + warnings[1] + "\n");
 }
 
-TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
-    // A PNG signature and an IHDR chunk claiming 20000 x 20000 RGBA pixels, and no pixel data.
+// A PNG signature and an IHDR chunk claiming `width` x `height` RGBA pixels, and no pixel data:
+// what a decoder allocates is decided by the header alone.
+std::vector<std::uint8_t> pngHeaderOnly(std::uint32_t width, std::uint32_t height) {
     std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
-    for (std::uint32_t side : {20000u, 20000u})
+    for (std::uint32_t side : {width, height})
         for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
     png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
-    write("huge.png", png);
+    return png;
+}
+
+TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
+    write("huge.png", pngHeaderOnly(20000, 20000));
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': is 20000x20000, larger than the limit of 16384 pixels a side"));
+}
+
+// A model's decoded textures are bounded together (gltf::kMaxTextureBytes, 2^30 bytes of RGBA):
+// an image whose header alone would take the model past the bound is dropped before stb_image
+// allocates anything, with the model's other textures kept.
+TEST_F(ModelImportImages, AnImagePastTheModelsTextureBudgetIsDroppedBeforeDecoding) {
+    // 16384 x 16384 x 4 bytes is the whole budget: alone, the header gets as far as stb_image,
+    // which finds no pixel data.
+    write("whole_budget.png", pngHeaderOnly(16384, 16384));
+    EXPECT_TRUE(loadsWithOneWarning(texturedGltf("whole_budget.png"),
+                                    "images[0]: 'whole_budget.png': corrupt or truncated PNG image"));
+    // After one decoded texel (4 bytes) it no longer fits.
+    writePng(Image{1, 1, {10, 20, 30, 255}}, (dir_ / "texel.png").string());
+    json doc = texturedGltf("texel.png");
+    doc["images"].push_back({{"uri", "whole_budget.png"}});
+    doc["textures"].push_back({{"source", 1}});
+    doc["materials"][0]["pbrMetallicRoughness"]["metallicRoughnessTexture"] = {{"index", 1}};
+    Scene scene;
+    const std::string path = writeGltf(doc);
+    EXPECT_TRUE(loadsWithOneWarning(path,
+                                    "images[1]: 'whole_budget.png': the model's textures need more than "
+                                    "1,073,741,824 bytes decoded, the most Speculum loads (texture dropped",
+                                    &scene));
+    ASSERT_EQ(scene.textures.size(), 1u);
+    EXPECT_EQ(scene.textures[0].rgba, (std::vector<std::uint8_t>{10, 20, 30, 255}));
+}
+
+// An image used with two samplers is held twice (one texture object each), and counts twice:
+// 64 samplers of one 2048² image (16 MiB each) are the whole budget, and the 65th texture is
+// dropped with one warning, however many materials use it.
+TEST_F(ModelImportImages, EachSamplerCopyOfAnImageCountsAgainstTheModelsTextureBudget) {
+    constexpr int kSide = 2048;
+    constexpr std::size_t kCopies = gltf::kMaxTextureBytes / (std::size_t(kSide) * kSide * 4);
+    static_assert(kCopies == 64);
+    Image grey{kSide, kSide, std::vector<std::uint8_t>(std::size_t(kSide) * kSide * 4, 128)};
+    writePng(grey, (dir_ / "grey.png").string());
+
+    json doc = triangleGltf();
+    doc["images"] = {{{"uri", "grey.png"}}};
+    // Distinct samplers (glTF 2.0 §5.26's codes): 3 x 3 wraps, 2 magnification and 6 minification
+    // filters give 108 that Speculum tells apart.
+    json samplers = json::array(), textures = json::array(), materials = json::array();
+    json primitives = json::array();
+    const json primitive = doc["meshes"][0]["primitives"][0];
+    for (int wrap_s : {33071, 33648, 10497})
+        for (int wrap_t : {33071, 33648, 10497})
+            for (int mag : {9728, 9729})
+                for (int min : {9728, 9729, 9984, 9985, 9986, 9987})
+                    samplers.push_back({{"wrapS", wrap_s}, {"wrapT", wrap_t}, {"magFilter", mag}, {"minFilter", min}});
+    for (std::size_t i = 0; i <= kCopies; ++i) {
+        textures.push_back({{"source", 0}, {"sampler", i}});
+        materials.push_back({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", i}}}}}});
+        json p = primitive;
+        p["material"] = i;
+        primitives.push_back(p);
+    }
+    json again = primitive;  // the last texture a second time, by another material
+    again["material"] = kCopies + 1;
+    primitives.push_back(again);
+    materials.push_back(materials.back());
+    doc["samplers"] = samplers;
+    doc["textures"] = textures;
+    doc["materials"] = materials;
+    doc["meshes"][0]["primitives"] = primitives;
+
+    Scene scene;
+    std::vector<std::string> warnings;
+    const std::string path = writeGltf(doc);
+    const auto parts = importModel(path, scene, [&](const std::string& w) { warnings.push_back(w); });
+    ASSERT_EQ(parts.size(), kCopies + 2);
+    EXPECT_EQ(scene.textures.size(), kCopies);
+    for (std::size_t i = 0; i < kCopies; ++i) EXPECT_EQ(parts[i].material.base_color_texture, int(i)) << i;
+    EXPECT_EQ(parts[kCopies].material.base_color_texture, -1);
+    EXPECT_EQ(parts[kCopies + 1].material.base_color_texture, -1);
+    ASSERT_EQ(warnings.size(), 1u);
+    EXPECT_EQ(warnings[0], path + ": textures[64]: the model's textures need more than 1,073,741,824 bytes decoded, "
+                                  "the most Speculum loads (texture dropped, the material's factors are used)");
 }
 
 // A tiny uncompressed 24-bit TGA (an OBJ's texture may be a TGA, a glTF's may not): one texel.
@@ -751,11 +833,7 @@ TEST_F(ModelImportImages, EachModelFormatTakesItsOwnImageFormats) {
 
     // 9000 x 8000 (72 Mpixel, 288 MB decoded): over a cube face's bound, within a model's 1 GiB, so
     // this PNG, its header and no pixel data, gets as far as stb_image, which finds no data.
-    std::vector<std::uint8_t> png = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1a, '\n', 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
-    for (std::uint32_t side : {9000u, 8000u})
-        for (int shift = 24; shift >= 0; shift -= 8) png.push_back(std::uint8_t(side >> shift));
-    png.insert(png.end(), {8, 6, 0, 0, 0, 0, 0, 0, 0});
-    write("wide.png", png);
+    write("wide.png", pngHeaderOnly(9000, 8000));
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("wide.png"), "images[0]: 'wide.png': corrupt or truncated PNG image"));
     try {
         readImage((dir_ / "wide.png").string());
