@@ -725,6 +725,17 @@ TEST_F(ModelImportImages, HugeImagesAreDroppedBeforeDecoding) {
     EXPECT_TRUE(loadsWithOneWarning(texturedGltf("huge.png"), "images[0]: 'huge.png': is 20000x20000, larger than the limit of 16384 pixels a side"));
 }
 
+// A tiny uncompressed 24-bit TGA (an OBJ's texture may be a TGA, a glTF's may not): one texel.
+std::string oneTexelTga(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
+    std::string tga(18, '\0');
+    tga[2] = 2;    // uncompressed true colour
+    tga[12] = 1;   // width
+    tga[14] = 1;   // height
+    tga[16] = 24;  // bits per pixel
+    tga += {char(b), char(g), char(r)};
+    return tga;
+}
+
 // A model's decoded textures are bounded together (gltf::kMaxTextureBytes, 2^30 bytes of RGBA):
 // an image whose header alone would take the model past the bound is dropped before stb_image
 // allocates anything, with the model's other textures kept.
@@ -748,6 +759,23 @@ TEST_F(ModelImportImages, AnImagePastTheModelsTextureBudgetIsDroppedBeforeDecodi
                                     &scene));
     ASSERT_EQ(scene.textures.size(), 1u);
     EXPECT_EQ(scene.textures[0].rgba, (std::vector<std::uint8_t>{10, 20, 30, 255}));
+
+    // An OBJ's textures share one budget the same way: alone the header reaches stb_image, after
+    // another material's texel it is refused.
+    write("texel.tga", oneTexelTga(255, 0, 0));
+    write("alone.mtl", "newmtl big\nKd 1 1 1\nmap_Kd whole_budget.png\n");
+    write("both.mtl", "newmtl small\nKd 1 1 1\nmap_Kd texel.tga\nnewmtl big\nKd 1 1 1\nmap_Kd whole_budget.png\n");
+    const std::string faces = "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl small\nf 1 2 3\nusemtl big\nf 1 3 2\n";
+    const std::string big = (dir_ / "whole_budget.png").string();
+    EXPECT_TRUE(loadsWithOneWarning(write("alone.obj", "mtllib alone.mtl\n" + faces),
+                                    "material 'big': texture " + big + ": corrupt or truncated PNG image"));
+    Scene obj_scene;
+    EXPECT_TRUE(loadsWithOneWarning(write("both.obj", "mtllib both.mtl\n" + faces),
+                                    "material 'big': texture " + big +
+                                        ": the model's textures need more than 1,073,741,824 bytes decoded",
+                                    &obj_scene));
+    ASSERT_EQ(obj_scene.textures.size(), 1u);
+    EXPECT_EQ(obj_scene.textures[0].rgba, (std::vector<std::uint8_t>{255, 0, 0, 255}));
 }
 
 // An image used with two samplers is held twice (one texture object each), and counts twice:
@@ -800,17 +828,6 @@ TEST_F(ModelImportImages, EachSamplerCopyOfAnImageCountsAgainstTheModelsTextureB
     ASSERT_EQ(warnings.size(), 1u);
     EXPECT_EQ(warnings[0], path + ": textures[64]: the model's textures need more than 1,073,741,824 bytes decoded, "
                                   "the most Speculum loads (texture dropped, the material's factors are used)");
-}
-
-// A tiny uncompressed 24-bit TGA (an OBJ's texture may be a TGA, a glTF's may not): one texel.
-std::string oneTexelTga(std::uint8_t r, std::uint8_t g, std::uint8_t b) {
-    std::string tga(18, '\0');
-    tga[2] = 2;    // uncompressed true colour
-    tga[12] = 1;   // width
-    tga[14] = 1;   // height
-    tga[16] = 24;  // bits per pixel
-    tga += {char(b), char(g), char(r)};
-    return tga;
 }
 
 // A model's textures go through the decoder cube faces do, with the formats each file type allows
