@@ -68,6 +68,9 @@ std::string overTextureBudget() {
            " bytes decoded, the most Speculum loads";
 }
 
+// What a glTF warning of a texture not loaded ends with.
+constexpr const char* kGltfTextureDropped = " (texture dropped, the material's factors are used)";
+
 // A model's texture, decoded with the checks every 8-bit image has (image/image_decode.hpp).
 // `png_or_jpeg_only`: glTF allows no other format (glTF 2.0 §3.8.1); an OBJ's textures may also
 // be BMP or TGA. `budget` is what the model may still decode, in bytes: a model's textures are
@@ -604,7 +607,7 @@ private:
         const std::size_t bytes = scene_.textures[std::size_t(image)].rgba.size();
         if (bytes > texture_budget_) {
             warn_(Error(path_, item("textures", std::size_t(texture_index)),
-                        overTextureBudget() + " (texture dropped, the material's factors are used)")
+                        overTextureBudget() + kGltfTextureDropped)
                       .what());
             return -1;
         }
@@ -632,7 +635,7 @@ private:
         // its materials keep their factors. Remembered as -1, so that it is not tried again.
         int& index = images_[source];
         index = -1;
-        const std::string dropped = " (texture dropped, the material's factors are used)";
+        const std::string dropped = kGltfTextureDropped;
         if (img.image.empty()) {
             if (!what.empty()) warn_(Error(path_, image_key + ".uri", what + "file not found or unreadable" + dropped).what());
             else warn_(Error(path_, image_key, "the image holds no data" + dropped).what());
