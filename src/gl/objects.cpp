@@ -43,6 +43,13 @@ void VertexArray::elementBuffer(const Buffer& buffer) { glVertexArrayElementBuff
 
 void VertexArray::bind() const { glBindVertexArray(id()); }
 
+Texture Texture::viewOf(const Texture& source, GLenum target, GLenum internal_format, int levels, int layers) {
+    Texture view(Object::create());
+    glTextureView(view.id(), target, source.id(), internal_format, 0, static_cast<GLuint>(levels), 0,
+                  static_cast<GLuint>(layers));
+    return view;
+}
+
 void Texture::storage(int levels, GLenum internal_format, int width, int height) {
     glTextureStorage2D(id(), levels, internal_format, width, height);
 }

@@ -61,7 +61,12 @@ struct VertexArrayTraits {
     static void destroy(GLuint id) { glDeleteVertexArrays(1, &id); }
 };
 struct TextureTraits {
-    static GLuint create(GLenum target) { GLuint id; glCreateTextures(target, 1, &id); return id; }
+    // Target 0: a name with no target yet (glGenTextures), which glTextureView needs.
+    static GLuint create(GLenum target) {
+        GLuint id;
+        if (target) glCreateTextures(target, 1, &id); else glGenTextures(1, &id);
+        return id;
+    }
     static void destroy(GLuint id) { glDeleteTextures(1, &id); }
 };
 struct RenderbufferTraits {
@@ -127,6 +132,10 @@ class Texture : public Object<TextureTraits> {
 public:
     Texture() = default;
     explicit Texture(GLenum target) : Object(target) {}  // GL_TEXTURE_2D, GL_TEXTURE_CUBE_MAP
+    // The texels of `source`'s `levels` levels and `layers` layers (faces), all from the first,
+    // seen as `target` (glTextureView): a cube map as a GL_TEXTURE_2D_ARRAY of its six faces,
+    // read with 2D filtering. `source` needs immutable storage (storage(), storageLayers()).
+    static Texture viewOf(const Texture& source, GLenum target, GLenum internal_format, int levels, int layers);
     void storage(int levels, GLenum internal_format, int width, int height);
     // GL_TEXTURE_2D_MULTISAMPLE: `samples` per texel at the standard (fixed) sample locations,
     // read by texelFetch(sampler2DMS, texel, sample).
@@ -158,6 +167,9 @@ public:
     // Copies cube faces first_face .. first_face + count − 1 of level 0 into level 0 of `to`
     // (same size and format): one copy for all six, not six.
     void copyFacesTo(const Texture& to, int first_face, int count, int size) const;
+
+private:
+    explicit Texture(Object&& o) : Object(std::move(o)) {}
 };
 
 // Binds texture `texture` (0: none) to `unit`: for ids held in a pass's inputs.

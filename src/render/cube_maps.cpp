@@ -45,6 +45,9 @@ RadianceCube makeRadianceCube(int size) {
     cube.levels = prefilteredLevels(size);
     const int full_chain = fullChainLevels(size);
     cube.radiance = makeCubeTexture(size, full_chain, GL_RGBA16F);
+    cube.radiance_faces = gl::Texture::viewOf(cube.radiance, GL_TEXTURE_2D_ARRAY, GL_RGBA16F, full_chain, 6);
+    cube.radiance_faces.setFilter(GL_LINEAR, GL_LINEAR);  // the base level alone: the one read
+    cube.radiance_faces.setWrap(GL_CLAMP_TO_EDGE, GL_CLAMP_TO_EDGE);
     cube.prefiltered = makeCubeTexture(size, cube.levels, GL_RGBA16F);
     // Levels a material never samples are not prefiltered; they still must not hold NaNs, which
     // a zero weight (a metal's diffuse term) would not cancel.
@@ -206,22 +209,20 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
     // level above it from the one below: glGenerateMipmap's 2×2 box filter, but one layered draw
     // a level (see cube_faces.geom) where llvmpipe blits each face of each level on its own.
     const int first = lowest_level < 2 ? 1 : lowest_level;
-    const gl::Program& program = programs.get(ProgramId::CubeDownsample);
-    program.use();
-    program.set("u_face_mask", 0x3F);  // every face: the prefilter's lobes cross the edges
-    cube.radiance.bind(gpu::kSourceUnit);
+    cube.radiance_faces.bind(gpu::kSourceUnit);
     for (int level = first; level <= last; ++level) {
         const int source = level == first ? 0 : level - 1;
         // Sampling reads the source level only while `level` is drawn.
-        cube.radiance.setLevelRange(source, source);
-        program.set("u_factor", 1 << (level - source));
+        cube.radiance_faces.setLevelRange(source, source);
+        const gl::Program& program = programs.cubeDownsample(1 << (level - source));
+        program.use();
+        program.set("u_face_mask", 0x3F);  // every face: the prefilter's lobes cross the edges
         program.set("u_source_size", static_cast<float>(cube.size >> source));
         gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> level, cube.size >> level}));
         framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, level);
         gl::checkFramebufferComplete(framebuffer_.id(), "cube map level");
         gl::drawFullscreenTriangle(emptyVertexArray());
     }
-    cube.radiance.setLevelRange(0, last);
 }
 
 std::array<Image, 6> CubePasses::readFaces(const gl::Texture& cube, int size) const {

@@ -25,6 +25,7 @@ struct RadianceCube {
     int size = 0;
     int levels = 0;
     gl::Texture radiance;     // RGBA16F, full mip chain (the prefilter samples it from its lowest level up)
+    gl::Texture radiance_faces;  // `radiance` seen as a 2D array of its faces, which its chain is built from
     gl::Texture prefiltered;  // RGBA16F, `levels` levels
     float maxLod() const { return static_cast<float>(levels - 1); }
 };

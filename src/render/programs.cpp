@@ -74,6 +74,7 @@ constexpr const char* kFeatureDefines[surface_feature::kCount] = {
 
 const gl::Program& Programs::get(ProgramId id, int clip_planes) {
     assert(id != ProgramId::Prefilter && "its sample count is compiled in: Programs::prefilter");
+    assert(id != ProgramId::CubeDownsample && "its factor is compiled in: Programs::cubeDownsample");
     if (!drawsMeshes(id)) clip_planes = 0;
     auto& slot = programs_.at(static_cast<std::size_t>(id)).at(static_cast<std::size_t>(clip_planes));
     if (!slot) {
@@ -98,6 +99,11 @@ const gl::Program& Programs::display(int samples) {
 const gl::Program& Programs::prefilter(int sample_count) {
     assert(sample_count >= 1 && sample_count <= gpu::kMaxPrefilterSamples);
     return counted(ProgramId::Prefilter, "SAMPLE_COUNT", sample_count);
+}
+
+const gl::Program& Programs::cubeDownsample(int factor) {
+    assert(factor >= 2 && (factor & (factor - 1)) == 0);
+    return counted(ProgramId::CubeDownsample, "FACTOR", factor);
 }
 
 void Programs::setLights(const std::vector<Light>& lights) {

@@ -109,6 +109,9 @@ public:
     // GGX prefiltering with `sample_count` samples (1 ... gpu::kMaxPrefilterSamples), compiled in
     // (prefilter.frag's SAMPLE_COUNT).
     const gl::Program& prefilter(int sample_count);
+    // One level of a radiance cube's mip chain from a level `factor` = 2^(L−S) times larger
+    // (cube_downsample.frag's FACTOR, compiled in).
+    const gl::Program& cubeDownsample(int factor);
     // Whether this frame's surfaces read shadow maps (render.shadows), set before any pass.
     void setShadows(bool on) { shadows_ = on; }
     // The scene's lights this frame (the first gpu::kMaxLights, as the view block holds them):
@@ -122,7 +125,8 @@ private:
         programs_;
     // By kind, features, shadows, lights and clip planes (node-stable).
     std::unordered_map<std::uint64_t, gl::Program> surfaces_;
-    // `id` with `define` set to `count` (display.frag's SAMPLES, prefilter.frag's SAMPLE_COUNT),
+    // `id` with `define` set to `count` (display.frag's SAMPLES, prefilter.frag's SAMPLE_COUNT,
+    // cube_downsample.frag's FACTOR),
     // compiled on first use of each count.
     const gl::Program& counted(ProgramId id, const char* define, int count);
     std::map<std::pair<ProgramId, int>, gl::Program> counted_;  // node-stable
