@@ -158,6 +158,11 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
 }
 
 void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels) {
+    prefilter(cube, programs, samples, faces, levels, faces);
+}
+
+void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels,
+                           unsigned changed) {
     // The samples of each level to prefilter, and the lowest source level any of them reads.
     std::vector<PrefilterSamples> level_samples(static_cast<std::size_t>(std::max(cube.levels, 1)));
     float lowest_lod = std::log2(static_cast<float>(cube.size));
@@ -182,7 +187,7 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     // A mirror's probe needs level 0 alone, and no chain.
     const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
     if (filtered == 0) return;
-    rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
+    rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod), changed);
     // The faces asked for: one layered draw a level (see cube_faces.geom), by a program with
     // the level's sample count compiled in.
     cube.radiance.bind(gpu::kSourceUnit);
@@ -202,13 +207,19 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     }
 }
 
-void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level) {
+void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level, unsigned changed) {
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
     const int last = fullChainLevels(cube.size) - 1;
     // Level `lowest_level` straight from level 0 (below level 2 that saves nothing), then each
     // level above it from the one below: glGenerateMipmap's 2×2 box filter, but one layered draw
     // a level (see cube_faces.geom) where llvmpipe blits each face of each level on its own.
     const int first = lowest_level < 2 ? 1 : lowest_level;
+    // No tap crosses a face's edge, so a face's chain depends on its own level 0 alone: round
+    // robin's one new face is all that changes. Built from another level, the others' texels
+    // would be the same means rounded otherwise, so then all six are drawn.
+    const unsigned faces = cube.chain_from == first ? changed & 0x3Fu : 0x3Fu;
+    cube.chain_from = first;
+    if (faces == 0) return;
     cube.radiance_faces.bind(gpu::kSourceUnit);
     for (int level = first; level <= last; ++level) {
         const int source = level == first ? 0 : level - 1;
@@ -216,7 +227,7 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
         cube.radiance_faces.setLevelRange(source, source);
         const gl::Program& program = programs.cubeDownsample(1 << (level - source));
         program.use();
-        program.set("u_face_mask", 0x3F);  // every face: the prefilter's lobes cross the edges
+        program.set("u_face_mask", static_cast<int>(faces));
         program.set("u_source_size", static_cast<float>(cube.size >> source));
         gl::apply(gl::presets::fullscreen({framebuffer_.id(), cube.size >> level, cube.size >> level}));
         framebuffer_.attach(GL_COLOR_ATTACHMENT0, cube.radiance, level);

@@ -229,7 +229,8 @@ struct Renderer::Impl {
             {
                 ScopedPass pass(profiler, "probe_prefilter");
                 if (faces) cube_passes.prefilter(p.cube, programs, /*samples=*/16, faces, needed);
-                if (missing && faces != 0x3F) cube_passes.prefilter(p.cube, programs, 16, 0x3F & ~faces, missing);
+                if (missing && faces != 0x3F)
+                    cube_passes.prefilter(p.cube, programs, 16, 0x3F & ~faces, missing, /*changed=*/0);
             }
             // After a capture, levels not needed now are stale on the faces it rendered.
             p.levels_ready = faces ? needed : (p.levels_ready | missing);

@@ -1,7 +1,8 @@
 // The radiance cube's mip chain as the prefilter rebuilds it (render/cube_maps.hpp): from the
 // lowest level its samples read, each texel the mean of the level-0 block under it, checked
-// against those means computed here from the uploaded texels; and the faces a prefilter of some
-// faces changes (round robin's), checked against a uniform environment, which prefilters to itself.
+// against those means computed here from the uploaded texels, and drawn again only for the
+// faces that changed; and the faces a prefilter of some faces changes (round robin's), checked
+// against a uniform environment, which prefilters to itself.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -17,54 +18,120 @@
 namespace speculum {
 namespace {
 
+// Level 0 of every face: random k / 256 per channel, exact in half floats, so the chain's means
+// are exact sums.
+using FaceTexels = std::array<std::vector<float>, 6>;
+void uploadRandomFace(RadianceCube& cube, FaceTexels& texels, int face, std::mt19937& rng) {
+    std::uniform_int_distribution<int> byte(0, 255);
+    texels[face].resize(std::size_t(cube.size) * cube.size * 4);
+    for (float& v : texels[face]) v = static_cast<float>(byte(rng)) / 256.0f;
+    cube.radiance.upload(face, cube.size, cube.size, GL_RGBA, GL_FLOAT, texels[face].data());
+}
+
+// The largest difference between `face`'s radiance `level` and the means of the level-0 blocks
+// under its texels, computed here from the texels uploaded.
+float chainError(const RadianceCube& cube, const FaceTexels& texels, int face, int level) {
+    const int size = cube.size, n = size >> level, block = 1 << level;
+    std::vector<float> got(std::size_t(n) * n * 4);
+    cube.radiance.readFace(face, n, got.data(), got.size() * sizeof(float), level);
+    float worst = 0.0f;
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x)
+            for (int c = 0; c < 3; ++c) {
+                double sum = 0.0;
+                for (int by = 0; by < block; ++by)
+                    for (int bx = 0; bx < block; ++bx)
+                        sum += texels[face][(std::size_t(y * block + by) * size + std::size_t(x * block + bx)) * 4 + c];
+                const float mean = static_cast<float>(sum / (block * block));
+                worst = std::max(worst, std::abs(got[(std::size_t(y) * n + x) * 4 + c] - mean));
+            }
+    return worst;
+}
+
+// One rounding to half floats (2⁻¹¹ relative below 1) per level of the 2×2 chain above.
+constexpr float kChainTolerance = 1.5e-3f;
+
+// The lowest radiance level prefiltered level `level` reads (its samples' lowest lod).
+int lowestLevelRead(const RadianceCube& cube, int level, int samples) {
+    const float roughness = static_cast<float>(level) / static_cast<float>(cube.levels - 1);
+    const int count = level == 1 ? samples / 2 : samples;
+    return static_cast<int>(std::floor(prefilterSamples(roughness, count, cube.size).lowest_lod));
+}
+
 TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
     test::sharedRenderer();  // its context is current on this thread
     const int size = 64;
     RadianceCube cube = makeRadianceCube(size);
     ASSERT_GE(cube.levels, 3);
-    // Level 0: random k / 256 per channel, exact in half floats, so the means are exact sums.
     std::mt19937 rng(7);
-    std::uniform_int_distribution<int> byte(0, 255);
-    std::array<std::vector<float>, 6> texels;
-    for (int face = 0; face < 6; ++face) {
-        texels[face].resize(std::size_t(size) * size * 4);
-        for (float& v : texels[face]) v = static_cast<float>(byte(rng)) / 256.0f;
-        cube.radiance.upload(face, size, size, GL_RGBA, GL_FLOAT, texels[face].data());
-    }
+    FaceTexels texels;
+    for (int face = 0; face < 6; ++face) uploadRandomFace(cube, texels, face, rng);
     // Only level 1 (roughness 1 / (levels − 1)), as a near-mirror's probe asks for: its
     // samples read no level below the peak of their pdf.
     Programs programs;
     CubePasses passes;
     const int samples = 16;
     passes.prefilter(cube, programs, samples, 0x3F, 0b11u);
-    const float roughness = 1.0f / static_cast<float>(cube.levels - 1);
-    const int lowest = static_cast<int>(std::floor(prefilterSamples(roughness, samples / 2, size).lowest_lod));
+    const int lowest = lowestLevelRead(cube, 1, samples);
     ASSERT_GE(lowest, 2) << "the chain is drawn directly from level 0 only from level 2 up";
     const int last = static_cast<int>(std::log2(size));
     for (int level = lowest; level <= last; ++level) {
-        const int n = size >> level, block = 1 << level;
-        std::vector<float> got(std::size_t(n) * n * 4);
         float worst = 0.0f;
-        for (int face = 0; face < 6; ++face) {
-            cube.radiance.readFace(face, n, got.data(), got.size() * sizeof(float), level);
-            for (int y = 0; y < n; ++y)
-                for (int x = 0; x < n; ++x)
-                    for (int c = 0; c < 3; ++c) {
-                        double sum = 0.0;
-                        for (int by = 0; by < block; ++by)
-                            for (int bx = 0; bx < block; ++bx)
-                                sum += texels[face][(std::size_t(y * block + by) * size + std::size_t(x * block + bx)) * 4 + c];
-                        const float mean = static_cast<float>(sum / (block * block));
-                        worst = std::max(worst, std::abs(got[(std::size_t(y) * n + x) * 4 + c] - mean));
-                    }
-        }
-        // One rounding to half floats (2⁻¹¹ relative below 1) per level of the 2×2 chain above.
-        EXPECT_LT(worst, 1.5e-3f) << "level " << level << " (" << n << "² texels a face)";
+        for (int face = 0; face < 6; ++face) worst = std::max(worst, chainError(cube, texels, face, level));
+        EXPECT_LT(worst, kChainTolerance) << "level " << level << " (" << (size >> level) << "² texels a face)";
     }
     // The prefiltered level 0 is level 0 itself.
     std::vector<float> sharp(std::size_t(size) * size * 4);
     cube.prefiltered.readFace(2, size, sharp.data(), sharp.size() * sizeof(float));
     EXPECT_EQ(sharp, texels[2]);
+}
+
+// Round robin writes one face's level 0 a frame: only that face's chain is drawn again, since no
+// tap of the chain crosses a face's edge, while the chain starts at the level it started at;
+// asked to start lower, the chain is drawn whole, the faces that did not change too.
+TEST(CubeMaps, OnlyTheChangedFacesChainIsDrawnAgainUnlessItStartsLower) {
+    test::sharedRenderer();
+    const int size = 64;
+    RadianceCube cube = makeRadianceCube(size);
+    ASSERT_GE(cube.levels, 4);
+    std::mt19937 rng(11);
+    FaceTexels texels;
+    for (int face = 0; face < 6; ++face) uploadRandomFace(cube, texels, face, rng);
+    Programs programs;
+    CubePasses passes;
+    const int samples = 16, last = static_cast<int>(std::log2(size)), roughest = cube.levels - 1;
+    const int sharp_lowest = lowestLevelRead(cube, 1, samples);
+    const int rough_lowest = std::min(last, lowestLevelRead(cube, roughest, samples));
+    ASSERT_LT(sharp_lowest, rough_lowest) << "the sharpest level reads lower in the chain than the roughest";
+    ASSERT_GE(sharp_lowest, 2);
+
+    // The roughest level alone first: a chain from rough_lowest.
+    passes.prefilter(cube, programs, samples, 0x3F, 1u | 1u << roughest);
+    for (int face = 0; face < 6; ++face)
+        for (int level = rough_lowest; level <= last; ++level)
+            ASSERT_LT(chainError(cube, texels, face, level), kChainTolerance) << "face " << face << ", level " << level;
+
+    // Face 2 changes and level 1 is asked for: the chain must start lower, so every face's is
+    // drawn from there, face 4's too, though only face 2 changed.
+    uploadRandomFace(cube, texels, 2, rng);
+    passes.prefilter(cube, programs, samples, 1u << 2, 0b11u, /*changed=*/1u << 2);
+    for (int face = 0; face < 6; ++face)
+        for (int level = sharp_lowest; level <= last; ++level)
+            EXPECT_LT(chainError(cube, texels, face, level), kChainTolerance) << "face " << face << ", level " << level;
+
+    // Face 2 changes again and the chain starts where it did: face 2's follows. Face 3 is
+    // written too but not said to have changed, so its chain stays as it was, which shows that
+    // only face 2's was drawn.
+    uploadRandomFace(cube, texels, 2, rng);
+    const FaceTexels said = texels;
+    uploadRandomFace(cube, texels, 3, rng);
+    passes.prefilter(cube, programs, samples, 1u << 2, 0b11u, /*changed=*/1u << 2);
+    for (int level = sharp_lowest; level <= last; ++level) {
+        EXPECT_LT(chainError(cube, texels, 2, level), kChainTolerance) << "face 2 follows its texels, level " << level;
+        EXPECT_LT(chainError(cube, said, 3, level), kChainTolerance) << "face 3 keeps its chain, level " << level;
+        if (level < last)  // the 1×1 level's mean of random texels moves little
+            EXPECT_GT(chainError(cube, texels, 3, level), kChainTolerance) << "face 3 was not drawn, level " << level;
+    }
 }
 
 // Each prefiltered level of `cube`, face by face: levels[level][face] holds its RGBA texels.
