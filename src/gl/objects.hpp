@@ -1,4 +1,5 @@
-// Move-only RAII wrappers around GL objects, created with direct state access (glCreate*).
+// Move-only RAII wrappers around GL objects, created with direct state access (glCreate*;
+// a texture view's name by glGenTextures, as glTextureView needs).
 // The only place where GL objects are created and deleted.
 #pragma once
 

@@ -157,12 +157,10 @@ void CubePasses::convert(const Environment& environment, RadianceCube& cube, Pro
     }
 }
 
-void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels) {
-    prefilter(cube, programs, samples, faces, levels, faces);
-}
-
 void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels,
-                           unsigned changed) {
+                           std::optional<unsigned> changed) {
+    // Kept until a chain is drawn: a mirror's probe asks for level 0 alone, for frames.
+    cube.chain_stale |= changed.value_or(faces) & kAllCubeFaces;
     // The samples of each level to prefilter, and the lowest source level any of them reads.
     std::vector<PrefilterSamples> level_samples(static_cast<std::size_t>(std::max(cube.levels, 1)));
     float lowest_lod = std::log2(static_cast<float>(cube.size));
@@ -176,9 +174,8 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
         lowest_lod = std::min(lowest_lod, level_samples[static_cast<std::size_t>(level)].lowest_lod);
     }
     // Level 0 is the mirror-sharp one: a copy, of all six faces at once where all changed.
-    constexpr unsigned kAllFaces = 0x3F;
     if (levels & 1u) {
-        if (faces == kAllFaces)
+        if (faces == kAllCubeFaces)
             cube.radiance.copyFacesTo(cube.prefiltered, 0, 6, cube.size);
         else
             for (int face = 0; face < 6; ++face)
@@ -187,7 +184,7 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     // A mirror's probe needs level 0 alone, and no chain.
     const unsigned filtered = levels & ((1u << cube.levels) - 1u) & ~1u;
     if (filtered == 0) return;
-    rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod), changed);
+    rebuildRadianceChain(cube, programs, lowestLevelRead(lowest_lod));
     // The faces asked for: one layered draw a level (see cube_faces.geom), by a program with
     // the level's sample count compiled in.
     cube.radiance.bind(gpu::kSourceUnit);
@@ -207,7 +204,7 @@ void CubePasses::prefilter(RadianceCube& cube, Programs& programs, int samples, 
     }
 }
 
-void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level, unsigned changed) {
+void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level) {
     if (!framebuffer_) framebuffer_ = gl::Framebuffer::create();
     const int last = fullChainLevels(cube.size) - 1;
     // Level `lowest_level` straight from level 0 (below level 2 that saves nothing), then each
@@ -215,10 +212,12 @@ void CubePasses::rebuildRadianceChain(RadianceCube& cube, Programs& programs, in
     // a level (see cube_faces.geom) where llvmpipe blits each face of each level on its own.
     const int first = lowest_level < 2 ? 1 : lowest_level;
     // No tap crosses a face's edge, so a face's chain depends on its own level 0 alone: round
-    // robin's one new face is all that changes. Built from another level, the others' texels
-    // would be the same means rounded otherwise, so then all six are drawn.
-    const unsigned faces = cube.chain_from == first ? changed & 0x3Fu : 0x3Fu;
+    // robin's one new face is all that changes. From another level all six are drawn: from a
+    // lower one, the levels between were never drawn; from a higher one, the others' texels
+    // would be the same means rounded otherwise.
+    const unsigned faces = cube.chain_from == first ? cube.chain_stale : kAllCubeFaces;
     cube.chain_from = first;
+    cube.chain_stale = 0;
     if (faces == 0) return;
     cube.radiance_faces.bind(gpu::kSourceUnit);
     for (int level = first; level <= last; ++level) {

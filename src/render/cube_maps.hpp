@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -20,6 +21,8 @@ gl::Texture makeCubeTexture(int size, int levels, GLenum internal_format);
 // Prefiltered levels for a face size: down to 4 texels a side, at most 6 (roughness 0, 0.2, ... 1).
 int prefilteredLevels(int size);
 
+inline constexpr unsigned kAllCubeFaces = 0x3F;  // bit i: face i
+
 // A radiance cube map and its GGX-prefiltered copy (level i for roughness i / (levels − 1)).
 struct RadianceCube {
     int size = 0;
@@ -27,9 +30,11 @@ struct RadianceCube {
     gl::Texture radiance;     // RGBA16F, full mip chain (the prefilter samples it from its lowest level up)
     gl::Texture radiance_faces;  // `radiance` seen as a 2D array of its faces, which its chain is built from
     gl::Texture prefiltered;  // RGBA16F, `levels` levels
-    // The level the radiance chain was last built from, for every face (−1: never built). A
-    // face whose level 0 has not changed since keeps its chain while the chain starts there.
+    // The level the radiance chain was last built from, for every face (−1: never built), and
+    // the faces whose level 0 was written since (bit i: face i). A face whose level 0 has not
+    // changed keeps its chain while the chain starts there.
     int chain_from = -1;
+    unsigned chain_stale = kAllCubeFaces;
     float maxLod() const { return static_cast<float>(levels - 1); }
 };
 
@@ -56,22 +61,21 @@ public:
     // level i; level 0 is a copy) from radiance level 0, after rebuilding the radiance mip chain
     // from the lowest level their samples read (no chain where only level 0 is asked for). A
     // face's prefiltered texels gather light from its neighbours too, through the mip chain.
-    // `changed`: the faces whose radiance level 0 was written since the last prefilter (those
-    // prefiltered unless said); only their chain is rebuilt where it starts where it did.
-    void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces = 0x3F,
-                   unsigned levels = ~0u);
-    void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces, unsigned levels,
-                   unsigned changed);
+    // `changed`: the faces whose radiance level 0 was written since the last prefilter (by
+    // default those prefiltered); where the chain starts where it did, only the faces written
+    // since it was last built are drawn again.
+    void prefilter(RadianceCube& cube, Programs& programs, int samples, unsigned faces = kAllCubeFaces,
+                   unsigned levels = ~0u, std::optional<unsigned> changed = std::nullopt);
     // Level 0 of a cube's six faces as display images (row 0 is texel row t = 0).
     std::array<Image, 6> readFaces(const gl::Texture& cube, int size) const;
     // A vertex array with no attributes, for full-screen triangles (made on first use).
     GLuint emptyVertexArray();
 
 private:
-    // The radiance mip chain from `lowest_level` up, of the faces in `changed` where the chain
-    // already starts there, else of all six; the levels between 0 and it are left as they were
-    // (nothing reads them).
-    void rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level, unsigned changed);
+    // The radiance mip chain from `lowest_level` up, of the faces in `cube.chain_stale` where
+    // the chain already starts there, else of all six; the levels between 0 and it are left as
+    // they were (nothing reads them).
+    void rebuildRadianceChain(RadianceCube& cube, Programs& programs, int lowest_level);
 
     gl::Framebuffer framebuffer_;
     gl::VertexArray empty_;

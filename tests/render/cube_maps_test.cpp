@@ -51,13 +51,6 @@ float chainError(const RadianceCube& cube, const FaceTexels& texels, int face, i
 // One rounding to half floats (2⁻¹¹ relative below 1) per level of the 2×2 chain above.
 constexpr float kChainTolerance = 1.5e-3f;
 
-// The lowest radiance level prefiltered level `level` reads (its samples' lowest lod).
-int lowestLevelRead(const RadianceCube& cube, int level, int samples) {
-    const float roughness = static_cast<float>(level) / static_cast<float>(cube.levels - 1);
-    const int count = level == 1 ? samples / 2 : samples;
-    return static_cast<int>(std::floor(prefilterSamples(roughness, count, cube.size).lowest_lod));
-}
-
 TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
     test::sharedRenderer();  // its context is current on this thread
     const int size = 64;
@@ -72,7 +65,11 @@ TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
     CubePasses passes;
     const int samples = 16;
     passes.prefilter(cube, programs, samples, 0x3F, 0b11u);
-    const int lowest = lowestLevelRead(cube, 1, samples);
+    // The chain must reach down to the lowest level level 1's samples read (their pdf's peak).
+    const float roughness = 1.0f / static_cast<float>(cube.levels - 1);
+    const float lowest_lod = prefilterSamples(roughness, samples / 2, size).lowest_lod;
+    const int lowest = cube.chain_from;
+    ASSERT_LE(lowest, static_cast<int>(std::floor(lowest_lod))) << "lowest lod read " << lowest_lod;
     ASSERT_GE(lowest, 2) << "the chain is drawn directly from level 0 only from level 2 up";
     const int last = static_cast<int>(std::log2(size));
     for (int level = lowest; level <= last; ++level) {
@@ -86,10 +83,10 @@ TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
     EXPECT_EQ(sharp, texels[2]);
 }
 
-// Round robin writes one face's level 0 a frame: only that face's chain is drawn again, since no
-// tap of the chain crosses a face's edge, while the chain starts at the level it started at;
-// asked to start lower, the chain is drawn whole, the faces that did not change too.
-TEST(CubeMaps, OnlyTheChangedFacesChainIsDrawnAgainUnlessItStartsLower) {
+// Round robin writes one face's level 0 a frame: only the faces written since the chain was
+// last drawn are drawn again, since no tap of the chain crosses a face's edge, while the chain
+// starts at the level it started at; asked to start lower, the chain is drawn whole.
+TEST(CubeMaps, OnlyTheFacesWrittenSinceTheChainAreDrawnAgainUnlessItStartsLower) {
     test::sharedRenderer();
     const int size = 64;
     RadianceCube cube = makeRadianceCube(size);
@@ -100,24 +97,24 @@ TEST(CubeMaps, OnlyTheChangedFacesChainIsDrawnAgainUnlessItStartsLower) {
     Programs programs;
     CubePasses passes;
     const int samples = 16, last = static_cast<int>(std::log2(size)), roughest = cube.levels - 1;
-    const int sharp_lowest = lowestLevelRead(cube, 1, samples);
-    const int rough_lowest = std::min(last, lowestLevelRead(cube, roughest, samples));
-    ASSERT_LT(sharp_lowest, rough_lowest) << "the sharpest level reads lower in the chain than the roughest";
-    ASSERT_GE(sharp_lowest, 2);
+    const auto chain_follows = [&](const FaceTexels& expected, int face, int from) {
+        for (int level = from; level <= last; ++level)
+            EXPECT_LT(chainError(cube, expected, face, level), kChainTolerance) << "face " << face << ", level " << level;
+    };
 
-    // The roughest level alone first: a chain from rough_lowest.
+    // The roughest level alone first: its chain starts high.
     passes.prefilter(cube, programs, samples, 0x3F, 1u | 1u << roughest);
-    for (int face = 0; face < 6; ++face)
-        for (int level = rough_lowest; level <= last; ++level)
-            ASSERT_LT(chainError(cube, texels, face, level), kChainTolerance) << "face " << face << ", level " << level;
+    const int rough_from = cube.chain_from;
+    for (int face = 0; face < 6; ++face) chain_follows(texels, face, rough_from);
 
-    // Face 2 changes and level 1 is asked for: the chain must start lower, so every face's is
-    // drawn from there, face 4's too, though only face 2 changed.
+    // Face 2 changes and level 1 is asked for, whose chain starts lower: every face's is drawn
+    // from there, face 4's too, though only face 2 changed.
     uploadRandomFace(cube, texels, 2, rng);
     passes.prefilter(cube, programs, samples, 1u << 2, 0b11u, /*changed=*/1u << 2);
-    for (int face = 0; face < 6; ++face)
-        for (int level = sharp_lowest; level <= last; ++level)
-            EXPECT_LT(chainError(cube, texels, face, level), kChainTolerance) << "face " << face << ", level " << level;
+    const int sharp_from = cube.chain_from;
+    ASSERT_LT(sharp_from, rough_from) << "level 1 reads lower in the chain than the roughest level";
+    ASSERT_GE(sharp_from, 2);
+    for (int face = 0; face < 6; ++face) chain_follows(texels, face, sharp_from);
 
     // Face 2 changes again and the chain starts where it did: face 2's follows. Face 3 is
     // written too but not said to have changed, so its chain stays as it was, which shows that
@@ -126,12 +123,17 @@ TEST(CubeMaps, OnlyTheChangedFacesChainIsDrawnAgainUnlessItStartsLower) {
     const FaceTexels said = texels;
     uploadRandomFace(cube, texels, 3, rng);
     passes.prefilter(cube, programs, samples, 1u << 2, 0b11u, /*changed=*/1u << 2);
-    for (int level = sharp_lowest; level <= last; ++level) {
-        EXPECT_LT(chainError(cube, texels, 2, level), kChainTolerance) << "face 2 follows its texels, level " << level;
-        EXPECT_LT(chainError(cube, said, 3, level), kChainTolerance) << "face 3 keeps its chain, level " << level;
-        if (level < last)  // the 1×1 level's mean of random texels moves little
-            EXPECT_GT(chainError(cube, texels, 3, level), kChainTolerance) << "face 3 was not drawn, level " << level;
-    }
+    chain_follows(texels, 2, sharp_from);
+    chain_follows(said, 3, sharp_from);
+    for (int level = sharp_from; level < last; ++level)  // the 1×1 mean of random texels moves little
+        EXPECT_GT(chainError(cube, texels, 3, level), kChainTolerance) << "face 3 was not drawn, level " << level;
+
+    // Face 3 is written and said to be, by a prefilter of level 0 alone (a mirror's, which needs
+    // no chain); a later prefilter that needs the chain, of other faces, draws face 3's.
+    uploadRandomFace(cube, texels, 3, rng);
+    passes.prefilter(cube, programs, samples, 1u << 3, 1u, /*changed=*/1u << 3);
+    passes.prefilter(cube, programs, samples, 1u << 2, 0b11u, /*changed=*/0u);
+    for (int face = 0; face < 6; ++face) chain_follows(texels, face, sharp_from);
 }
 
 // Each prefiltered level of `cube`, face by face: levels[level][face] holds its RGBA texels.
