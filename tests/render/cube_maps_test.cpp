@@ -51,18 +51,27 @@ float chainError(const RadianceCube& cube, const FaceTexels& texels, int face, i
 // One rounding to half floats (2⁻¹¹ relative below 1) per level of the 2×2 chain above.
 constexpr float kChainTolerance = 1.5e-3f;
 
-TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
-    test::sharedRenderer();  // its context is current on this thread
-    const int size = 64;
-    RadianceCube cube = makeRadianceCube(size);
-    ASSERT_GE(cube.levels, 3);
-    std::mt19937 rng(7);
+// A radiance cube whose faces hold random texels, and the passes that prefilter it.
+class CubeMapChain : public ::testing::Test {
+protected:
+    static constexpr int kSize = 64;
+    void SetUp() override {
+        test::sharedRenderer();  // its context is current on this thread
+        cube = makeRadianceCube(kSize);
+        for (int face = 0; face < 6; ++face) uploadRandomFace(cube, texels, face, rng);
+    }
+    std::mt19937 rng{7};
+    RadianceCube cube;
     FaceTexels texels;
-    for (int face = 0; face < 6; ++face) uploadRandomFace(cube, texels, face, rng);
-    // Only level 1 (roughness 1 / (levels − 1)), as a near-mirror's probe asks for: its
-    // samples read no level below the peak of their pdf.
     Programs programs;
     CubePasses passes;
+};
+
+TEST_F(CubeMapChain, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
+    const int size = kSize;
+    ASSERT_GE(cube.levels, 3);
+    // Only level 1 (roughness 1 / (levels − 1)), as a near-mirror's probe asks for: its
+    // samples read no level below the peak of their pdf.
     const int samples = 16;
     passes.prefilter(cube, programs, samples, 0x3F, 0b11u);
     // The chain must reach down to the lowest level level 1's samples read (their pdf's peak).
@@ -86,17 +95,9 @@ TEST(CubeMaps, TheMipChainFromTheLowestLevelReadIsTheMeanOfEachLevelZeroBlock) {
 // Round robin writes one face's level 0 a frame: only the faces written since the chain was
 // last drawn are drawn again, since no tap of the chain crosses a face's edge, while the chain
 // starts at the level it started at; asked to start lower, the chain is drawn whole.
-TEST(CubeMaps, OnlyTheFacesWrittenSinceTheChainAreDrawnAgainUnlessItStartsLower) {
-    test::sharedRenderer();
-    const int size = 64;
-    RadianceCube cube = makeRadianceCube(size);
+TEST_F(CubeMapChain, OnlyTheFacesWrittenSinceTheChainAreDrawnAgainUnlessItStartsLower) {
     ASSERT_GE(cube.levels, 4);
-    std::mt19937 rng(11);
-    FaceTexels texels;
-    for (int face = 0; face < 6; ++face) uploadRandomFace(cube, texels, face, rng);
-    Programs programs;
-    CubePasses passes;
-    const int samples = 16, last = static_cast<int>(std::log2(size)), roughest = cube.levels - 1;
+    const int samples = 16, last = static_cast<int>(std::log2(kSize)), roughest = cube.levels - 1;
     const auto chain_follows = [&](const FaceTexels& expected, int face, int from) {
         for (int level = from; level <= last; ++level)
             EXPECT_LT(chainError(cube, expected, face, level), kChainTolerance) << "face " << face << ", level " << level;
