@@ -17,9 +17,9 @@
 namespace speculum {
 
 unsigned facesToUpdate(ProbeState& state, ProbeUpdate update) {
-    if (!state.valid) return 0x3F;  // every mode renders all six faces the first time
+    if (!state.valid) return kAllCubeFaces;  // every mode renders all six faces the first time
     switch (update) {
-        case ProbeUpdate::EveryFrame: return 0x3F;
+        case ProbeUpdate::EveryFrame: return kAllCubeFaces;
         case ProbeUpdate::Once: return 0;
         case ProbeUpdate::RoundRobin: {
             const int face = state.next_face;
@@ -128,7 +128,7 @@ void runProbeCaptureLayered(const ProbeCaptureInput& in) {
     const std::vector<BlendedPart> parts = sortedBlendedParts(ctx, faces[0], skip);
     if (!parts.empty()) {
         gl::apply(gl::presets::transparent(target));
-        mask = int(in.faces & 0x3F);  // the view block bound above still holds faces[0]
+        mask = int(in.faces & kAllCubeFaces);  // the view block bound above still holds faces[0]
         drawer.drawBlended(faces[0], parts);
     }
 }

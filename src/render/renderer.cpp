@@ -220,7 +220,7 @@ struct Renderer::Impl {
                 const glm::vec3 clear = environment_cube ? glm::vec3(0.0f) : environment_radiance;
                 // All six faces at once can be one layered pass; a single face (round robin)
                 // is one pass either way.
-                if (ctx.options.probe_mode == ProbeMode::Layered && faces == 0x3F)
+                if (ctx.options.probe_mode == ProbeMode::Layered && faces == kAllCubeFaces)
                     runProbeCaptureLayered({ctx, p, *o.probe, scene.worldCentre(o), faces, clear});
                 else
                     execute(ctx, planProbeFaces(scene, p.object, faces), &p, clear);
@@ -229,8 +229,8 @@ struct Renderer::Impl {
             {
                 ScopedPass pass(profiler, "probe_prefilter");
                 if (faces) cube_passes.prefilter(p.cube, programs, /*samples=*/16, faces, needed);
-                if (missing && faces != 0x3F)
-                    cube_passes.prefilter(p.cube, programs, 16, 0x3F & ~faces, missing, /*changed=*/0);
+                if (missing && faces != kAllCubeFaces)
+                    cube_passes.prefilter(p.cube, programs, 16, kAllCubeFaces & ~faces, missing, /*changed=*/0);
             }
             // After a capture, levels not needed now are stale on the faces it rendered.
             p.levels_ready = faces ? needed : (p.levels_ready | missing);
