@@ -93,6 +93,7 @@ int textureLevels(const TextureSampler& sampler, int width, int height) {
 }
 
 void GpuScene::uploadMeshes(const Scene& scene) {
+    ++generation_;
     meshes_.clear();
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;

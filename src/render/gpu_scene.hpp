@@ -1,6 +1,7 @@
 // The scene's meshes and textures on the GPU.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "gl/objects.hpp"
@@ -36,6 +37,9 @@ public:
     // Every mesh's vertices and indices (GpuMesh::base_vertex, first_index).
     const gl::VertexArray& vertexArray() const { return vertex_array_; }
     GLuint texture(int index) const { return textures_.at(index).id(); }
+    // Counts the uploads and rebuilds: what was drawn from the meshes and textures of one
+    // generation (a cached shadow map) is stale in the next.
+    std::uint64_t generation() const { return generation_; }
 
 private:
     void uploadMeshes(const Scene& scene);
@@ -46,6 +50,7 @@ private:
     gl::Buffer indices_;
     float reflection_lod_ = 1.0f;  // the meshes' LOD share
     std::vector<gl::Texture> textures_;
+    std::uint64_t generation_ = 0;
 };
 
 }  // namespace speculum

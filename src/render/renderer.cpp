@@ -41,7 +41,7 @@ struct Renderer::Impl {
     // Texture mirrors' targets: the camera's, and the probes' (of other sizes, kept apart so
     // that neither reallocates the other's every frame).
     ReflectionTexturePool camera_reflections, probe_reflections;
-    ShadowMaps shadow_maps;  // once per frame, read by every view
+    ShadowMaps shadow_maps;  // before the views, where changed; read by every view
     SsrPass ssr;             // the camera's screen-space reflections (render.ssr)
     std::size_t uploaded_meshes = 0, uploaded_textures = 0;
     bool uploaded = false;

@@ -111,7 +111,54 @@ std::optional<ShadowCaster> shadowCaster(const Light& light, const Aabb& bounds,
     return caster;
 }
 
+ShadowInputs shadowInputs(const Scene& scene, const std::vector<std::pair<int, ShadowCaster>>& casters,
+                          std::uint64_t mesh_generation) {
+    ShadowInputs in;
+    in.add(static_cast<std::uint32_t>(mesh_generation));
+    in.add(static_cast<std::uint32_t>(mesh_generation >> 32));
+    in.add(static_cast<int>(casters.size()));
+    for (const auto& [light, caster] : casters) {
+        in.add(light);
+        in.add(caster.cube ? 1 : 0);
+        in.add(static_cast<int>(caster.views.size()));
+        for (const View& view : caster.views) {
+            in.add(view.width);
+            in.add(view.height);
+            in.add(view.view);
+            in.add(view.projection);
+            in.add(view.reflection);
+            in.add(static_cast<int>(view.cull_planes.size()));
+            for (glm::vec4 plane : view.cull_planes) in.add(plane);
+        }
+    }
+    if (casters.empty()) return in;  // nothing drawn
+    in.add(static_cast<int>(scene.objects.size()));
+    for (const Object& object : scene.objects) {
+        const Aabb bounds = scene.objectBounds(object);
+        in.add(object.modelMatrix());
+        in.add(bounds.min);
+        in.add(bounds.max);
+        in.add(static_cast<int>(object.parts.size()));
+        for (const MeshPart& part : object.parts) {
+            const Material& m = part.material;
+            in.add(part.mesh);
+            in.add(part.local);
+            in.add(m.unlit ? 1 : 0);
+            in.add(alphaTested(object, part) ? 1 : 0);
+            in.add(m.uv_scale);
+            if (!alphaTested(object, part)) continue;
+            in.add(m.alpha);
+            in.add(m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff);
+            in.add(m.base_color_texture);
+            in.add(m.base_color_uv.matrix());
+            in.add(m.base_color_uv.tex_coord);
+        }
+    }
+    return in;
+}
+
 void ShadowMaps::ensure(int size, int layers, int cubes) {
+    if (layers > layers_ || size != size_ || cubes > cubes_count_) drawn_.reset();
     if (layers > layers_ || size != size_) {
         maps_ = gl::Texture(GL_TEXTURE_2D_ARRAY);
         maps_.storageLayers(1, GL_DEPTH_COMPONENT32F, size, size, std::max(layers, 1));
@@ -159,6 +206,8 @@ bool ShadowMaps::render(const DrawContext& ctx) {
     int layers = 0, cubes = 0;
     for (const auto& [light, caster] : casters) (caster.cube ? cubes : layers) += 1;
     ensure(ctx.options.shadow_map_size, layers, cubes);
+    ShadowInputs inputs = shadowInputs(scene, casters, ctx.gpu.generation());
+    const bool draw = drawn_ != inputs;
 
     // Opaque casters draw depth alone; the alpha-tested program is fetched (and compiled) only
     // for a scene with MASK or BLEND parts.
@@ -167,7 +216,7 @@ bool ShadowMaps::render(const DrawContext& ctx) {
     int next_layer = 0, next_cube = 0;
     for (const auto& [light, caster] : casters) {
         const int index = caster.cube ? next_cube++ : next_layer++;
-        for (std::size_t face = 0; face < caster.views.size(); ++face) {
+        for (std::size_t face = 0; draw && face < caster.views.size(); ++face) {
             const View& view = caster.views[face];
             if (caster.cube)
                 framebuffer_.attach(GL_DEPTH_ATTACHMENT, cubes_, 0, 6 * index + static_cast<int>(face));
@@ -208,6 +257,7 @@ bool ShadowMaps::render(const DrawContext& ctx) {
         block.shadow_depth_range[light] = glm::vec4(caster.near, caster.far, 0.0f, 0.0f);
     }
 
+    drawn_ = std::move(inputs);
     // The casters' base colour texture unbound, as the shadow units below are where unused.
     if (texture_bound) gl::bindTextureUnit(gpu::kBaseColorUnit, 0);
     block_.write(0, sizeof block, &block);

@@ -1,10 +1,13 @@
-// Shadow maps: the depth each shadow-casting light sees, drawn once per frame in world space
-// before any view, and read by every view (the camera, each mirror level, each probe face)
-// through one ShadowBlock. A shadow is where the world is, so a reflected shadow falls where the
+// Shadow maps: the depth each shadow-casting light sees, drawn in world space before any view
+// (in frames where it changed), and read by every view (the camera, each mirror level, each
+// probe face) through one ShadowBlock. A shadow is where the world is, so a reflected shadow falls where the
 // mirror puts it without being drawn again.
 #pragma once
 
+#include <bit>
+#include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -41,15 +44,45 @@ std::optional<ShadowCaster> shadowCaster(const Light& light, const Aabb& bounds,
 // The world-space box of the objects that cast shadows (lit, not unlit ones) and receive them.
 Aabb shadowBounds(const Scene& scene);
 
+// Every value that a frame's shadow draws read, as 32-bit words (floats by their bits): the
+// casters' views, each object's matrix and bounds, each part's mesh, matrix and alpha test,
+// and the meshes' upload generation. Frames with equal inputs draw equal maps.
+class ShadowInputs {
+public:
+    void add(std::uint32_t word) { words_.push_back(word); }
+    void add(int value) { add(static_cast<std::uint32_t>(value)); }
+    void add(float value) { add(std::bit_cast<std::uint32_t>(value)); }
+    template <glm::length_t N>
+    void add(const glm::vec<N, float>& v) {
+        for (glm::length_t i = 0; i < N; ++i) add(v[i]);
+    }
+    template <glm::length_t C, glm::length_t R>
+    void add(const glm::mat<C, R, float>& m) {
+        for (glm::length_t c = 0; c < C; ++c) add(m[c]);
+    }
+    bool operator==(const ShadowInputs&) const = default;
+
+private:
+    std::vector<std::uint32_t> words_;
+};
+
+// What `casters` (light index, caster) draw from `scene` with meshes of `mesh_generation`.
+ShadowInputs shadowInputs(const Scene& scene, const std::vector<std::pair<int, ShadowCaster>>& casters,
+                          std::uint64_t mesh_generation);
+
 class ShadowMaps {
 public:
     // With render.shadows on, draws the map of every light with `cast_shadows` (at most
-    // kMaxLights); then binds the maps and the ShadowBlock, which says "no shadow" for every
-    // light when shadows are off. Whether any map was drawn.
+    // kMaxLights), unless the maps hold what this frame would draw (its shadowInputs equal the
+    // last drawn: a static scene draws its maps once); then binds the maps and the
+    // ShadowBlock, which says "no shadow" for every light when shadows are off. Whether any
+    // light has a map.
     bool render(const DrawContext& ctx);
 
 private:
     void ensure(int size, int layers, int cubes);
+
+    std::optional<ShadowInputs> drawn_;  // what the maps hold; none after they are reallocated
 
     gl::Texture maps_;   // GL_TEXTURE_2D_ARRAY, depth, one layer per 2D caster
     gl::Texture cubes_;  // GL_TEXTURE_CUBE_MAP_ARRAY, depth, six layers per cube caster

@@ -98,6 +98,66 @@ TEST(Shadows, SphereShadowCentreIsWhereTheLightRayThroughItsCentreMeetsTheFloor)
     EXPECT_NEAR(float(traced_shadow.count), float(shadow.count), 0.1f * float(shadow.count));
 }
 
+// The maps are drawn again only when what they hold would change. Frames of one renderer: a
+// second frame of the same scene draws no caster (as many draws as the frame without shadows)
+// and the same image; a moved sphere, a turned light and a new upload of the same meshes each
+// draw the maps again, and the shadow lies where the light's ray through the sphere's centre
+// meets the floor (as in the test above) for the scene as it is now.
+TEST(Shadows, MapsAreDrawnAgainOnlyWhenAnObjectALightOrTheMeshesChange) {
+    json doc = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
+    doc["lights"].push_back({{"type", "directional"}, {"direction", vec(glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)))},
+                             {"intensity", 3}});
+    doc["objects"].push_back(floorQuad(8));
+    doc["objects"].push_back(litSphere({0.0f, 1.0f, 0.0f}, 0.3f));
+    Scene scene = parse(doc.dump());
+    Renderer& r = sharedRenderer();
+
+    const Scene unshadowed = parse(doc.dump(), {"render.shadows=false"});
+    r.upload(unshadowed);
+    const int view_draws = r.render(unshadowed, kW, kH).draw_calls;
+
+    // The shadow's centroid against the geometry's, for the sphere and light as they are.
+    const float lit_floor = [&] {
+        r.upload(unshadowed);
+        r.render(unshadowed, kW, kH);
+        return luma(pixelAt(r.readImage(), project(scene.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
+    }();
+    ASSERT_GT(lit_floor, 40.0f);
+    auto expectShadowWhereTheGeometryPutsIt = [&](const Image& image, const char* when) {
+        const glm::vec3 centre = scene.objects[1].transform.translate;
+        const glm::vec3 direction = scene.lights[0].direction;
+        const glm::vec2 expected = project(scene.camera, kW, kH, centre - direction * (centre.y / direction.y));
+        const int x0 = int(project(scene.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x);
+        const int x1 = int(project(scene.camera, kW, kH, {2.5f, 0.0f, 0.0f}).x);
+        const Blob shadow = darkPixels(image, x0, x1, 0, kH, lit_floor);
+        ASSERT_GT(shadow.count, 200) << when;
+        EXPECT_NEAR(shadow.centroid.x, expected.x, 2.0f) << when;
+        EXPECT_NEAR(shadow.centroid.y, expected.y, 2.0f) << when;
+    };
+
+    r.upload(scene);
+    const FrameStats first = r.render(scene, kW, kH);
+    const Image first_image = r.readImage();
+    EXPECT_GT(first.draw_calls, view_draws);
+    expectShadowWhereTheGeometryPutsIt(first_image, "first frame");
+    const FrameStats again = r.render(scene, kW, kH);
+    EXPECT_EQ(again.draw_calls, view_draws) << "the unchanged scene's maps were drawn again";
+    EXPECT_EQ(r.readImage().rgba, first_image.rgba);
+
+    scene.objects[1].transform.translate = {0.0f, 1.0f, -0.6f};
+    EXPECT_GT(r.render(scene, kW, kH).draw_calls, view_draws);
+    expectShadowWhereTheGeometryPutsIt(r.readImage(), "the sphere moved");
+    EXPECT_EQ(r.render(scene, kW, kH).draw_calls, view_draws);
+
+    scene.lights[0].direction = glm::normalize(glm::vec3(1.3f, -1.0f, -0.2f));
+    EXPECT_GT(r.render(scene, kW, kH).draw_calls, view_draws);
+    expectShadowWhereTheGeometryPutsIt(r.readImage(), "the light turned");
+
+    r.upload(scene);  // the same meshes again: new buffers, so the maps are drawn again
+    EXPECT_GT(r.render(scene, kW, kH).draw_calls, view_draws);
+    expectShadowWhereTheGeometryPutsIt(r.readImage(), "after a new upload");
+}
+
 // A sphere's shadow on a wall, and that shadow in a floor mirror: the reflection puts it at the
 // mirror image of the wall point, because shadows are looked up in world space in every view.
 // The camera looks along −z at a wall z = −2, parallel to the image, so centroids project.
