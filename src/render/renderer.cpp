@@ -173,6 +173,24 @@ struct Renderer::Impl {
         throwOnGlErrors("in the frame");
     }
 
+    // One frame, presented into `framebuffer` where given. A frame that fails trusts no shadow
+    // map it may have drawn: the next draws them again.
+    FrameStats guardedFrame(const Scene& scene, int width, int height, std::optional<unsigned> framebuffer) {
+        try {
+            frame(scene, width, height);
+            resolve();
+            if (framebuffer) {
+                ScopedPass pass(profiler, "present");
+                target.blitTo(*framebuffer);
+            }
+            finishFrame();
+        } catch (...) {
+            shadow_maps.forget();
+            throw;
+        }
+        return stats;
+    }
+
     // Every object reflects the scene's environment, or its own probe once that has a picture.
     void chooseEnvironments(const Scene& scene) {
         EnvironmentSource scene_env;
@@ -419,10 +437,7 @@ Renderer::~Renderer() = default;
 void Renderer::upload(const Scene& scene) { impl_->upload(scene); }
 
 FrameStats Renderer::render(const Scene& scene, int width, int height) {
-    impl_->frame(scene, width, height);
-    impl_->resolve();
-    impl_->finishFrame();
-    return impl_->stats;
+    return impl_->guardedFrame(scene, width, height, std::nullopt);
 }
 
 Image Renderer::readImage() { return impl_->target.readResolved(); }
@@ -433,14 +448,7 @@ Image Renderer::renderImage(const Scene& scene, int width, int height) {
 }
 
 FrameStats Renderer::renderToFramebuffer(const Scene& scene, unsigned framebuffer, int width, int height) {
-    impl_->frame(scene, width, height);
-    impl_->resolve();
-    {
-        ScopedPass pass(impl_->profiler, "present");
-        impl_->target.blitTo(framebuffer);
-    }
-    impl_->finishFrame();
-    return impl_->stats;
+    return impl_->guardedFrame(scene, width, height, framebuffer);
 }
 
 void Renderer::finish() { gl::finish(); }

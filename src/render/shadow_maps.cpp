@@ -208,6 +208,9 @@ bool ShadowMaps::render(const DrawContext& ctx) {
     ensure(ctx.options.shadow_map_size, layers, cubes);
     ShadowInputs inputs = shadowInputs(scene, casters, ctx.gpu.generation());
     const bool draw = drawn_ != inputs;
+    // Until every draw is done the maps hold neither list: a draw that throws leaves them
+    // part drawn.
+    if (draw) drawn_.reset();
 
     // Opaque casters draw depth alone; the alpha-tested program is fetched (and compiled) only
     // for a scene with MASK or BLEND parts.

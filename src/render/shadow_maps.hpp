@@ -78,6 +78,9 @@ public:
     // ShadowBlock, which says "no shadow" for every light when shadows are off. Whether any
     // light has a map.
     bool render(const DrawContext& ctx);
+    // The maps drawn again at the next render: a frame that failed after them (a GL error)
+    // may have left them wrong.
+    void forget() { drawn_.reset(); }
 
 private:
     void ensure(int size, int layers, int cubes);

@@ -158,6 +158,30 @@ TEST(Shadows, MapsAreDrawnAgainOnlyWhenAnObjectALightOrTheMeshesChange) {
     expectShadowWhereTheGeometryPutsIt(r.readImage(), "after a new upload");
 }
 
+// A frame that throws while it draws the maps (here an alpha-tested caster pointing past the
+// scene's textures, the last caster drawn) leaves them part drawn: the next frame of the scene
+// as it was draws them again and comes out as before, the sphere's shadow included.
+TEST(Shadows, AFrameThatFailsWhileDrawingTheMapsLeavesThemToBeDrawnAgain) {
+    json doc = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
+    doc["lights"].push_back({{"type", "directional"}, {"direction", vec(glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)))},
+                             {"intensity", 3}});
+    doc["objects"].push_back(floorQuad(8));
+    json ball = litSphere({0.0f, 1.0f, 0.0f}, 0.3f);
+    ball["material"]["alpha_mode"] = "mask";  // opaque where drawn: alpha 1, no texture
+    doc["objects"].push_back(ball);
+    Scene scene = parse(doc.dump());
+    Renderer& r = sharedRenderer();
+    r.upload(scene);
+    const Image before = r.renderImage(scene, kW, kH);
+    const float lit = luma(pixelAt(before, project(scene.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
+    ASSERT_GT(darkPixels(before, int(project(scene.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x), kW, 0, kH, lit).count, 200);
+
+    scene.objects[1].parts[0].material.base_color_texture = 99;
+    EXPECT_ANY_THROW(r.render(scene, kW, kH));
+    scene.objects[1].parts[0].material.base_color_texture = -1;
+    EXPECT_EQ(r.renderImage(scene, kW, kH).rgba, before.rgba);
+}
+
 // A sphere's shadow on a wall, and that shadow in a floor mirror: the reflection puts it at the
 // mirror image of the wall point, because shadows are looked up in world space in every view.
 // The camera looks along −z at a wall z = −2, parallel to the image, so centroids project.
