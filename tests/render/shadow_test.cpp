@@ -276,6 +276,40 @@ TEST(Shadows, PointLightShadowsTheFloorBehindTheSphere) {
     EXPECT_GT(luma(pixelAt(traced, project(s.camera, kW, kH, beside))), 40.0f);
 }
 
+// The cube map of a point light, and an alpha test, between frames of one renderer: the light
+// moved puts the shadow where its new ray through the sphere's centre meets the floor, and a
+// cutoff raised past the sphere's alpha leaves the sphere, and so its shadow, out.
+TEST(Shadows, MapsAreDrawnAgainWhenAPointLightMovesOrACastersCutoffChanges) {
+    const glm::vec3 centre{0.0f, 1.0f, 0.0f};
+    json doc = baseScene({0.5f, 6.0f, 0.0f}, {0.5f, 0.0f, 0.0f}, {0, 0, -1});
+    doc["lights"].push_back({{"type", "point"}, {"position", {-1, 2, 0}}, {"intensity", 12}});
+    doc["objects"].push_back(floorQuad(8));
+    json ball = litSphere(centre, 0.3f);
+    ball["material"]["alpha"] = 0.6;
+    ball["material"]["alpha_mode"] = "mask";
+    ball["material"]["alpha_cutoff"] = 0.5;
+    doc["objects"].push_back(ball);
+    Scene scene = parse(doc.dump());
+    Renderer& r = sharedRenderer();
+    r.upload(scene);
+    auto behindTheSphere = [&] {  // where the light's ray through the centre meets the floor
+        const glm::vec3 light = scene.lights[0].position, d = centre - light;
+        return project(scene.camera, kW, kH, light + d * (light.y / -d.y));
+    };
+    const glm::vec2 first_shadow = behindTheSphere();  // (1, 0, 0)
+    Image image = r.renderImage(scene, kW, kH);
+    EXPECT_LT(luma(pixelAt(image, first_shadow)), 3.0f);
+
+    scene.lights[0].position = {-1.0f, 2.0f, -1.0f};  // the ray now meets the floor at (1, 0, 1)
+    image = r.renderImage(scene, kW, kH);
+    EXPECT_LT(luma(pixelAt(image, behindTheSphere())), 3.0f) << "the light moved";
+    EXPECT_GT(luma(pixelAt(image, first_shadow)), 40.0f) << "the light moved";
+
+    scene.objects[1].parts[0].material.alpha_cutoff = 0.7f;  // above its alpha: not drawn
+    image = r.renderImage(scene, kW, kH);
+    EXPECT_GT(luma(pixelAt(image, behindTheSphere())), 40.0f) << "the cutoff rose";
+}
+
 // The same with a spot light, whose map is one perspective view over its cone.
 TEST(Shadows, SpotLightShadowsTheFloorBehindTheSphere) {
     const glm::vec3 light{-1.0f, 2.0f, 0.0f}, centre{0.0f, 1.0f, 0.0f};
