@@ -64,11 +64,8 @@ def instructions(binary, path, size, sets, work):
         fd, out = tempfile.mkstemp(suffix=".callgrind", dir=work)
         os.close(fd)
         # valgrind's own lines go to a log, so that a failure shows Speculum's message alone.
-        cmd = ["valgrind", "--tool=callgrind", "--log-file=" + out + ".log", "--callgrind-out-file=" + out, binary,
-               "bench"]
-        cmd += ([path] if path else []) + ["--size", size, "--warmup", "1", "--frames", str(frames)]
-        for s in sets:
-            cmd += ["--set", s]
+        cmd = ["valgrind", "--tool=callgrind", "--log-file=" + out + ".log", "--callgrind-out-file=" + out]
+        cmd += scaling.bench_command(binary, path, size, frames, sets) + ["--warmup", "1"]
         run = subprocess.run(cmd, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
         if run.returncode != 0:
             sys.exit(f"goals.py: {' '.join(cmd)} failed:\n{run.stderr[-2000:]}")

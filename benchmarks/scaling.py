@@ -82,12 +82,18 @@ def tiles_scene(work, per_side):
     return scene([knot(work, 50_000)], tiles)
 
 
-def bench(binary, path, size, frames, sets):
-    """The median frame of one run; `path` "" is the built-in default scene."""
+def bench_command(binary, path, size, frames, sets):
+    """`speculum bench` of `frames` frames; `path` "" is the built-in default scene."""
     cmd = [binary, "bench"] + ([path] if path else []) + ["--size", size, "--frames", str(frames)]
     for s in sets:
         cmd += ["--set", s]
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    return cmd
+
+
+def bench(binary, path, size, frames, sets):
+    """The median frame of one run; `path` "" is the built-in default scene."""
+    out = subprocess.run(bench_command(binary, path, size, frames, sets), check=True, capture_output=True,
+                         text=True).stdout
     return json.loads(out)["frame_ms"]["median"]
 
 

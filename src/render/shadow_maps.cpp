@@ -39,10 +39,13 @@ bool alphaTested(const Object& object, const MeshPart& part) {
     return part.material.alpha_mode != AlphaMode::Opaque && !object.mirror;
 }
 
+// The cutoff an alpha-tested caster is drawn with: BLEND parts are masked at ½.
+float casterAlphaCutoff(const Material& m) { return m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff; }
+
 // The alpha-tested caster's material: mesh.frag's alpha and the base colour texture's lookup.
 void setAlphaTest(const DrawContext& ctx, const gl::Program& program, const Material& m) {
     program.set("u_alpha", m.alpha);
-    program.set("u_alpha_cutoff", m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff);
+    program.set("u_alpha_cutoff", casterAlphaCutoff(m));
     program.set("u_has_base_color_texture", m.base_color_texture >= 0 ? 1 : 0);
     program.set("u_base_color_uv_transform", m.base_color_uv.matrix());
     program.set("u_base_color_uv_set", m.base_color_uv.tex_coord);
@@ -143,12 +146,13 @@ ShadowInputs shadowInputs(const Scene& scene, const std::vector<std::pair<int, S
             const Material& m = part.material;
             in.add(part.mesh);
             in.add(part.local);
+            const bool tested = alphaTested(object, part);
             in.add(m.unlit ? 1 : 0);
-            in.add(alphaTested(object, part) ? 1 : 0);
+            in.add(tested ? 1 : 0);
             in.add(m.uv_scale);
-            if (!alphaTested(object, part)) continue;
+            if (!tested) continue;
             in.add(m.alpha);
-            in.add(m.alpha_mode == AlphaMode::Blend ? 0.5f : m.alpha_cutoff);
+            in.add(casterAlphaCutoff(m));
             in.add(m.base_color_texture);
             in.add(m.base_color_uv.matrix());
             in.add(m.base_color_uv.tex_coord);
@@ -158,8 +162,8 @@ ShadowInputs shadowInputs(const Scene& scene, const std::vector<std::pair<int, S
 }
 
 void ShadowMaps::ensure(int size, int layers, int cubes) {
-    if (layers > layers_ || size != size_ || cubes > cubes_count_) drawn_.reset();
     if (layers > layers_ || size != size_) {
+        drawn_.reset();  // new maps hold nothing yet
         maps_ = gl::Texture(GL_TEXTURE_2D_ARRAY);
         maps_.storageLayers(1, GL_DEPTH_COMPONENT32F, size, size, std::max(layers, 1));
         maps_.setFilter(GL_LINEAR, GL_LINEAR);  // bilinear comparisons: hardware PCF
@@ -168,6 +172,7 @@ void ShadowMaps::ensure(int size, int layers, int cubes) {
         layers_ = std::max(layers, 1);
     }
     if (cubes > cubes_count_ || size != size_) {
+        drawn_.reset();
         cubes_ = gl::Texture(GL_TEXTURE_CUBE_MAP_ARRAY);
         const int face = std::max(size / 2, 1);
         cubes_.storageLayers(1, GL_DEPTH_COMPONENT32F, face, face, 6 * std::max(cubes, 1));

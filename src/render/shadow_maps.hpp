@@ -1,7 +1,7 @@
 // Shadow maps: the depth each shadow-casting light sees, drawn in world space before any view
 // (in frames where it changed), and read by every view (the camera, each mirror level, each
-// probe face) through one ShadowBlock. A shadow is where the world is, so a reflected shadow falls where the
-// mirror puts it without being drawn again.
+// probe face) through one ShadowBlock. A shadow is where the world is, so a reflected shadow
+// falls where the mirror puts it without being drawn again.
 #pragma once
 
 #include <bit>

@@ -57,42 +57,57 @@ Blob darkPixels(const Image& image, int x0, int x1, int y0, int y1, float lit) {
     return b;
 }
 
-// Sphere over a floor under a directional light, seen from straight above: the floor is parallel
-// to the image, so the shadow's centroid is the projection of the centre of its ellipse, the
-// point where the light's ray through the sphere's centre meets the floor.
-TEST(Shadows, SphereShadowCentreIsWhereTheLightRayThroughItsCentreMeetsTheFloor) {
-    const glm::vec3 centre{0.0f, 1.0f, 0.0f};
-    const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f));
+// Sphere (radius 0.3) over an 8×8 floor under a directional light, seen from straight above
+// (x right, −z up in the image).
+json sphereInSunlight(glm::vec3 centre, glm::vec3 direction) {
     json scene = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
     scene["lights"].push_back({{"type", "directional"}, {"direction", vec(direction)}, {"intensity", 3}});
     scene["objects"].push_back(floorQuad(8));
     scene["objects"].push_back(litSphere(centre, 0.3f));
+    return scene;
+}
+
+// The floor's pixels darker than half of `lit` in sphereInSunlight's view, between x = 0.45
+// (left of it is the sphere itself, dark on its unlit side) and x = 2.5 (right of it the view
+// passes the floor's edge, x = 4).
+Blob shadowRightOfTheSphere(const Image& image, const Camera& camera, float lit) {
+    const int x0 = int(project(camera, kW, kH, {0.45f, 0.0f, 0.0f}).x);
+    const int x1 = int(project(camera, kW, kH, {2.5f, 0.0f, 0.0f}).x);
+    return darkPixels(image, x0, x1, 0, kH, lit);
+}
+
+// Where a directional light's ray through `centre` meets the floor y = 0, in the image.
+glm::vec2 shadowCentre(const Camera& camera, glm::vec3 centre, glm::vec3 direction) {
+    return project(camera, kW, kH, centre - direction * (centre.y / direction.y));
+}
+
+// The floor is parallel to the image, so the shadow's centroid is the projection of the centre
+// of its ellipse, the point where the light's ray through the sphere's centre meets the floor.
+TEST(Shadows, SphereShadowCentreIsWhereTheLightRayThroughItsCentreMeetsTheFloor) {
+    const glm::vec3 centre{0.0f, 1.0f, 0.0f};
+    const glm::vec3 direction = glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f));
+    const json scene = sphereInSunlight(centre, direction);
     const Scene s = parse(scene.dump());
     const Image image = render(s, kW, kH);
 
-    const glm::vec3 hit = centre - direction * (centre.y / direction.y);
-    const glm::vec2 expected = project(s.camera, kW, kH, hit);
-    // Left of the shadow is the sphere itself (dark on its unlit side): search right of x = 0.45.
-    const int x0 = int(project(s.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x);
+    const glm::vec2 expected = shadowCentre(s.camera, centre, direction);
     const float lit = luma(pixelAt(image, project(s.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
     ASSERT_GT(lit, 40.0f);
-    // Right of x = 2.5 the view passes the floor's edge (x = 4).
-    const int x1 = int(project(s.camera, kW, kH, {2.5f, 0.0f, 0.0f}).x);
-    const Blob shadow = darkPixels(image, x0, x1, 0, kH, lit);
+    const Blob shadow = shadowRightOfTheSphere(image, s.camera, lit);
     ASSERT_GT(shadow.count, 200);
     EXPECT_NEAR(shadow.centroid.x, expected.x, 2.0f);
     EXPECT_NEAR(shadow.centroid.y, expected.y, 2.0f);
 
     // Without shadows the same pixels are lit.
     const Image unshadowed = render(parse(scene.dump(), {"render.shadows=false"}), kW, kH);
-    EXPECT_EQ(darkPixels(unshadowed, x0, x1, 0, kH, lit).count, 0);
+    EXPECT_EQ(shadowRightOfTheSphere(unshadowed, s.camera, lit).count, 0);
 
     // The reference tracer's shadow rays put the same shadow in the same place, and the two
     // shadows cover the same pixels but for the filtered edge (a pixel's width of the ellipse).
     TraceOptions options;
     options.samples_per_pixel = 4;
     const Image traced = displayImage(traceImage(s, kW, kH, options).radiance);
-    const Blob traced_shadow = darkPixels(traced, x0, x1, 0, kH, lit);
+    const Blob traced_shadow = shadowRightOfTheSphere(traced, s.camera, lit);
     EXPECT_NEAR(traced_shadow.centroid.x, expected.x, 1.0f);
     EXPECT_NEAR(traced_shadow.centroid.y, expected.y, 1.0f);
     EXPECT_NEAR(float(traced_shadow.count), float(shadow.count), 0.1f * float(shadow.count));
@@ -104,32 +119,20 @@ TEST(Shadows, SphereShadowCentreIsWhereTheLightRayThroughItsCentreMeetsTheFloor)
 // draw the maps again, and the shadow lies where the light's ray through the sphere's centre
 // meets the floor (as in the test above) for the scene as it is now.
 TEST(Shadows, MapsAreDrawnAgainOnlyWhenAnObjectALightOrTheMeshesChange) {
-    json doc = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
-    doc["lights"].push_back({{"type", "directional"}, {"direction", vec(glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)))},
-                             {"intensity", 3}});
-    doc["objects"].push_back(floorQuad(8));
-    doc["objects"].push_back(litSphere({0.0f, 1.0f, 0.0f}, 0.3f));
+    const json doc = sphereInSunlight({0.0f, 1.0f, 0.0f}, glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)));
     Scene scene = parse(doc.dump());
     Renderer& r = sharedRenderer();
 
     const Scene unshadowed = parse(doc.dump(), {"render.shadows=false"});
     r.upload(unshadowed);
     const int view_draws = r.render(unshadowed, kW, kH).draw_calls;
-
-    // The shadow's centroid against the geometry's, for the sphere and light as they are.
-    const float lit_floor = [&] {
-        r.upload(unshadowed);
-        r.render(unshadowed, kW, kH);
-        return luma(pixelAt(r.readImage(), project(scene.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
-    }();
+    const float lit_floor = luma(pixelAt(r.readImage(), project(scene.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
     ASSERT_GT(lit_floor, 40.0f);
+    // The shadow's centroid against the geometry's, for the sphere and light as they are.
     auto expectShadowWhereTheGeometryPutsIt = [&](const Image& image, const char* when) {
-        const glm::vec3 centre = scene.objects[1].transform.translate;
-        const glm::vec3 direction = scene.lights[0].direction;
-        const glm::vec2 expected = project(scene.camera, kW, kH, centre - direction * (centre.y / direction.y));
-        const int x0 = int(project(scene.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x);
-        const int x1 = int(project(scene.camera, kW, kH, {2.5f, 0.0f, 0.0f}).x);
-        const Blob shadow = darkPixels(image, x0, x1, 0, kH, lit_floor);
+        const glm::vec2 expected =
+            shadowCentre(scene.camera, scene.objects[1].transform.translate, scene.lights[0].direction);
+        const Blob shadow = shadowRightOfTheSphere(image, scene.camera, lit_floor);
         ASSERT_GT(shadow.count, 200) << when;
         EXPECT_NEAR(shadow.centroid.x, expected.x, 2.0f) << when;
         EXPECT_NEAR(shadow.centroid.y, expected.y, 2.0f) << when;
@@ -162,19 +165,14 @@ TEST(Shadows, MapsAreDrawnAgainOnlyWhenAnObjectALightOrTheMeshesChange) {
 // scene's textures, the last caster drawn) leaves them part drawn: the next frame of the scene
 // as it was draws them again and comes out as before, the sphere's shadow included.
 TEST(Shadows, AFrameThatFailsWhileDrawingTheMapsLeavesThemToBeDrawnAgain) {
-    json doc = baseScene({0.6f, 6.0f, 0.0f}, {0.6f, 0.0f, 0.0f}, {0, 0, -1});
-    doc["lights"].push_back({{"type", "directional"}, {"direction", vec(glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)))},
-                             {"intensity", 3}});
-    doc["objects"].push_back(floorQuad(8));
-    json ball = litSphere({0.0f, 1.0f, 0.0f}, 0.3f);
-    ball["material"]["alpha_mode"] = "mask";  // opaque where drawn: alpha 1, no texture
-    doc["objects"].push_back(ball);
+    json doc = sphereInSunlight({0.0f, 1.0f, 0.0f}, glm::normalize(glm::vec3(1.0f, -1.0f, 0.3f)));
+    doc["objects"][1]["material"]["alpha_mode"] = "mask";  // opaque where drawn: alpha 1, no texture
     Scene scene = parse(doc.dump());
     Renderer& r = sharedRenderer();
     r.upload(scene);
     const Image before = r.renderImage(scene, kW, kH);
     const float lit = luma(pixelAt(before, project(scene.camera, kW, kH, {2.5f, 0.0f, 1.5f})));
-    ASSERT_GT(darkPixels(before, int(project(scene.camera, kW, kH, {0.45f, 0.0f, 0.0f}).x), kW, 0, kH, lit).count, 200);
+    ASSERT_GT(shadowRightOfTheSphere(before, scene.camera, lit).count, 200);
 
     scene.objects[1].parts[0].material.base_color_texture = 99;
     EXPECT_ANY_THROW(r.render(scene, kW, kH));
